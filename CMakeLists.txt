@@ -1,0 +1,133 @@
+cmake_minimum_required(VERSION 3.18)
+project(motionlab VERSION 0.1.0 LANGUAGES CXX)
+
+# One build for everything: the core, the Python module, the Octave MEX
+# gateway, the offscreen renderer and the C++ tests. Each part can be
+# switched off; every source file is picked up by its folder, so adding a
+# module never means editing this file.
+option(MOTIONLAB_PYTHON   "Build the pybind11 module motionlab._core" ON)
+option(MOTIONLAB_OCTAVE   "Build the Octave MEX gateway (when Octave is found)" ON)
+option(MOTIONLAB_RENDERER "Build the offscreen OpenGL renderer" ON)
+option(MOTIONLAB_TESTS    "Build the C++ tests and register Octave tests with ctest" ON)
+option(MOTIONLAB_INPLACE  "Copy the built Python extension next to the package sources" ON)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(NLopt REQUIRED)
+
+# ---- core -----------------------------------------------------------------
+file(GLOB MOTIONLAB_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/src/*.cpp)
+add_library(motionlab_core STATIC ${MOTIONLAB_CORE_SOURCES})
+target_include_directories(motionlab_core PUBLIC ${PROJECT_SOURCE_DIR}/core/include)
+target_link_libraries(motionlab_core PUBLIC Eigen3::Eigen NLopt::nlopt)
+target_compile_options(motionlab_core PRIVATE -Wall -Wextra)
+
+# ---- renderer -------------------------------------------------------------
+# The GL backends (OSMesa, EGL) are opened with dlopen at run time, so the
+# library links to neither and the rest of motionlab works without them.
+file(GLOB MOTIONLAB_RENDER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/render/*.cpp)
+if(MOTIONLAB_RENDERER AND NOT MOTIONLAB_RENDER_SOURCES)
+  set(MOTIONLAB_RENDERER OFF)
+endif()
+if(MOTIONLAB_RENDERER)
+  find_package(PNG REQUIRED)
+  find_package(Freetype)
+  add_library(motionlab_render STATIC ${MOTIONLAB_RENDER_SOURCES})
+  target_include_directories(motionlab_render PUBLIC ${PROJECT_SOURCE_DIR}/core/include
+                                              PRIVATE ${PROJECT_SOURCE_DIR}/core/render)
+  target_link_libraries(motionlab_render PUBLIC motionlab_core PRIVATE PNG::PNG ${CMAKE_DL_LIBS})
+  if(Freetype_FOUND)
+    target_link_libraries(motionlab_render PRIVATE Freetype::Freetype)
+    target_compile_definitions(motionlab_render PRIVATE MOTIONLAB_HAVE_FREETYPE=1)
+  endif()
+  target_compile_definitions(motionlab_render PUBLIC MOTIONLAB_HAVE_RENDERER=1)
+endif()
+
+# ---- Python ---------------------------------------------------------------
+if(MOTIONLAB_PYTHON)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  if(NOT pybind11_DIR)
+    execute_process(COMMAND ${Python_EXECUTABLE} -m pybind11 --cmakedir
+                    OUTPUT_VARIABLE pybind11_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)
+  endif()
+  find_package(pybind11 CONFIG REQUIRED)
+  file(GLOB MOTIONLAB_PY_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bindings/python/src/*.cpp)
+  if(NOT MOTIONLAB_RENDERER)
+    list(FILTER MOTIONLAB_PY_SOURCES EXCLUDE REGEX "render")
+  endif()
+  pybind11_add_module(_core ${MOTIONLAB_PY_SOURCES})
+  target_link_libraries(_core PRIVATE motionlab_core)
+  if(MOTIONLAB_RENDERER)
+    target_link_libraries(_core PRIVATE motionlab_render)
+  endif()
+  if(SKBUILD)
+    install(TARGETS _core DESTINATION motionlab)
+  elseif(MOTIONLAB_INPLACE)
+    add_custom_command(TARGET _core POST_BUILD
+      COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:_core> ${PROJECT_SOURCE_DIR}/bindings/python/motionlab/)
+  endif()
+endif()
+
+# ---- Octave ---------------------------------------------------------------
+set(MOTIONLAB_HAVE_OCTAVE OFF)
+if(MOTIONLAB_OCTAVE)
+  find_program(MKOCTFILE mkoctfile)
+  find_program(OCTAVE_CLI octave-cli)
+  if(MKOCTFILE AND OCTAVE_CLI)
+    execute_process(COMMAND ${MKOCTFILE} -p OCTINCLUDEDIR OUTPUT_VARIABLE OCT_INC OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${MKOCTFILE} -p OCTLIBDIR OUTPUT_VARIABLE OCT_LIB OUTPUT_STRIP_TRAILING_WHITESPACE)
+    file(GLOB MOTIONLAB_MEX_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bindings/octave/mex/*.cpp)
+    if(NOT MOTIONLAB_RENDERER)
+      list(FILTER MOTIONLAB_MEX_SOURCES EXCLUDE REGEX "render")
+    endif()
+    add_library(motionlab_mex MODULE ${MOTIONLAB_MEX_SOURCES})
+    target_include_directories(motionlab_mex PRIVATE ${OCT_INC} ${OCT_INC}/..)
+    target_link_directories(motionlab_mex PRIVATE ${OCT_LIB})
+    target_link_libraries(motionlab_mex PRIVATE motionlab_core octinterp octave)
+    if(MOTIONLAB_RENDERER)
+      target_link_libraries(motionlab_mex PRIVATE motionlab_render)
+    endif()
+    target_compile_definitions(motionlab_mex PRIVATE MEX_DEBUG=0)
+    set_target_properties(motionlab_mex PROPERTIES PREFIX "" SUFFIX ".mex"
+      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/octave)
+    set(MOTIONLAB_HAVE_OCTAVE ON)
+  else()
+    message(STATUS "motionlab: Octave not found, skipping the MEX gateway")
+  endif()
+endif()
+
+# ---- tests ----------------------------------------------------------------
+if(MOTIONLAB_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  file(GLOB MOTIONLAB_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/cpp/test_*.cpp)
+  foreach(src ${MOTIONLAB_TEST_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    if(name MATCHES "render" AND NOT MOTIONLAB_RENDERER)
+      continue()
+    endif()
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE motionlab_core GTest::gtest GTest::gtest_main)
+    if(MOTIONLAB_RENDERER)
+      target_link_libraries(${name} PRIVATE motionlab_render)
+    endif()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endforeach()
+  if(MOTIONLAB_HAVE_OCTAVE)
+    file(GLOB MOTIONLAB_OCT_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/octave/test_*.m)
+    foreach(t ${MOTIONLAB_OCT_TESTS})
+      get_filename_component(name ${t} NAME_WE)
+      add_test(NAME octave.${name}
+        COMMAND ${OCTAVE_CLI} --no-gui --no-window-system --quiet --norc
+                --eval "addpath('${PROJECT_SOURCE_DIR}/bindings/octave/inst'); addpath('${CMAKE_BINARY_DIR}/octave'); addpath('${PROJECT_SOURCE_DIR}/tests/octave'); ${name}; disp('octave test passed');")
+      set_tests_properties(octave.${name} PROPERTIES TIMEOUT 300)
+    endforeach()
+  endif()
+endif()

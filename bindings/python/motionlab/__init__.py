@@ -1,0 +1,15 @@
+"""motionlab: run, measure and explore four papers on robot motion planning.
+
+The algorithms live in the C++ extension ``motionlab._core``; this package
+re-exports them and adds what a classroom needs around them (scenarios,
+figures, the report, exercises).
+
+>>> import motionlab as ml
+>>> arm = ml.PlanarArm([60.0, 60.0], base=(100.0, 0.0))
+>>> arm.fk([0.0, 0.0])[-1].tolist()
+[220.0, 0.0]
+"""
+from . import _core
+from ._core import *  # noqa: F401,F403
+
+__version__ = _core.__version__

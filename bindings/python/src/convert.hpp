@@ -1,0 +1,91 @@
+// Conversions at the Python boundary: any array-like -> Eigen (float64),
+// validated once, with errors that name the argument.
+#pragma once
+
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <Eigen/Core>
+#include <string>
+
+#include "motionlab/common.hpp"
+
+namespace motionlab_py {
+namespace py = pybind11;
+
+using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// Converts obj to a float64 array; raises ValueError naming `name` when it
+// cannot be converted (e.g. strings, ragged lists).
+inline py::array_t<double, py::array::c_style | py::array::forcecast> as_array(py::handle obj,
+                                                                                const char* name) {
+  if (obj.is_none()) throw py::value_error(std::string(name) + ": must be an array, got None");
+  auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(obj);
+  if (!a || a.dtype().kind() == 'O')
+    throw py::value_error(std::string(name) + ": could not be converted to a float array");
+  return a;
+}
+
+// A 1-D vector. `n` < 0: any length. Scalars are accepted as length-1.
+inline Eigen::VectorXd to_vector(py::handle obj, const char* name, Eigen::Index n = -1,
+                                 bool finite = true) {
+  auto a = as_array(obj, name);
+  if (a.ndim() > 1) {
+    // accept (k,1) or (1,k)
+    if (!(a.ndim() == 2 && (a.shape(0) == 1 || a.shape(1) == 1)))
+      throw py::value_error(std::string(name) + ": expected a 1-D array");
+  }
+  Eigen::VectorXd v = Eigen::Map<const Eigen::VectorXd>(a.data(), a.size());
+  if (n >= 0) motionlab::require_size(v, n, name);
+  if (finite) motionlab::require_finite(v, name);
+  return v;
+}
+
+// A 2-D matrix of shape (rows, cols); negative means any. A 1-D input of
+// length cols is read as one row when rows is "any" or 1.
+inline Eigen::MatrixXd to_matrix(py::handle obj, const char* name, Eigen::Index rows = -1,
+                                 Eigen::Index cols = -1, bool finite = true) {
+  auto a = as_array(obj, name);
+  Eigen::MatrixXd m;
+  if (a.ndim() == 2) {
+    m = Eigen::Map<const RowMat>(a.data(), a.shape(0), a.shape(1));
+  } else if (a.ndim() == 1 && cols >= 0 && a.shape(0) == cols && (rows < 0 || rows == 1)) {
+    m = Eigen::Map<const RowMat>(a.data(), 1, cols);
+  } else {
+    throw py::value_error(std::string(name) + ": expected a 2-D array of shape (" +
+                          (rows >= 0 ? std::to_string(rows) : std::string("m")) + ", " +
+                          (cols >= 0 ? std::to_string(cols) : std::string("n")) + "), got " +
+                          std::to_string(a.ndim()) + "-D");
+  }
+  motionlab::require_shape(m, rows, cols, name);
+  if (finite) motionlab::require_finite(m, name);
+  return m;
+}
+
+inline double to_scalar(py::handle obj, const char* name, bool finite = true) {
+  double v;
+  try {
+    v = obj.cast<double>();
+  } catch (const py::cast_error&) {
+    throw py::value_error(std::string(name) + ": expected a number");
+  }
+  if (finite) motionlab::require_finite(v, name);
+  return v;
+}
+
+// Eigen matrix -> numpy array (copy, row-major), shape (rows, cols).
+inline py::array_t<double> to_numpy(const Eigen::MatrixXd& m) {
+  py::array_t<double> out({m.rows(), m.cols()});
+  Eigen::Map<RowMat>(out.mutable_data(), m.rows(), m.cols()) = m;
+  return out;
+}
+
+inline py::array_t<double> to_numpy(const Eigen::VectorXd& v) {
+  py::array_t<double> out(v.size());
+  std::copy(v.data(), v.data() + v.size(), out.mutable_data());
+  return out;
+}
+
+}  // namespace motionlab_py

@@ -1,0 +1,70 @@
+// Shared validation helpers and small types used by every core module.
+// Invalid input is rejected before any work with std::invalid_argument whose
+// message starts with the argument's name (spec 00, "Errors").
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace motionlab {
+
+using Vec2 = Eigen::Vector2d;
+using VecX = Eigen::VectorXd;
+using MatX = Eigen::MatrixXd;
+
+[[noreturn]] inline void invalid(const std::string& arg, const std::string& what) {
+  throw std::invalid_argument(arg + ": " + what);
+}
+
+inline void require(bool ok, const std::string& arg, const std::string& what) {
+  if (!ok) invalid(arg, what);
+}
+
+inline void require_finite(double v, const std::string& arg) {
+  if (!std::isfinite(v)) invalid(arg, "must be finite (got " + std::to_string(v) + ")");
+}
+
+inline void require_positive(double v, const std::string& arg) {
+  require_finite(v, arg);
+  if (!(v > 0.0)) invalid(arg, "must be positive (got " + std::to_string(v) + ")");
+}
+
+inline void require_nonnegative(double v, const std::string& arg) {
+  require_finite(v, arg);
+  if (!(v >= 0.0)) invalid(arg, "must be non-negative (got " + std::to_string(v) + ")");
+}
+
+template <class Derived>
+void require_finite(const Eigen::DenseBase<Derived>& m, const std::string& arg) {
+  if (!m.derived().allFinite()) invalid(arg, "must contain only finite values (found NaN or inf)");
+}
+
+template <class Derived>
+void require_shape(const Eigen::DenseBase<Derived>& m, Eigen::Index rows, Eigen::Index cols,
+                   const std::string& arg) {
+  // rows/cols < 0 mean "any".
+  if ((rows >= 0 && m.rows() != rows) || (cols >= 0 && m.cols() != cols)) {
+    std::ostringstream s;
+    s << "expected shape (" << (rows >= 0 ? std::to_string(rows) : std::string("m")) << ", "
+      << (cols >= 0 ? std::to_string(cols) : std::string("n")) << "), got (" << m.rows() << ", "
+      << m.cols() << ")";
+    invalid(arg, s.str());
+  }
+}
+
+template <class Derived>
+void require_size(const Eigen::DenseBase<Derived>& v, Eigen::Index n, const std::string& arg) {
+  if (v.size() != n) {
+    invalid(arg, "expected " + std::to_string(n) + " values, got " + std::to_string(v.size()));
+  }
+}
+
+template <class Derived>
+void require_nonempty(const Eigen::DenseBase<Derived>& v, const std::string& arg) {
+  if (v.size() == 0) invalid(arg, "must not be empty");
+}
+
+}  // namespace motionlab

@@ -1,0 +1,2 @@
+// Intentionally small: the shared helpers are header-only (common.hpp).
+#include "motionlab/common.hpp"
