@@ -68,6 +68,7 @@ if(MOTIONLAB_PYTHON)
   endif()
   if(SKBUILD)
     install(TARGETS _core DESTINATION motionlab)
+    install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION motionlab/data)
   elseif(MOTIONLAB_INPLACE)
     add_custom_command(TARGET _core POST_BUILD
       COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:_core> ${PROJECT_SOURCE_DIR}/bindings/python/motionlab/)

@@ -1,0 +1,191 @@
+"""Short exercises for the lessons, each with a checker that explains what is
+right or wrong in a student's answer.
+
+>>> import motionlab as ml
+>>> fb = ml.exercises.check("01.1", (190.0, 51.96))
+>>> fb.correct
+True
+>>> ml.exercises.list_exercises("01")[0][0]
+'01.1'
+
+The checkers compute the expected answer with motionlab itself *or* from the
+closed form named in the task, so a student can also use them to test their
+own implementation.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Callable, Dict, List, Tuple
+
+import numpy as np
+
+
+@dataclasses.dataclass
+class Feedback:
+    exercise: str
+    correct: bool
+    message: str
+
+    def __bool__(self) -> bool:
+        return self.correct
+
+    def __repr__(self) -> str:
+        mark = "correct" if self.correct else "not yet"
+        return f"[{self.exercise}] {mark}: {self.message}"
+
+    def _repr_markdown_(self) -> str:
+        mark = "✅ **correct**" if self.correct else "❌ **not yet**"
+        return f"{mark} — {self.message}"
+
+
+@dataclasses.dataclass
+class Exercise:
+    key: str
+    task: str
+    checker: Callable[[object], Tuple[bool, str]]
+    hint: str = ""
+
+
+_EXERCISES: Dict[str, Exercise] = {}
+
+
+def _exercise(key: str, task: str, hint: str = ""):
+    def deco(fn):
+        _EXERCISES[key] = Exercise(key, task, fn, hint)
+        return fn
+
+    return deco
+
+
+def list_exercises(lesson: str = "") -> List[Tuple[str, str]]:
+    """(key, task) of every exercise, optionally of one lesson ("01")."""
+    return [(k, e.task) for k, e in sorted(_EXERCISES.items()) if k.startswith(lesson)]
+
+
+def task(key: str) -> str:
+    """The text of one exercise."""
+    return _get(key).task
+
+
+def hint(key: str) -> str:
+    return _get(key).hint or "No hint for this one: re-read the lesson section it follows."
+
+
+def _get(key: str) -> Exercise:
+    if key not in _EXERCISES:
+        raise ValueError(f"exercise: unknown exercise {key!r}; known: {', '.join(sorted(_EXERCISES))}")
+    return _EXERCISES[key]
+
+
+def check(key: str, answer) -> Feedback:
+    """Checks a student's answer to exercise ``key`` and explains the verdict."""
+    ex = _get(key)
+    try:
+        ok, msg = ex.checker(answer)
+    except (TypeError, ValueError, IndexError) as err:
+        ok, msg = False, f"could not read the answer ({err}). {ex.task}"
+    return Feedback(key, bool(ok), msg)
+
+
+def _vec(answer, n, what):
+    a = np.asarray(answer, dtype=float).ravel()
+    if a.size != n:
+        raise ValueError(f"expected {n} numbers for {what}, got {a.size}")
+    return a
+
+
+# ---------------------------------------------------------------- lesson 01
+@_exercise("01.1",
+           "Arm L1 = L2 = 60 with its base at (100, 0), joint angles q = (pi/3, -pi/3). "
+           "Where is the end effector? Answer (x, y).",
+           "x = x0 + L1 cos q1 + L2 cos(q1 + q2); the second angle is relative to the first link.")
+def _ex01_1(answer):
+    x, y = _vec(answer, 2, "(x, y)")
+    q1, q2 = math.pi / 3, -math.pi / 3
+    ex = 100 + 60 * math.cos(q1) + 60 * math.cos(q1 + q2)
+    ey = 60 * math.sin(q1) + 60 * math.sin(q1 + q2)
+    err = math.hypot(x - ex, y - ey)
+    if err < 0.05:
+        return True, f"the end effector is at ({ex:.2f}, {ey:.2f})."
+    swapped = math.hypot(x - (100 + 60 * math.cos(q1) + 60 * math.cos(q2)), y - (60 * math.sin(q1) + 60 * math.sin(q2)))
+    if swapped < 0.05:
+        return False, "you used q2 as an absolute angle; it is measured from the first link, so use q1 + q2."
+    if math.hypot(x - (ex - 100), y - ey) < 0.05:
+        return False, "close: you forgot the base offset (100, 0)."
+    return False, f"your point is {err:.2f} away from the end effector."
+
+
+@_exercise("01.2",
+           "The 2-link Jacobian loses rank at some elbow angles q2. Give all q2 in [0, 2*pi) "
+           "where det J = 0 (a list of numbers, radians).",
+           "Compute det J symbolically: it only depends on q2.")
+def _ex01_2(answer):
+    vals = sorted(float(v) % (2 * math.pi) for v in np.atleast_1d(np.asarray(answer, float)))
+    want = [0.0, math.pi]
+    if len(vals) != 2:
+        return False, f"det J = L1 L2 sin(q2) has exactly two zeros in [0, 2 pi); you gave {len(vals)} values."
+    ok = all(min(abs(v - w), abs(v - w - 2 * math.pi)) < 1e-3 for v, w in zip(vals, want))
+    if ok:
+        return True, "det J = L1 L2 sin q2: the arm is singular when stretched out (0) or folded back (pi)."
+    return False, "det J = L1 L2 sin(q2); where is sin zero?"
+
+
+@_exercise("01.3",
+           "Arm L1 = 1, L2 = 0.5 at the origin. Give both IK solutions for the target (1.2, 0.4) as "
+           "[[q1_up, q2_up], [q1_down, q2_down]] with q2_up < 0.",
+           "Use the half-angle formula; check yourself with ml.ik_halfangle and the arm's fk.")
+def _ex01_3(answer):
+    a = np.asarray(answer, float).reshape(2, 2)
+    L1, L2, tx, ty = 1.0, 0.5, 1.2, 0.4
+
+    def fk(q):
+        return np.array([L1 * math.cos(q[0]) + L2 * math.cos(q[0] + q[1]),
+                         L1 * math.sin(q[0]) + L2 * math.sin(q[0] + q[1])])
+
+    errs = [float(np.linalg.norm(fk(q) - [tx, ty])) for q in a]
+    if max(errs) > 1e-3:
+        bad = "first" if errs[0] > 1e-3 else "second"
+        return False, f"the {bad} configuration puts the end effector {max(errs):.3g} away from the target."
+    if abs(a[0, 1] - a[1, 1]) < 1e-6:
+        return False, "both rows are the same configuration; the other branch has the opposite sign of q2."
+    if not a[0, 1] < 0 < a[1, 1]:
+        return False, "both reach the target, but the labels are swapped: elbow up is the one with q2 < 0."
+    return True, "both branches reach the target; they mirror each other about the base-target line."
+
+
+@_exercise("01.4",
+           "Two cubics through p0 = 0, p1 = 1, p2 = 1.5 with v0 = v2 = 0 and equal node spacing ts. "
+           "What is the smallest ts (seconds) for which |q'(t)| <= 2 rad/s everywhere?",
+           "With zero end velocities every velocity scales as 1/ts: solve once with ts = 1 and rescale. "
+           "The maximum can be inside a segment, not only at the nodes.")
+def _ex01_4(answer):
+    from . import _core
+
+    ts = float(np.asarray(answer, float).ravel()[0])
+    want = _core.min_node_spacing(0.0, 0.0, 1.0, 1.5, 0.0, 2.0)
+    via_only = abs(_core.two_cubic(0.0, 0.0, 1.0, 1.5, 0.0, 1.0).via_velocity) / 2.0
+    if abs(ts - want) <= 1e-3 * want:
+        return True, f"ts_min = {want:.4f} s."
+    if abs(ts - via_only) <= 1e-3 * max(via_only, 1e-12):
+        return False, "that keeps the velocity at the via node within the limit, but the peak is inside a segment."
+    if ts < want:
+        return False, f"too short: with ts = {ts:.4g} the velocity exceeds 2 rad/s somewhere."
+    return False, f"feasible, but not the smallest: the velocity never reaches 2 rad/s with ts = {ts:.4g}."
+
+
+@_exercise("01.5",
+           "Place ONE point obstacle (x, y) so that plain gradient descent from (0, 0) to (100, 100) "
+           "(zeta=1, d=20, eta=2e4, rho0=15) does not reach the goal. Answer (x, y).",
+           "Where do the attractive and repulsive forces point in exactly opposite directions?")
+def _ex01_5(answer):
+    from . import _core
+
+    ox, oy = _vec(answer, 2, "(x, y)")
+    if math.hypot(ox, oy) < 1e-9 or math.hypot(ox - 100, oy - 100) < 1e-9:
+        return False, "the obstacle may not sit exactly on the start or the goal."
+    f = _core.PotentialField([100.0, 100.0], [[ox, oy]], zeta=1.0, d=20.0, eta=2e4, rho0=15.0)
+    p = _core.plan_gradient(f, [0.0, 0.0], step=1.0, goal_tol=1.0, max_iter=5000)
+    if p.status.name == "reached":
+        return False, "the planner still reached the goal: the forces only cancel on the start-goal line."
+    return True, f"trapped: the planner stops with status '{p.status.name}' after {p.iterations} steps."

@@ -1,0 +1,155 @@
+"""Every figure and table of the papers, regenerated from the core.
+
+Each paper has a module here (``p001`` ...) whose functions are registered
+with :func:`item`. :func:`run` produces them all into a folder and writes the
+report (``index.html`` and ``report.md``) with the paper's values beside ours.
+
+>>> import motionlab.figures as mf
+>>> [i.name for i in mf.items("p001")][:2]
+['p001_fig03_spline_profiles', 'p001_fig04_arm_poses']
+
+From a shell: ``python -m motionlab.figures --out figures/out`` (add
+``--quick`` for the reduced sizes the test suite uses).
+"""
+from __future__ import annotations
+
+import csv
+import dataclasses
+import time
+from pathlib import Path
+from typing import Callable, List, Optional
+
+import numpy as np
+
+
+@dataclasses.dataclass
+class Table:
+    """A table of ours, optionally with the paper's values for comparison."""
+
+    columns: List[str]
+    rows: List[list]
+    paper: Optional[dict] = None  # {"columns": [...], "rows": [[...]]}
+    notes: str = ""
+
+    def write_csv(self, path: Path) -> None:
+        with open(path, "w", newline="", encoding="utf-8") as fh:
+            w = csv.writer(fh)
+            w.writerow(self.columns)
+            for r in self.rows:
+                w.writerow([_fmt(v) for v in r])
+
+
+@dataclasses.dataclass
+class Item:
+    paper: str
+    kind: str  # "fig" | "table"
+    number: int
+    slug: str
+    paper_says: str
+    func: Callable
+
+    @property
+    def name(self) -> str:
+        return f"{self.paper}_{self.kind}{self.number:02d}_{self.slug}"
+
+    @property
+    def filename(self) -> str:
+        return self.name + (".png" if self.kind == "fig" else ".csv")
+
+
+@dataclasses.dataclass
+class Output:
+    item: Item
+    path: Path
+    seconds: float
+    notes: str = ""
+    table: Optional[Table] = None
+    backend: str = ""
+
+
+_REGISTRY: List[Item] = []
+
+
+def item(paper: str, kind: str, number: int, slug: str, paper_says: str):
+    """Decorator registering a figure (returns a render.Figure or matplotlib Figure
+    and optional notes) or a table (returns a :class:`Table`)."""
+
+    def deco(fn):
+        _REGISTRY.append(Item(paper, kind, number, slug, paper_says, fn))
+        return fn
+
+    return deco
+
+
+def _fmt(v):
+    if isinstance(v, (float, np.floating)):
+        return f"{float(v):.6g}"
+    return v
+
+
+def items(paper: Optional[str] = None) -> List[Item]:
+    """Registered items, optionally of one paper, in paper/number order."""
+    _import_papers()
+    out = [i for i in _REGISTRY if paper is None or i.paper == paper]
+    return sorted(out, key=lambda i: (i.paper, i.kind != "fig", i.number))
+
+
+def _import_papers():
+    from . import p001  # noqa: F401  (registers its items)
+
+
+def save_figure(fig, path: Path) -> str:
+    """Writes a renderer Figure or a matplotlib Figure to PNG; returns the backend used."""
+    if hasattr(fig, "save_png"):
+        fig.save_png(str(path))
+        return getattr(fig, "backend", "gl")
+    import matplotlib
+
+    fig.savefig(path, dpi=fig.dpi)
+    import matplotlib.pyplot as plt
+
+    plt.close(fig)
+    return "matplotlib-" + matplotlib.get_backend().lower()
+
+
+def produce(it: Item, out: Path, quick: bool = False) -> Output:
+    """Runs one item and writes its file into ``out``."""
+    t0 = time.perf_counter()
+    res = it.func(quick=quick)
+    notes = ""
+    if isinstance(res, tuple):
+        res, notes = res
+    path = out / it.filename
+    table = None
+    backend = ""
+    if it.kind == "fig":
+        backend = save_figure(res, path)
+    else:
+        table = res
+        res.write_csv(path)
+        notes = notes or res.notes
+    return Output(it, path, time.perf_counter() - t0, notes, table, backend)
+
+
+def run(out="figures/out", quick: bool = False, papers=None, progress: bool = True) -> List[Output]:
+    """Regenerates every registered item into ``out`` and writes the report."""
+    from .. import report
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    todo = [i for i in items() if papers is None or i.paper in papers]
+    bar = None
+    if progress:
+        try:
+            from tqdm.auto import tqdm
+
+            bar = tqdm(todo, desc="figures", unit="item")
+        except ImportError:  # pragma: no cover
+            bar = None
+    results = []
+    for it in bar if bar is not None else todo:
+        if bar is not None:
+            bar.set_postfix_str(it.name)
+        results.append(produce(it, out, quick=quick))
+    report.write(results, out, quick=quick)
+    return results

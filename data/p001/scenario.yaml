@@ -1,0 +1,48 @@
+# Paper 001 (two-link planar arm): the scenarios its figures and tables use.
+# Values marked "choice" are not given by the paper; they are our defaults,
+# kept as parameters, and named as such in the lesson and the figure report.
+field:
+  # paper table 3: trial obstacles (points), start and goal of the end effector
+  obstacles: [[30.0, 10.0], [30.0, 50.0], [50.0, 10.0]]
+  start: [0.0, 0.0]
+  goal: [100.0, 100.0]
+  domain: [-10.0, 110.0, -10.0, 110.0]    # xmin, xmax, ymin, ymax (choice)
+  zeta: 1.0        # choice
+  d: 20.0          # choice
+  eta: 20000.0     # choice
+  rho0: 15.0       # choice
+  step: 1.0        # choice
+  goal_tol: 1.0    # choice
+# paper table 2: the first path nodes it printed (its gains are unknown)
+paper_path_nodes:
+  x: [2, 3, 4, 5, 6, 7, 8, 9, 10]
+  y: [2, 3, 4, 5, 4, 4, 4, 4, 4]
+arm:
+  # choice: the paper gives no link lengths; every path point must be reachable
+  lengths: [60.0, 60.0]
+  base: [100.0, 0.0]
+  base_angle: 0.0
+# paper table 1: IK position errors at the intermediate and final node
+paper_ik_errors: {xerr1: 0.0190, yerr1: 0.0432, xerr2: 0.0107, yerr2: 0.0664}
+ik_tracking:
+  # choice: how table 1 is reproduced. The end effector follows the field
+  # path point by point; at each point the IK either takes a single Jacobian
+  # update from the previous configuration (what a non-iterated method gives)
+  # or iterates to tol. Errors are read at the path's middle point
+  # ("intermediate") and at its last point ("final").
+  elbow: up
+  tol: 1.0e-10
+spline:
+  # fig 3: one joint through three nodes (choice: the paper's inputs are not printed)
+  p0: 0.0
+  v0: 0.0
+  p1: 0.5
+  p2: 1.2
+  v2: 0.0
+  v_max: 1.0
+trap:
+  # a case where plain gradient descent gets stuck: an obstacle straight on the
+  # start-goal line, so the attractive and repulsive forces cancel on it (choice)
+  obstacles: [[50.0, 50.0]]
+  start: [0.0, 0.0]
+  goal: [100.0, 100.0]

@@ -1,0 +1,87 @@
+"""The figure scripts run (at reduced size) through every renderer backend and
+produce every file of spec 05 for the papers done so far, plus the report."""
+import csv
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import motionlab as ml
+import motionlab.figures as mf
+
+ROOT = Path(__file__).resolve().parents[2]
+
+EXPECTED_P001 = [
+    "p001_fig03_spline_profiles.png", "p001_fig04_arm_poses.png", "p001_fig05_potential_mesh.png",
+    "p001_fig06_potential_contour.png", "p001_fig07_force_quiver.png",
+    "p001_table01_ik_errors.csv", "p001_table02_path_nodes.csv", "p001_table03_scenario.csv",
+]
+
+
+def _png_size(path):
+    with open(path, "rb") as fh:
+        head = fh.read(24)
+    assert head[:8] == b"\x89PNG\r\n\x1a\n", f"{path} is not a PNG"
+    return int.from_bytes(head[16:20], "big"), int.from_bytes(head[20:24], "big")
+
+
+@pytest.mark.parametrize("backend", ["osmesa", "egl"])
+def test_figure_script_runs_through_each_backend(tmp_path, backend):
+    if backend not in ml.render.backends():
+        pytest.fail(f"renderer backend {backend} is not usable on this machine: {ml.render.backends()}")
+    env = dict(os.environ, MOTIONLAB_GL_BACKEND=backend, PYTHONPATH=str(ROOT / "bindings" / "python"))
+    out = tmp_path / "out"
+    subprocess.run([sys.executable, "-m", "motionlab.figures", "--out", str(out), "--quick",
+                    "--paper", "p001", "--no-progress"], check=True, env=env, cwd=tmp_path, timeout=600)
+    for name in EXPECTED_P001:
+        assert (out / name).is_file(), name
+    for name in EXPECTED_P001:
+        if name.endswith(".png"):
+            w, h = _png_size(out / name)
+            assert (w, h) == (512, 384), (name, w, h)
+    report = (out / "report.md").read_text()
+    html = (out / "index.html").read_text()
+    for name in EXPECTED_P001:
+        assert name in report and name in html
+    # the paper's table 1 values appear beside ours
+    assert "0.0432" in report and "0.0664" in report
+    # GL figures record which backend drew them
+    assert backend in report
+
+
+def test_table01_iterated_errors_reach_tolerance():
+    t = mf.p001.table01_ik_errors(quick=True)
+    one, it = t.rows
+    assert all(0 < v < 5 for v in one[1:]), one          # one update leaves a visible error
+    assert all(v < 1e-8 for v in it[1:]), it              # iterating removes it
+
+
+def test_table02_path_starts_at_start_with_unit_steps():
+    t = mf.p001.table02_path_nodes(quick=True)
+    pts = np.array([[r[1], r[2]] for r in t.rows])
+    steps = np.linalg.norm(np.diff(np.vstack([[0.0, 0.0], pts]), axis=0), axis=1)
+    np.testing.assert_allclose(steps, 1.0, atol=1e-9)
+
+
+def test_table03_matches_paper_input(tmp_path):
+    t = mf.p001.table03_scenario()
+    t.write_csv(tmp_path / "t.csv")
+    rows = list(csv.reader(open(tmp_path / "t.csv")))
+    assert rows[0] == ["what", "x", "y"]
+    got = [[float(r[1]), float(r[2])] for r in rows[1:]]
+    assert got == [[30, 10], [30, 50], [50, 10], [0, 0], [100, 100]]
+
+
+def test_contour_figure_shows_path_in_red_region():
+    fig, path = mf.p001.contour_figure(quick=True)
+    img = fig.render()
+    assert img.shape == (384, 512, 3) and img.dtype == np.uint8
+    # the path is drawn in C3 (tab:red, #d62728): some pixels must be close to it
+    red = np.array([0xD6, 0x27, 0x28])
+    close = np.abs(img.astype(int) - red).sum(axis=2) < 60
+    assert close.sum() > 200
+    # background is white almost everywhere outside the axes (top-left corner)
+    assert (img[:10, :10] == 255).all()

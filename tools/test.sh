@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Runs every test of motionlab: C++ (GoogleTest) and Octave through ctest,
+# then Python (pytest, including every lesson notebook and the figure
+# scripts at reduced size), then a packaging check (`pip install .` into a
+# throwaway virtual environment). Installs and builds whatever is missing first.
+#   bash tools/test.sh
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$here"
+bash tools/setup.sh
+PY="$here/.venv/bin/python"
+status=0
+
+echo "[test] ctest (C++ and Octave)"
+ctest --test-dir build --output-on-failure -j"$(nproc)" || status=1
+
+echo "[test] pytest (Python, lessons, figure scripts)"
+"$PY" -m pytest tests/python -q -p no:cacheprovider || status=1
+
+if [ "${MOTIONLAB_SKIP_PACKAGING:-0}" != 1 ]; then
+  echo "[test] packaging: pip install . into a throwaway environment"
+  bash tools/check_packaging.sh || status=1
+fi
+
+if [ $status -ne 0 ]; then echo "[test] FAILED"; else echo "[test] all passed"; fi
+exit $status
