@@ -1,0 +1,316 @@
+// Python bindings of the potential field and the gradient-descent planner.
+#include <sstream>
+
+#include "convert.hpp"
+#include "motionlab/field.hpp"
+#include "registry.hpp"
+
+namespace py = pybind11;
+using namespace motionlab;
+using namespace motionlab_py;
+
+namespace {
+
+// [] / empty arrays mean "no obstacles"; otherwise a (k, 2) or (k, 3) array
+// (the core checks the column count and the radii).
+MatX obstacles_arg(py::handle obj) {
+  auto a = as_array(obj, "obstacles");
+  if (a.size() == 0) return MatX(0, (a.ndim() == 2 && a.shape(1) == 3) ? 3 : 2);
+  return to_matrix(obj, "obstacles");
+}
+
+// Points for the evaluation methods: (2,) -> one point (scalar result),
+// (m, 2) -> m points. Returns true for the single-point form.
+bool points_arg(py::handle obj, MatX& P) {
+  auto a = as_array(obj, "P");
+  if (a.ndim() == 1) {
+    P = to_vector(obj, "P", 2).transpose();
+    return true;
+  }
+  P = to_matrix(obj, "P", -1, 2);
+  return false;
+}
+
+py::object potential_py(const PotentialField& f, py::handle obj, FieldPart part) {
+  MatX P;
+  const bool single = points_arg(obj, P);
+  if (single) return py::float_(f.potential(Vec2(P(0, 0), P(0, 1)), part));
+  py::array_t<double> out(P.rows());
+  double* u = out.mutable_data();
+  {
+    py::gil_scoped_release nogil;
+    if (P.rows() > 0) f.evaluate(P.col(0).data(), P.col(1).data(), P.rows(), u, nullptr, nullptr, part);
+  }
+  return std::move(out);
+}
+
+py::object force_py(const PotentialField& f, py::handle obj, FieldPart part) {
+  MatX P;
+  const bool single = points_arg(obj, P);
+  const Eigen::Index m = P.rows();
+  // Fortran order: column 0 (Fx) then column 1 (Fy), as the kernel writes them.
+  py::array_t<double, py::array::f_style> out({m, Eigen::Index(2)});
+  double* F = out.mutable_data();
+  {
+    py::gil_scoped_release nogil;
+    VecX U(m);
+    if (m > 0) f.evaluate(P.col(0).data(), P.col(1).data(), m, U.data(), F, F + m, part);
+  }
+  if (single) {
+    py::array_t<double> one(2);
+    one.mutable_data()[0] = F[0];
+    one.mutable_data()[1] = F[1];
+    return std::move(one);
+  }
+  return std::move(out);
+}
+
+std::string field_repr(const PotentialField& f) {
+  std::ostringstream s;
+  s << "PotentialField(goal=(" << f.goal().x() << ", " << f.goal().y() << "), " << f.num_obstacles()
+    << (f.circles() ? " circle" : " point") << " obstacle(s), zeta=" << f.zeta() << ", d=" << f.d()
+    << ", eta=" << f.eta() << ", rho0=" << f.rho0() << ")";
+  return s.str();
+}
+
+std::string path_repr(const GradientPath& p) {
+  std::ostringstream s;
+  s << "GradientPath(status=" << to_string(p.status) << ", points=" << p.path.rows()
+    << ", iterations=" << p.iterations << ", escapes=" << p.escapes
+    << ", final_distance=" << p.final_distance << ")";
+  return s.str();
+}
+
+// Integers: Python ints and numpy integers (anything with __index__), not bools.
+long long index_arg(py::handle obj, const char* name) {
+  if (py::isinstance<py::bool_>(obj)) throw py::value_error(std::string(name) + ": expected an integer, got a bool");
+  PyObject* v = PyNumber_Index(obj.ptr());
+  if (v == nullptr) {
+    PyErr_Clear();
+    throw py::value_error(std::string(name) + ": expected an integer");
+  }
+  auto i = py::reinterpret_steal<py::int_>(v);
+  int overflow = 0;
+  long long out = PyLong_AsLongLongAndOverflow(i.ptr(), &overflow);
+  if (overflow != 0) throw py::value_error(std::string(name) + ": out of range");
+  return out;
+}
+
+int int_arg(py::handle obj, const char* name) {
+  const long long v = index_arg(obj, name);
+  if (v < -2147483647LL || v > 2147483647LL) throw py::value_error(std::string(name) + ": out of range");
+  return static_cast<int>(v);
+}
+
+}  // namespace
+
+static void init_field(py::module_& m) {
+  py::enum_<PlanStatus>(m, "PlanStatus",
+                        "Outcome of a path planner.\n\n"
+                        ">>> import motionlab as ml\n"
+                        ">>> ml.PlanStatus.reached.name\n"
+                        "'reached'")
+      .value("reached", PlanStatus::reached)
+      .value("local_minimum", PlanStatus::local_minimum)
+      .value("oscillation", PlanStatus::oscillation)
+      .value("max_iterations", PlanStatus::max_iterations);
+
+  py::class_<PotentialField>(m, "PotentialField", R"doc(
+Artificial potential field of a point robot: a goal that attracts (parabolic
+bowl within ``d`` of the goal, cone beyond) and obstacles that repel within
+``rho0`` of their rim.
+
+``obstacles`` is a (k, 2) array of points, a (k, 3) array of circles
+``(x, y, R)``, or ``[]`` for none. Inside an obstacle the potential is
+``inf`` and the force is a huge finite push out of it (never NaN).
+
+>>> import motionlab as ml
+>>> f = ml.PotentialField((100, 100), [(30, 10), (30, 50), (50, 10)])
+>>> f.potential((103, 104))          # 0.5 * zeta * 5**2, no obstacle nearby
+12.5
+>>> f.force((103, 104)).tolist()
+[-3.0, -4.0]
+)doc")
+      .def(py::init([](py::handle goal, py::handle obstacles, py::handle zeta, py::handle d, py::handle eta,
+                       py::handle rho0) {
+             Vec2 g = to_vector(goal, "goal", 2);
+             MatX o = obstacles_arg(obstacles);
+             return PotentialField(g, o, to_scalar(zeta, "zeta"), to_scalar(d, "d"), to_scalar(eta, "eta"),
+                                   to_scalar(rho0, "rho0"));
+           }),
+           py::arg("goal"), py::arg("obstacles"), py::arg("zeta") = 1.0, py::arg("d") = 20.0,
+           py::arg("eta") = 2e4, py::arg("rho0") = 15.0)
+      .def_property_readonly("goal", [](const PotentialField& f) { return to_numpy(VecX(f.goal())); },
+                             "Goal position (2,).")
+      .def_property_readonly("obstacles", [](const PotentialField& f) { return to_numpy(f.obstacles()); },
+                             "Obstacles as given: (k, 2) points or (k, 3) circles.")
+      .def_property_readonly("zeta", &PotentialField::zeta, "Attractive gain.")
+      .def_property_readonly("d", &PotentialField::d, "Distance where the bowl turns into a cone.")
+      .def_property_readonly("eta", &PotentialField::eta, "Repulsive gain.")
+      .def_property_readonly("rho0", &PotentialField::rho0, "Distance of influence of an obstacle.")
+      .def(
+          "potential", [](const PotentialField& f, py::handle P) { return potential_py(f, P, FieldPart::total); },
+          py::arg("P"), R"doc(
+Total potential U at a point (2,) -> float, or at m points (m, 2) -> (m,).
+
+>>> import motionlab as ml
+>>> ml.PotentialField((0, 0), []).potential([[3, 4], [0, 0]]).tolist()
+[12.5, 0.0]
+)doc")
+      .def(
+          "attractive",
+          [](const PotentialField& f, py::handle P) { return potential_py(f, P, FieldPart::attractive); },
+          py::arg("P"), R"doc(
+Attractive part of the potential (same shapes as ``potential``).
+
+>>> import motionlab as ml
+>>> ml.PotentialField((0, 0), [], d=2.0).attractive((3, 4))   # cone: 2*5 - 2
+8.0
+)doc")
+      .def(
+          "repulsive",
+          [](const PotentialField& f, py::handle P) { return potential_py(f, P, FieldPart::repulsive); },
+          py::arg("P"), R"doc(
+Repulsive part of the potential, summed over the obstacles (same shapes as ``potential``).
+
+>>> import motionlab as ml
+>>> f = ml.PotentialField((100, 0), [(0, 0)], eta=2.0, rho0=10.0)
+>>> round(f.repulsive((5, 0)), 12)      # 0.5 * 2 * (1/5 - 1/10)**2
+0.01
+)doc")
+      .def(
+          "force", [](const PotentialField& f, py::handle P) { return force_py(f, P, FieldPart::total); },
+          py::arg("P"), R"doc(
+Force F = -grad U at a point (2,) -> (2,), or at m points (m, 2) -> (m, 2).
+
+>>> import motionlab as ml
+>>> ml.PotentialField((0, 0), []).force([[3, 4]]).tolist()
+[[-3.0, -4.0]]
+)doc")
+      .def(
+          "attractive_force",
+          [](const PotentialField& f, py::handle P) { return force_py(f, P, FieldPart::attractive); },
+          py::arg("P"), R"doc(
+Force of the attractive part only (same shapes as ``force``).
+
+>>> import motionlab as ml
+>>> ml.PotentialField((0, 0), [], d=1.0).attractive_force((3, 4)).tolist()
+[-0.6000000000000001, -0.8]
+)doc")
+      .def(
+          "repulsive_force",
+          [](const PotentialField& f, py::handle P) { return force_py(f, P, FieldPart::repulsive); },
+          py::arg("P"), R"doc(
+Force of the obstacles only (same shapes as ``force``).
+
+>>> import motionlab as ml
+>>> f = ml.PotentialField((100, 0), [(0, 0)])
+>>> f.repulsive_force((20, 0)).tolist()     # beyond rho0 = 15
+[0.0, 0.0]
+)doc")
+      .def(
+          "clearance",
+          [](const PotentialField& f, py::handle obj) -> py::object {
+            MatX P;
+            const bool single = points_arg(obj, P);
+            if (single) return py::float_(f.clearance(Vec2(P(0, 0), P(0, 1))));
+            VecX c(P.rows());
+            for (Eigen::Index i = 0; i < P.rows(); ++i) c[i] = f.clearance(P.row(i).transpose());
+            return to_numpy(c);
+          },
+          py::arg("P"), R"doc(
+Smallest distance rho to any obstacle rim (inf without obstacles); <= 0 inside.
+
+>>> import motionlab as ml
+>>> ml.PotentialField((100, 100), [(0, 0, 2)]).clearance((3, 4))
+3.0
+)doc")
+      .def(
+          "grid",
+          [](const PotentialField& f, py::handle xs_obj, py::handle ys_obj) {
+            VecX xs = to_vector(xs_obj, "xs"), ys = to_vector(ys_obj, "ys");
+            require_nonempty(xs, "xs");
+            require_nonempty(ys, "ys");
+            const Eigen::Index nx = xs.size(), ny = ys.size();
+            py::array_t<double> U({ny, nx}), Fx({ny, nx}), Fy({ny, nx});
+            double *u = U.mutable_data(), *fx = Fx.mutable_data(), *fy = Fy.mutable_data();
+            {
+              py::gil_scoped_release nogil;
+              f.grid(xs.data(), nx, ys.data(), ny, u, fx, fy, true);
+            }
+            return py::make_tuple(U, Fx, Fy);
+          },
+          py::arg("xs"), py::arg("ys"), R"doc(
+U, Fx, Fy on the mesh xs x ys, each of shape (len(ys), len(xs)); row i is
+y = ys[i] (numpy.meshgrid 'xy' convention), ready for contour and quiver plots.
+
+>>> import motionlab as ml, numpy as np
+>>> f = ml.PotentialField((0, 0), [])
+>>> U, Fx, Fy = f.grid(np.array([0.0, 3.0]), np.array([0.0, 4.0, 8.0]))
+>>> U.shape, float(U[1, 1]), float(Fy[2, 0])
+((3, 2), 12.5, -8.0)
+)doc")
+      .def("__repr__", &field_repr);
+
+  py::class_<GradientPath>(m, "GradientPath", R"doc(
+Result of ``plan_gradient``: ``path`` (k, 2) from the start to the last point,
+``status`` (a ``PlanStatus``), ``iterations`` (steps, random-walk steps
+included), ``escapes`` (random walks made), ``final_distance`` to the goal and
+``walk_segments``: half-open row ranges ``(begin, end)`` of ``path`` that are
+random walks (``path[begin:end]``, starting at the stuck point).
+
+>>> import motionlab as ml
+>>> p = ml.plan_gradient(ml.PotentialField((5, 0), []), (0, 0))
+>>> p.status.name, p.iterations, p.path.shape
+('reached', 5, (6, 2))
+)doc")
+      .def_property_readonly("path", [](const GradientPath& p) { return to_numpy(p.path); })
+      .def_readonly("status", &GradientPath::status)
+      .def_readonly("iterations", &GradientPath::iterations)
+      .def_readonly("escapes", &GradientPath::escapes)
+      .def_readonly("final_distance", &GradientPath::final_distance)
+      .def_property_readonly("walk_segments",
+                             [](const GradientPath& p) {
+                               py::list l;
+                               for (auto [b, e] : p.walk_segments) l.append(py::make_tuple(b, e));
+                               return l;
+                             })
+      .def("__repr__", &path_repr);
+
+  m.def(
+      "plan_gradient",
+      [](const PotentialField& f, py::handle start, py::handle step, py::handle goal_tol, py::handle max_iter,
+         bool escape, py::handle seed, py::handle n_walk, py::handle max_escapes) {
+        Vec2 s = to_vector(start, "start", 2);
+        GradientOptions o;
+        o.step = to_scalar(step, "step");
+        o.goal_tol = to_scalar(goal_tol, "goal_tol");
+        o.max_iter = int_arg(max_iter, "max_iter");
+        o.escape = escape;
+        const long long sd = index_arg(seed, "seed");
+        if (sd < 0) throw py::value_error("seed: must be non-negative");
+        o.seed = static_cast<std::uint64_t>(sd);
+        o.n_walk = int_arg(n_walk, "n_walk");
+        o.max_escapes = int_arg(max_escapes, "max_escapes");
+        py::gil_scoped_release nogil;
+        return plan_gradient(f, s, o);
+      },
+      py::arg("field"), py::arg("start"), py::arg("step") = 1.0, py::arg("goal_tol") = 1.0,
+      py::arg("max_iter") = 5000, py::arg("escape") = false, py::arg("seed") = 0, py::arg("n_walk") = 20,
+      py::arg("max_escapes") = 10, R"doc(
+Gradient descent on the field from ``start``: x <- x + step * F/|F| until
+|x - goal| < goal_tol. Stops with ``local_minimum`` (|F| ~ 0, no progress
+for 100 steps, or the next step would enter an obstacle), ``oscillation``
+(back within step/2 of a point visited 8 or more steps earlier) or
+``max_iterations``. With ``escape=True`` a stuck descent random-walks
+``n_walk`` steps (seeded) and resumes, at most ``max_escapes`` times.
+
+>>> import motionlab as ml
+>>> f = ml.PotentialField((100, 100), [(30, 10), (30, 50), (50, 10)])
+>>> p = ml.plan_gradient(f, (0, 0))
+>>> p.status == ml.PlanStatus.reached, p.final_distance < 1.0
+(True, True)
+)doc");
+}
+
+MOTIONLAB_BIND(40, init_field)
