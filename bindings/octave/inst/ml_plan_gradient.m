@@ -1,0 +1,21 @@
+function p = ml_plan_gradient(f, start, varargin)
+% ML_PLAN_GRADIENT  Gradient-descent path on a potential field.
+%   p = ml_plan_gradient(f, start)
+%   p = ml_plan_gradient(f, start, 'step', 1, 'goal_tol', 1, 'max_iter', 5000, ...
+%                        'escape', false, 'seed', 0, 'n_walk', 20, 'max_escapes', 10)
+%
+%   Steps x <- x + step*F/|F| from start until |x - goal| < goal_tol.
+%   The result struct has fields
+%     path            kx2, the start, every step, the last point
+%     status          'reached', 'local_minimum', 'oscillation' or 'max_iterations'
+%     iterations      steps taken (random-walk steps included)
+%     escapes         random walks made (when 'escape' is true)
+%     final_distance  |last point - goal|
+%     walk_segments   wx2 rows [first last]: path(first:last, :) is a random walk
+%
+%   Example:
+%     f = ml_potential_field([100 100], [30 10; 30 50; 50 10]);
+%     p = ml_plan_gradient(f, [0 0]);
+%     plot(p.path(:, 1), p.path(:, 2)); disp(p.status)   % reached
+  p = motionlab_mex('plan_gradient', f, start, varargin{:});
+end

@@ -1,0 +1,150 @@
+// MEX commands of the potential field and the gradient-descent planner.
+// A field travels through Octave as a plain struct (goal, obstacles, zeta,
+// d, eta, rho0) and is rebuilt, and so re-validated, on every call.
+#include <cmath>
+
+#include "mexutil.hpp"
+#include "motionlab/field.hpp"
+
+using namespace motionlab;
+using namespace motionlab_mex;
+
+namespace {
+
+const mxArray* struct_field(const mxArray* s, const char* field) {
+  const mxArray* v = mxGetField(s, 0, field);
+  if (v == nullptr) invalid("f", std::string("missing field '") + field + "' (make it with ml_potential_field)");
+  return v;
+}
+
+PotentialField field_arg(const mxArray* s) {
+  if (s == nullptr || !mxIsStruct(s) || mxGetNumberOfElements(s) != 1)
+    invalid("f", "must be a potential-field struct (from ml_potential_field)");
+  const Vec2 goal = arg_vector(struct_field(s, "goal"), "f.goal", 2);
+  const mxArray* o = struct_field(s, "obstacles");
+  MatX obs = mxGetNumberOfElements(o) == 0 ? MatX(0, 2) : MatX(arg_matrix(o, "f.obstacles"));
+  return PotentialField(goal, obs, arg_scalar(struct_field(s, "zeta"), "f.zeta"),
+                        arg_scalar(struct_field(s, "d"), "f.d"), arg_scalar(struct_field(s, "eta"), "f.eta"),
+                        arg_scalar(struct_field(s, "rho0"), "f.rho0"));
+}
+
+FieldPart part_option(const Options& opts) {
+  const mxArray* a = opts.get("part");
+  if (a == nullptr) return FieldPart::total;
+  const std::string p = arg_string(a, "part");
+  if (p == "total") return FieldPart::total;
+  if (p == "attractive") return FieldPart::attractive;
+  if (p == "repulsive") return FieldPart::repulsive;
+  invalid("part", "must be 'total', 'attractive' or 'repulsive' (got '" + p + "')");
+}
+
+int int_option(const Options& opts, const char* name, int dflt) {
+  const double v = opts.scalar(name, dflt);
+  if (v != std::floor(v) || std::abs(v) > 2147483647.0) invalid(name, "must be an integer");
+  return static_cast<int>(v);
+}
+
+// ml_potential_field(goal, obstacles, 'zeta', z, 'd', d, 'eta', e, 'rho0', r)
+void cmd_potential_field(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
+  if (nrhs < 2) need_args(nrhs, 2, 2, "potential_field");
+  Options opts(nrhs, prhs, 2);
+  opts.check_known({"zeta", "d", "eta", "rho0"});
+  const Vec2 goal = arg_vector(prhs[0], "goal", 2);
+  MatX obs = mxGetNumberOfElements(prhs[1]) == 0 ? MatX(0, 2) : MatX(arg_matrix(prhs[1], "obstacles"));
+  PotentialField f(goal, obs, opts.scalar("zeta", 1.0), opts.scalar("d", 20.0), opts.scalar("eta", 2e4),
+                   opts.scalar("rho0", 15.0));
+  plhs[0] = make_struct({{"goal", to_mx(MatX(f.goal().transpose()))},
+                         {"obstacles", to_mx(f.obstacles())},
+                         {"zeta", to_mx(f.zeta())},
+                         {"d", to_mx(f.d())},
+                         {"eta", to_mx(f.eta())},
+                         {"rho0", to_mx(f.rho0())}});
+}
+
+// ml_field_potential(f, P, 'part', p) -> m x 1
+void cmd_field_potential(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
+  if (nrhs < 2) need_args(nrhs, 2, 2, "field_potential");
+  Options opts(nrhs, prhs, 2);
+  opts.check_known({"part"});
+  const PotentialField f = field_arg(prhs[0]);
+  const ConstMap P = arg_matrix(prhs[1], "P", -1, 2);
+  const FieldPart part = part_option(opts);
+  const Eigen::Index m = P.rows();
+  plhs[0] = mxCreateDoubleMatrix(static_cast<mwSize>(m), 1, mxREAL);
+  if (m > 0) f.evaluate(P.col(0).data(), P.col(1).data(), m, mxGetPr(plhs[0]), nullptr, nullptr, part);
+}
+
+// ml_field_force(f, P, 'part', p) -> m x 2
+void cmd_field_force(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
+  if (nrhs < 2) need_args(nrhs, 2, 2, "field_force");
+  Options opts(nrhs, prhs, 2);
+  opts.check_known({"part"});
+  const PotentialField f = field_arg(prhs[0]);
+  const ConstMap P = arg_matrix(prhs[1], "P", -1, 2);
+  const FieldPart part = part_option(opts);
+  const Eigen::Index m = P.rows();
+  plhs[0] = mxCreateDoubleMatrix(static_cast<mwSize>(m), 2, mxREAL);
+  VecX U(m);
+  double* F = mxGetPr(plhs[0]);  // column-major: Fx column, then Fy column
+  if (m > 0) f.evaluate(P.col(0).data(), P.col(1).data(), m, U.data(), F, F + m, part);
+}
+
+// [U, Fx, Fy] = ml_field_grid(f, xs, ys), each numel(ys) x numel(xs)
+void cmd_field_grid(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
+  need_args(nrhs, 3, 3, "field_grid");
+  const PotentialField f = field_arg(prhs[0]);
+  const auto xs = arg_vector(prhs[1], "xs");
+  const auto ys = arg_vector(prhs[2], "ys");
+  require_nonempty(xs, "xs");
+  require_nonempty(ys, "ys");
+  const mwSize nx = static_cast<mwSize>(xs.size()), ny = static_cast<mwSize>(ys.size());
+  mxArray* U = mxCreateDoubleMatrix(ny, nx, mxREAL);
+  mxArray* Fx = mxCreateDoubleMatrix(ny, nx, mxREAL);
+  mxArray* Fy = mxCreateDoubleMatrix(ny, nx, mxREAL);
+  f.grid(xs.data(), xs.size(), ys.data(), ys.size(), mxGetPr(U), mxGetPr(Fx), mxGetPr(Fy), false);
+  plhs[0] = U;
+  if (nlhs > 1) plhs[1] = Fx; else mxDestroyArray(Fx);
+  if (nlhs > 2) plhs[2] = Fy; else mxDestroyArray(Fy);
+}
+
+// ml_plan_gradient(f, start, 'step', .., 'goal_tol', .., 'max_iter', .., 'escape', ..,
+//                  'seed', .., 'n_walk', .., 'max_escapes', ..)
+void cmd_plan_gradient(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
+  if (nrhs < 2) need_args(nrhs, 2, 2, "plan_gradient");
+  Options opts(nrhs, prhs, 2);
+  opts.check_known({"step", "goal_tol", "max_iter", "escape", "seed", "n_walk", "max_escapes"});
+  const PotentialField f = field_arg(prhs[0]);
+  const Vec2 start = arg_vector(prhs[1], "start", 2);
+  GradientOptions o;
+  o.step = opts.scalar("step", o.step);
+  o.goal_tol = opts.scalar("goal_tol", o.goal_tol);
+  o.max_iter = int_option(opts, "max_iter", o.max_iter);
+  o.escape = opts.flag("escape", o.escape);
+  const double seed = opts.scalar("seed", 0.0);
+  if (seed < 0 || seed != std::floor(seed) || seed > 9007199254740992.0)
+    invalid("seed", "must be a non-negative integer");
+  o.seed = static_cast<std::uint64_t>(seed);
+  o.n_walk = int_option(opts, "n_walk", o.n_walk);
+  o.max_escapes = int_option(opts, "max_escapes", o.max_escapes);
+  const GradientPath p = plan_gradient(f, start, o);
+  // Walk segments as 1-based inclusive rows: path(s(i,1):s(i,2), :).
+  MatX seg(static_cast<Eigen::Index>(p.walk_segments.size()), 2);
+  for (size_t i = 0; i < p.walk_segments.size(); ++i) {
+    seg(i, 0) = p.walk_segments[i].first + 1;
+    seg(i, 1) = p.walk_segments[i].second;
+  }
+  plhs[0] = make_struct({{"path", to_mx(p.path)},
+                         {"status", to_mx(std::string(to_string(p.status)))},
+                         {"iterations", to_mx(static_cast<double>(p.iterations))},
+                         {"escapes", to_mx(static_cast<double>(p.escapes))},
+                         {"final_distance", to_mx(p.final_distance)},
+                         {"walk_segments", to_mx(seg)}});
+}
+
+}  // namespace
+
+MOTIONLAB_MEX_COMMAND("potential_field", cmd_potential_field)
+MOTIONLAB_MEX_COMMAND("field_potential", cmd_field_potential)
+MOTIONLAB_MEX_COMMAND("field_force", cmd_field_force)
+MOTIONLAB_MEX_COMMAND("field_grid", cmd_field_grid)
+MOTIONLAB_MEX_COMMAND("plan_gradient", cmd_plan_gradient)
