@@ -327,6 +327,8 @@ GradientPath plan_gradient(const PotentialField& field, const Vec2& start, const
   require(opt.max_iter >= 0, "max_iter", "must be non-negative");
   require(opt.n_walk >= 1, "n_walk", "must be at least 1");
   require(opt.max_escapes >= 0, "max_escapes", "must be non-negative");
+  require(opt.oscillation_lag >= 1, "oscillation_lag", "must be at least 1");
+  require(opt.progress_window >= 1, "progress_window", "must be at least 1");
   if (field.clearance(start) <= 0.0) invalid("start", "lies inside (or on) an obstacle");
 
   const Vec2 goal = field.goal();
@@ -427,9 +429,9 @@ GradientPath plan_gradient(const PotentialField& field, const Vec2& start, const
       res.status = PlanStatus::reached;
       break;
     }
-    // Offer every descent point at least kOscillationLag steps old to the hash.
+    // Offer every descent point at least oscillation_lag steps old to the hash.
     const int n = static_cast<int>(px.size()) - 1;  // index of x
-    for (; hashed <= n - kOscillationLag; ++hashed)
+    for (; hashed <= n - opt.oscillation_lag; ++hashed)
       if (!walk[hashed]) hash.insert(hashed, px[hashed], py[hashed]);
     if (hash.any_within(x.x(), x.y(), r2, px, py)) {
       done = stuck(PlanStatus::oscillation);
@@ -438,7 +440,7 @@ GradientPath plan_gradient(const PotentialField& field, const Vec2& start, const
     if (dist < best - 0.5 * step) {
       best = dist;
       last_improve = res.iterations;
-    } else if (res.iterations - last_improve >= kProgressWindow) {
+    } else if (res.iterations - last_improve >= opt.progress_window) {
       done = stuck(PlanStatus::local_minimum);
       continue;
     }

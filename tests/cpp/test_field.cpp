@@ -304,6 +304,46 @@ TEST(Planner, OvershootAroundGoalIsOscillationNotReached) {
   EXPECT_LT(p.iterations, 10 + 2 * kOscillationLag);
 }
 
+TEST(Planner, NoProgressWindowIsLocalMinimum) {
+  // The overshoot case with the revisit test pushed out of reach: the
+  // no-progress window must stop it after progress_window steps.
+  PotentialField f(Vec2(10.3, 0), MatX(0, 2), 1.0, 20.0, 2e4, 15.0);
+  GradientOptions o;
+  o.goal_tol = 0.1;
+  o.oscillation_lag = 100000;
+  o.progress_window = 50;
+  GradientPath p = plan_gradient(f, Vec2(0, 0), o);
+  EXPECT_EQ(p.status, PlanStatus::local_minimum);
+  // Best distance 0.3 is first met at step 10; 50 further steps without improvement.
+  EXPECT_EQ(p.iterations, 10 + 50);
+  EXPECT_GE(p.final_distance, 0.1);
+}
+
+TEST(Planner, StepIntoObstacleStops) {
+  // rho0 is so small that the descent walks straight at a circle; the step
+  // from (49, 0) would cross it, so the planner stops outside.
+  MatX c(1, 3);
+  c << 50, 0, 0.3;
+  PotentialField f(Vec2(100, 0), c, 1.0, 20.0, 2e4, 0.1);
+  GradientPath p = plan_gradient(f, Vec2(0, 0));
+  EXPECT_EQ(p.status, PlanStatus::local_minimum);
+  EXPECT_EQ(p.iterations, 49);
+  EXPECT_NEAR(p.path(p.path.rows() - 1, 0), 49.0, 1e-9);
+  for (Eigen::Index i = 0; i < p.path.rows(); ++i) EXPECT_GT(f.clearance(p.path.row(i).transpose()), 0.0);
+  // With escape the walk gets around it.
+  GradientOptions o;
+  o.escape = true;
+  int reached = 0;
+  for (int s = 0; s < 20; ++s) {
+    o.seed = s;
+    GradientPath q = plan_gradient(f, Vec2(0, 0), o);
+    reached += q.status == PlanStatus::reached;
+    for (Eigen::Index i = 1; i < q.path.rows(); ++i)
+      EXPECT_TRUE(f.segment_free(q.path.row(i - 1).transpose(), q.path.row(i).transpose()));
+  }
+  EXPECT_GE(reached, 18);
+}
+
 TEST(Planner, ObstacleOnLineTrapped) {
   // A point obstacle on the start-goal diagonal: by symmetry the force stays
   // on the diagonal and the descent stalls in front of the obstacle.
@@ -491,5 +531,11 @@ TEST(Validation, PlannerArguments) {
   o = GradientOptions();
   o.max_escapes = -1;
   EXPECT_TRUE(starts_with(error_of([&] { plan_gradient(f, Vec2(0, 0), o); }), "max_escapes"));
+  o = GradientOptions();
+  o.oscillation_lag = 0;
+  EXPECT_TRUE(starts_with(error_of([&] { plan_gradient(f, Vec2(0, 0), o); }), "oscillation_lag"));
+  o = GradientOptions();
+  o.progress_window = 0;
+  EXPECT_TRUE(starts_with(error_of([&] { plan_gradient(f, Vec2(0, 0), o); }), "progress_window"));
   EXPECT_STREQ(to_string(PlanStatus::local_minimum), "local_minimum");
 }

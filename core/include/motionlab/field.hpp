@@ -98,6 +98,19 @@ enum class PlanStatus { reached, local_minimum, oscillation, max_iterations };
 
 const char* to_string(PlanStatus s);
 
+// Detection constants of the planner (documented so students can reason
+// about them):
+//  - oscillation: the new point lies within step/2 of a descent point
+//    visited at least oscillation_lag (default kOscillationLag) steps earlier;
+//  - local_minimum: |F| < kForceTol * zeta * min(goal_tol, d) (the weakest
+//    attraction outside the goal region, scaled way down), or the best
+//    distance to the goal has not improved by step/2 for progress_window
+//    (default kProgressWindow) steps, or the next step would enter (or cross)
+//    an obstacle - the path itself never does.
+constexpr int kOscillationLag = 8;
+constexpr int kProgressWindow = 100;
+constexpr double kForceTol = 1e-9;
+
 struct GradientOptions {
   double step = 1.0;       // alpha: length of every step
   double goal_tol = 1.0;   // reached when |x - goal| < goal_tol
@@ -106,19 +119,10 @@ struct GradientOptions {
   std::uint64_t seed = 0;  // seed of the walk's std::mt19937_64
   int n_walk = 20;         // steps per random walk
   int max_escapes = 10;    // at most this many walks
+  // Detection settings (see above).
+  int oscillation_lag = kOscillationLag;
+  int progress_window = kProgressWindow;
 };
-
-// Detection constants of the planner (documented so students can reason
-// about them):
-//  - oscillation: the new point lies within step/2 of a path point visited
-//    at least kOscillationLag steps earlier;
-//  - local_minimum: |F| < kForceTol * zeta * min(goal_tol, d) (the weakest
-//    attraction outside the goal region, scaled way down), or the best
-//    distance to the goal has not improved by step/2 for kProgressWindow
-//    steps, or the next step would enter an obstacle.
-constexpr int kOscillationLag = 8;
-constexpr int kProgressWindow = 100;
-constexpr double kForceTol = 1e-9;
 
 struct GradientPath {
   MatX path;  // k x 2: the start, every visited point, the last point
