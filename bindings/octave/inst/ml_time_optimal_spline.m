@@ -1,0 +1,20 @@
+function r = ml_time_optimal_spline(Q, v_max, a_max, j_max, varargin)
+% ML_TIME_OPTIMAL_SPLINE  Segment durations of minimum total time.
+%   r = ml_time_optimal_spline(Q, v_max, a_max, j_max)
+%   r = ml_time_optimal_spline(Q, v_max, a_max, j_max, 'v_start', vs, 'v_end', ve)
+%   Q: N x n nodes (rows are nodes; a vector is one joint). Limits are
+%   scalars or one value per joint. Options: 'v_start', 'v_end' (clamped
+%   end velocities, default 0), 'xtol_rel', 'ftol_rel', 'max_evaluations'.
+%   Solved with NLopt's SLSQP, then rescaled so every limit holds and at
+%   least one is met exactly.
+%   Fields: durations (N-1 x 1), knots (N x 1), total_time, initial_time,
+%   status (NLopt's result as a string, e.g. 'ftol_reached'), evaluations,
+%   max_velocity, max_acceleration, max_jerk (1 x n), spline (pp struct for
+%   ml_spline_eval).
+%
+%   Example:
+%     r = ml_time_optimal_spline([0 0; 1 0.5; 1.5 2], 1, 2, 10);
+%     r.total_time
+%     v = ml_spline_eval(r.spline, linspace(0, r.total_time, 50), 1);
+  r = motionlab_mex('time_optimal_spline', Q, v_max, a_max, j_max, varargin{:});
+end
