@@ -306,8 +306,17 @@ void CubicSpline::evaluate(const Eigen::Ref<const Eigen::VectorXd>& t, int deriv
   if (t_.size() < 2) invalid("spline", "is empty");
   if (out.rows() != t.size() || out.cols() != n_)
     invalid("out", "expected shape (" + std::to_string(t.size()) + ", " + std::to_string(n_) + ")");
+  const Eigen::Index S = t_.size() - 1;
+  int k = 0;
   for (Eigen::Index i = 0; i < t.size(); ++i) {
-    const int k = segment(t(i));
+    // Sorted times (the usual case for plots) mostly stay in the previous
+    // segment or move to the next one: check those before a binary search.
+    const double ti = t(i);
+    const bool in_k = (k == 0 || ti >= t_(k)) && (k == S - 1 || ti < t_(k + 1));
+    if (!in_k) {
+      const bool in_next = k + 1 < S && ti >= t_(k + 1) && (k + 1 == S - 1 || ti < t_(k + 2));
+      k = in_next ? k + 1 : segment(ti);
+    }
     const double tau = t(i) - t_(k);
     const double* c = c_.data() + 4 * static_cast<Eigen::Index>(k) * n_;
     for (int j = 0; j < n_; ++j, c += 4) out(i, j) = poly3(c[0], c[1], c[2], c[3], tau, derivative);

@@ -292,6 +292,42 @@ TEST(CubicSpline, ReproducesCubicAndExtrapolates) {
   }
 }
 
+// Vector evaluation tracks the segment from one time to the next; unsorted
+// and repeated times, knots themselves and points outside must still land in
+// the segment a fresh binary search gives.
+TEST(CubicSpline, UnsortedTimesMatchPointwise) {
+  std::mt19937_64 rng(31);
+  const int N = 9;
+  const VectorXd t = random_knots(rng, N);
+  const CubicSpline sp(t, random_matrix(rng, N, 2));
+  std::uniform_real_distribution<double> U(t(0) - 1.0, t(N - 1) + 1.0);
+  VectorXd te(300);
+  for (int i = 0; i < 300; ++i) te(i) = i % 7 == 0 ? t(i % N) : U(rng);
+  te(5) = te(4);
+  for (int d = 0; d <= 3; ++d) {
+    const MatrixXd y = sp.evaluate(te, d);
+    for (int i = 0; i < te.size(); ++i) {
+      const int k = sp.segment(te(i));
+      const double tau = te(i) - t(k);
+      for (int j = 0; j < 2; ++j) {
+        double c[4];
+        for (int p = 0; p < 4; ++p) c[p] = sp.coefficient(k, j, p);
+        const double ref = d == 0   ? c[0] + tau * (c[1] + tau * (c[2] + tau * c[3]))
+                           : d == 1 ? c[1] + tau * (2 * c[2] + 3 * c[3] * tau)
+                           : d == 2 ? 2 * c[2] + 6 * c[3] * tau
+                                    : 6 * c[3];
+        EXPECT_DOUBLE_EQ(y(i, j), ref);
+      }
+    }
+  }
+  // segment() itself: right-continuous at interior knots, clamped outside.
+  EXPECT_EQ(sp.segment(t(0) - 5.0), 0);
+  EXPECT_EQ(sp.segment(t(3)), 3);
+  EXPECT_EQ(sp.segment(std::nextafter(t(3), -1e9)), 2);
+  EXPECT_EQ(sp.segment(t(N - 1)), N - 2);
+  EXPECT_EQ(sp.segment(t(N - 1) + 5.0), N - 2);
+}
+
 TEST(CubicSpline, ThreeNodesEqualTwoCubic) {
   const double p0 = 0.2, v0 = -0.5, p1 = 1.3, p2 = 0.4, v2 = 0.8, ts = 0.7, t0 = 0.5;
   const TwoCubic c = two_cubic(p0, v0, p1, p2, v2, ts, t0);
