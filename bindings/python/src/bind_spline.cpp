@@ -68,15 +68,19 @@ py::object eval_two_cubic(const TwoCubic& c, py::handle t_obj, int derivative) {
 py::object eval_spline(const CubicSpline& s, py::handle t_obj, int derivative) {
   bool scalar = false;
   const Eigen::VectorXd t = times_arg(t_obj, scalar);
-  Eigen::MatrixXd y;
+  if (derivative < 0 || derivative > 3)
+    throw py::value_error("derivative: must be 0, 1, 2 or 3 (got " + std::to_string(derivative) + ")");
+  // A Fortran-ordered result lets the core write straight into numpy memory.
+  py::array_t<double, py::array::f_style> out({t.size(), Eigen::Index(s.n_joints())});
+  Eigen::Map<Eigen::MatrixXd> y(out.mutable_data(), t.size(), s.n_joints());
   if (t.size() >= kReleaseGil) {
     py::gil_scoped_release nogil;
-    y = s.evaluate(t, derivative);
+    s.evaluate(t, derivative, y);
   } else {
-    y = s.evaluate(t, derivative);
+    s.evaluate(t, derivative, y);
   }
-  if (scalar) return to_numpy(Eigen::VectorXd(y.row(0).transpose()));
-  return to_numpy(y);
+  if (scalar) return out[py::int_(0)];
+  return std::move(out);
 }
 
 py::array_t<double> spline_coefficients(const CubicSpline& s) {
