@@ -57,7 +57,7 @@ void PlanarArm::jacobian_unchecked(const double* q, double* J, Vec2& ee) const n
   }
   for (Eigen::Index i = 0; i < nl; ++i) {
     const double dx = px - J[2 * i], dy = py - J[2 * i + 1];
-    J[2 * i] = -dy;
+    J[2 * i] = 0.0 - dy;  // +0 rather than -0 for a link along x
     J[2 * i + 1] = dx;
   }
   ee = Vec2(px, py);

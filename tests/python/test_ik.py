@@ -1,0 +1,205 @@
+"""IK through the Python bindings: round trips, statuses, limits, the
+textbook one-step update, half-angle branches and boundaries, validation."""
+import math
+
+import numpy as np
+import pytest
+
+import motionlab as ml
+
+
+def wrap(a):
+    return np.remainder(np.asarray(a) + np.pi, 2 * np.pi) - np.pi
+
+
+def test_status_enum_names():
+    names = {s.name for s in (ml.IKStatus.converged, ml.IKStatus.max_iterations,
+                              ml.IKStatus.unreachable, ml.IKStatus.singular)}
+    assert names == {"converged", "max_iterations", "unreachable", "singular"}
+
+
+@pytest.mark.parametrize("n", [2, 3, 7])
+def test_round_trip_random_targets(n):
+    rng = np.random.default_rng(100 + n)
+    done = 0
+    while done < 40:
+        arm = ml.PlanarArm(rng.uniform(0.3, 2.0, n), base=rng.uniform(-2, 2, 2),
+                           base_angle=rng.uniform(-3, 3))
+        target = arm.end_effector(rng.uniform(-np.pi, np.pi, n))
+        d = np.linalg.norm(target - arm.base)
+        width = arm.reach - arm.inner_reach
+        if d > arm.reach - 0.05 * width or d < arm.inner_reach + 0.05 * width:
+            continue
+        done += 1
+        r = ml.ik_jacobian(arm, target, rng.uniform(-np.pi, np.pi, n))
+        assert r.status == ml.IKStatus.converged
+        assert r.status.name == "converged"
+        assert np.linalg.norm(arm.end_effector(r.q) - target) <= 1e-10
+        assert r.error == pytest.approx(np.linalg.norm(arm.end_effector(r.q) - target), abs=1e-15)
+        assert r.q.shape == (n,)
+        assert not r.limited
+
+
+def test_result_repr_and_readonly():
+    arm = ml.PlanarArm([1.0, 1.0])
+    r = ml.ik_jacobian(arm, (1.0, 1.0), (0.3, 0.3))
+    assert repr(r).startswith("IKResult(status=converged")
+    with pytest.raises(AttributeError):
+        r.error = 1.0
+
+
+def test_unreachable_outside_and_inside():
+    arm = ml.PlanarArm([1.0, 1.0, 1.0], base=(0.5, -1.0))
+    r = ml.ik_jacobian(arm, (0.5 + 5.0, -1.0), (0.4, 0.3, 0.2))
+    assert r.status.name == "unreachable"
+    assert r.error == pytest.approx(2.0, abs=1e-6)
+    np.testing.assert_allclose(arm.end_effector(r.q), (3.5, -1.0), atol=1e-3)
+    # loose tolerance still never reports converged beyond reach
+    r = ml.ik_jacobian(arm, (0.5 + 3.001, -1.0), (0.4, 0.3, 0.2), tol=0.1)
+    assert r.status.name == "unreachable" and r.error < 0.1
+    # inside the hole of a (3, 1) arm: folded, pointing at the target
+    arm2 = ml.PlanarArm([3.0, 1.0])
+    r = ml.ik_jacobian(arm2, (0.0, 0.5), (0.3, 0.4))
+    assert r.status.name == "unreachable"
+    assert r.error == pytest.approx(1.5, abs=1e-6)
+    np.testing.assert_allclose(arm2.end_effector(r.q), (0.0, 2.0), atol=1e-3)
+
+
+def test_singular_stretched_start():
+    arm = ml.PlanarArm([1.0, 1.0])
+    r = ml.ik_jacobian(arm, (1.5, 0.0), (0.0, 0.0))
+    assert r.status.name == "singular"
+    assert r.error == pytest.approx(0.5)
+    assert ml.ik_jacobian(arm, (1.5, 0.0), (0.3, -0.5)).status.name == "converged"
+
+
+def test_joint_limits():
+    arm = ml.PlanarArm([1.0, 1.0])
+    r_target = math.sqrt(2 + 2 * math.cos(1.0))
+    r = ml.ik_jacobian(arm, (r_target, 0.0), (0.2, 0.3), lower=[-np.inf, -0.5], upper=[np.inf, 0.5])
+    assert r.limited
+    assert r.status.name == "max_iterations"
+    assert abs(r.q[1]) == 0.5
+    assert r.error == pytest.approx(math.sqrt(2 + 2 * math.cos(0.5)) - r_target, abs=1e-6)
+    # a solution inside the limits is found and respected
+    r = ml.ik_jacobian(arm, arm.end_effector([0.4, 0.8]), (0.0, 0.2), lower=[-1, 0.1], upper=[1, 1.5])
+    assert r.status.name == "converged"
+    assert -1 <= r.q[0] <= 1 and 0.1 <= r.q[1] <= 1.5
+
+
+def test_one_undamped_step_is_textbook_update():
+    L1, L2 = 1.2, 0.9
+    arm = ml.PlanarArm([L1, L2])
+    q0 = np.array([0.4, 0.9])
+    target = np.array([0.6, 1.4])
+    J = np.array([[-L1 * math.sin(q0[0]) - L2 * math.sin(q0.sum()), -L2 * math.sin(q0.sum())],
+                  [L1 * math.cos(q0[0]) + L2 * math.cos(q0.sum()), L2 * math.cos(q0.sum())]])
+    e = target - np.array([L1 * math.cos(q0[0]) + L2 * math.cos(q0.sum()),
+                           L1 * math.sin(q0[0]) + L2 * math.sin(q0.sum())])
+    expected = q0 + np.linalg.solve(J, e)
+    r = ml.ik_jacobian(arm, target, q0, damping=0.0, max_iter=1)
+    assert r.iterations == 1
+    np.testing.assert_allclose(r.q, expected, atol=1e-12)
+    lam = 0.25
+    expected_damped = q0 + J.T @ np.linalg.solve(J @ J.T + lam**2 * np.eye(2), e)
+    r = ml.ik_jacobian(arm, target, q0, damping=lam, max_iter=1)
+    np.testing.assert_allclose(r.q, expected_damped, atol=1e-12)
+
+
+@pytest.mark.parametrize("kwargs, fragment", [
+    (dict(tol=0.0), "tol"),
+    (dict(tol=-1.0), "tol"),
+    (dict(tol=float("nan")), "tol"),
+    (dict(max_iter=0), "max_iter"),
+    (dict(damping=-1.0), "damping"),
+    (dict(lower=[0.0]), "lower"),
+    (dict(lower=[0.0, float("nan")]), "lower"),
+    (dict(upper=[0.0, 1.0, 2.0]), "upper"),
+    (dict(lower=[0.0, 1.0], upper=[1.0, 0.5]), "lower"),
+])
+def test_ik_jacobian_invalid_options(kwargs, fragment):
+    arm = ml.PlanarArm([1.0, 1.0])
+    with pytest.raises(ValueError, match=fragment):
+        ml.ik_jacobian(arm, (1.0, 0.5), (0.1, 0.2), **kwargs)
+
+
+def test_ik_jacobian_invalid_target_and_q0():
+    arm = ml.PlanarArm([1.0, 1.0])
+    with pytest.raises(ValueError, match="target"):
+        ml.ik_jacobian(arm, (float("nan"), 0.5), (0.1, 0.2))
+    with pytest.raises(ValueError, match="target"):
+        ml.ik_jacobian(arm, (1.0, 0.5, 0.0), (0.1, 0.2))
+    with pytest.raises(ValueError, match="q0"):
+        ml.ik_jacobian(arm, (1.0, 0.5), (0.1,))
+    with pytest.raises(ValueError, match="q0"):
+        ml.ik_jacobian(arm, (1.0, 0.5), (0.1, float("inf")))
+
+
+def test_halfangle_single_round_trip_and_labels():
+    L1, L2 = 60.0, 45.0
+    base = np.array([100.0, 0.0])
+    rng = np.random.default_rng(9)
+    arm = ml.PlanarArm([L1, L2], base=base)
+    for _ in range(50):
+        r = rng.uniform(L1 - L2, L1 + L2)
+        a = rng.uniform(-0.45 * np.pi, 0.45 * np.pi)  # target to the right of the base
+        t = base + r * np.array([math.cos(a), math.sin(a)])
+        s = ml.ik_halfangle(L1, L2, t, base=base)
+        assert s.reachable is True
+        assert s.elbow_up.shape == (2,)
+        assert s.elbow_up[1] < 0 < s.elbow_down[1]
+        np.testing.assert_allclose(arm.end_effector(s.elbow_up), t, atol=1e-11)
+        np.testing.assert_allclose(arm.end_effector(s.elbow_down), t, atol=1e-11)
+        # elbow above the base-target line for elbow up
+        elbow_up = arm.fk(s.elbow_up)[1] - base
+        d = t - base
+        assert d[0] * elbow_up[1] - d[1] * elbow_up[0] > 0
+
+
+def test_halfangle_batch_boundaries_and_unreachable():
+    L1, L2 = 1.5, 1.0
+    T = np.array([[2.5, 0.0], [0.0, 0.5], [0.0, 2.5], [3.0, 0.0], [0.1, 0.1], [1.0, 1.0]])
+    s = ml.ik_halfangle(L1, L2, T, base=(0.0, 0.0), base_angle=0.0)
+    assert s.elbow_up.shape == (6, 2) and s.reachable.dtype == bool
+    assert s.reachable.tolist() == [True, True, True, False, False, True]
+    assert s.elbow_up[0, 1] == 0.0 and s.elbow_down[0, 1] == 0.0
+    assert s.elbow_up[1, 1] == -math.pi and s.elbow_down[1, 1] == math.pi
+    assert np.isnan(s.elbow_up[3]).all() and np.isnan(s.elbow_down[4]).all()
+    # the textbook formulas with numpy's arctan2
+    x, y = 1.0, 1.0
+    r2 = x * x + y * y
+    q2 = 2 * math.atan2(math.sqrt((L1 + L2) ** 2 - r2), math.sqrt(r2 - (L1 - L2) ** 2))
+    q1 = math.atan2(y, x) - math.atan2(L2 * math.sin(q2), L1 + L2 * math.cos(q2))
+    np.testing.assert_allclose(s.elbow_down[5], (q1, q2), atol=1e-13)
+    # at the base with equal links: q1 = 0, q2 = +-pi
+    b = ml.ik_halfangle(1.0, 1.0, (2.0, 3.0), base=(2.0, 3.0), base_angle=0.7)
+    assert b.reachable and b.elbow_down.tolist() == [0.0, math.pi]
+    assert "HalfAngleIK(" in repr(b)
+
+
+def test_halfangle_agrees_with_jacobian():
+    arm = ml.PlanarArm([1.4, 0.9], base=(0.5, 0.5), base_angle=0.2)
+    s = ml.ik_halfangle(1.4, 0.9, (1.8, 1.2), base=(0.5, 0.5), base_angle=0.2)
+    r = ml.ik_jacobian(arm, (1.8, 1.2), s.elbow_up + 0.1)
+    assert r.status.name == "converged"
+    np.testing.assert_allclose(wrap(r.q - s.elbow_up), 0.0, atol=1e-8)
+
+
+@pytest.mark.parametrize("args, fragment", [
+    ((0.0, 1.0, (1.0, 0.0)), "L1"),
+    ((-1.0, 1.0, (1.0, 0.0)), "L1"),
+    ((1.0, float("nan"), (1.0, 0.0)), "L2"),
+    ((1.0, 1.0, (float("nan"), 0.0)), "targets"),
+    ((1.0, 1.0, [[1.0, 2.0, 3.0]]), "targets"),
+    ((1.0, 1.0, (1.0, 2.0, 3.0)), "targets"),
+])
+def test_halfangle_invalid(args, fragment):
+    with pytest.raises(ValueError, match=fragment):
+        ml.ik_halfangle(*args)
+
+
+def test_halfangle_invalid_base():
+    with pytest.raises(ValueError, match="base"):
+        ml.ik_halfangle(1.0, 1.0, (1.0, 0.0), base=(float("inf"), 0.0))
+    with pytest.raises(ValueError, match="base_angle"):
+        ml.ik_halfangle(1.0, 1.0, (1.0, 0.0), base_angle=float("nan"))
