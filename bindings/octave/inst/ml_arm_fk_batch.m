@@ -1,0 +1,14 @@
+function P = ml_arm_fk_batch(arm, Q)
+% ML_ARM_FK_BATCH  Forward kinematics for many configurations at once.
+%   P = ml_arm_fk_batch(arm, Q)
+%   Q is m x n (one configuration per row); P is m x (n+1) x 2 with
+%   P(i, j, :) the j-th joint point of configuration i.
+%
+%   Example:
+%     arm = ml_planar_arm([1 1]);
+%     P = ml_arm_fk_batch(arm, [0 0; pi 0]);
+%     squeeze(P(:, end, :))          % [2 0; -2 0]
+%
+%   See also ml_arm_fk.
+  P = motionlab_mex('arm_fk_batch', arm, Q);
+end
