@@ -23,12 +23,13 @@ namespace motionlab {
 //                 targets built on the boundary). The solver still runs and
 //                 returns the closest configuration it found; this status is
 //                 used even if |e| <= tol (never a false "converged").
-//  singular       the target is reachable, the solver stalled (no step of
-//                 any damping reduces |e|, or a fixed-damping step no longer
-//                 moves q) and the Jacobian at the stall point has lost rank:
-//                 sigma_min(J) <= 1e-6 sigma_max(J). Typical case: starting
-//                 fully stretched or folded with the error along the arm, so
-//                 J^T e = 0 and no update exists.
+//  singular       the target is reachable, the solver stalled (J^T e = 0 so
+//                 no damping gives a descent step, the trust region shrank
+//                 below 1e-12 rad without progress, or a fixed-damping step
+//                 no longer moves q) and the Jacobian at the stall point has
+//                 lost rank: sigma_min(J) <= 1e-6 sigma_max(J). Typical
+//                 case: starting fully stretched or folded with the error
+//                 along the arm, so J^T e = 0 and no update exists.
 //  max_iterations anything else: max_iter steps without reaching tol, or a
 //                 stall at a full-rank J (a joint limit blocking the way, or a
 //                 tol below what rounding allows).
@@ -39,14 +40,18 @@ const char* to_string(IKStatus s);
 struct IKOptions {
   double tol = 1e-10;  // on |e| = |target - fk(q)|, > 0
   int max_iter = 200;  // number of update steps attempted, >= 1
-  // Not set: adaptive damping (Levenberg-Marquardt rule: after a step that
-  // lowers |e| lambda shrinks tenfold, otherwise the step is rejected and
-  // lambda grows tenfold). Set: fixed lambda >= 0 and every step is taken;
-  // 0 gives the plain (truncated) pseudo-inverse step, so max_iter = 1 is
-  // the textbook single update q0 + J^+ e.
+  // Not set: adaptive damping, Levenberg-Marquardt in trust-region form.
+  // lambda is the smallest value whose step fits a radius in joint space
+  // (0.5 rad at the start, at most 2 rad); a step that lowers |e| is kept,
+  // one that does not is rejected; the radius shrinks when the linear model
+  // over-promised and grows when it was accurate. Set: fixed lambda >= 0 and
+  // every step is taken; 0 gives the plain (truncated) pseudo-inverse step,
+  // so max_iter = 1 is the textbook single update q0 + J^+ e.
   std::optional<double> damping;
   // Joint limits, each empty (no limit) or of length n; -inf/+inf entries
-  // allowed, NaN not, lower <= upper. q0 and every step are clamped.
+  // allowed, NaN not, lower <= upper. q0 and every step are clamped; a joint
+  // on a limit that the descent direction J^T e pushes outward is left out
+  // of that step, so the other joints take over.
   VecX lower, upper;
 };
 
