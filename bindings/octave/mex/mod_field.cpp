@@ -3,21 +3,22 @@
 // d, eta, rho0) and is rebuilt, and so re-validated, on every call.
 #include <cmath>
 
+#include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/field.hpp"
 
 using namespace motionlab;
 using namespace motionlab_mex;
 
-namespace {
+namespace motionlab_mex {
 
-const mxArray* struct_field(const mxArray* s, const char* field) {
+static const mxArray* struct_field(const mxArray* s, const char* field) {
   const mxArray* v = mxGetField(s, 0, field);
   if (v == nullptr) invalid("f", std::string("missing field '") + field + "' (make it with ml_potential_field)");
   return v;
 }
 
-PotentialField field_arg(const mxArray* s) {
+PotentialField field_from_struct(const mxArray* s) {
   if (s == nullptr || !mxIsStruct(s) || mxGetNumberOfElements(s) != 1)
     invalid("f", "must be a potential-field struct (from ml_potential_field)");
   const Vec2 goal = arg_vector(struct_field(s, "goal"), "f.goal", 2);
@@ -28,6 +29,46 @@ PotentialField field_arg(const mxArray* s) {
                         arg_scalar(struct_field(s, "rho0"), "f.rho0"));
 }
 
+int int_option(const Options& opts, const char* name, int dflt) {
+  const double v = opts.scalar(name, dflt);
+  if (v != std::floor(v) || std::abs(v) > 2147483647.0) invalid(name, "must be an integer");
+  return static_cast<int>(v);
+}
+
+GradientOptions gradient_options(const Options& opts) {
+  GradientOptions o;
+  o.step = opts.scalar("step", o.step);
+  o.goal_tol = opts.scalar("goal_tol", o.goal_tol);
+  o.max_iter = int_option(opts, "max_iter", o.max_iter);
+  o.escape = opts.flag("escape", o.escape);
+  const double seed = opts.scalar("seed", 0.0);
+  if (seed < 0 || seed != std::floor(seed) || seed > 9007199254740992.0)
+    invalid("seed", "must be a non-negative integer");
+  o.seed = static_cast<std::uint64_t>(seed);
+  o.n_walk = int_option(opts, "n_walk", o.n_walk);
+  o.max_escapes = int_option(opts, "max_escapes", o.max_escapes);
+  return o;
+}
+
+mxArray* gradient_path_struct(const GradientPath& p) {
+  // Walk segments as 1-based inclusive rows: path(s(i,1):s(i,2), :).
+  MatX seg(static_cast<Eigen::Index>(p.walk_segments.size()), 2);
+  for (size_t i = 0; i < p.walk_segments.size(); ++i) {
+    seg(i, 0) = p.walk_segments[i].first + 1;
+    seg(i, 1) = p.walk_segments[i].second;
+  }
+  return make_struct({{"path", to_mx(p.path)},
+                      {"status", to_mx(std::string(to_string(p.status)))},
+                      {"iterations", to_mx(static_cast<double>(p.iterations))},
+                      {"escapes", to_mx(static_cast<double>(p.escapes))},
+                      {"final_distance", to_mx(p.final_distance)},
+                      {"walk_segments", to_mx(seg)}});
+}
+
+}  // namespace motionlab_mex
+
+namespace {
+
 FieldPart part_option(const Options& opts) {
   const mxArray* a = opts.get("part");
   if (a == nullptr) return FieldPart::total;
@@ -36,12 +77,6 @@ FieldPart part_option(const Options& opts) {
   if (p == "attractive") return FieldPart::attractive;
   if (p == "repulsive") return FieldPart::repulsive;
   invalid("part", "must be 'total', 'attractive' or 'repulsive' (got '" + p + "')");
-}
-
-int int_option(const Options& opts, const char* name, int dflt) {
-  const double v = opts.scalar(name, dflt);
-  if (v != std::floor(v) || std::abs(v) > 2147483647.0) invalid(name, "must be an integer");
-  return static_cast<int>(v);
 }
 
 // ml_potential_field(goal, obstacles, 'zeta', z, 'd', d, 'eta', e, 'rho0', r)
@@ -66,7 +101,7 @@ void cmd_field_potential(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) 
   if (nrhs < 2) need_args(nrhs, 2, 2, "field_potential");
   Options opts(nrhs, prhs, 2);
   opts.check_known({"part"});
-  const PotentialField f = field_arg(prhs[0]);
+  const PotentialField f = field_from_struct(prhs[0]);
   const ConstMap P = arg_matrix(prhs[1], "P", -1, 2);
   const FieldPart part = part_option(opts);
   const Eigen::Index m = P.rows();
@@ -79,7 +114,7 @@ void cmd_field_force(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 2) need_args(nrhs, 2, 2, "field_force");
   Options opts(nrhs, prhs, 2);
   opts.check_known({"part"});
-  const PotentialField f = field_arg(prhs[0]);
+  const PotentialField f = field_from_struct(prhs[0]);
   const ConstMap P = arg_matrix(prhs[1], "P", -1, 2);
   const FieldPart part = part_option(opts);
   const Eigen::Index m = P.rows();
@@ -92,7 +127,7 @@ void cmd_field_force(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
 // [U, Fx, Fy] = ml_field_grid(f, xs, ys), each numel(ys) x numel(xs)
 void cmd_field_grid(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   need_args(nrhs, 3, 3, "field_grid");
-  const PotentialField f = field_arg(prhs[0]);
+  const PotentialField f = field_from_struct(prhs[0]);
   const auto xs = arg_vector(prhs[1], "xs");
   const auto ys = arg_vector(prhs[2], "ys");
   require_nonempty(xs, "xs");
@@ -113,32 +148,9 @@ void cmd_plan_gradient(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 2) need_args(nrhs, 2, 2, "plan_gradient");
   Options opts(nrhs, prhs, 2);
   opts.check_known({"step", "goal_tol", "max_iter", "escape", "seed", "n_walk", "max_escapes"});
-  const PotentialField f = field_arg(prhs[0]);
+  const PotentialField f = field_from_struct(prhs[0]);
   const Vec2 start = arg_vector(prhs[1], "start", 2);
-  GradientOptions o;
-  o.step = opts.scalar("step", o.step);
-  o.goal_tol = opts.scalar("goal_tol", o.goal_tol);
-  o.max_iter = int_option(opts, "max_iter", o.max_iter);
-  o.escape = opts.flag("escape", o.escape);
-  const double seed = opts.scalar("seed", 0.0);
-  if (seed < 0 || seed != std::floor(seed) || seed > 9007199254740992.0)
-    invalid("seed", "must be a non-negative integer");
-  o.seed = static_cast<std::uint64_t>(seed);
-  o.n_walk = int_option(opts, "n_walk", o.n_walk);
-  o.max_escapes = int_option(opts, "max_escapes", o.max_escapes);
-  const GradientPath p = plan_gradient(f, start, o);
-  // Walk segments as 1-based inclusive rows: path(s(i,1):s(i,2), :).
-  MatX seg(static_cast<Eigen::Index>(p.walk_segments.size()), 2);
-  for (size_t i = 0; i < p.walk_segments.size(); ++i) {
-    seg(i, 0) = p.walk_segments[i].first + 1;
-    seg(i, 1) = p.walk_segments[i].second;
-  }
-  plhs[0] = make_struct({{"path", to_mx(p.path)},
-                         {"status", to_mx(std::string(to_string(p.status)))},
-                         {"iterations", to_mx(static_cast<double>(p.iterations))},
-                         {"escapes", to_mx(static_cast<double>(p.escapes))},
-                         {"final_distance", to_mx(p.final_distance)},
-                         {"walk_segments", to_mx(seg)}});
+  plhs[0] = gradient_path_struct(plan_gradient(f, start, gradient_options(opts)));
 }
 
 }  // namespace

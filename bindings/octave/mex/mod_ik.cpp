@@ -2,10 +2,7 @@
 #include "mexutil.hpp"
 #include "motionlab/ik.hpp"
 
-namespace motionlab_mex {
-// Defined in mod_kinematics.cpp.
-motionlab::PlanarArm arm_from_struct(const mxArray* a, const char* name);
-}  // namespace motionlab_mex
+#include "mex_types.hpp"
 
 using namespace motionlab_mex;
 

@@ -3,6 +3,7 @@
 // and is rebuilt, and so validated, on every call.
 #include <cstring>
 
+#include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/kinematics.hpp"
 
@@ -80,7 +81,29 @@ static void cmd_arm_jacobian(int, mxArray* plhs[], int nrhs, const mxArray* prhs
   plhs[0] = out;
 }
 
+// arm_end_effector(arm, q) -> 1 x 2
+static void cmd_arm_end_effector(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
+  need_args(nrhs, 2, 2, "arm_end_effector");
+  const auto arm = arm_from_struct(prhs[0], "arm");
+  const auto q = arg_vector(prhs[1], "q", arm.n());
+  plhs[0] = to_mx(Eigen::MatrixXd(arm.end_effector(q).transpose()));
+}
+
+// arm_segments(arm, q) -> n x 4, row i = [ax ay bx by] of link i
+static void cmd_arm_segments(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
+  need_args(nrhs, 2, 2, "arm_segments");
+  const auto arm = arm_from_struct(prhs[0], "arm");
+  const auto q = arg_vector(prhs[1], "q", arm.n());
+  const auto segs = arm.segments(q);
+  Eigen::MatrixXd S(static_cast<Eigen::Index>(segs.size()), 4);
+  for (size_t i = 0; i < segs.size(); ++i)
+    S.row(static_cast<Eigen::Index>(i)) << segs[i].a.x(), segs[i].a.y(), segs[i].b.x(), segs[i].b.y();
+  plhs[0] = to_mx(S);
+}
+
 MOTIONLAB_MEX_COMMAND("planar_arm", cmd_planar_arm)
+MOTIONLAB_MEX_COMMAND("arm_end_effector", cmd_arm_end_effector)
+MOTIONLAB_MEX_COMMAND("arm_segments", cmd_arm_segments)
 MOTIONLAB_MEX_COMMAND("arm_fk", cmd_arm_fk)
 MOTIONLAB_MEX_COMMAND("arm_fk_batch", cmd_arm_fk_batch)
 MOTIONLAB_MEX_COMMAND("arm_jacobian", cmd_arm_jacobian)

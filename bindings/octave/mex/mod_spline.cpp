@@ -5,6 +5,7 @@
 // time, so Octave's own ppval works on them as well as ml_spline_eval.
 #include <cstring>
 
+#include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/spline.hpp"
 
@@ -26,7 +27,9 @@ std::vector<std::pair<const char*, mxArray*>> pp_fields(const CubicSpline& s) {
           {"pieces", to_mx(double(S))},        {"order", to_mx(4.0)},            {"dim", to_mx(double(n))}};
 }
 
-mxArray* spline_struct(const CubicSpline& s) {
+}  // namespace
+
+mxArray* motionlab_mex::spline_struct(const CubicSpline& s) {
   auto f = pp_fields(s);
   f.push_back({"n_joints", to_mx(double(s.n_joints()))});
   f.push_back({"max_velocity", row_mx(s.max_velocity())});
@@ -34,6 +37,8 @@ mxArray* spline_struct(const CubicSpline& s) {
   f.push_back({"max_jerk", row_mx(s.max_jerk())});
   return make_struct(f);
 }
+
+namespace {
 
 // Reads a pp struct (from ml_cubic_spline, ml_two_cubic or mkpp with order 4).
 CubicSpline spline_from_struct(const mxArray* s) {

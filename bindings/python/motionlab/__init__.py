@@ -1,8 +1,9 @@
 """motionlab: run, measure and explore four papers on robot motion planning.
 
 The algorithms live in the C++ extension ``motionlab._core``; this package
-re-exports them and adds what a classroom needs around them (scenarios,
-figures, the report, exercises).
+re-exports them and adds what a classroom needs around them: ``scenarios``
+(the papers' data), ``render`` (offscreen figures), ``figures`` and
+``report`` (the papers' figures and tables), ``exercises`` (lesson checkers).
 
 >>> import motionlab as ml
 >>> arm = ml.PlanarArm([60.0, 60.0], base=(100.0, 0.0))
@@ -11,5 +12,11 @@ figures, the report, exercises).
 """
 from . import _core
 from ._core import *  # noqa: F401,F403
+from . import exercises, scenarios  # noqa: E402
+
+try:  # the renderer is optional at build time (MOTIONLAB_RENDERER=OFF)
+    from . import render  # noqa: E402
+except ImportError:  # pragma: no cover
+    render = None
 
 __version__ = _core.__version__

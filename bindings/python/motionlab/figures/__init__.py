@@ -153,3 +153,4 @@ def run(out="figures/out", quick: bool = False, papers=None, progress: bool = Tr
         results.append(produce(it, out, quick=quick))
     report.write(results, out, quick=quick)
     return results
+from . import p001  # noqa: E402,F401  (registers paper 001's items)

@@ -1,0 +1,13 @@
+function S = ml_arm_segments(arm, q)
+% ML_ARM_SEGMENTS  The links of a planar arm as segments, for distance queries.
+%   S = ml_arm_segments(arm, q)
+%   S is n x 4; row i is [ax ay bx by]: link i runs from joint point i
+%   (ax, ay) to joint point i+1 (bx, by).
+%
+%   Example:
+%     arm = ml_planar_arm([1 1]);
+%     ml_arm_segments(arm, [0 pi/2])   % [0 0 1 0; 1 0 1 1]
+%
+%   See also ml_arm_fk.
+  S = motionlab_mex('arm_segments', arm, q);
+end

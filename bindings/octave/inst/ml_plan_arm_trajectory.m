@@ -1,0 +1,23 @@
+function tr = ml_plan_arm_trajectory(arm, f, start, varargin)
+% ML_PLAN_ARM_TRAJECTORY  Paper 001's pipeline: field path -> IK -> joint splines.
+%   tr = ml_plan_arm_trajectory(arm, f, start, 'n_nodes', 10, 'elbow', 'up', 'v_max', 1)
+%   arm: 2-link arm from ml_planar_arm; f: field from ml_potential_field;
+%   start: 1 x 2 start of the end effector. The end effector's path comes
+%   from ml_plan_gradient (its options 'step', 'goal_tol', 'max_iter',
+%   'escape', 'seed', 'n_walk', 'max_escapes' are accepted too); n_nodes
+%   points along it get half-angle IK on one elbow branch; a clamped cubic
+%   spline per joint runs through them, timed so the fastest joint just
+%   reaches v_max.
+%   tr.status is 'ok', 'path_failed' (planner stuck; see tr.path.status) or
+%   'unreachable' (node tr.unreachable_node is outside the workspace).
+%   tr.spline works with ml_spline_eval and with Octave's ppval.
+%
+%   Example:
+%     arm = ml_planar_arm([60 60], [100 0], 0);
+%     f = ml_potential_field([100 100], [30 10; 30 50; 50 10]);
+%     tr = ml_plan_arm_trajectory(arm, f, [0 0], 'n_nodes', 8);
+%     q = ml_spline_eval(tr.spline, tr.t_nodes);   % equals tr.q_nodes
+%
+%   See also ml_plan_gradient, ml_ik_halfangle, ml_cubic_spline.
+  tr = motionlab_mex('plan_arm_trajectory', arm, f, start, varargin{:});
+end

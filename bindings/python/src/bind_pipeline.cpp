@@ -1,0 +1,90 @@
+// Python binding of paper 001's pipeline (field path -> IK -> joint spline).
+#include "convert.hpp"
+#include "motionlab/pipeline.hpp"
+#include "registry.hpp"
+
+namespace py = pybind11;
+using namespace motionlab;
+using motionlab_py::to_numpy;
+
+static void init_pipeline(py::module_& m) {
+  py::enum_<PipelineStatus>(m, "PipelineStatus",
+                            "Outcome of plan_arm_trajectory: ok, path_failed or unreachable.")
+      .value("ok", PipelineStatus::ok)
+      .value("path_failed", PipelineStatus::path_failed)
+      .value("unreachable", PipelineStatus::unreachable);
+
+  py::class_<ArmTrajectory>(m, "ArmTrajectory",
+                            "Result of plan_arm_trajectory: the end-effector path, the nodes, "
+                            "their joint angles and times, and the joint spline.")
+      .def_readonly("path", &ArmTrajectory::path, "GradientPath of the end effector")
+      .def_property_readonly("nodes", [](const ArmTrajectory& r) { return to_numpy(r.nodes); },
+                             "(k, 2) Cartesian nodes taken along the path")
+      .def_property_readonly("node_index",
+                             [](const ArmTrajectory& r) {
+                               py::array_t<int> a(r.node_index.size());
+                               std::copy(r.node_index.data(), r.node_index.data() + r.node_index.size(),
+                                         a.mutable_data());
+                               return a;
+                             },
+                             "row of path.path each node came from")
+      .def_property_readonly("q_nodes", [](const ArmTrajectory& r) { return to_numpy(r.q_nodes); },
+                             "(k, 2) joint angles at the nodes (continuous, not wrapped)")
+      .def_property_readonly("t_nodes", [](const ArmTrajectory& r) { return to_numpy(r.t_nodes); },
+                             "(k,) node times [s]")
+      .def_readonly("ts", &ArmTrajectory::ts, "node spacing [s]")
+      .def_readonly("spline", &ArmTrajectory::spline, "CubicSpline q(t) of both joints")
+      .def_readonly("status", &ArmTrajectory::status)
+      .def_readonly("unreachable_node", &ArmTrajectory::unreachable_node,
+                    "index of the first unreachable node, or -1")
+      .def("__repr__", [](const ArmTrajectory& r) {
+        return "<ArmTrajectory status=" + std::string(to_string(r.status)) +
+               " path_points=" + std::to_string(r.path.path.rows()) +
+               " nodes=" + std::to_string(r.nodes.rows()) + " ts=" + std::to_string(r.ts) + ">";
+      });
+
+  m.def(
+      "plan_arm_trajectory",
+      [](const PlanarArm& arm, const PotentialField& field, py::handle start, int n_nodes,
+         const std::string& elbow, double v_max, double step, double goal_tol, int max_iter,
+         bool escape, std::uint64_t seed) {
+        const Vec2 s = motionlab_py::to_vector(start, "start", 2);
+        if (elbow != "up" && elbow != "down")
+          throw std::invalid_argument("elbow: must be 'up' or 'down', got '" + elbow + "'");
+        ArmTrajectoryOptions o;
+        o.n_nodes = n_nodes;
+        o.elbow_up = elbow == "up";
+        o.v_max = v_max;
+        o.plan.step = step;
+        o.plan.goal_tol = goal_tol;
+        o.plan.max_iter = max_iter;
+        o.plan.escape = escape;
+        o.plan.seed = seed;
+        py::gil_scoped_release nogil;
+        return plan_arm_trajectory(arm, field, s, o);
+      },
+      py::arg("arm"), py::arg("field"), py::arg("start"), py::arg("n_nodes") = 10,
+      py::arg("elbow") = "up", py::arg("v_max") = 1.0, py::arg("step") = 1.0,
+      py::arg("goal_tol") = 1.0, py::arg("max_iter") = 5000, py::arg("escape") = false,
+      py::arg("seed") = 0,
+      R"doc(Paper 001's pipeline in one call: field path -> IK at nodes -> joint splines.
+
+The end effector's path comes from plan_gradient on ``field``; ``n_nodes``
+points are taken along it at equal index spacing; the half-angle IK of the
+2-link ``arm`` gives their joint angles on one elbow branch (``"up"`` or
+``"down"``), unwrapped so they are continuous; a clamped cubic spline per
+joint passes through them with the node spacing that makes the fastest joint
+just reach ``v_max``.
+
+>>> import motionlab as ml
+>>> arm = ml.PlanarArm([60.0, 60.0], base=(100.0, 0.0))
+>>> f = ml.PotentialField([100, 100], [[30, 10], [30, 50], [50, 10]])
+>>> tr = ml.plan_arm_trajectory(arm, f, [0, 0], n_nodes=8, v_max=1.0)
+>>> tr.status.name, tr.q_nodes.shape
+('ok', (8, 2))
+>>> bool(abs(abs(tr.spline(tr.t_nodes, derivative=1)).max() - 1.0) < 0.5)
+True
+)doc");
+}
+
+MOTIONLAB_BIND(60, init_pipeline)
