@@ -1,0 +1,106 @@
+// Tick placement, tick labels and legends.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "axes_common.hpp"
+
+namespace motionlab {
+namespace render {
+namespace detail {
+
+std::vector<double> nice_ticks(double lo, double hi, int target, double* step_out) {
+  std::vector<double> ticks;
+  if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return ticks;
+  target = std::max(2, target);
+  const double raw = (hi - lo) / target;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = 10.0 * mag;
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
+    if (m * mag >= raw * (1 - 1e-9)) {
+      step = m * mag;
+      break;
+    }
+  const double first = std::ceil(lo / step - 1e-9);
+  for (double k = first;; k += 1.0) {
+    double v = k * step;
+    if (v > hi + 1e-9 * step) break;
+    if (std::abs(v) < 1e-12 * step) v = 0.0;
+    ticks.push_back(v);
+    if (ticks.size() > 100) break;
+  }
+  if (step_out) *step_out = step;
+  return ticks;
+}
+
+std::string format_tick(double v, double step, bool unicode_minus) {
+  char buf[64];
+  const double a = std::abs(v);
+  if ((a >= 1e6 || (step < 1e-5 && a > 0)) && step > 0) {
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+  } else {
+    int d = 0;
+    for (; d < 10; ++d) {
+      const double s = step * std::pow(10.0, d);
+      if (std::abs(s - std::round(s)) < 1e-6 * std::max(1.0, s)) break;
+    }
+    std::snprintf(buf, sizeof buf, "%.*f", d, v);
+  }
+  std::string s = buf;
+  // Avoid "-0" / "-0.00".
+  if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+  if (unicode_minus && !s.empty() && s[0] == '-') s = "\xE2\x88\x92" + s.substr(1);
+  return s;
+}
+
+void draw_legend(Scene& sc, const std::vector<LegendEntry>& entries, LegendLoc loc, double x0,
+                 double y0, double w, double h) {
+  if (entries.empty()) return;
+  const double fs = kLegendFont, row = std::round(fs * 1.55), sample = 34.0, pad = 9.0, gap = 8.0;
+  double tw = 0.0;
+  for (const auto& e : entries) tw = std::max(tw, text_width(sc, e.label, fs));
+  const double bw = std::round(pad + sample + gap + tw + pad);
+  const double bh = std::round(pad * 0.7 * 2 + row * entries.size());
+  const double inset = 10.0;
+  const bool right = loc == LegendLoc::upper_right || loc == LegendLoc::lower_right;
+  const bool upper = loc == LegendLoc::upper_right || loc == LegendLoc::upper_left;
+  const double bx = std::round(right ? x0 + w - inset - bw : x0 + inset);
+  const double by = std::round(upper ? y0 + inset : y0 + h - inset - bh);
+  sc.clip = {};
+  sc.mode = Mode::flat;
+  sc.depth_test = false;
+  sc.quad({bx, by, 0}, {bx + bw, by, 0}, {bx + bw, by + bh, 0}, {bx, by + bh, 0}, {1, 1, 1, 0.88});
+  stroke(sc, {{bx + 0.5, by + 0.5, 0}, {bx + bw - 0.5, by + 0.5, 0}, {bx + bw - 0.5, by + bh - 0.5, 0},
+              {bx + 0.5, by + bh - 0.5, 0}, {bx + 0.5, by + 0.5, 0}},
+         1.0, {0.78, 0.78, 0.78, 1.0});
+  double y = by + pad * 0.7 + 0.5 * row;
+  for (const auto& e : entries) {
+    const double sx0 = bx + pad, sx1 = sx0 + sample, sxm = 0.5 * (sx0 + sx1);
+    switch (e.kind) {
+      case LegendEntry::Kind::line:
+        stroke(sc, {{sx0, y, 0}, {sx1, y, 0}}, e.width, e.color, e.style);
+        break;
+      case LegendEntry::Kind::marker:
+        marker(sc, {sxm, y, 0}, std::min(e.size, row * 0.8), e.shape, e.color);
+        break;
+      case LegendEntry::Kind::arrow:
+        arrow(sc, {sx0, y, 0}, {sx1, y, 0}, e.width, 0.35, e.color);
+        break;
+      case LegendEntry::Kind::patch: {
+        const double ph = std::round(row * 0.55);
+        const double px0 = sx0 + 4, px1 = sx1 - 4, py0 = std::round(y - ph / 2), py1 = py0 + ph;
+        if (e.has_fill) sc.quad({px0, py0, 0}, {px1, py0, 0}, {px1, py1, 0}, {px0, py1, 0}, e.color);
+        if (e.has_edge)
+          stroke(sc, {{px0, py0, 0}, {px1, py0, 0}, {px1, py1, 0}, {px0, py1, 0}, {px0, py0, 0}},
+                 std::min(e.width, 2.0), e.edge);
+        break;
+      }
+    }
+    draw_text(sc, e.label, sx1 + gap, y, fs, kInk, Anchor::left, VAnchor::center);
+    y += row;
+  }
+}
+
+}  // namespace detail
+}  // namespace render
+}  // namespace motionlab

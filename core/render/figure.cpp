@@ -1,0 +1,159 @@
+// Figure: owns the GL context, renderer, font and the recorded axes.
+#include <cmath>
+
+#include "axes_common.hpp"
+#include "gl_renderer.hpp"
+
+namespace motionlab {
+namespace render {
+namespace detail {
+
+struct FigureImpl {
+  int width = 0, height = 0;
+  Color background;
+  std::unique_ptr<GLContext> ctx;
+  std::unique_ptr<GLRenderer> gl;
+  Font font;
+  Scene scene;
+  std::string backend;
+  // Axes in creation order (exactly one pointer set per entry).
+  struct Slot {
+    std::unique_ptr<Axes2D> a2;
+    std::unique_ptr<Axes3D> a3;
+  };
+  std::vector<Slot> axes;
+  struct Text {
+    double x, y, size;
+    std::string s;
+    Color color;
+    Anchor anchor;
+  };
+  std::vector<Text> texts;
+
+  ~FigureImpl() {
+    gl.reset();  // GL objects go before their context
+    ctx.reset();
+  }
+};
+
+}  // namespace detail
+
+namespace {
+void check_rect(double left, double bottom, double width, double height) {
+  require_finite(left, "rect");
+  require_finite(bottom, "rect");
+  require_positive(width, "rect");
+  require_positive(height, "rect");
+}
+void check_lim(double lo, double hi, const char* name) {
+  require_finite(lo, name);
+  require_finite(hi, name);
+  require(hi > lo, name, "lower limit must be below the upper limit");
+}
+}  // namespace
+
+Figure::Figure(int width, int height, Color background, int samples, const std::string& backend)
+    : impl_(std::make_unique<detail::FigureImpl>()) {
+  require(width >= 1 && width <= 16384, "width", "must be between 1 and 16384 pixels");
+  require(height >= 1 && height <= 16384, "height", "must be between 1 and 16384 pixels");
+  require(samples >= 1 && samples <= 16, "samples", "must be between 1 and 16");
+  make_color(background.r, background.g, background.b, background.a, "background");
+  impl_->width = width;
+  impl_->height = height;
+  impl_->background = background;
+  impl_->ctx = create_context(backend);
+  impl_->backend = impl_->ctx->name();
+  impl_->gl = std::make_unique<detail::GLRenderer>(*impl_->ctx, width, height, samples);
+}
+
+Figure::~Figure() = default;
+
+const std::string& Figure::backend() const { return impl_->backend; }
+int Figure::width() const { return impl_->width; }
+int Figure::height() const { return impl_->height; }
+int Figure::samples() const { return impl_->gl->samples(); }
+
+Axes2D& Figure::axes(const Axes2DOptions& o) {
+  check_rect(o.left, o.bottom, o.width, o.height);
+  check_lim(o.xmin, o.xmax, "xlim");
+  check_lim(o.ymin, o.ymax, "ylim");
+  auto d = std::make_unique<detail::Axes2DData>();
+  d->opt = o;
+  const double W = impl_->width, H = impl_->height;
+  d->x0 = std::round(o.left * W);
+  d->w = std::round(o.width * W);
+  d->y0 = std::round((1.0 - o.bottom - o.height) * H);
+  d->h = std::round(o.height * H);
+  d->xmin = o.xmin;
+  d->xmax = o.xmax;
+  d->ymin = o.ymin;
+  d->ymax = o.ymax;
+  if (o.equal_aspect && d->w > 0 && d->h > 0) {
+    // Widen whichever range is too short, keeping its centre.
+    const double ux = (o.xmax - o.xmin) / d->w, uy = (o.ymax - o.ymin) / d->h;
+    if (ux > uy) {
+      const double c = 0.5 * (o.ymin + o.ymax), half = 0.5 * ux * d->h;
+      d->ymin = c - half;
+      d->ymax = c + half;
+    } else {
+      const double c = 0.5 * (o.xmin + o.xmax), half = 0.5 * uy * d->w;
+      d->xmin = c - half;
+      d->xmax = c + half;
+    }
+  }
+  detail::FigureImpl::Slot slot;
+  slot.a2.reset(new Axes2D(std::move(d)));
+  impl_->axes.push_back(std::move(slot));
+  return *impl_->axes.back().a2;
+}
+
+Axes3D& Figure::axes3d(const Axes3DOptions& o) {
+  check_rect(o.left, o.bottom, o.width, o.height);
+  check_lim(o.xmin, o.xmax, "xlim");
+  check_lim(o.ymin, o.ymax, "ylim");
+  check_lim(o.zmin, o.zmax, "zlim");
+  require_finite(o.elev, "elev");
+  require_finite(o.azim, "azim");
+  auto d = std::make_unique<detail::Axes3DData>();
+  d->opt = o;
+  d->setup(impl_->width, impl_->height);
+  detail::FigureImpl::Slot slot;
+  slot.a3.reset(new Axes3D(std::move(d)));
+  impl_->axes.push_back(std::move(slot));
+  return *impl_->axes.back().a3;
+}
+
+void Figure::text(double x_px, double y_px, const std::string& s, double size, Color color,
+                  Anchor anchor) {
+  require_finite(x_px, "x");
+  require_finite(y_px, "y");
+  require_positive(size, "size");
+  require(size <= 256, "size", "must be at most 256 pixels");
+  make_color(color.r, color.g, color.b, color.a, "color");
+  impl_->texts.push_back({x_px, y_px, size, s, color, anchor});
+}
+
+Image Figure::render() {
+  detail::Scene& sc = impl_->scene;
+  sc.clear();
+  sc.width = impl_->width;
+  sc.height = impl_->height;
+  sc.font = &impl_->font;
+  for (const auto& slot : impl_->axes) {
+    if (slot.a2) slot.a2->d_->draw(sc);
+    if (slot.a3) slot.a3->d_->draw(sc);
+  }
+  sc.mode = detail::Mode::flat;
+  sc.depth_test = sc.depth_write = false;
+  sc.clip = {};
+  for (const auto& t : impl_->texts)
+    detail::draw_text(sc, t.s, t.x, t.y, t.size, t.color, t.anchor, detail::VAnchor::center);
+  Image out;
+  impl_->gl->draw(sc, impl_->font, impl_->background, out);
+  return out;
+}
+
+void Figure::save_png(const std::string& path) { write_png(render(), path); }
+
+}  // namespace render
+}  // namespace motionlab

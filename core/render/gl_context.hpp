@@ -1,0 +1,35 @@
+// Headless GL contexts behind one small interface. Each backend library is
+// opened with dlopen on first use and never closed (Mesa does not support
+// being unloaded while its threads or atexit handlers are alive).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gl_api.hpp"
+
+namespace motionlab {
+namespace render {
+
+class GLContext {
+ public:
+  virtual ~GLContext() = default;
+  // Binds the context to the calling thread; throws std::runtime_error on failure.
+  virtual void make_current() = 0;
+  virtual const char* name() const = 0;
+  // The GL entry points of this context (loaded once, after creation).
+  const gl::Functions& gl() const { return gl_; }
+
+ protected:
+  gl::Functions gl_;
+};
+
+// Creates a GL 3.3 core context. `backend` is "osmesa", "egl" or "" (auto:
+// MOTIONLAB_GL_BACKEND if set, else OSMesa, else EGL). Throws
+// std::invalid_argument for an unknown name, std::runtime_error when the
+// backend cannot be used (with the reason and the packages to install).
+std::unique_ptr<GLContext> create_context(const std::string& backend);
+
+}  // namespace render
+}  // namespace motionlab
