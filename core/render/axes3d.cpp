@@ -361,7 +361,7 @@ void Axes3D::line(const MatX& P, Color color, double width, const std::string& l
     std::vector<P3> pts;
     for (Eigen::Index k = 0; k < P.rows(); ++k) {
       P3 p = d->project(P(k, 0), P(k, 1), P(k, 2));
-      p.z -= kLineBias;
+      p.z -= 2 * kLineBias;  // in front of a surface's wireframe too
       pts.push_back(p);
     }
     detail::stroke(sc, pts, width, color);
@@ -387,7 +387,7 @@ void Axes3D::markers(const MatX& P, Color color, double size, MarkerShape shape,
   d_->items.push_back([d, P, color, size, shape](Scene& sc) {
     for (Eigen::Index k = 0; k < P.rows(); ++k) {
       P3 p = d->project(P(k, 0), P(k, 1), P(k, 2));
-      p.z -= 2 * kLineBias;
+      p.z -= 3 * kLineBias;
       detail::marker(sc, p, size, shape, color);
     }
   });

@@ -96,7 +96,9 @@ class OSMesaContext final : public GLContext {
       const std::string missing = gl::load_functions(
           gl_, [](const char* n, void*) { return osm::api().GetProcAddress(n); }, nullptr);
       if (!missing.empty()) throw std::runtime_error("OSMesa does not provide " + missing);
+      release();
     } catch (...) {
+      release();
       a.DestroyContext(ctx_);
       throw;
     }
@@ -106,12 +108,14 @@ class OSMesaContext final : public GLContext {
     // Mesa may still be drawing asynchronously (llvmpipe threads); finish
     // before the context and its buffer go away.
     if (a.MakeCurrent(ctx_, buffer_.data(), gl::UNSIGNED_BYTE, 4, 4) && gl_.Finish) gl_.Finish();
+    release();
     a.DestroyContext(ctx_);
   }
   void make_current() override {
     if (!osm::api().MakeCurrent(ctx_, buffer_.data(), gl::UNSIGNED_BYTE, 4, 4))
       throw std::runtime_error("OSMesaMakeCurrent failed");
   }
+  void release() override { osm::api().MakeCurrent(nullptr, nullptr, 0, 0, 0); }
   const char* name() const override { return "osmesa"; }
 
  private:
@@ -236,7 +240,9 @@ class EGLContext final : public GLContext {
       const std::string missing = gl::load_functions(
           gl_, [](const char* n, void*) { return egl::api().GetProcAddress(n); }, nullptr);
       if (!missing.empty()) throw std::runtime_error("EGL does not provide " + missing);
+      release();
     } catch (...) {
+      release();
       a.DestroyContext(a.display, ctx_);
       throw;
     }
@@ -245,7 +251,7 @@ class EGLContext final : public GLContext {
     const egl::Api& a = egl::api();
     a.BindAPI(egl::OPENGL_API);
     if (a.MakeCurrent(a.display, nullptr, nullptr, ctx_) && gl_.Finish) gl_.Finish();
-    a.MakeCurrent(a.display, nullptr, nullptr, nullptr);
+    release();
     a.DestroyContext(a.display, ctx_);
   }
   void make_current() override {
@@ -254,6 +260,11 @@ class EGLContext final : public GLContext {
     a.BindAPI(egl::OPENGL_API);
     if (!a.MakeCurrent(a.display, nullptr, nullptr, ctx_))
       throw std::runtime_error("eglMakeCurrent (surfaceless) failed");
+  }
+  void release() override {
+    const egl::Api& a = egl::api();
+    a.BindAPI(egl::OPENGL_API);
+    a.MakeCurrent(a.display, nullptr, nullptr, nullptr);
   }
   const char* name() const override { return "egl"; }
 

@@ -17,12 +17,28 @@ class GLContext {
   virtual ~GLContext() = default;
   // Binds the context to the calling thread; throws std::runtime_error on failure.
   virtual void make_current() = 0;
+  // Unbinds it again. Every use is bracketed by make_current/release so that
+  // OSMesa and EGL, which share Mesa's dispatch table in one process, never
+  // see a stale "already current" context of the other backend.
+  virtual void release() = 0;
   virtual const char* name() const = 0;
   // The GL entry points of this context (loaded once, after creation).
   const gl::Functions& gl() const { return gl_; }
 
  protected:
   gl::Functions gl_;
+};
+
+// Binds a context for the lifetime of the guard.
+class CurrentContext {
+ public:
+  explicit CurrentContext(GLContext& c) : c_(c) { c_.make_current(); }
+  ~CurrentContext() { c_.release(); }
+  CurrentContext(const CurrentContext&) = delete;
+  CurrentContext& operator=(const CurrentContext&) = delete;
+
+ private:
+  GLContext& c_;
 };
 
 // Creates a GL 3.3 core context. `backend` is "osmesa", "egl" or "" (auto:

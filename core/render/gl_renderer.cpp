@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -63,7 +64,7 @@ void GLRenderer::check(const char* where) {
 
 GLRenderer::GLRenderer(GLContext& ctx, int width, int height, int samples)
     : ctx_(ctx), g_(ctx.gl()), width_(width), height_(height) {
-  ctx_.make_current();
+  CurrentContext current(ctx_);
   gl::GLint max_size = 0, max_samples = 0;
   g_.GetIntegerv(gl::MAX_RENDERBUFFER_SIZE, &max_size);
   g_.GetIntegerv(gl::MAX_SAMPLES, &max_samples);
@@ -148,8 +149,9 @@ GLRenderer::GLRenderer(GLContext& ctx, int width, int height, int samples)
 }
 
 GLRenderer::~GLRenderer() {
+  std::unique_ptr<CurrentContext> current;
   try {
-    ctx_.make_current();
+    current = std::make_unique<CurrentContext>(ctx_);
   } catch (...) {
     return;
   }
@@ -165,7 +167,7 @@ GLRenderer::~GLRenderer() {
 }
 
 void GLRenderer::draw(const Scene& sc, const Font& font, const Color& bg, Image& out) {
-  ctx_.make_current();
+  CurrentContext current(ctx_);
   const gl::GLuint target = samples_ > 1 ? fbo_ms_ : fbo_;
   g_.BindFramebuffer(gl::FRAMEBUFFER, target);
   g_.Viewport(0, 0, width_, height_);
