@@ -143,7 +143,7 @@ void Axes3DData::draw(Scene& sc) const {
   const P3 e0[3] = {ex0, ey0, ez0}, e1[3] = {ex1, ey1, ez1};
   for (int a = 0; a < 3; ++a) {
     const double len = std::hypot(e1[a].x - e0[a].x, e1[a].y - e0[a].y);
-    ticks[a] = nice_ticks(lo[a], hi[a], std::clamp(static_cast<int>(len / 85.0), 2, 7), &steps[a]);
+    ticks[a] = nice_ticks(lo[a], hi[a], std::clamp(static_cast<int>(len / 85.0), 3, 7), &steps[a]);
   }
 
   sc.mode = Mode::flat;
@@ -184,6 +184,17 @@ void Axes3DData::draw(Scene& sc) const {
   const P3 centre = project(0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2]));
   const std::string labels[3] = {opt.xlabel, opt.ylabel, opt.zlabel};
   const double cap = sc.font->cap_height(static_cast<int>(kTickFont));
+  // Boxes of the numbers drawn so far: where two axes meet at a corner their
+  // end labels can collide, and the later one is dropped.
+  struct Box {
+    double x0, y0, x1, y1;
+  };
+  std::vector<Box> drawn;
+  auto overlaps = [&](const Box& b) {
+    for (const Box& o : drawn)
+      if (b.x0 < o.x1 + 2 && o.x0 < b.x1 + 2 && b.y0 < o.y1 + 2 && o.y0 < b.y1 + 2) return true;
+    return false;
+  };
   for (int a = 0; a < 3; ++a) {
     const P3 p0 = e0[a], p1 = e1[a];
     stroke(sc, {p0, p1}, 1.0, kInk);
@@ -213,7 +224,11 @@ void Axes3DData::draw(Scene& sc) const {
       const double ext = 0.5 * (std::abs(ox) * tw + std::abs(oy) * cap);
       max_extent = std::max(max_extent, ext);
       const double off = kTickLength + 6 + ext;
-      draw_text(sc, s, X + ox * off, Y + oy * off, kTickFont, kInk, Anchor::center, VAnchor::center);
+      const double lx = X + ox * off, ly = Y + oy * off;
+      const Box box{lx - 0.5 * tw, ly - 0.5 * cap, lx + 0.5 * tw, ly + 0.5 * cap};
+      if (overlaps(box)) continue;
+      drawn.push_back(box);
+      draw_text(sc, s, lx, ly, kTickFont, kInk, Anchor::center, VAnchor::center);
     }
     if (!labels[a].empty()) {
       const double lw = text_width(sc, labels[a], kLabelFont);
