@@ -147,7 +147,10 @@ def fig05_potential_mesh(quick=False):
     Up = np.minimum(f.potential(P), U_CAP)
     ax.line(np.c_[P, Up + 30.0], color="r", width=3.0, label="path")
     obs = np.asarray(sc["obstacles"], float)
-    ax.markers(np.c_[obs, np.full(len(obs), U_CAP)], color="k", size=10, shape="x", label="obstacles")
+    # Mark each obstacle on top of its (grid-sampled, clipped) peak.
+    ix = np.abs(xs[None, :] - obs[:, :1]).argmin(axis=1)
+    iy = np.abs(ys[None, :] - obs[:, 1:2]).argmin(axis=1)
+    ax.markers(np.c_[obs, Z[iy, ix]], color="k", size=10, shape="x", label="obstacles")
     g = np.asarray(sc["goal"], float)
     ax.markers(np.asarray([[start[0], start[1], min(f.potential(start), U_CAP)]]), color="C2", size=11,
                label="start")
@@ -257,7 +260,10 @@ def table02_path_nodes(quick=False):
     pn = sc["paper_path_nodes"]
     rows = [[k + 1, P[k, 0], P[k, 1], pn["x"][k], pn["y"][k]] for k in range(len(P))]
     notes = ("Our first nodes beside the paper's. The paper's gains and step are unknown, so the numbers "
-             "are not expected to agree; both paths first head away from the obstacle at (30, 10).")
+             "are not expected to agree. (30, 10) and (30, 50) lie 14.1 from the start-goal diagonal, just "
+             "inside our rho0 = 15, and push with at most 2 % of the attraction, so our path bends by about "
+             "a degree and looks straight; the paper's path leaves the diagonal after (5, 5), a sign of "
+             "a stronger or wider repulsion.")
     return Table(["node", "x (ours)", "y (ours)", "x (paper)", "y (paper)"], rows, None, notes)
 
 

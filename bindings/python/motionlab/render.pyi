@@ -1,19 +1,11 @@
-# Stub fragment for the renderer and contour bindings.
-# - contour_lines lives at the top of motionlab._core (re-exported as motionlab.contour_lines).
-# - Figure, Axes, Axes3D and the helper functions live in the submodule
-#   motionlab._core._render and are re-exported by motionlab/render.py as motionlab.render.
+"""Type stubs of motionlab.render (the classes live in motionlab._core._render)."""
 from typing import Optional, Sequence, Tuple, Union
-
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 ColorLike = Union[str, Tuple[float, float, float], Tuple[float, float, float, float], Sequence[float]]
 RGBA = Tuple[float, float, float, float]
 
-# ---- motionlab._core ---------------------------------------------------------
-def contour_lines(xs: ArrayLike, ys: ArrayLike, Z: ArrayLike, level: float) -> list[NDArray[np.float64]]: ...
-
-# ---- motionlab._core._render (motionlab.render) -------------------------------
 def backends() -> list[str]: ...
 def to_rgba(color: ColorLike) -> RGBA: ...
 def named_colors() -> dict[str, RGBA]: ...
