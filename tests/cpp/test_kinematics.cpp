@@ -8,34 +8,11 @@
 
 #include "motionlab/kinematics.hpp"
 
+#include "support.hpp"
+
 using namespace motionlab;
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-const double kNaN = std::numeric_limits<double>::quiet_NaN();
-const double kInf = std::numeric_limits<double>::infinity();
-
-VecX vec(std::initializer_list<double> v) {
-  VecX out(static_cast<Eigen::Index>(v.size()));
-  Eigen::Index i = 0;
-  for (double x : v) out[i++] = x;
-  return out;
-}
-
-PlanarArm random_arm(std::mt19937_64& rng, int n) {
-  std::uniform_real_distribution<double> len(0.2, 3.0), pos(-5.0, 5.0), ang(-kPi, kPi);
-  VecX L(n);
-  for (int i = 0; i < n; ++i) L[i] = len(rng);
-  return PlanarArm(L, Vec2(pos(rng), pos(rng)), ang(rng));
-}
-
-VecX random_q(std::mt19937_64& rng, Eigen::Index n) {
-  std::uniform_real_distribution<double> ang(-kPi, kPi);
-  VecX q(n);
-  for (Eigen::Index i = 0; i < n; ++i) q[i] = ang(rng);
-  return q;
-}
-}  // namespace
+using namespace motionlab_test;
 
 TEST(PlanarArm, TwoLinkHandComputed) {
   const PlanarArm arm(vec({2.0, 1.0}));
@@ -178,19 +155,6 @@ TEST(PlanarArm, IntoVersionsMatch) {
   MatX out(3, 12);
   EXPECT_THROW(arm.fk_batch_into(MatX::Zero(4, 5), out), std::invalid_argument);
 }
-
-namespace {
-// Asserts that f throws std::invalid_argument whose message starts with name.
-template <class F>
-void expect_invalid(F f, const std::string& name) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception, expected one naming " << name;
-  } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(name + ":", 0), 0u) << e.what();
-  }
-}
-}  // namespace
 
 TEST(PlanarArm, InvalidInput) {
   expect_invalid([] { PlanarArm(VecX(0)); }, "lengths");
