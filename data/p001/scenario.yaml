@@ -29,8 +29,10 @@ ik_tracking:
   # path point by point; at each point the IK either takes a single Jacobian
   # update from the previous configuration (what a non-iterated method gives)
   # or iterates to tol. Errors are read at the path's middle point
-  # ("intermediate") and at its last point ("final").
-  elbow: up
+  # ("intermediate") and at its last point ("final"). Elbow down: with elbow
+  # up the second link passes within 0.01 of the obstacle at (30, 10) (the
+  # field only keeps the end effector clear); elbow down keeps 8 away.
+  elbow: down
   tol: 1.0e-10
 spline:
   # fig 3: one joint through three nodes (choice: the paper's inputs are not printed)

@@ -71,4 +71,64 @@ def test_unknown_exercise_and_bad_answer():
         ml.exercises.check("99.9", 1)
     fb = ml.exercises.check("01.1", "not a number")
     assert not fb.correct and "could not read" in fb.message
-    assert len(ml.exercises.list_exercises("01")) == 5
+    assert len(ml.exercises.list_exercises("01")) == 7
+
+
+@pytest.mark.parametrize("key", [f"01.{i}" for i in range(1, 8)])
+def test_placeholder_answer_is_feedback_not_an_error(key):
+    # The lesson's answer cells hold None until the student fills them in.
+    fb = ml.exercises.check(key, None)
+    assert not fb.correct and "could not read" in fb.message
+    fb = ml.exercises.check(key, float("nan"))
+    assert not fb.correct
+
+
+def _shortest_cubic_time(D, vmax, amax, jmax):
+    # Bisection on T with the derivatives of the rest-to-rest cubic sampled
+    # densely (numpy polynomials), independent of the checker's closed forms.
+    s = np.linspace(0.0, 1.0, 4001)
+    shape = np.polynomial.Polynomial([0.0, 0.0, 3.0, -2.0]) * D
+
+    def feasible(T):
+        peaks = [np.abs(shape.deriv(k)(s)).max() / T**k for k in (1, 2, 3)]
+        return all(p <= lim for p, lim in zip(peaks, (vmax, amax, jmax)))
+
+    lo, hi = 1e-3, 100.0
+    for _ in range(80):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if feasible(mid) else (mid, hi)
+    return hi
+
+
+def test_01_6_time_optimal_cubic():
+    T = _shortest_cubic_time(1.5, 2.0, 1.0, 5.0)
+    fb = ml.exercises.check("01.6", T)
+    assert fb.correct and "acceleration" in fb.message
+    fb = ml.exercises.check("01.6", 1.5 * 1.5 / 2.0)          # the velocity bound alone
+    assert not fb.correct and "velocity limit exactly" in fb.message
+    fb = ml.exercises.check("01.6", (12 * 1.5 / 5.0) ** (1 / 3))   # the jerk bound alone
+    assert not fb.correct and "jerk limit exactly" in fb.message
+    assert "too short" in ml.exercises.check("01.6", 0.8 * T).message
+    assert "not the shortest" in ml.exercises.check("01.6", 1.3 * T).message
+    # the library's optimiser agrees on this one-segment case
+    r = ml.time_optimal_spline([0.0, 1.5], v_max=2.0, a_max=1.0, j_max=5.0)
+    assert abs(r.total_time - T) < 1e-4 * T
+
+
+def test_01_7_attractive_force():
+    zeta, d, goal = 1.0, 20.0, np.array([100.0, 100.0])
+
+    def U(x):   # the attractive potential written out here
+        rho = np.linalg.norm(x - goal)
+        return 0.5 * zeta * rho**2 if rho <= d else d * zeta * rho - 0.5 * zeta * d**2
+
+    h, x = 1e-5, np.zeros(2)
+    F = -np.array([(U(x + h * e) - U(x - h * e)) / (2 * h) for e in np.eye(2)])
+    assert ml.exercises.check("01.7", F).correct
+    fb = ml.exercises.check("01.7", -F)
+    assert not fb.correct and "sign" in fb.message
+    fb = ml.exercises.check("01.7", (100.0, 100.0))
+    assert not fb.correct and "parabolic" in fb.message
+    fb = ml.exercises.check("01.7", F / np.linalg.norm(F))
+    assert not fb.correct and "unit vector" in fb.message
+    assert not ml.exercises.check("01.7", (0.0, 0.0)).correct

@@ -18,5 +18,6 @@ try:  # the renderer is optional at build time (MOTIONLAB_RENDERER=OFF)
     from . import render  # noqa: E402
 except ImportError:  # pragma: no cover
     render = None
+from . import figures, report  # noqa: E402  (figures imports render lazily)
 
 __version__ = _core.__version__

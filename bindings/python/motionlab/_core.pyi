@@ -257,7 +257,8 @@ class ArmTrajectory:
 
 def plan_arm_trajectory(arm: PlanarArm, field: PotentialField, start: npt.ArrayLike, n_nodes: int = 10,
                         elbow: str = "up", v_max: float = 1.0, step: float = 1.0, goal_tol: float = 1.0,
-                        max_iter: int = 5000, escape: bool = False, seed: int = 0) -> ArmTrajectory: ...
+                        max_iter: int = 5000, escape: bool = False, seed: int = 0,
+                        n_walk: int = 20, max_escapes: int = 10) -> ArmTrajectory: ...
 
 # ---- contour ------------------------------------------------------------
 def contour_lines(xs: ArrayLike, ys: ArrayLike, Z: ArrayLike, level: float) -> list[NDArray[np.float64]]: ...

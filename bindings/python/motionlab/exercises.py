@@ -81,6 +81,9 @@ def _get(key: str) -> Exercise:
 def check(key: str, answer) -> Feedback:
     """Checks a student's answer to exercise ``key`` and explains the verdict."""
     ex = _get(key)
+    if answer is None or answer is Ellipsis:
+        # The notebooks' answer cells start out as ``answer = None``.
+        return Feedback(key, False, f"could not read the answer (nothing given yet). {ex.task}")
     try:
         ok, msg = ex.checker(answer)
     except (TypeError, ValueError, IndexError) as err:
@@ -163,6 +166,8 @@ def _ex01_4(answer):
     from . import _core
 
     ts = float(np.asarray(answer, float).ravel()[0])
+    if not math.isfinite(ts) or ts <= 0:
+        raise ValueError(f"expected a positive node spacing in seconds, got {ts}")
     want = _core.min_node_spacing(0.0, 0.0, 1.0, 1.5, 0.0, 2.0)
     via_only = abs(_core.two_cubic(0.0, 0.0, 1.0, 1.5, 0.0, 1.0).via_velocity) / 2.0
     if abs(ts - want) <= 1e-3 * want:
@@ -189,3 +194,55 @@ def _ex01_5(answer):
     if p.status.name == "reached":
         return False, "the planner still reached the goal: the forces only cancel on the start-goal line."
     return True, f"trapped: the planner stops with status '{p.status.name}' after {p.iterations} steps."
+
+
+@_exercise("01.6",
+           "One joint moves rest to rest from 0 to 1.5 rad along a single cubic. Limits: |q'| <= 2 rad/s, "
+           "|q''| <= 1 rad/s^2, |q'''| <= 5 rad/s^3. What is the shortest duration T (seconds)?",
+           "Write the cubic as q = D (3 s^2 - 2 s^3) with s = t / T. Its peak speed is 1.5 D / T, its peak "
+           "acceleration 6 D / T^2 and its (constant) jerk 12 D / T^3: each limit is a lower bound on T.")
+def _ex01_6(answer):
+    T = float(np.asarray(answer, float).ravel()[0])
+    if not math.isfinite(T) or T <= 0:
+        raise ValueError(f"expected a positive duration in seconds, got {T}")
+    D, vmax, amax, jmax = 1.5, 2.0, 1.0, 5.0
+    bounds = {"velocity": 1.5 * D / vmax, "acceleration": math.sqrt(6 * D / amax),
+              "jerk": (12 * D / jmax) ** (1 / 3)}
+    tight = max(bounds, key=bounds.get)
+    want = bounds[tight]
+    if abs(T - want) <= 1e-3 * want:
+        return True, f"T = {want:.4f} s; the {tight} limit is the tight one, the others have slack."
+    peaks = {"velocity": (1.5 * D / T, vmax), "acceleration": (6 * D / T**2, amax), "jerk": (12 * D / T**3, jmax)}
+    peak, lim = peaks[tight]
+    for name, b in bounds.items():
+        if name != tight and abs(T - b) <= 1e-3 * b:
+            return False, (f"that duration satisfies the {name} limit exactly, but then the {tight} peaks at "
+                           f"{peak:.3g} > {lim:g}: every limit must hold at once.")
+    if T < want:
+        return False, f"too short: with T = {T:.4g} s the {tight} reaches {peak:.3g} > {lim:g}."
+    return False, f"feasible, but not the shortest: every limit still has slack at T = {T:.4g} s."
+
+
+@_exercise("01.7",
+           "Attractive field only, zeta = 1 and d = 20, goal (100, 100). Which force (Fx, Fy) acts on the "
+           "end effector at (0, 0)? Answer (Fx, Fy).",
+           "Is (0, 0) inside the parabolic bowl (distance <= d) or on the cone? On the cone the force has "
+           "the constant magnitude d * zeta and points toward the goal.")
+def _ex01_7(answer):
+    got = _vec(answer, 2, "(Fx, Fy)")
+    zeta, d = 1.0, 20.0
+    e = np.array([100.0, 100.0])            # goal - x at x = (0, 0)
+    rho = float(np.linalg.norm(e))
+    want = d * zeta * e / rho               # cone: F = -d zeta (x - x_f) / rho
+    if np.linalg.norm(got - want) < 1e-2:
+        return True, (f"F = ({want[0]:.3f}, {want[1]:.3f}): on the cone the pull has the constant "
+                      f"magnitude d * zeta = {d * zeta:g}, aimed at the goal.")
+    if np.linalg.norm(got + want) < 1e-2:
+        return False, "right size, wrong sign: F = -grad U points downhill, toward the goal."
+    if np.linalg.norm(got - zeta * e) < 1e-2:
+        return False, (f"that is the parabolic-bowl force -zeta (x - x_f); the point is {rho:.1f} from the "
+                       f"goal, beyond d = {d:g}, so the cone's formula applies.")
+    if np.linalg.norm(got - e / rho) < 1e-2:
+        return False, (f"right direction, but that is a unit vector; the cone's force has magnitude "
+                       f"d * zeta = {d * zeta:g}.")
+    return False, f"your force is {np.linalg.norm(got - want):.3g} away from the right one."

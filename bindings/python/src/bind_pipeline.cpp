@@ -9,14 +9,27 @@ using motionlab_py::to_numpy;
 
 static void init_pipeline(py::module_& m) {
   py::enum_<PipelineStatus>(m, "PipelineStatus",
-                            "Outcome of plan_arm_trajectory: ok, path_failed or unreachable.")
+                            R"doc(Outcome of plan_arm_trajectory: ok, path_failed or unreachable.
+
+>>> import motionlab as ml
+>>> [s.name for s in (ml.PipelineStatus.ok, ml.PipelineStatus.path_failed, ml.PipelineStatus.unreachable)]
+['ok', 'path_failed', 'unreachable']
+)doc")
       .value("ok", PipelineStatus::ok)
       .value("path_failed", PipelineStatus::path_failed)
       .value("unreachable", PipelineStatus::unreachable);
 
   py::class_<ArmTrajectory>(m, "ArmTrajectory",
-                            "Result of plan_arm_trajectory: the end-effector path, the nodes, "
-                            "their joint angles and times, and the joint spline.")
+                            R"doc(Result of plan_arm_trajectory: the end-effector path, the nodes, their
+joint angles and times, and the joint spline.
+
+>>> import motionlab as ml
+>>> arm = ml.PlanarArm([60.0, 60.0], base=(100.0, 0.0))
+>>> f = ml.PotentialField([100, 100], [[30, 10], [30, 50], [50, 10]])
+>>> tr = ml.plan_arm_trajectory(arm, f, [0, 0], n_nodes=5)
+>>> tr.nodes.shape, tr.t_nodes.shape, tr.path.status.name
+((5, 2), (5,), 'reached')
+)doc")
       .def_readonly("path", &ArmTrajectory::path, "GradientPath of the end effector")
       .def_property_readonly("nodes", [](const ArmTrajectory& r) { return to_numpy(r.nodes); },
                              "(k, 2) Cartesian nodes taken along the path")
@@ -47,7 +60,7 @@ static void init_pipeline(py::module_& m) {
       "plan_arm_trajectory",
       [](const PlanarArm& arm, const PotentialField& field, py::handle start, int n_nodes,
          const std::string& elbow, double v_max, double step, double goal_tol, int max_iter,
-         bool escape, std::uint64_t seed) {
+         bool escape, std::uint64_t seed, int n_walk, int max_escapes) {
         const Vec2 s = motionlab_py::to_vector(start, "start", 2);
         if (elbow != "up" && elbow != "down")
           throw std::invalid_argument("elbow: must be 'up' or 'down', got '" + elbow + "'");
@@ -60,13 +73,15 @@ static void init_pipeline(py::module_& m) {
         o.plan.max_iter = max_iter;
         o.plan.escape = escape;
         o.plan.seed = seed;
+        o.plan.n_walk = n_walk;
+        o.plan.max_escapes = max_escapes;
         py::gil_scoped_release nogil;
         return plan_arm_trajectory(arm, field, s, o);
       },
       py::arg("arm"), py::arg("field"), py::arg("start"), py::arg("n_nodes") = 10,
       py::arg("elbow") = "up", py::arg("v_max") = 1.0, py::arg("step") = 1.0,
       py::arg("goal_tol") = 1.0, py::arg("max_iter") = 5000, py::arg("escape") = false,
-      py::arg("seed") = 0,
+      py::arg("seed") = 0, py::arg("n_walk") = 20, py::arg("max_escapes") = 10,
       R"doc(Paper 001's pipeline in one call: field path -> IK at nodes -> joint splines.
 
 The end effector's path comes from plan_gradient on ``field``; ``n_nodes``
@@ -74,7 +89,8 @@ points are taken along it at equal index spacing; the half-angle IK of the
 2-link ``arm`` gives their joint angles on one elbow branch (``"up"`` or
 ``"down"``), unwrapped so they are continuous; a clamped cubic spline per
 joint passes through them with the node spacing that makes the fastest joint
-just reach ``v_max``.
+just reach ``v_max``. The planner options (``step`` ... ``max_escapes``) are
+those of plan_gradient.
 
 >>> import motionlab as ml
 >>> arm = ml.PlanarArm([60.0, 60.0], base=(100.0, 0.0))
@@ -82,8 +98,8 @@ just reach ``v_max``.
 >>> tr = ml.plan_arm_trajectory(arm, f, [0, 0], n_nodes=8, v_max=1.0)
 >>> tr.status.name, tr.q_nodes.shape
 ('ok', (8, 2))
->>> bool(abs(abs(tr.spline(tr.t_nodes, derivative=1)).max() - 1.0) < 0.5)
-True
+>>> round(float(tr.spline.max_velocity.max()), 9)   # the fastest joint just reaches v_max
+1.0
 )doc");
 }
 

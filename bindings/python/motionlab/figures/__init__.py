@@ -103,13 +103,8 @@ def save_figure(fig, path: Path) -> str:
     if hasattr(fig, "save_png"):
         fig.save_png(str(path))
         return getattr(fig, "backend", "gl")
-    import matplotlib
-
-    fig.savefig(path, dpi=fig.dpi)
-    import matplotlib.pyplot as plt
-
-    plt.close(fig)
-    return "matplotlib-" + matplotlib.get_backend().lower()
+    fig.savefig(path, dpi=fig.dpi)  # a matplotlib.figure.Figure draws with Agg
+    return "matplotlib-agg"
 
 
 def produce(it: Item, out: Path, quick: bool = False) -> Output:

@@ -55,17 +55,17 @@ def _mark_scene(ax, sc, path=None):
       "Joint position, velocity, acceleration and jerk of the two-cubic, three-node trajectory "
       "(blue, red, green, magenta) over time.")
 def fig03_spline_profiles(quick=False):
-    import matplotlib
-
-    matplotlib.use("Agg", force=False)
-    import matplotlib.pyplot as plt
+    # matplotlib's object API draws with Agg without touching pyplot's global
+    # backend, so a notebook's inline plotting is left as it was.
+    from matplotlib.figure import Figure
 
     s = scenarios.p001.load()["spline"]
     ts = core.min_node_spacing(s["p0"], s["v0"], s["p1"], s["p2"], s["v2"], s["v_max"])
     c = core.two_cubic(s["p0"], s["v0"], s["p1"], s["p2"], s["v2"], ts)
     t = np.linspace(0.0, 2.0 * ts, 200 if quick else 800)
     w, h = _size(quick)
-    fig, ax = plt.subplots(figsize=(w / 100, h / 100), dpi=100)
+    fig = Figure(figsize=(w / 100, h / 100), dpi=100)
+    ax = fig.add_subplot()
     names = ["position [rad]", "velocity [rad/s]", "acceleration [rad/s²]", "jerk [rad/s³]"]
     for k, (col, name) in enumerate(zip(["tab:blue", "tab:red", "tab:green", "m"], names)):
         ax.plot(t, np.ravel(c(t, derivative=k)), color=col, lw=2, label=name)
@@ -228,7 +228,9 @@ def table01_ik_errors(quick=False):
     P = path.path
     mid = len(P) // 2
     L1, L2 = arm.lengths
-    q_start = core.ik_halfangle(L1, L2, P[0], base=tuple(arm.base), base_angle=arm.base_angle).elbow_up
+    elbow = sc["ik_tracking"]["elbow"]
+    s0 = core.ik_halfangle(L1, L2, P[0], base=tuple(arm.base), base_angle=arm.base_angle)
+    q_start = s0.elbow_up if elbow == "up" else s0.elbow_down
     tol = sc["ik_tracking"]["tol"]
     rows = []
     for label, kw in (("one Jacobian update per node", dict(max_iter=1, damping=0.0, tol=tol)),
@@ -245,7 +247,7 @@ def table01_ik_errors(quick=False):
     pe = sc["paper_ik_errors"]
     paper = {"columns": ["xerr1", "yerr1", "xerr2", "yerr2"],
              "rows": [[pe["xerr1"], pe["yerr1"], pe["xerr2"], pe["yerr2"]]]}
-    notes = ("The end effector tracks the field path point by point (points 1 unit apart). The paper "
+    notes = (f"The end effector tracks the field path point by point (points 1 unit apart), elbow {elbow}. The paper "
              "does not say where its nodes or arm are; ours are our choices, so only the order of "
              "magnitude of the one-update errors is comparable. Iterating removes the error to the tolerance.")
     return Table(["method", "xerr1", "yerr1", "xerr2", "yerr2"], rows, paper, notes)
