@@ -291,7 +291,10 @@ inline double atan2_fast(double y, double x) noexcept {
   const double ax = std::abs(x), ay = std::abs(y);
   const double hi = std::max(ax, ay), lo = std::min(ax, ay);
   const double t = lo / (hi > 0.0 ? hi : 1.0);
-  const int k = static_cast<int>(t * 8.0 + 0.5);
+  // NaN or inf inputs make t NaN: keep the table index in range (the
+  // result is NaN anyway) instead of casting NaN to int, which is undefined.
+  const double tk = t * 8.0 + 0.5;
+  const int k = tk >= 0.0 && tk < 9.0 ? static_cast<int>(tk) : 0;
   const double c = k * 0.125;
   const double z = (t - c) / (1.0 + t * c);
   const double z2 = z * z;
@@ -320,6 +323,10 @@ struct HalfAngleKernel {
     diff2 = (L1 - L2) * (L1 - L2);
     k = L1 * L1 - L2 * L2;
     margin = 16.0 * std::numeric_limits<double>::epsilon() * (sum2 + base.squaredNorm());
+    // Squares of huge lengths or base coordinates overflow to inf, and the
+    // angles would silently become NaN on "reachable" targets.
+    if (!std::isfinite(sum2)) invalid("L1", "too large: (L1 + L2)^2 overflows");
+    if (!std::isfinite(margin)) invalid("base", "too large: its squared norm overflows");
     c0 = std::cos(base_angle);
     s0 = std::sin(base_angle);
     bx = base[0];

@@ -17,6 +17,9 @@ PlanarArm::PlanarArm(const VecX& lengths, const Vec2& base, double base_angle)
   require_finite(base, "base");
   require_finite(base_angle, "base_angle");
   reach_ = lengths.sum();
+  // Squared distances (IK errors, reachability) must not overflow.
+  if (!std::isfinite(reach_ * reach_)) invalid("lengths", "too large: the squared reach overflows");
+  if (!std::isfinite(base.squaredNorm())) invalid("base", "too large: its squared norm overflows");
   inner_reach_ = std::max(0.0, 2.0 * lengths.maxCoeff() - reach_);
 }
 

@@ -487,3 +487,14 @@ TEST(IKHalfAngle, InvalidInput) {
   T(2, 0) = kInf;
   expect_invalid([&] { ik_halfangle_batch(1.0, 1.0, T); }, "targets");
 }
+
+TEST(HalfAngle, OverflowingSizesAreArgumentErrors) {
+  // Regression: an infinite (L1 + L2)^2 made the kernel index its arctangent
+  // table with a NaN-derived integer.
+  expect_invalid([] { ik_halfangle(1e308, 1.0, Vec2(1.0, 1.0)); }, "L1");
+  expect_invalid([] { ik_halfangle(1.0, 1.0, Vec2(1.0, 1.0), Vec2(1e200, 0.0)); }, "base");
+  expect_invalid([] { PlanarArm(vec({1e200, 1e200})); }, "lengths");
+  const HalfAngleIK far = ik_halfangle(1.0, 1.0, Vec2(1e200, 1e200));
+  EXPECT_FALSE(far.reachable);
+  EXPECT_TRUE(std::isnan(far.elbow_up[0]));
+}

@@ -203,3 +203,19 @@ def test_halfangle_invalid_base():
         ml.ik_halfangle(1.0, 1.0, (1.0, 0.0), base=(float("inf"), 0.0))
     with pytest.raises(ValueError, match="base_angle"):
         ml.ik_halfangle(1.0, 1.0, (1.0, 0.0), base_angle=float("nan"))
+
+
+def test_overflowing_sizes_are_rejected_not_crashing():
+    # Regression: (L1 + L2)^2 = inf once made the half-angle kernel index its
+    # arctangent table with NaN (a segfault); now it is an argument error.
+    with pytest.raises(ValueError, match="^L1"):
+        ml.ik_halfangle(1e308, 1.0, [1.0, 1.0])
+    with pytest.raises(ValueError, match="^base"):
+        ml.ik_halfangle(1.0, 1.0, [1.0, 1.0], base=(1e200, 0.0))
+    with pytest.raises(ValueError, match="^lengths"):
+        ml.PlanarArm([1e200, 1e200])
+    with pytest.raises(ValueError, match="^base"):
+        ml.PlanarArm([1.0], base=(1e200, 1e200))
+    # huge but finite targets are simply unreachable
+    s = ml.ik_halfangle(1.0, 1.0, [[1e200, 1e200], [1.0, 1.0]])
+    assert s.reachable.tolist() == [False, True]
