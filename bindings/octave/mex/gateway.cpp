@@ -1,7 +1,7 @@
 // The one MEX entry point: motionlab_mex(command, args...). C++ exceptions
 // are caught here and turned into Octave/MATLAB errors with an identifier;
 // the error is raised only after the try block so no C++ object is skipped
-// by the non-local exit of mexErrMsgIdAndTxt.
+// by the non-local exit of the error call.
 #include <cstring>
 #include <exception>
 #include <new>
@@ -41,6 +41,14 @@ void mexFunction(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
     id = "motionlab:runtimeError";
     msg = "unknown error";
   }
+  // Raised through the interpreter's own error(struct) so the message is
+  // exactly the core's ("lengths: must ..."), as in Python, without the
+  // "motionlab_mex: " prefix that mexErrMsgIdAndTxt adds. It does not return.
+  const char* fields[] = {"message", "identifier"};
+  mxArray* err = mxCreateStructMatrix(1, 1, 2, fields);
+  mxSetField(err, 0, "message", mxCreateString(msg.c_str()));
+  mxSetField(err, 0, "identifier", mxCreateString(id.c_str()));
+  mexCallMATLAB(0, nullptr, 1, &err, "error");
   // "%s" keeps '%' in messages from being read as format directives.
   mexErrMsgIdAndTxt(id.c_str(), "%s", msg.c_str());
 }
