@@ -14,7 +14,7 @@ namespace motionlab {
 namespace {
 
 void require_increasing(const VecX& v, const char* name) {
-  require(v.size() >= 2, name, "needs at least 2 grid values, got " + std::to_string(v.size()));
+  require(v.size() >= 2, name, "needs at least 2 grid values, got " + fmt(v.size()));
   require_finite(v, name);
   for (Eigen::Index i = 1; i < v.size(); ++i)
     require(v[i] > v[i - 1], name, "must be strictly increasing");

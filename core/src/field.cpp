@@ -29,8 +29,8 @@ PotentialField::PotentialField(const Vec2& goal, const Eigen::Ref<const MatX>& o
   if (obstacles.size() != 0) {
     if (obstacles.cols() != 2 && obstacles.cols() != 3)
       invalid("obstacles", "expected shape (k, 2) for points or (k, 3) for circles (x, y, R), got (" +
-                               std::to_string(obstacles.rows()) + ", " +
-                               std::to_string(obstacles.cols()) + ")");
+                               fmt(obstacles.rows()) + ", " +
+                               fmt(obstacles.cols()) + ")");
     require_finite(obstacles, "obstacles");
     circles_ = obstacles.cols() == 3;
     const Eigen::Index k = obstacles.rows();
@@ -42,7 +42,7 @@ PotentialField::PotentialField(const Vec2& goal, const Eigen::Ref<const MatX>& o
       oy_[i] = obstacles(i, 1);
       if (circles_) {
         if (obstacles(i, 2) < 0.0)
-          invalid("obstacles", "radius of obstacle " + std::to_string(i) + " is negative");
+          invalid("obstacles", "radius of obstacle " + fmt(i) + " is negative");
         orad_[i] = obstacles(i, 2);
       }
     }

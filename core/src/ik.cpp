@@ -112,7 +112,7 @@ void validate(const PlanarArm& arm, const Vec2& target, const Eigen::Ref<const V
   require_size(q0, arm.n(), "q0");
   require_finite(q0, "q0");
   require_positive(o.tol, "tol");
-  if (o.max_iter < 1) invalid("max_iter", "must be at least 1 (got " + std::to_string(o.max_iter) + ")");
+  if (o.max_iter < 1) invalid("max_iter", "must be at least 1 (got " + fmt(o.max_iter) + ")");
   if (o.damping) require_nonnegative(*o.damping, "damping");
   if (o.lower.size() != 0) {
     require_size(o.lower, arm.n(), "lower");
@@ -125,7 +125,7 @@ void validate(const PlanarArm& arm, const Vec2& target, const Eigen::Ref<const V
   if (o.lower.size() != 0 && o.upper.size() != 0) {
     for (Eigen::Index i = 0; i < arm.n(); ++i)
       if (o.lower[i] > o.upper[i])
-        invalid("lower", "lower[" + std::to_string(i) + "] exceeds upper[" + std::to_string(i) + "]");
+        invalid("lower", "lower[" + fmt(i) + "] exceeds upper[" + fmt(i) + "]");
   }
 }
 

@@ -11,8 +11,8 @@ PlanarArm::PlanarArm(const VecX& lengths, const Vec2& base, double base_angle)
   require_finite(lengths, "lengths");
   for (Eigen::Index i = 0; i < lengths.size(); ++i) {
     if (!(lengths[i] > 0.0))
-      invalid("lengths", "every link length must be positive (lengths[" + std::to_string(i) +
-                             "] = " + std::to_string(lengths[i]) + ")");
+      invalid("lengths", "every link length must be positive (lengths[" + fmt(i) +
+                             "] = " + fmt(lengths[i]) + ")");
   }
   require_finite(base, "base");
   require_finite(base_angle, "base_angle");

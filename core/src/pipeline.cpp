@@ -17,9 +17,9 @@ const char* to_string(PipelineStatus s) {
 ArmTrajectory plan_arm_trajectory(const PlanarArm& arm, const PotentialField& field,
                                   const Vec2& start, const ArmTrajectoryOptions& options) {
   require(arm.n() == 2, "arm", "the pipeline uses the half-angle IK: the arm needs 2 links, has " +
-                                   std::to_string(arm.n()));
+                                   fmt(arm.n()));
   require(options.n_nodes >= 2, "n_nodes", "must be at least 2 (got " +
-                                               std::to_string(options.n_nodes) + ")");
+                                               fmt(options.n_nodes) + ")");
   require_positive(options.v_max, "v_max");
 
   ArmTrajectory out;

@@ -13,7 +13,7 @@ namespace motionlab {
 namespace {
 
 void require_derivative(int k) {
-  if (k < 0 || k > 3) invalid("derivative", "must be 0, 1, 2 or 3 (got " + std::to_string(k) + ")");
+  if (k < 0 || k > 3) invalid("derivative", "must be 0, 1, 2 or 3 (got " + fmt(k) + ")");
 }
 
 // d^k/dx^k of c0 + c1 x + c2 x^2 + c3 x^3 by Horner.
@@ -199,10 +199,10 @@ double min_node_spacing(double p0, double v0, double p1, double p2, double v2, d
 namespace {
 
 void validate_knots(const Eigen::VectorXd& t, const char* name) {
-  if (t.size() < 2) invalid(name, "need at least 2 nodes (got " + std::to_string(t.size()) + ")");
+  if (t.size() < 2) invalid(name, "need at least 2 nodes (got " + fmt(t.size()) + ")");
   require_finite(t, name);
   for (Eigen::Index i = 0; i + 1 < t.size(); ++i)
-    if (!(t(i + 1) > t(i))) invalid(name, "must be strictly increasing (entry " + std::to_string(i + 1) + ")");
+    if (!(t(i + 1) > t(i))) invalid(name, "must be strictly increasing (entry " + fmt(i + 1) + ")");
 }
 
 }  // namespace
@@ -212,8 +212,8 @@ CubicSpline::CubicSpline(const Eigen::VectorXd& t_nodes, const Eigen::MatrixXd& 
   validate_knots(t_nodes, "t_nodes");
   const Eigen::Index N = t_nodes.size();
   if (Q_nodes.rows() != N)
-    invalid("Q_nodes", "expected " + std::to_string(N) + " rows (one per node), got " +
-                           std::to_string(Q_nodes.rows()));
+    invalid("Q_nodes", "expected " + fmt(N) + " rows (one per node), got " +
+                           fmt(Q_nodes.rows()));
   if (Q_nodes.cols() < 1) invalid("Q_nodes", "must have at least one column (joint)");
   require_finite(Q_nodes, "Q_nodes");
   const Eigen::Index n = Q_nodes.cols();
@@ -305,7 +305,7 @@ void CubicSpline::evaluate(const Eigen::Ref<const Eigen::VectorXd>& t, int deriv
   require_finite(t, "t");
   if (t_.size() < 2) invalid("spline", "is empty");
   if (out.rows() != t.size() || out.cols() != n_)
-    invalid("out", "expected shape (" + std::to_string(t.size()) + ", " + std::to_string(n_) + ")");
+    invalid("out", "expected shape (" + fmt(t.size()) + ", " + fmt(n_) + ")");
   const Eigen::Index S = t_.size() - 1;
   int k = 0;
   for (Eigen::Index i = 0; i < t.size(); ++i) {

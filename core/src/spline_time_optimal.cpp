@@ -94,8 +94,8 @@ Eigen::VectorXd knots_from(const Eigen::VectorXd& h) {
 
 Eigen::VectorXd expand_limit(const Eigen::VectorXd& v, Eigen::Index n, const char* name) {
   if (v.size() != 1 && v.size() != n)
-    invalid(name, "expected 1 or " + std::to_string(n) + " values (one per joint), got " +
-                      std::to_string(v.size()));
+    invalid(name, "expected 1 or " + fmt(n) + " values (one per joint), got " +
+                      fmt(v.size()));
   for (Eigen::Index i = 0; i < v.size(); ++i) require_positive(v(i), name);
   return v.size() == 1 ? Eigen::VectorXd::Constant(n, v(0)) : v;
 }
@@ -326,7 +326,7 @@ TimeOptimalResult time_optimal_spline(const Eigen::MatrixXd& Q_nodes, const Eige
                                       const Eigen::VectorXd& v_start, const Eigen::VectorXd& v_end,
                                       const TimeOptimalOptions& options) {
   const Eigen::Index N = Q_nodes.rows(), n = Q_nodes.cols();
-  if (N < 2) invalid("Q_nodes", "need at least 2 nodes (rows), got " + std::to_string(N));
+  if (N < 2) invalid("Q_nodes", "need at least 2 nodes (rows), got " + fmt(N));
   if (n < 1) invalid("Q_nodes", "must have at least one column (joint)");
   require_finite(Q_nodes, "Q_nodes");
   Problem p;

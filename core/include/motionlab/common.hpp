@@ -8,8 +8,23 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace motionlab {
+
+// Numbers in error messages: integers as they are, reals with 6 significant
+// digits ("-1", "0.25", "1e+308") rather than std::to_string's "-1.000000".
+template <class T>
+std::string fmt(T v) {
+  if constexpr (std::is_integral_v<T>) {
+    return std::to_string(v);
+  } else {
+    std::ostringstream s;
+    s.precision(6);
+    s << static_cast<double>(v);
+    return s.str();
+  }
+}
 
 using Vec2 = Eigen::Vector2d;
 using VecX = Eigen::VectorXd;
@@ -24,17 +39,17 @@ inline void require(bool ok, const std::string& arg, const std::string& what) {
 }
 
 inline void require_finite(double v, const std::string& arg) {
-  if (!std::isfinite(v)) invalid(arg, "must be finite (got " + std::to_string(v) + ")");
+  if (!std::isfinite(v)) invalid(arg, "must be finite (got " + fmt(v) + ")");
 }
 
 inline void require_positive(double v, const std::string& arg) {
   require_finite(v, arg);
-  if (!(v > 0.0)) invalid(arg, "must be positive (got " + std::to_string(v) + ")");
+  if (!(v > 0.0)) invalid(arg, "must be positive (got " + fmt(v) + ")");
 }
 
 inline void require_nonnegative(double v, const std::string& arg) {
   require_finite(v, arg);
-  if (!(v >= 0.0)) invalid(arg, "must be non-negative (got " + std::to_string(v) + ")");
+  if (!(v >= 0.0)) invalid(arg, "must be non-negative (got " + fmt(v) + ")");
 }
 
 template <class Derived>
@@ -48,8 +63,8 @@ void require_shape(const Eigen::DenseBase<Derived>& m, Eigen::Index rows, Eigen:
   // rows/cols < 0 mean "any".
   if ((rows >= 0 && m.rows() != rows) || (cols >= 0 && m.cols() != cols)) {
     std::ostringstream s;
-    s << "expected shape (" << (rows >= 0 ? std::to_string(rows) : std::string("m")) << ", "
-      << (cols >= 0 ? std::to_string(cols) : std::string("n")) << "), got (" << m.rows() << ", "
+    s << "expected shape (" << (rows >= 0 ? fmt(rows) : std::string("m")) << ", "
+      << (cols >= 0 ? fmt(cols) : std::string("n")) << "), got (" << m.rows() << ", "
       << m.cols() << ")";
     invalid(arg, s.str());
   }
@@ -58,7 +73,7 @@ void require_shape(const Eigen::DenseBase<Derived>& m, Eigen::Index rows, Eigen:
 template <class Derived>
 void require_size(const Eigen::DenseBase<Derived>& v, Eigen::Index n, const std::string& arg) {
   if (v.size() != n) {
-    invalid(arg, "expected " + std::to_string(n) + " values, got " + std::to_string(v.size()));
+    invalid(arg, "expected " + fmt(n) + " values, got " + fmt(v.size()));
   }
 }
 
