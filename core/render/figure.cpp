@@ -1,4 +1,6 @@
-// Figure: owns the GL context, renderer, font and the recorded axes.
+// Figure: the recorded axes and text. GL contexts and fonts are not owned
+// here: each render borrows the calling thread's (see gl_renderer.hpp).
+#include <algorithm>
 #include <cmath>
 
 #include "axes_common.hpp"
@@ -9,13 +11,11 @@ namespace render {
 namespace detail {
 
 struct FigureImpl {
-  int width = 0, height = 0;
+  int width = 0, height = 0, samples = 1;
   Color background;
-  std::unique_ptr<GLContext> ctx;
-  std::unique_ptr<GLRenderer> gl;
-  Font font;
+  std::string backend;    // resolved name: "osmesa" or "egl"
+  std::string font_spec;  // MOTIONLAB_FONT at construction
   Scene scene;
-  std::string backend;
   // Axes in creation order (exactly one pointer set per entry).
   struct Slot {
     std::unique_ptr<Axes2D> a2;
@@ -29,11 +29,6 @@ struct FigureImpl {
     Anchor anchor;
   };
   std::vector<Text> texts;
-
-  ~FigureImpl() {
-    gl.reset();  // GL objects go before their context
-    ctx.reset();
-  }
 };
 
 }  // namespace detail
@@ -61,9 +56,15 @@ Figure::Figure(int width, int height, Color background, int samples, const std::
   impl_->width = width;
   impl_->height = height;
   impl_->background = background;
-  impl_->ctx = create_context(backend);
-  impl_->backend = impl_->ctx->name();
-  impl_->gl = std::make_unique<detail::GLRenderer>(*impl_->ctx, width, height, samples);
+  // Borrowing the thread's context here checks that the backend works and
+  // gives the GL limits; it also warms the context for the first render.
+  detail::GLRenderer& gl = detail::thread_renderer(backend);
+  if (width > gl.max_size() || height > gl.max_size())
+    invalid(width > gl.max_size() ? "width" : "height",
+            "exceeds the GL limit of " + std::to_string(gl.max_size()) + " pixels");
+  impl_->backend = gl.backend();
+  impl_->samples = std::min(samples, gl.max_samples());
+  impl_->font_spec = Font::env_spec();
 }
 
 Figure::~Figure() = default;
@@ -71,7 +72,7 @@ Figure::~Figure() = default;
 const std::string& Figure::backend() const { return impl_->backend; }
 int Figure::width() const { return impl_->width; }
 int Figure::height() const { return impl_->height; }
-int Figure::samples() const { return impl_->gl->samples(); }
+int Figure::samples() const { return impl_->samples; }
 
 Axes2D& Figure::axes(const Axes2DOptions& o) {
   check_rect(o.left, o.bottom, o.width, o.height);
@@ -134,11 +135,13 @@ void Figure::text(double x_px, double y_px, const std::string& s, double size, C
 }
 
 Image Figure::render() {
+  detail::GLRenderer& gl = detail::thread_renderer(impl_->backend);
+  Font& font = detail::thread_font(impl_->font_spec);
   detail::Scene& sc = impl_->scene;
   sc.clear();
   sc.width = impl_->width;
   sc.height = impl_->height;
-  sc.font = &impl_->font;
+  sc.font = &font;
   for (const auto& slot : impl_->axes) {
     if (slot.a2) slot.a2->d_->draw(sc);
     if (slot.a3) slot.a3->d_->draw(sc);
@@ -149,7 +152,7 @@ Image Figure::render() {
   for (const auto& t : impl_->texts)
     detail::draw_text(sc, t.s, t.x, t.y, t.size, t.color, t.anchor, detail::VAnchor::center);
   Image out;
-  impl_->gl->draw(sc, impl_->font, impl_->background, out);
+  gl.draw(sc, font, impl_->width, impl_->height, impl_->samples, impl_->background, out);
   return out;
 }
 

@@ -2,6 +2,7 @@
 #include "font.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -59,10 +60,16 @@ std::vector<std::uint32_t> decode_utf8(const std::string& s) {
   return out;
 }
 
-Font::Font() {
+std::string Font::env_spec() {
+  const char* env = std::getenv("MOTIONLAB_FONT");
+  return env ? env : "";
+}
+
+Font::Font(const std::string& spec) {
+  static std::atomic<std::uint64_t> next_id{1};
+  id_ = next_id.fetch_add(1);
   atlas_.assign(static_cast<size_t>(atlas_w_) * atlas_h_, 0);
-  std::string path;
-  if (const char* env = std::getenv("MOTIONLAB_FONT")) path = env;
+  const std::string& path = spec;
   if (path == "builtin") {
     source_ = "builtin";
     return;

@@ -22,13 +22,20 @@ class Font {
     float u0, v0, u1, v1;
   };
 
-  // Uses MOTIONLAB_FONT (a .ttf path, or "builtin") when set, else DejaVuSans.
-  Font();
+  // `spec` is a .ttf path, "builtin", or "" for DejaVuSans (falling back to
+  // the built-in font when FreeType or the file is missing).
+  explicit Font(const std::string& spec = "");
   ~Font();
   Font(const Font&) = delete;
   Font& operator=(const Font&) = delete;
 
+  // The MOTIONLAB_FONT environment variable ("" when unset).
+  static std::string env_spec();
+
   bool uses_freetype() const { return ft_ != nullptr; }
+  // Unique per Font object in the process (never reused), so a GL atlas
+  // texture can tell which font's pixels it holds.
+  std::uint64_t id() const { return id_; }
   const std::string& source() const { return source_; }
 
   // Appends the quads of `utf8` at pixel size `px` (if out != nullptr) and
@@ -62,6 +69,7 @@ class Font {
   int atlas_w_ = 1024, atlas_h_ = 256;
   int shelf_x_ = 1, shelf_y_ = 1, shelf_h_ = 0;
   std::uint64_t version_ = 1;
+  std::uint64_t id_;
 };
 
 // Decodes UTF-8 (invalid bytes become U+FFFD).

@@ -283,7 +283,15 @@ const char* kInstallHint =
 
 }  // namespace
 
-std::unique_ptr<GLContext> create_context(const std::string& backend) {
+std::unique_ptr<GLContext> create_backend_context(const std::string& name) {
+  if (name != "osmesa" && name != "egl")
+    throw std::invalid_argument("backend: must be 'osmesa' or 'egl', got '" + name + "'");
+  return make(name);
+}
+
+const char* install_hint() { return kInstallHint; }
+
+std::string requested_backend(const std::string& backend) {
   std::string want = backend;
   if (want.empty()) {
     if (const char* env = std::getenv("MOTIONLAB_GL_BACKEND")) want = env;
@@ -293,6 +301,11 @@ std::unique_ptr<GLContext> create_context(const std::string& backend) {
   } else if (want != "osmesa" && want != "egl") {
     throw std::invalid_argument("backend: must be 'osmesa', 'egl' or None, got '" + want + "'");
   }
+  return want;
+}
+
+std::unique_ptr<GLContext> create_context(const std::string& backend) {
+  const std::string want = requested_backend(backend);
   if (!want.empty()) {
     try {
       return make(want);

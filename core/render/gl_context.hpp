@@ -41,11 +41,22 @@ class CurrentContext {
   GLContext& c_;
 };
 
+// The backend a request names: "osmesa" or "egl" as given, or for "" the
+// value of MOTIONLAB_GL_BACKEND, or "" (automatic) when that is unset.
+// Throws std::invalid_argument (naming `backend` or the variable) otherwise.
+std::string requested_backend(const std::string& backend);
+
 // Creates a GL 3.3 core context. `backend` is "osmesa", "egl" or "" (auto:
 // MOTIONLAB_GL_BACKEND if set, else OSMesa, else EGL). Throws
 // std::invalid_argument for an unknown name, std::runtime_error when the
 // backend cannot be used (with the reason and the packages to install).
 std::unique_ptr<GLContext> create_context(const std::string& backend);
+
+// Creates a context of exactly "osmesa" or "egl"; std::runtime_error carries
+// only the backend's own reason (create_context adds the install hint).
+std::unique_ptr<GLContext> create_backend_context(const std::string& name);
+// What to install when no backend works.
+const char* install_hint();
 
 }  // namespace render
 }  // namespace motionlab

@@ -7,6 +7,9 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
+
+#include <unistd.h>
 
 namespace motionlab {
 namespace render {
@@ -59,19 +62,16 @@ void GLRenderer::check(const char* where) {
   const gl::GLenum e = g_.GetError();
   if (e != gl::NO_ERROR)
     throw std::runtime_error(std::string("OpenGL error 0x") + std::to_string(e) + " in " + where +
-                             " (" + ctx_.name() + ")");
+                             " (" + ctx_->name() + ")");
 }
 
-GLRenderer::GLRenderer(GLContext& ctx, int width, int height, int samples)
-    : ctx_(ctx), g_(ctx.gl()), width_(width), height_(height) {
-  CurrentContext current(ctx_);
+GLRenderer::GLRenderer(std::unique_ptr<GLContext> ctx) : ctx_(std::move(ctx)), g_(ctx_->gl()) {
+  CurrentContext current(*ctx_);
   gl::GLint max_size = 0, max_samples = 0;
   g_.GetIntegerv(gl::MAX_RENDERBUFFER_SIZE, &max_size);
   g_.GetIntegerv(gl::MAX_SAMPLES, &max_samples);
-  if (width > max_size || height > max_size)
-    invalid(width > max_size ? "width" : "height",
-            "exceeds the GL limit of " + std::to_string(max_size) + " pixels");
-  samples_ = std::max(1, std::min(samples, std::max(1, static_cast<int>(max_samples))));
+  max_size_ = static_cast<int>(max_size);
+  max_samples_ = std::max(1, static_cast<int>(max_samples));
 
   auto compile = [&](gl::GLenum type, const char* src) {
     const gl::GLuint s = g_.CreateShader(type);
@@ -126,51 +126,93 @@ GLRenderer::GLRenderer(GLContext& ctx, int width, int height, int samples)
   g_.TexParameteri(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST);
   g_.TexParameteri(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, gl::CLAMP_TO_EDGE);
   g_.TexParameteri(gl::TEXTURE_2D, gl::TEXTURE_WRAP_T, gl::CLAMP_TO_EDGE);
+  check("setup");
+}
 
-  auto make_target = [&](gl::GLuint& fbo, gl::GLuint& color, gl::GLuint& depth, int s) {
+void GLRenderer::abandon() {
+  abandoned_ = true;
+  (void)ctx_.release();  // deliberately leaked, see the header
+}
+
+void GLRenderer::destroy(Target& t) {
+  const gl::GLuint fbos[] = {t.fbo, t.fbo_ms};
+  const gl::GLuint rbs[] = {t.color, t.depth, t.color_ms, t.depth_ms};
+  g_.BindFramebuffer(gl::FRAMEBUFFER, 0);
+  g_.DeleteFramebuffers(2, fbos);  // zero names are ignored
+  g_.DeleteRenderbuffers(4, rbs);
+  t = Target{};
+}
+
+GLRenderer::~GLRenderer() {
+  if (abandoned_) return;
+  try {
+    CurrentContext current(*ctx_);
+    for (Target& t : targets_) destroy(t);
+    g_.DeleteTextures(1, &atlas_);
+    g_.DeleteBuffers(1, &vbo_);
+    g_.DeleteVertexArrays(1, &vao_);
+    g_.DeleteProgram(program_);
+  } catch (...) {
+    // Could not bind: destroying the context below frees its objects anyway.
+  }
+  ctx_.reset();  // finishes pending GL work before the context goes
+}
+
+GLRenderer::Target& GLRenderer::target(int w, int h, int s) {
+  ++clock_;
+  for (Target& t : targets_)
+    if (t.w == w && t.h == h && t.s == s) {
+      t.last_use = clock_;
+      return t;
+    }
+  // A 1024x768 target with 4 samples is about 30 MB; three bound the memory
+  // a thread keeps while still covering a handful of figure sizes.
+  constexpr size_t kMaxTargets = 3;
+  if (targets_.size() >= kMaxTargets) {
+    auto lru = std::min_element(targets_.begin(), targets_.end(),
+                                [](const Target& a, const Target& b) { return a.last_use < b.last_use; });
+    destroy(*lru);
+    targets_.erase(lru);
+  }
+  Target t;
+  t.w = w;
+  t.h = h;
+  t.s = s;
+  t.last_use = clock_;
+  auto make = [&](gl::GLuint& fbo, gl::GLuint& color, gl::GLuint* depth, int samples) {
     g_.GenFramebuffers(1, &fbo);
     g_.BindFramebuffer(gl::FRAMEBUFFER, fbo);
     g_.GenRenderbuffers(1, &color);
     g_.BindRenderbuffer(gl::RENDERBUFFER, color);
-    if (s > 1) g_.RenderbufferStorageMultisample(gl::RENDERBUFFER, s, gl::RGBA8, width, height);
-    else g_.RenderbufferStorage(gl::RENDERBUFFER, gl::RGBA8, width, height);
+    if (samples > 1) g_.RenderbufferStorageMultisample(gl::RENDERBUFFER, samples, gl::RGBA8, w, h);
+    else g_.RenderbufferStorage(gl::RENDERBUFFER, gl::RGBA8, w, h);
     g_.FramebufferRenderbuffer(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::RENDERBUFFER, color);
-    g_.GenRenderbuffers(1, &depth);
-    g_.BindRenderbuffer(gl::RENDERBUFFER, depth);
-    if (s > 1) g_.RenderbufferStorageMultisample(gl::RENDERBUFFER, s, gl::DEPTH_COMPONENT24, width, height);
-    else g_.RenderbufferStorage(gl::RENDERBUFFER, gl::DEPTH_COMPONENT24, width, height);
-    g_.FramebufferRenderbuffer(gl::FRAMEBUFFER, gl::DEPTH_ATTACHMENT, gl::RENDERBUFFER, depth);
-    if (g_.CheckFramebufferStatus(gl::FRAMEBUFFER) != gl::FRAMEBUFFER_COMPLETE)
-      throw std::runtime_error("framebuffer object incomplete (" + std::string(ctx_.name()) + ")");
+    if (depth) {
+      g_.GenRenderbuffers(1, depth);
+      g_.BindRenderbuffer(gl::RENDERBUFFER, *depth);
+      if (samples > 1) g_.RenderbufferStorageMultisample(gl::RENDERBUFFER, samples, gl::DEPTH_COMPONENT24, w, h);
+      else g_.RenderbufferStorage(gl::RENDERBUFFER, gl::DEPTH_COMPONENT24, w, h);
+      g_.FramebufferRenderbuffer(gl::FRAMEBUFFER, gl::DEPTH_ATTACHMENT, gl::RENDERBUFFER, *depth);
+    }
+    if (g_.CheckFramebufferStatus(gl::FRAMEBUFFER) != gl::FRAMEBUFFER_COMPLETE) {
+      destroy(t);
+      throw std::runtime_error("framebuffer object incomplete (" + std::string(ctx_->name()) + ")");
+    }
   };
-  make_target(fbo_, color_, depth_, 1);
-  if (samples_ > 1) make_target(fbo_ms_, color_ms_, depth_ms_, samples_);
-  check("setup");
+  // With multisampling the single-sample target only receives the resolved
+  // colour, so it needs no depth buffer.
+  make(t.fbo, t.color, s > 1 ? nullptr : &t.depth, 1);
+  if (s > 1) make(t.fbo_ms, t.color_ms, &t.depth_ms, s);
+  targets_.push_back(t);
+  return targets_.back();
 }
 
-GLRenderer::~GLRenderer() {
-  std::unique_ptr<CurrentContext> current;
-  try {
-    current = std::make_unique<CurrentContext>(ctx_);
-  } catch (...) {
-    return;
-  }
-  const gl::GLuint fbos[] = {fbo_, fbo_ms_};
-  const gl::GLuint rbs[] = {color_, depth_, color_ms_, depth_ms_};
-  g_.BindFramebuffer(gl::FRAMEBUFFER, 0);
-  g_.DeleteFramebuffers(2, fbos);
-  g_.DeleteRenderbuffers(4, rbs);
-  g_.DeleteTextures(1, &atlas_);
-  g_.DeleteBuffers(1, &vbo_);
-  g_.DeleteVertexArrays(1, &vao_);
-  g_.DeleteProgram(program_);
-}
-
-void GLRenderer::draw(const Scene& sc, const Font& font, const Color& bg, Image& out) {
-  CurrentContext current(ctx_);
-  const gl::GLuint target = samples_ > 1 ? fbo_ms_ : fbo_;
-  g_.BindFramebuffer(gl::FRAMEBUFFER, target);
-  g_.Viewport(0, 0, width_, height_);
+void GLRenderer::draw(const Scene& sc, const Font& font, int width, int height, int samples,
+                      const Color& bg, Image& out) {
+  CurrentContext current(*ctx_);
+  const Target& tg = target(width, height, samples);
+  g_.BindFramebuffer(gl::FRAMEBUFFER, samples > 1 ? tg.fbo_ms : tg.fbo);
+  g_.Viewport(0, 0, width, height);
   g_.Disable(gl::SCISSOR_TEST);
   g_.DepthMask(gl::TRUE_);
   g_.ClearColor(float(bg.r), float(bg.g), float(bg.b), 1.0f);
@@ -183,7 +225,7 @@ void GLRenderer::draw(const Scene& sc, const Font& font, const Color& bg, Image&
   g_.Disable(gl::CULL_FACE);
 
   g_.UseProgram(program_);
-  g_.Uniform2f(u_size_, float(width_), float(height_));
+  g_.Uniform2f(u_size_, float(width), float(height));
   g_.Uniform1i(u_atlas_, 0);
   // Light slightly above and left of the viewer (view space, z to the eye):
   // the three visible faces of an axis-aligned cube get clearly different
@@ -193,10 +235,12 @@ void GLRenderer::draw(const Scene& sc, const Font& font, const Color& bg, Image&
   g_.Uniform1f(u_ambient_, 0.3f);
   g_.ActiveTexture(gl::TEXTURE0);
   g_.BindTexture(gl::TEXTURE_2D, atlas_);
-  if (atlas_version_ != font.version() || atlas_w_ != font.atlas_width() || atlas_h_ != font.atlas_height()) {
+  if (atlas_font_ != font.id() || atlas_version_ != font.version() || atlas_w_ != font.atlas_width() ||
+      atlas_h_ != font.atlas_height()) {
     g_.PixelStorei(gl::UNPACK_ALIGNMENT, 1);
     g_.TexImage2D(gl::TEXTURE_2D, 0, static_cast<gl::GLint>(gl::R8), font.atlas_width(),
                   font.atlas_height(), 0, gl::RED, gl::UNSIGNED_BYTE, font.atlas().data());
+    atlas_font_ = font.id();
     atlas_version_ = font.version();
     atlas_w_ = font.atlas_width();
     atlas_h_ = font.atlas_height();
@@ -218,36 +262,118 @@ void GLRenderer::draw(const Scene& sc, const Font& font, const Color& bg, Image&
     if (b.clip.on) {
       g_.Enable(gl::SCISSOR_TEST);
       // GL scissor boxes start at the bottom left.
-      g_.Scissor(b.clip.x, height_ - (b.clip.y + b.clip.h), std::max(0, b.clip.w), std::max(0, b.clip.h));
+      g_.Scissor(b.clip.x, height - (b.clip.y + b.clip.h), std::max(0, b.clip.w), std::max(0, b.clip.h));
     } else {
       g_.Disable(gl::SCISSOR_TEST);
     }
     g_.DrawArrays(gl::TRIANGLES, static_cast<gl::GLint>(b.first), static_cast<gl::GLsizei>(b.count));
   }
   g_.Disable(gl::SCISSOR_TEST);
-  if (samples_ > 1) {
-    g_.BindFramebuffer(gl::READ_FRAMEBUFFER, fbo_ms_);
-    g_.BindFramebuffer(gl::DRAW_FRAMEBUFFER, fbo_);
-    g_.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, gl::COLOR_BUFFER_BIT, gl::NEAREST);
+  if (samples > 1) {
+    g_.BindFramebuffer(gl::READ_FRAMEBUFFER, tg.fbo_ms);
+    g_.BindFramebuffer(gl::DRAW_FRAMEBUFFER, tg.fbo);
+    g_.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, gl::COLOR_BUFFER_BIT, gl::NEAREST);
   }
-  g_.BindFramebuffer(gl::FRAMEBUFFER, fbo_);
+  g_.BindFramebuffer(gl::FRAMEBUFFER, tg.fbo);
   g_.PixelStorei(gl::PACK_ALIGNMENT, 1);
-  readback_.resize(static_cast<size_t>(width_) * height_ * 4);
-  g_.ReadPixels(0, 0, width_, height_, gl::RGBA, gl::UNSIGNED_BYTE, readback_.data());
+  readback_.resize(static_cast<size_t>(width) * height * 4);
+  g_.ReadPixels(0, 0, width, height, gl::RGBA, gl::UNSIGNED_BYTE, readback_.data());
+  // Leave no framebuffer bound: the next figure on this context may use
+  // another target.
+  g_.BindFramebuffer(gl::FRAMEBUFFER, 0);
   check("draw");
-  out.width = width_;
-  out.height = height_;
-  out.pixels.resize(static_cast<size_t>(width_) * height_ * 3);
+  out.width = width;
+  out.height = height;
+  out.pixels.resize(static_cast<size_t>(width) * height * 3);
   // GL rows start at the bottom; images start at the top.
-  for (int r = 0; r < height_; ++r) {
-    const std::uint8_t* src = readback_.data() + static_cast<size_t>(height_ - 1 - r) * width_ * 4;
-    std::uint8_t* dst = out.pixels.data() + static_cast<size_t>(r) * width_ * 3;
-    for (int c = 0; c < width_; ++c) {
+  for (int r = 0; r < height; ++r) {
+    const std::uint8_t* src = readback_.data() + static_cast<size_t>(height - 1 - r) * width * 4;
+    std::uint8_t* dst = out.pixels.data() + static_cast<size_t>(r) * width * 3;
+    for (int c = 0; c < width; ++c) {
       dst[3 * c] = src[4 * c];
       dst[3 * c + 1] = src[4 * c + 1];
       dst[3 * c + 2] = src[4 * c + 2];
     }
   }
+}
+
+// ---- per-thread cache ----------------------------------------------------------
+namespace {
+
+// Lifetime: the cache is a thread_local, so it is destroyed when its thread
+// exits (for the main thread: inside exit(), where glibc runs thread_local
+// destructors before atexit handlers and static destructors, i.e. while Mesa
+// is still fully alive). Each context is finished and destroyed on the thread
+// that used it. Contexts of threads still running at process exit are never
+// destroyed; the OS reclaims them. After fork() the child gets a copy of the
+// parent's cache whose contexts depend on driver threads that do not exist
+// in the child: those are abandoned (leaked, never touched) and fresh ones
+// are made.
+struct ThreadCache {
+  pid_t pid = getpid();
+  std::unique_ptr<GLRenderer> osmesa, egl;
+  std::vector<std::pair<std::string, std::unique_ptr<Font>>> fonts;
+
+  void abandon_if_forked() {
+    if (pid == getpid()) return;
+    for (auto* r : {&osmesa, &egl})
+      if (*r) {
+        (*r)->abandon();
+        r->reset();
+      }
+    pid = getpid();
+  }
+  ~ThreadCache() {
+    abandon_if_forked();
+    osmesa.reset();
+    egl.reset();
+  }
+};
+
+ThreadCache& cache() {
+  thread_local ThreadCache c;
+  c.abandon_if_forked();
+  return c;
+}
+
+GLRenderer& slot(ThreadCache& c, const std::string& name) {
+  std::unique_ptr<GLRenderer>& r = name == "osmesa" ? c.osmesa : c.egl;
+  if (!r) r = std::make_unique<GLRenderer>(create_backend_context(name));
+  return *r;
+}
+
+}  // namespace
+
+GLRenderer& thread_renderer(const std::string& backend) {
+  const std::string want = requested_backend(backend);
+  ThreadCache& c = cache();
+  if (!want.empty()) {
+    try {
+      return slot(c, want);
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error("OpenGL backend '" + want + "' is not usable: " + e.what() + "; " +
+                               install_hint());
+    }
+  }
+  // Automatic: OSMesa when it works, else EGL (a failed backend is retried
+  // on the next figure; both fail fast once their library is known missing).
+  std::string reasons;
+  for (const char* name : {"osmesa", "egl"}) {
+    try {
+      return slot(c, name);
+    } catch (const std::runtime_error& e) {
+      reasons += std::string(reasons.empty() ? "" : "; ") + name + ": " + e.what();
+    }
+  }
+  throw std::runtime_error("no OpenGL backend available (" + reasons + "); " + install_hint());
+}
+
+Font& thread_font(const std::string& spec) {
+  ThreadCache& c = cache();
+  for (auto& f : c.fonts)
+    if (f.first == spec) return *f.second;
+  c.fonts.emplace_back(spec, std::make_unique<Font>(spec));
+  return *c.fonts.back().second;
 }
 
 }  // namespace detail
