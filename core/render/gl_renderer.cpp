@@ -2,9 +2,12 @@
 #include "gl_renderer.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
+#include <cstdlib>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -301,30 +304,49 @@ void GLRenderer::draw(const Scene& sc, const Font& font, int width, int height, 
 namespace {
 
 // Lifetime: the cache is a thread_local, so it is destroyed when its thread
-// exits (for the main thread: inside exit(), where glibc runs thread_local
-// destructors before atexit handlers and static destructors, i.e. while Mesa
-// is still fully alive). Each context is finished and destroyed on the thread
-// that used it. Contexts of threads still running at process exit are never
-// destroyed; the OS reclaims them. After fork() the child gets a copy of the
-// parent's cache whose contexts depend on driver threads that do not exist
-// in the child: those are abandoned (leaked, never touched) and fresh ones
-// are made.
+// exits; each context is finished and destroyed on the thread that used it.
+// For the main thread that happens inside exit(), where glibc runs
+// thread_local destructors before atexit handlers and static destructors,
+// i.e. while Mesa is still fully alive. A thread that ends later than that
+// (a Python daemon thread stopped during interpreter shutdown) would race
+// Mesa's own teardown, so once exit handlers have started the cache is
+// deliberately leaked instead; so are the caches of threads still running
+// when the process ends (the OS reclaims all of it).
+//
+// After fork() the child holds a copy of the parent's cache whose contexts
+// belong to driver threads that do not exist in the child: those are
+// abandoned (never touched again). Note that Mesa's llvmpipe cannot render
+// in such a child at all, with fresh contexts too; the child can only exit
+// cleanly.
+std::atomic<bool> g_exiting{false};
+
+void watch_exit() {
+  // Registered after the first context exists, so it runs before any exit
+  // handler Mesa registered while creating it (handlers run last-in first-out).
+  static std::once_flag once;
+  std::call_once(once, [] { std::atexit([] { g_exiting = true; }); });
+}
+
 struct ThreadCache {
   pid_t pid = getpid();
   std::unique_ptr<GLRenderer> osmesa, egl;
   std::vector<std::pair<std::string, std::unique_ptr<Font>>> fonts;
 
-  void abandon_if_forked() {
-    if (pid == getpid()) return;
+  void abandon() {
     for (auto* r : {&osmesa, &egl})
       if (*r) {
         (*r)->abandon();
         r->reset();
       }
+  }
+  void abandon_if_forked() {
+    if (pid == getpid()) return;
+    abandon();
     pid = getpid();
   }
   ~ThreadCache() {
     abandon_if_forked();
+    if (g_exiting) abandon();
     osmesa.reset();
     egl.reset();
   }
@@ -338,7 +360,10 @@ ThreadCache& cache() {
 
 GLRenderer& slot(ThreadCache& c, const std::string& name) {
   std::unique_ptr<GLRenderer>& r = name == "osmesa" ? c.osmesa : c.egl;
-  if (!r) r = std::make_unique<GLRenderer>(create_backend_context(name));
+  if (!r) {
+    r = std::make_unique<GLRenderer>(create_backend_context(name));
+    watch_exit();
+  }
   return *r;
 }
 

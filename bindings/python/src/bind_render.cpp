@@ -2,6 +2,7 @@
 // submodule motionlab._core._render; motionlab/render.py re-exports them as
 // motionlab.render (so `from motionlab._core import *` stays uncluttered).
 #include <cstdint>
+#include <exception>
 #include <optional>
 #include <sstream>
 
@@ -67,8 +68,22 @@ py::array_t<std::uint8_t> image_to_numpy(const mr::Image& im) {
 }
 
 mr::Image render_nogil(mr::Figure& fig) {
-  py::gil_scoped_release release;
-  return fig.render();
+  // Not py::gil_scoped_release: when the interpreter is shutting down,
+  // retaking the GIL ends a daemon thread with pthread_exit, whose unwinding
+  // through that guard's (noexcept) destructor calls std::terminate. Retaken
+  // here in plain code, the unwinding passes on to pybind11, which lets it
+  // through, and the thread ends quietly.
+  PyThreadState* state = PyEval_SaveThread();
+  mr::Image im;
+  std::exception_ptr error;
+  try {
+    im = fig.render();
+  } catch (...) {
+    error = std::current_exception();
+  }
+  PyEval_RestoreThread(state);
+  if (error) std::rethrow_exception(error);
+  return im;
 }
 
 }  // namespace
