@@ -8,7 +8,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <exception>
+#include <memory>
 #include <string>
+#include <thread>
+#include <vector>
 #include <unistd.h>
 
 #include "motionlab/render.hpp"
@@ -328,8 +332,9 @@ INSTANTIATE_TEST_SUITE_P(Render, Backend, ::testing::Values("osmesa", "egl"),
                          [](const auto& info) { return info.param; });
 
 namespace {
-Image sample_figure(const std::string& backend) {
-  Figure fig(320, 240, {1, 1, 1, 1}, 4, backend);
+std::unique_ptr<Figure> build_sample(const std::string& backend) {
+  auto owned = std::make_unique<Figure>(320, 240, Color{1, 1, 1, 1}, 4, backend);
+  Figure& fig = *owned;
   Axes2DOptions o;
   o.left = 0.15;
   o.width = 0.5;
@@ -357,9 +362,134 @@ Image sample_figure(const std::string& backend) {
   o3.xmin = o3.ymin = -1;
   Axes3D& a3 = fig.axes3d(o3);
   a3.surface(xs, xs, Z);
+  return owned;
+}
+
+Image sample_figure(const std::string& backend) { return build_sample(backend)->render(); }
+
+// A figure of another size, with text at a size no other figure uses (new
+// glyphs grow the thread's atlas) and no multisampling.
+Image text_figure(const std::string& backend) {
+  Figure fig(200, 90, {0.9, 0.9, 1.0, 1.0}, 1, backend);
+  fig.text(10, 45, "Qwjz 0.25 \xe2\x88\x92" "7", 23, Color{0.5, 0, 0, 1});
+  Axes2D& ax = pixel_axes(fig);
+  MatX P(2, 2);
+  P << 5, 5, 195, 85;
+  ax.line(P, Color{0, 0, 1, 1}, 2.0);
   return fig.render();
 }
+
+// Runs f on a new thread, whose GL context and font cache start empty and
+// are destroyed when it ends.
+template <class F>
+auto on_new_thread(F f) -> decltype(f()) {
+  decltype(f()) result;
+  std::exception_ptr error;
+  std::thread t([&] {
+    try {
+      result = f();
+    } catch (...) {
+      error = std::current_exception();
+    }
+  });
+  t.join();
+  if (error) std::rethrow_exception(error);
+  return result;
+}
+
+// The sample figure is not a blank or black frame: its white background
+// shows in the corner and a good share of pixels carry ink.
+void expect_drawn(const Image& im) {
+  ASSERT_EQ(im.width, 320);
+  EXPECT_TRUE(near(px(im, 0, 0), 255, 255, 255));
+  int ink = 0, black = 0;
+  for (int r = 0; r < im.height; ++r)
+    for (int c = 0; c < im.width; ++c) {
+      const Px p = px(im, r, c);
+      ink += p.r + p.g + p.b < 3 * 230;
+      black += p.r + p.g + p.b < 30;
+    }
+  EXPECT_GT(ink, 2000);
+  EXPECT_LT(black, im.width * im.height / 10);
+}
 }  // namespace
+
+class Cache : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    if (!available(GetParam())) GTEST_SKIP() << GetParam() << " not usable here";
+  }
+};
+
+TEST_P(Cache, SuccessiveNewFiguresMatchAFigureRenderedOnAFreshThread) {
+  const std::string b = GetParam();
+  const Image ref = on_new_thread([&] { return sample_figure(b); });
+  const Image ref_text = on_new_thread([&] { return text_figure(b); });
+  expect_drawn(ref);
+  // Same thread, new figures each time, with a figure of another size,
+  // sample count and font size in between.
+  const Image first = sample_figure(b);
+  const Image text = text_figure(b);
+  const Image second = sample_figure(b);
+  EXPECT_TRUE(first.pixels == ref.pixels);
+  EXPECT_TRUE(second.pixels == ref.pixels);
+  EXPECT_TRUE(text.pixels == ref_text.pixels);
+  // Text is there: dark red glyph pixels left of x = 180 on the text row.
+  int glyph = 0;
+  for (int c = 0; c < 180; ++c) glyph += px(text, 45, c).r < 200 && px(text, 45, c).b < 100;
+  EXPECT_GT(glyph, 3);
+}
+
+TEST_P(Cache, FiguresStillRenderAfterAThreadWithAContextExits) {
+  const std::string b = GetParam();
+  const Image ref = sample_figure(b);
+  expect_drawn(ref);
+  // This thread's context is created, used and destroyed at its exit.
+  EXPECT_TRUE(on_new_thread([&] { return sample_figure(b); }).pixels == ref.pixels);
+  // A figure made on a thread that has exited renders on this one.
+  std::unique_ptr<Figure> orphan = on_new_thread([&] { return build_sample(b); });
+  EXPECT_TRUE(orphan->render().pixels == ref.pixels);
+  // Two threads rendering concurrently, each with several new figures.
+  std::vector<Image> out(4);
+  std::vector<std::thread> ts;
+  for (int k = 0; k < 2; ++k)
+    ts.emplace_back([&, k] {
+      out[2 * k] = sample_figure(b);
+      out[2 * k + 1] = sample_figure(b);
+    });
+  for (auto& t : ts) t.join();
+  for (const Image& im : out) EXPECT_TRUE(im.pixels == ref.pixels);
+  EXPECT_TRUE(sample_figure(b).pixels == ref.pixels);
+}
+
+INSTANTIATE_TEST_SUITE_P(Render, Cache, ::testing::Values("osmesa", "egl"),
+                         [](const auto& info) { return info.param; });
+
+TEST(RenderBackends, AlternatingBackendsInOneThreadStayCorrect) {
+  if (!available("osmesa") || !available("egl")) GTEST_SKIP() << "needs both backends";
+  const Image ref_o = on_new_thread([] { return sample_figure("osmesa"); });
+  const Image ref_e = on_new_thread([] { return sample_figure("egl"); });
+  expect_drawn(ref_o);
+  expect_drawn(ref_e);
+  for (int k = 0; k < 3; ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_TRUE(sample_figure("osmesa").pixels == ref_o.pixels);
+    EXPECT_TRUE(sample_figure("egl").pixels == ref_e.pixels);
+    // Interleaved lifetimes, and the backend picked by the environment.
+    setenv("MOTIONLAB_GL_BACKEND", "egl", 1);
+    auto fe = build_sample("");
+    setenv("MOTIONLAB_GL_BACKEND", "osmesa", 1);
+    auto fo = build_sample("");
+    unsetenv("MOTIONLAB_GL_BACKEND");
+    EXPECT_EQ(fe->backend(), "egl");
+    EXPECT_EQ(fo->backend(), "osmesa");
+    EXPECT_TRUE(fo->render().pixels == ref_o.pixels);
+    EXPECT_TRUE(fe->render().pixels == ref_e.pixels);
+  }
+  double sum = 0;
+  for (size_t k = 0; k < ref_o.pixels.size(); ++k) sum += std::abs(int(ref_o.pixels[k]) - int(ref_e.pixels[k]));
+  EXPECT_LT(sum / ref_o.pixels.size(), 0.5);
+}
 
 TEST(RenderBackends, OsmesaAndEglProduceNearlyIdenticalImages) {
   if (!available("osmesa") || !available("egl")) GTEST_SKIP() << "needs both backends";

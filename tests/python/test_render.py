@@ -152,6 +152,88 @@ def test_figures_render_concurrently_in_threads(backend):
         assert np.array_equal(r, expected)
 
 
+def _on_new_thread(fn):
+    """Runs fn on a new thread (whose GL context cache starts empty and is
+    destroyed when the thread ends) and returns its result."""
+    out = {}
+
+    def run():
+        try:
+            out["value"] = fn()
+        except BaseException as e:  # re-raised on the calling thread
+            out["error"] = e
+
+    t = threading.Thread(target=run)
+    t.start()
+    t.join()
+    if "error" in out:
+        raise out["error"]
+    return out["value"]
+
+
+def _assert_drawn(img):
+    """Not a blank or black frame: white corner, plenty of ink, little black."""
+    assert img[0, 0].tolist() == [255, 255, 255]
+    s = img.astype(int).sum(axis=2)
+    assert (s < 3 * 230).sum() > 2000
+    assert (s < 30).sum() < img.shape[0] * img.shape[1] // 10
+
+
+def _text_figure(backend):
+    fig = mr.Figure(200, 90, background=(0.9, 0.9, 1.0), samples=1, backend=backend)
+    fig.text(10, 45, "Qwjz 0.25 \u22127", size=23, color=(0.5, 0, 0))
+    return fig.render()
+
+
+def test_successive_new_figures_match_a_fresh_thread(backend):
+    ref = _on_new_thread(lambda: _sample_figure(backend))
+    ref_text = _on_new_thread(lambda: _text_figure(backend))
+    _assert_drawn(ref)
+    first = _sample_figure(backend)
+    text = _text_figure(backend)  # other size, no MSAA, new glyphs in between
+    second = _sample_figure(backend)
+    assert np.array_equal(first, ref)
+    assert np.array_equal(second, ref)
+    assert np.array_equal(text, ref_text)
+    assert ((text[:, :180, 0] < 200) & (text[:, :180, 2] < 100)).sum() > 20
+
+
+def test_figures_render_after_a_rendering_thread_exits(backend):
+    ref = _sample_figure(backend)
+    _assert_drawn(ref)
+    assert np.array_equal(_on_new_thread(lambda: _sample_figure(backend)), ref)
+    results = [None] * 4
+
+    def work(k):
+        results[2 * k] = _sample_figure(backend)
+        results[2 * k + 1] = _sample_figure(backend)
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for r in results:
+        assert np.array_equal(r, ref)
+
+
+def test_alternating_backends_stay_correct(monkeypatch):
+    if not (usable("osmesa") and usable("egl")):
+        pytest.skip("needs both backends")
+    ref = {b: _on_new_thread(lambda b=b: _sample_figure(b)) for b in BACKENDS}
+    for b in BACKENDS:
+        _assert_drawn(ref[b])
+    assert np.abs(ref["osmesa"].astype(float) - ref["egl"].astype(float)).mean() < 0.5
+    for _ in range(3):
+        for b in BACKENDS:
+            assert np.array_equal(_sample_figure(b), ref[b])
+        monkeypatch.setenv("MOTIONLAB_GL_BACKEND", "egl")
+        assert mr.Figure(16, 16).backend == "egl"
+        monkeypatch.setenv("MOTIONLAB_GL_BACKEND", "osmesa")
+        assert mr.Figure(16, 16).backend == "osmesa"
+        monkeypatch.delenv("MOTIONLAB_GL_BACKEND")
+
+
 def test_colour_parsing():
     assert mr.to_rgba("k") == (0.0, 0.0, 0.0, 1.0)
     assert mr.to_rgba("#ff8000")[:2] == (1.0, 128 / 255)
