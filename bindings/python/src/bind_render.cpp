@@ -364,9 +364,11 @@ them sorted back to front.
 
   py::class_<mr::Figure>(m, "Figure", R"doc(An offscreen figure: record axes and text, then render() to pixels.
 
-The GL context is created with the figure and reused by every render.
-Backend: 'osmesa' or 'egl'; None picks MOTIONLAB_GL_BACKEND if set, else
-OSMesa when it loads, else EGL. A figure belongs to one thread at a time.
+Each thread keeps one GL context per backend (shaders, glyph atlas,
+framebuffers) and every render borrows the calling thread's, so a new
+figure draws about as fast as an old one. Backend: 'osmesa' or 'egl'; None
+picks MOTIONLAB_GL_BACKEND if set, else OSMesa when it loads, else EGL.
+A figure belongs to one thread at a time.
 
 >>> import motionlab.render as mr
 >>> fig = mr.Figure(width=320, height=240)

@@ -7,12 +7,19 @@
 //
 // Backend selection: the environment variable MOTIONLAB_GL_BACKEND
 // ("osmesa" or "egl") forces one; otherwise OSMesa is used when it loads and
-// EGL otherwise. A Figure keeps its GL context for its whole life, so
-// repeated renders are cheap.
+// EGL otherwise; a figure's backend is fixed when it is constructed.
+//
+// GL contexts are not owned by figures: every thread keeps one context per
+// backend (with compiled shaders, glyph atlas and framebuffers) from its
+// first figure until it exits, and each render borrows the calling thread's.
+// So a new figure's first render costs about as much as a repeated one.
+// Contexts of threads that end after the process started exiting, or that
+// are still running at exit, are deliberately not destroyed.
 //
 // Thread safety: a Figure and its axes belong to one thread at a time (one
 // figure per thread); different figures may render concurrently from
-// different threads.
+// different threads, and a figure may be rendered on another thread than
+// the one that made it.
 #pragma once
 
 #include <cstdint>
