@@ -1,7 +1,6 @@
 // 2-D axes: recorded commands, then frame, ticks, labels, colour bar, legend.
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "axes_common.hpp"
 #include "motionlab/contour.hpp"
@@ -11,29 +10,10 @@ namespace render {
 namespace detail {
 namespace {
 
-void require_points(const MatX& P, Eigen::Index min_rows, const char* name) {
-  require_shape(P, -1, 2, name);
-  require(P.rows() >= min_rows, name,
-          "needs at least " + std::to_string(min_rows) + " points, got " + std::to_string(P.rows()));
-  require_finite(P, name);
-}
-
-void require_grid(const VecX& v, const char* name, Eigen::Index min_size) {
-  require(v.size() >= min_size, name,
-          "needs at least " + std::to_string(min_size) + " values, got " + std::to_string(v.size()));
-  require_finite(v, name);
-  for (Eigen::Index i = 1; i < v.size(); ++i) require(v[i] > v[i - 1], name, "must be strictly increasing");
-}
-
 void require_range(std::optional<double>& vmin, std::optional<double>& vmax, const MatX& Z) {
   if (vmin) require_finite(*vmin, "vmin");
   if (vmax) require_finite(*vmax, "vmax");
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (Eigen::Index k = 0; k < Z.size(); ++k)
-    if (std::isfinite(Z.data()[k])) {
-      lo = std::min(lo, Z.data()[k]);
-      hi = std::max(hi, Z.data()[k]);
-    }
+  const auto [lo, hi] = finite_range(Z);
   if (!vmin) vmin = std::isfinite(lo) ? lo : 0.0;
   if (!vmax) vmax = std::isfinite(hi) ? hi : 1.0;
   if (*vmax == *vmin) {  // flat data: any non-empty range will do
@@ -49,19 +29,15 @@ std::vector<P3> to_pixels(const Axes2DData& d, const MatX& P) {
   return out;
 }
 
-// Cell edges around centres: midpoints, extended by half a spacing at the ends.
-std::vector<double> cell_edges(const VecX& c) {
-  const Eigen::Index n = c.size();
-  std::vector<double> e(static_cast<size_t>(n) + 1);
-  if (n == 1) {
-    e[0] = c[0] - 0.5;
-    e[1] = c[0] + 0.5;
-    return e;
-  }
-  for (Eigen::Index i = 1; i < n; ++i) e[static_cast<size_t>(i)] = 0.5 * (c[i - 1] + c[i]);
-  e[0] = c[0] - 0.5 * (c[1] - c[0]);
-  e[static_cast<size_t>(n)] = c[n - 1] + 0.5 * (c[n - 1] - c[n - 2]);
-  return e;
+// A tick on a vertical scale at height Y: the mark runs from X outwards
+// (side -1 to the left, +1 to the right) and the number sits beyond it.
+// Returns the number's width.
+double side_tick(Scene& sc, const std::string& s, double X, double Y, int side) {
+  const double X1 = X + side * kTickLength;
+  stroke(sc, {{std::min(X, X1), Y, 0}, {std::max(X, X1), Y, 0}}, 1.0, kInk);
+  draw_text(sc, s, X1 + side * 4, Y, kTickFont, kInk, side < 0 ? Anchor::right : Anchor::left,
+            VAnchor::center);
+  return text_width(sc, s, kTickFont);
 }
 
 }  // namespace
@@ -82,9 +58,7 @@ void Axes2DData::draw(Scene& sc) const {
   auto snap = [](double v) { return std::floor(v) + 0.5; };
   const double L = x0 + 0.5, R = x0 + w - 0.5, T = y0 + 0.5, B = y0 + h - 0.5;
 
-  sc.mode = Mode::flat;
-  sc.depth_test = sc.depth_write = false;
-  sc.clip = clip();
+  sc.flat(clip());
   if (opt.grid) {
     for (double v : xt) {
       const double X = snap(px(v, 0).x);
@@ -95,15 +69,8 @@ void Axes2DData::draw(Scene& sc) const {
       stroke(sc, {{x0, Y, 0}, {x0 + w, Y, 0}}, 1.0, kGridColor);
     }
   }
-  for (const auto& item : items) {
-    sc.mode = Mode::flat;
-    sc.depth_test = sc.depth_write = false;
-    sc.clip = clip();
-    item(sc);
-  }
-  sc.mode = Mode::flat;
-  sc.depth_test = sc.depth_write = false;
-  sc.clip = {};
+  draw_items(sc, false, clip());
+  sc.flat();
   // Frame and ticks.
   stroke(sc, {{L, T, 0}, {R, T, 0}, {R, B, 0}, {L, B, 0}, {L, T, 0}}, 1.0, kInk);
   double max_ylabel = 0.0;
@@ -114,11 +81,7 @@ void Axes2DData::draw(Scene& sc) const {
               Anchor::center, VAnchor::top);
   }
   for (double v : yt) {
-    const double Y = snap(px(0, v).y);
-    stroke(sc, {{L - kTickLength, Y, 0}, {L, Y, 0}}, 1.0, kInk);
-    const std::string s = format_tick(v, ystep, umin);
-    max_ylabel = std::max(max_ylabel, text_width(sc, s, kTickFont));
-    draw_text(sc, s, L - kTickLength - 4, Y, kTickFont, kInk, Anchor::right, VAnchor::center);
+    max_ylabel = std::max(max_ylabel, side_tick(sc, format_tick(v, ystep, umin), L, snap(px(0, v).y), -1));
   }
   const double cap = sc.font->cap_height(static_cast<int>(kTickFont));
   if (!opt.xlabel.empty())
@@ -127,9 +90,7 @@ void Axes2DData::draw(Scene& sc) const {
   if (!opt.ylabel.empty())
     draw_text(sc, opt.ylabel, L - kTickLength - 4 - max_ylabel - 12, y0 + 0.5 * h, kLabelFont, kInk,
               Anchor::center, VAnchor::bottom, true);
-  if (!opt.title.empty())
-    draw_text(sc, opt.title, x0 + 0.5 * w, y0 - 12, kTitleFont, kInk, Anchor::center,
-              VAnchor::baseline);
+  draw_title(sc, opt.title, x0 + 0.5 * w, y0 - 12);
 
   if (colorbar) {
     const double bx = std::round(x0 + w + 18), bw = 18, by = std::round(y0), bh = std::round(h);
@@ -148,10 +109,7 @@ void Axes2DData::draw(Scene& sc) const {
     double max_w = 0;
     for (double v : ct) {
       const double Y = snap(by + bh * (1 - (v - colorbar->vmin) / (colorbar->vmax - colorbar->vmin)));
-      stroke(sc, {{bx + bw, Y, 0}, {bx + bw + kTickLength, Y, 0}}, 1.0, kInk);
-      const std::string s = format_tick(v, cstep, umin);
-      max_w = std::max(max_w, text_width(sc, s, kTickFont));
-      draw_text(sc, s, bx + bw + kTickLength + 4, Y, kTickFont, kInk, Anchor::left, VAnchor::center);
+      max_w = std::max(max_w, side_tick(sc, format_tick(v, cstep, umin), bx + bw, Y, 1));
     }
     if (!colorbar->label.empty())
       draw_text(sc, colorbar->label, bx + bw + kTickLength + 4 + max_w + 10, by + 0.5 * bh,
@@ -178,27 +136,19 @@ Vec2 Axes2D::to_pixel(double x, double y) const {
 
 void Axes2D::line(const MatX& P, Color color, double width, LineStyle style,
                   const std::string& label) {
-  detail::require_points(P, 2, "P");
+  detail::require_points(P, 2, 2, "P");
   require_positive(width, "width");
   make_color(color.r, color.g, color.b, color.a, "color");
   const Axes2DData* d = d_.get();
   d_->items.push_back([d, P, color, width, style](Scene& sc) {
     detail::stroke(sc, detail::to_pixels(*d, P), width, color, style);
   });
-  if (!label.empty()) {
-    detail::LegendEntry e;
-    e.kind = detail::LegendEntry::Kind::line;
-    e.label = label;
-    e.color = color;
-    e.width = width;
-    e.style = style;
-    d_->legend_entries.push_back(e);
-  }
+  d_->add_entry(detail::LegendEntry::for_line(label, color, width, style));
 }
 
 void Axes2D::polygon(const MatX& P, std::optional<Color> fill, std::optional<Color> edge,
                      double width, const std::string& label) {
-  detail::require_points(P, 3, "P");
+  detail::require_points(P, 2, 3, "P");
   require_positive(width, "width");
   if (fill) make_color(fill->r, fill->g, fill->b, fill->a, "fill");
   if (edge) make_color(edge->r, edge->g, edge->b, edge->a, "edge");
@@ -211,17 +161,7 @@ void Axes2D::polygon(const MatX& P, std::optional<Color> fill, std::optional<Col
       detail::stroke(sc, pts, width, *edge);
     }
   });
-  if (!label.empty()) {
-    detail::LegendEntry e;
-    e.kind = detail::LegendEntry::Kind::patch;
-    e.label = label;
-    e.has_fill = fill.has_value();
-    e.has_edge = edge.has_value();
-    if (fill) e.color = *fill;
-    if (edge) e.edge = *edge;
-    e.width = width;
-    d_->legend_entries.push_back(e);
-  }
+  d_->add_entry(detail::LegendEntry::for_patch(label, fill, edge, width));
 }
 
 void Axes2D::circle(const Vec2& center, double radius, std::optional<Color> fill,
@@ -238,42 +178,24 @@ void Axes2D::circle(const Vec2& center, double radius, std::optional<Color> fill
     if (fill) detail::fill_polygon(sc, detail::circle_points(c, rx, ry, false), *fill);
     if (edge) detail::stroke(sc, detail::circle_points(c, rx, ry, true), width, *edge);
   });
-  if (!label.empty()) {
-    detail::LegendEntry e;
-    e.kind = detail::LegendEntry::Kind::patch;
-    e.label = label;
-    e.has_fill = fill.has_value();
-    e.has_edge = edge.has_value();
-    if (fill) e.color = *fill;
-    if (edge) e.edge = *edge;
-    e.width = width;
-    d_->legend_entries.push_back(e);
-  }
+  d_->add_entry(detail::LegendEntry::for_patch(label, fill, edge, width));
 }
 
 void Axes2D::markers(const MatX& P, Color color, double size, MarkerShape shape,
                      const std::string& label) {
-  detail::require_points(P, 1, "P");
+  detail::require_points(P, 2, 1, "P");
   require_positive(size, "size");
   make_color(color.r, color.g, color.b, color.a, "color");
   const Axes2DData* d = d_.get();
   d_->items.push_back([d, P, color, size, shape](Scene& sc) {
     for (const P3& p : detail::to_pixels(*d, P)) detail::marker(sc, p, size, shape, color);
   });
-  if (!label.empty()) {
-    detail::LegendEntry e;
-    e.kind = detail::LegendEntry::Kind::marker;
-    e.label = label;
-    e.color = color;
-    e.size = size;
-    e.shape = shape;
-    d_->legend_entries.push_back(e);
-  }
+  d_->add_entry(detail::LegendEntry::for_marker(label, color, size, shape));
 }
 
 void Axes2D::quiver(const MatX& P, const MatX& V, Color color, double scale, double width,
                     double head, const std::string& label) {
-  detail::require_points(P, 1, "P");
+  detail::require_points(P, 2, 1, "P");
   require_shape(V, P.rows(), 2, "V");
   require_finite(V, "V");
   require_finite(scale, "scale");
@@ -289,14 +211,7 @@ void Axes2D::quiver(const MatX& P, const MatX& V, Color color, double scale, dou
       detail::arrow(sc, a, b, width, head, color);
     }
   });
-  if (!label.empty()) {
-    detail::LegendEntry e;
-    e.kind = detail::LegendEntry::Kind::arrow;
-    e.label = label;
-    e.color = color;
-    e.width = width;
-    d_->legend_entries.push_back(e);
-  }
+  d_->add_entry(detail::LegendEntry::for_arrow(label, color, width));
 }
 
 void Axes2D::contour(const VecX& xs, const VecX& ys, const MatX& Z, int count, Colormap cmap,
@@ -342,14 +257,7 @@ void Axes2D::contour(const VecX& xs, const VecX& ys, const MatX& Z,
         detail::stroke(sc, pts, width, lv.color);
       }
   });
-  if (!label.empty()) {
-    detail::LegendEntry e;
-    e.kind = detail::LegendEntry::Kind::line;
-    e.label = label;
-    e.color = colormap_color(cmap, 0.5);
-    e.width = width;
-    d_->legend_entries.push_back(e);
-  }
+  d_->add_entry(detail::LegendEntry::for_line(label, colormap_color(cmap, 0.5), width));
 }
 
 void Axes2D::heatmap(const VecX& xs, const VecX& ys, const MatX& Z, Colormap cmap,

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 
 #include "axes_common.hpp"
 
@@ -18,27 +17,6 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 constexpr double kLineBias = 0.002;
 
 double dot3(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
-void require_grid(const VecX& v, const char* name, Eigen::Index min_size) {
-  require(v.size() >= min_size, name,
-          "needs at least " + std::to_string(min_size) + " values, got " + std::to_string(v.size()));
-  require_finite(v, name);
-  for (Eigen::Index i = 1; i < v.size(); ++i) require(v[i] > v[i - 1], name, "must be strictly increasing");
-}
-
-std::vector<double> cell_edges(const VecX& c) {
-  const Eigen::Index n = c.size();
-  std::vector<double> e(static_cast<size_t>(n) + 1);
-  if (n == 1) {
-    e[0] = c[0] - 0.5;
-    e[1] = c[0] + 0.5;
-    return e;
-  }
-  for (Eigen::Index i = 1; i < n; ++i) e[static_cast<size_t>(i)] = 0.5 * (c[i - 1] + c[i]);
-  e[0] = c[0] - 0.5 * (c[1] - c[0]);
-  e[static_cast<size_t>(n)] = c[n - 1] + 0.5 * (c[n - 1] - c[n - 2]);
-  return e;
-}
 
 }  // namespace
 
@@ -146,9 +124,7 @@ void Axes3DData::draw(Scene& sc) const {
     ticks[a] = nice_ticks(lo[a], hi[a], std::clamp(static_cast<int>(len / 85.0), 3, 7), &steps[a]);
   }
 
-  sc.mode = Mode::flat;
-  sc.depth_test = sc.depth_write = false;
-  sc.clip = clip();
+  sc.flat(clip());
   // Back panes, their grid lines and edges.
   const Color pane{0.955, 0.955, 0.96, 1.0}, pane_edge{0.62, 0.62, 0.62, 1.0};
   for (int a = 0; a < 3; ++a)
@@ -169,17 +145,9 @@ void Axes3DData::draw(Scene& sc) const {
       stroke(sc, {q0, q1, q2, q3, q0}, 1.0, pane_edge);
     }
 
-  for (const auto& item : items) {
-    sc.mode = Mode::flat;
-    sc.depth_test = true;
-    sc.depth_write = true;
-    sc.clip = clip();
-    item(sc);
-  }
+  draw_items(sc, true, clip());
 
-  sc.mode = Mode::flat;
-  sc.depth_test = sc.depth_write = false;
-  sc.clip = {};
+  sc.flat();
   // Axis edges, ticks and numbers, pushed outwards from the box centre.
   const P3 centre = project(0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2]));
   const std::string labels[3] = {opt.xlabel, opt.ylabel, opt.zlabel};
@@ -238,8 +206,7 @@ void Axes3DData::draw(Scene& sc) const {
                 kLabelFont, kInk, Anchor::center, VAnchor::center);
     }
   }
-  if (!opt.title.empty())
-    draw_text(sc, opt.title, x0 + 0.5 * w, y0 + 30, kTitleFont, kInk, Anchor::center, VAnchor::baseline);
+  draw_title(sc, opt.title, x0 + 0.5 * w, y0 + 30);
   if (legend) draw_legend(sc, legend_entries, *legend, x0, y0, w, h);
 }
 
@@ -266,12 +233,7 @@ void Axes3D::surface(const VecX& xs, const VecX& ys, const MatX& Z, Colormap cma
   require_shape(Z, ys.size(), xs.size(), "Z");
   if (vmin) require_finite(*vmin, "vmin");
   if (vmax) require_finite(*vmax, "vmax");
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (Eigen::Index k = 0; k < Z.size(); ++k)
-    if (std::isfinite(Z.data()[k])) {
-      lo = std::min(lo, Z.data()[k]);
-      hi = std::max(hi, Z.data()[k]);
-    }
+  const auto [lo, hi] = detail::finite_range(Z);
   const double v0 = vmin ? *vmin : (std::isfinite(lo) ? lo : 0.0);
   double v1 = vmax ? *vmax : (std::isfinite(hi) ? hi : 1.0);
   if (!vmin && !vmax && v1 == v0) v1 = v0 + 1.0;
@@ -343,22 +305,19 @@ void Axes3D::surface(const VecX& xs, const VecX& ys, const MatX& Z, Colormap cma
         if (run.size() >= 2) detail::stroke(sc, run, 0.8, wc);
         run.clear();
       };
+      // Grid lines along rows, then along columns; NaN nodes break them.
+      auto add = [&](size_t k) {
+        if (!ok[k]) return flush();
+        P3 p = scr[k];
+        p.z -= kLineBias;
+        run.push_back(p);
+      };
       for (Eigen::Index i = 0; i < ny; i += si) {
-        for (Eigen::Index j = 0; j < nx; ++j) {
-          if (!ok[id(i, j)]) { flush(); continue; }
-          P3 p = scr[id(i, j)];
-          p.z -= kLineBias;
-          run.push_back(p);
-        }
+        for (Eigen::Index j = 0; j < nx; ++j) add(id(i, j));
         flush();
       }
       for (Eigen::Index j = 0; j < nx; j += sj) {
-        for (Eigen::Index i = 0; i < ny; ++i) {
-          if (!ok[id(i, j)]) { flush(); continue; }
-          P3 p = scr[id(i, j)];
-          p.z -= kLineBias;
-          run.push_back(p);
-        }
+        for (Eigen::Index i = 0; i < ny; ++i) add(id(i, j));
         flush();
       }
     }
@@ -366,9 +325,7 @@ void Axes3D::surface(const VecX& xs, const VecX& ys, const MatX& Z, Colormap cma
 }
 
 void Axes3D::line(const MatX& P, Color color, double width, const std::string& label) {
-  require_shape(P, -1, 3, "P");
-  require(P.rows() >= 2, "P", "needs at least 2 points, got " + std::to_string(P.rows()));
-  require_finite(P, "P");
+  detail::require_points(P, 3, 2, "P");
   require_positive(width, "width");
   make_color(color.r, color.g, color.b, color.a, "color");
   const Axes3DData* d = d_.get();
@@ -381,21 +338,12 @@ void Axes3D::line(const MatX& P, Color color, double width, const std::string& l
     }
     detail::stroke(sc, pts, width, color);
   });
-  if (!label.empty()) {
-    detail::LegendEntry e;
-    e.kind = detail::LegendEntry::Kind::line;
-    e.label = label;
-    e.color = color;
-    e.width = width;
-    d_->legend_entries.push_back(e);
-  }
+  d_->add_entry(detail::LegendEntry::for_line(label, color, width));
 }
 
 void Axes3D::markers(const MatX& P, Color color, double size, MarkerShape shape,
                      const std::string& label) {
-  require_shape(P, -1, 3, "P");
-  require(P.rows() >= 1, "P", "needs at least 1 point");
-  require_finite(P, "P");
+  detail::require_points(P, 3, 1, "P");
   require_positive(size, "size");
   make_color(color.r, color.g, color.b, color.a, "color");
   const Axes3DData* d = d_.get();
@@ -406,15 +354,7 @@ void Axes3D::markers(const MatX& P, Color color, double size, MarkerShape shape,
       detail::marker(sc, p, size, shape, color);
     }
   });
-  if (!label.empty()) {
-    detail::LegendEntry e;
-    e.kind = detail::LegendEntry::Kind::marker;
-    e.label = label;
-    e.color = color;
-    e.size = size;
-    e.shape = shape;
-    d_->legend_entries.push_back(e);
-  }
+  d_->add_entry(detail::LegendEntry::for_marker(label, color, size, shape));
 }
 
 void Axes3D::voxels(const VecX& xs, const VecX& ys, const VecX& zs,

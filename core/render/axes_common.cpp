@@ -1,13 +1,53 @@
-// Tick placement, tick labels and legends.
+// Argument checks, tick placement, tick labels and legends.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "axes_common.hpp"
 
 namespace motionlab {
 namespace render {
 namespace detail {
+
+void require_grid(const VecX& v, const char* name, Eigen::Index min_size) {
+  require(v.size() >= min_size, name,
+          "needs at least " + std::to_string(min_size) + " values, got " + std::to_string(v.size()));
+  require_finite(v, name);
+  for (Eigen::Index i = 1; i < v.size(); ++i) require(v[i] > v[i - 1], name, "must be strictly increasing");
+}
+
+void require_points(const MatX& P, Eigen::Index cols, Eigen::Index min_rows, const char* name) {
+  require_shape(P, -1, cols, name);
+  require(P.rows() >= min_rows, name,
+          "needs at least " + std::to_string(min_rows) + (min_rows == 1 ? " point" : " points") +
+              ", got " + std::to_string(P.rows()));
+  require_finite(P, name);
+}
+
+std::pair<double, double> finite_range(const MatX& Z) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (Eigen::Index k = 0; k < Z.size(); ++k)
+    if (std::isfinite(Z.data()[k])) {
+      lo = std::min(lo, Z.data()[k]);
+      hi = std::max(hi, Z.data()[k]);
+    }
+  return {lo, hi};
+}
+
+std::vector<double> cell_edges(const VecX& c) {
+  const Eigen::Index n = c.size();
+  std::vector<double> e(static_cast<size_t>(n) + 1);
+  if (n == 1) {
+    e[0] = c[0] - 0.5;
+    e[1] = c[0] + 0.5;
+    return e;
+  }
+  for (Eigen::Index i = 1; i < n; ++i) e[static_cast<size_t>(i)] = 0.5 * (c[i - 1] + c[i]);
+  e[0] = c[0] - 0.5 * (c[1] - c[0]);
+  e[static_cast<size_t>(n)] = c[n - 1] + 0.5 * (c[n - 1] - c[n - 2]);
+  return e;
+}
 
 std::vector<double> nice_ticks(double lo, double hi, int target, double* step_out) {
   std::vector<double> ticks;
@@ -53,6 +93,40 @@ std::string format_tick(double v, double step, bool unicode_minus) {
   return s;
 }
 
+void draw_title(Scene& sc, const std::string& title, double x, double baseline_y) {
+  if (!title.empty())
+    draw_text(sc, title, x, baseline_y, kTitleFont, kInk, Anchor::center, VAnchor::baseline);
+}
+
+// The fields in declaration order: kind, label, color, edge, has_fill,
+// has_edge, width, size, style, shape.
+LegendEntry LegendEntry::for_line(const std::string& label, const Color& color, double width,
+                                  LineStyle style) {
+  return {Kind::line, label, color, {}, true, false, width, 8.0, style};
+}
+
+LegendEntry LegendEntry::for_marker(const std::string& label, const Color& color, double size,
+                                    MarkerShape shape) {
+  return {Kind::marker, label, color, {}, true, false, 1.5, size, LineStyle::solid, shape};
+}
+
+LegendEntry LegendEntry::for_patch(const std::string& label, const std::optional<Color>& fill,
+                                   const std::optional<Color>& edge, double width) {
+  return {Kind::patch, label, fill.value_or(Color{}), edge.value_or(Color{}), fill.has_value(),
+          edge.has_value(), width};
+}
+
+LegendEntry LegendEntry::for_arrow(const std::string& label, const Color& color, double width) {
+  return {Kind::arrow, label, color, {}, true, false, width};
+}
+
+void AxesCommon::draw_items(Scene& sc, bool depth, const ClipRect& clip) const {
+  for (const auto& item : items) {
+    sc.flat(clip, depth);
+    item(sc);
+  }
+}
+
 void draw_legend(Scene& sc, const std::vector<LegendEntry>& entries, LegendLoc loc, double x0,
                  double y0, double w, double h) {
   if (entries.empty()) return;
@@ -66,9 +140,7 @@ void draw_legend(Scene& sc, const std::vector<LegendEntry>& entries, LegendLoc l
   const bool upper = loc == LegendLoc::upper_right || loc == LegendLoc::upper_left;
   const double bx = std::round(right ? x0 + w - inset - bw : x0 + inset);
   const double by = std::round(upper ? y0 + inset : y0 + h - inset - bh);
-  sc.clip = {};
-  sc.mode = Mode::flat;
-  sc.depth_test = false;
+  sc.flat();
   sc.quad({bx, by, 0}, {bx + bw, by, 0}, {bx + bw, by + bh, 0}, {bx, by + bh, 0}, {1, 1, 1, 0.88});
   stroke(sc, {{bx + 0.5, by + 0.5, 0}, {bx + bw - 0.5, by + 0.5, 0}, {bx + bw - 0.5, by + bh - 0.5, 0},
               {bx + 0.5, by + bh - 0.5, 0}, {bx + 0.5, by + 0.5, 0}},

@@ -1,10 +1,12 @@
-// Pieces shared by the 2-D and 3-D axes: tick placement, number formatting,
-// legends and the internal data behind the public axes classes.
+// Pieces shared by the 2-D and 3-D axes: argument checks, tick placement,
+// number formatting, legends and the internal data behind the public axes
+// classes.
 #pragma once
 
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scene.hpp"
@@ -22,12 +24,27 @@ constexpr double kTickLength = 5.0;
 const Color kInk{0.13, 0.13, 0.13, 1.0};
 const Color kGridColor{0.86, 0.86, 0.86, 1.0};
 
+// ---- argument checks ---------------------------------------------------------
+// Grid coordinates: at least `min_size` finite, strictly increasing values.
+void require_grid(const VecX& v, const char* name, Eigen::Index min_size);
+// Points as rows of P (k >= min_rows, cols), all finite.
+void require_points(const MatX& P, Eigen::Index cols, Eigen::Index min_rows, const char* name);
+// Smallest and largest finite entry of Z; {+inf, -inf} when none is finite.
+std::pair<double, double> finite_range(const MatX& Z);
+// Cell edges around centres: midpoints, extended by half a spacing at the
+// ends (a single centre gets a unit cell).
+std::vector<double> cell_edges(const VecX& centres);
+
+// ---- ticks and text ----------------------------------------------------------
 // Tick values at "nice" steps (1, 2, 2.5, 5 x 10^k) inside [lo, hi], about
 // `target` of them.
 std::vector<double> nice_ticks(double lo, double hi, int target, double* step = nullptr);
 // Shortest fixed-point text that distinguishes ticks `step` apart.
 std::string format_tick(double v, double step, bool unicode_minus);
+// A title centred on x with its baseline at y.
+void draw_title(Scene& sc, const std::string& title, double x, double baseline_y);
 
+// ---- legends -----------------------------------------------------------------
 struct LegendEntry {
   enum class Kind { line, marker, patch, arrow } kind = Kind::line;
   std::string label;
@@ -36,19 +53,41 @@ struct LegendEntry {
   double width = 1.5, size = 8.0;
   LineStyle style = LineStyle::solid;
   MarkerShape shape = MarkerShape::circle;
+
+  static LegendEntry for_line(const std::string& label, const Color& color, double width,
+                              LineStyle style = LineStyle::solid);
+  static LegendEntry for_marker(const std::string& label, const Color& color, double size,
+                                MarkerShape shape);
+  static LegendEntry for_patch(const std::string& label, const std::optional<Color>& fill,
+                               const std::optional<Color>& edge, double width);
+  static LegendEntry for_arrow(const std::string& label, const Color& color, double width);
 };
 
 // Draws a legend box in the corner `loc` of the pixel rectangle.
 void draw_legend(Scene& sc, const std::vector<LegendEntry>& entries, LegendLoc loc, double x0,
                  double y0, double w, double h);
 
-struct Axes2DData {
-  Axes2DOptions opt;
-  double x0 = 0, y0 = 0, w = 0, h = 0;  // pixel rectangle, top left origin
-  double xmin = 0, xmax = 1, ymin = 0, ymax = 1;
+// ---- axes data -----------------------------------------------------------------
+// What both kinds of axes hold: drawing commands recorded now and run at
+// render time, and the legend.
+struct AxesCommon {
   std::vector<std::function<void(Scene&)>> items;
   std::vector<LegendEntry> legend_entries;
   std::optional<LegendLoc> legend;
+
+  // Entries without a label stay out of the legend.
+  void add_entry(const LegendEntry& e) {
+    if (!e.label.empty()) legend_entries.push_back(e);
+  }
+  // Runs every item, each starting from flat colour and `clip`, with depth
+  // testing and writing on or off.
+  void draw_items(Scene& sc, bool depth, const ClipRect& clip) const;
+};
+
+struct Axes2DData : AxesCommon {
+  Axes2DOptions opt;
+  double x0 = 0, y0 = 0, w = 0, h = 0;  // pixel rectangle, top left origin
+  double xmin = 0, xmax = 1, ymin = 0, ymax = 1;
   struct Colorbar {
     Colormap cmap;
     double vmin, vmax;
@@ -63,16 +102,13 @@ struct Axes2DData {
   void draw(Scene& sc) const;
 };
 
-struct Axes3DData {
+struct Axes3DData : AxesCommon {
   Axes3DOptions opt;
   double x0 = 0, y0 = 0, w = 0, h = 0;
   // Camera: box coordinates -> view coordinates (right, up, towards the eye).
   double right[3], up[3], eye[3];
   double aspect[3] = {1.0, 1.0, 0.75};  // box side lengths (matplotlib's 4:4:3)
   double scale = 1, cx = 0, cy = 0, dist = 3.5;
-  std::vector<std::function<void(Scene&)>> items;
-  std::vector<LegendEntry> legend_entries;
-  std::optional<LegendLoc> legend;
 
   void setup(int fig_w, int fig_h);
   // Data -> box coordinates in [-aspect/2, aspect/2].

@@ -146,9 +146,7 @@ Image Figure::render() {
     if (slot.a2) slot.a2->d_->draw(sc);
     if (slot.a3) slot.a3->d_->draw(sc);
   }
-  sc.mode = detail::Mode::flat;
-  sc.depth_test = sc.depth_write = false;
-  sc.clip = {};
+  sc.flat();
   for (const auto& t : impl_->texts)
     detail::draw_text(sc, t.s, t.x, t.y, t.size, t.color, t.anchor, detail::VAnchor::center);
   Image out;

@@ -76,17 +76,20 @@ GLRenderer::GLRenderer(std::unique_ptr<GLContext> ctx) : ctx_(std::move(ctx)), g
   max_size_ = static_cast<int>(max_size);
   max_samples_ = std::max(1, static_cast<int>(max_samples));
 
+  // Compile and link errors come with the driver's log.
+  auto require_ok = [](gl::GLuint object, gl::GLenum status, auto get, auto get_log, const char* what) {
+    gl::GLint ok = 0;
+    get(object, status, &ok);
+    if (ok) return;
+    char log[1024] = {0};
+    get_log(object, sizeof log, nullptr, log);
+    throw std::runtime_error(std::string(what) + log);
+  };
   auto compile = [&](gl::GLenum type, const char* src) {
     const gl::GLuint s = g_.CreateShader(type);
     g_.ShaderSource(s, 1, &src, nullptr);
     g_.CompileShader(s);
-    gl::GLint ok = 0;
-    g_.GetShaderiv(s, gl::COMPILE_STATUS, &ok);
-    if (!ok) {
-      char log[1024] = {0};
-      g_.GetShaderInfoLog(s, sizeof log, nullptr, log);
-      throw std::runtime_error(std::string("shader compilation failed: ") + log);
-    }
+    require_ok(s, gl::COMPILE_STATUS, g_.GetShaderiv, g_.GetShaderInfoLog, "shader compilation failed: ");
     return s;
   };
   const gl::GLuint vs = compile(gl::VERTEX_SHADER, kVertexShader);
@@ -97,13 +100,7 @@ GLRenderer::GLRenderer(std::unique_ptr<GLContext> ctx) : ctx_(std::move(ctx)), g
   g_.LinkProgram(program_);
   g_.DeleteShader(vs);
   g_.DeleteShader(fs);
-  gl::GLint linked = 0;
-  g_.GetProgramiv(program_, gl::LINK_STATUS, &linked);
-  if (!linked) {
-    char log[1024] = {0};
-    g_.GetProgramInfoLog(program_, sizeof log, nullptr, log);
-    throw std::runtime_error(std::string("shader link failed: ") + log);
-  }
+  require_ok(program_, gl::LINK_STATUS, g_.GetProgramiv, g_.GetProgramInfoLog, "shader link failed: ");
   u_size_ = g_.GetUniformLocation(program_, "u_size");
   u_mode_ = g_.GetUniformLocation(program_, "u_mode");
   u_atlas_ = g_.GetUniformLocation(program_, "u_atlas");

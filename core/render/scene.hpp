@@ -56,9 +56,13 @@ struct Scene {
   void clear() {
     verts.clear();
     batches.clear();
+    flat();
+  }
+  // Flat colour, clipped to `c`, depth tested and written only if `depth`.
+  void flat(const ClipRect& c = {}, bool depth = false) {
     mode = Mode::flat;
-    depth_test = depth_write = false;
-    clip = {};
+    depth_test = depth_write = depth;
+    clip = c;
   }
   void emit(const Vertex& v) {
     if (batches.empty() || batches.back().mode != mode || batches.back().depth_test != depth_test ||

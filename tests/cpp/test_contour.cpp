@@ -3,14 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <functional>
 
 #include "motionlab/contour.hpp"
+#include "support.hpp"
 
 using motionlab::contour_lines;
 using motionlab::ContourLine;
 using motionlab::MatX;
 using motionlab::VecX;
+using motionlab_test::expect_invalid;
 
 namespace {
 
@@ -30,15 +31,6 @@ double shoelace(const ContourLine& l) {
   double a = 0;
   for (Eigen::Index k = 0; k + 1 < l.rows(); ++k) a += l(k, 0) * l(k + 1, 1) - l(k + 1, 0) * l(k, 1);
   return 0.5 * std::abs(a);
-}
-
-void expect_invalid(const std::function<void()>& f, const std::string& arg) {
-  try {
-    f();
-    ADD_FAILURE() << "expected std::invalid_argument naming " << arg;
-  } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(arg, 0), 0u) << e.what();
-  }
 }
 
 }  // namespace

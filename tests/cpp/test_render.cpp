@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <functional>
 #include <exception>
 #include <memory>
 #include <string>
@@ -16,9 +15,11 @@
 #include <unistd.h>
 
 #include "motionlab/render.hpp"
+#include "support.hpp"
 
 using namespace motionlab;
 using namespace motionlab::render;
+using motionlab_test::expect_invalid;
 
 namespace {
 
@@ -54,13 +55,13 @@ Axes2D& pixel_axes(Figure& fig) {
   return fig.axes(o);
 }
 
-void expect_invalid(const std::function<void()>& f, const std::string& arg) {
-  try {
-    f();
-    ADD_FAILURE() << "expected std::invalid_argument naming " << arg;
-  } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(arg, 0), 0u) << e.what();
-  }
+// 3-D axes looking straight down (x right, y up on screen, larger z nearer).
+Axes3D& top_view(Figure& fig, bool labels = true) {
+  Axes3DOptions o;
+  o.elev = 90;
+  o.azim = -90;
+  if (!labels) o.xlabel = o.ylabel = o.zlabel = "";
+  return fig.axes3d(o);
 }
 
 class Backend : public ::testing::TestWithParam<std::string> {
@@ -216,11 +217,7 @@ TEST_P(Backend, DepthTestNearerQuadOccludesFartherOne) {
   for (bool near_first : {true, false}) {
     SCOPED_TRACE(near_first ? "near drawn first" : "far drawn first");
     Figure fig(160, 160, {1, 1, 1, 1}, 4, GetParam());
-    Axes3DOptions o;
-    o.elev = 90;  // looking straight down: larger z is nearer
-    o.azim = -90;
-    o.xlabel = o.ylabel = o.zlabel = "";
-    Axes3D& ax = fig.axes3d(o);
+    Axes3D& ax = top_view(fig, false);
     VecX big(2), small(2);
     big << 0.0, 1.0;
     small << 0.3, 0.7;
@@ -247,10 +244,7 @@ TEST_P(Backend, ShadedSurfaceDarkensTiltedFaces) {
   // A roof seen from above: both slopes tilt away from the view direction,
   // so Lambert shading makes them darker than the flat colour.
   Figure fig(160, 160, {1, 1, 1, 1}, 4, GetParam());
-  Axes3DOptions o;
-  o.elev = 90;
-  o.azim = -90;
-  Axes3D& ax = fig.axes3d(o);
+  Axes3D& ax = top_view(fig);
   VecX xs(3), ys(2);
   xs << 0, 0.5, 1;
   ys << 0, 1;
@@ -266,10 +260,7 @@ TEST_P(Backend, ShadedSurfaceDarkensTiltedFaces) {
 
 TEST_P(Backend, VoxelsDrawOnlyOccupiedCells) {
   Figure fig(160, 160, {1, 1, 1, 1}, 4, GetParam());
-  Axes3DOptions o;
-  o.elev = 90;
-  o.azim = -90;
-  Axes3D& ax = fig.axes3d(o);
+  Axes3D& ax = top_view(fig);
   VecX c(2);
   c << 0.25, 0.75;
   std::vector<std::uint8_t> occ(8, 0);

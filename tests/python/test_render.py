@@ -135,6 +135,15 @@ def test_backends_produce_nearly_identical_images():
     assert np.abs(a - b).mean() < 0.5
 
 
+def _run_in_threads(work, n):
+    """Runs work(0) .. work(n - 1) concurrently, one thread each, and waits."""
+    threads = [threading.Thread(target=work, args=(k,)) for k in range(n)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+
+
 def test_figures_render_concurrently_in_threads(backend):
     # One figure per thread is the documented rule; render() releases the GIL.
     expected = _sample_figure(backend)
@@ -143,11 +152,7 @@ def test_figures_render_concurrently_in_threads(backend):
     def work(k):
         results[k] = _sample_figure(backend)
 
-    threads = [threading.Thread(target=work, args=(k,)) for k in range(2)]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
+    _run_in_threads(work, 2)
     for r in results:
         assert np.array_equal(r, expected)
 
@@ -208,11 +213,7 @@ def test_figures_render_after_a_rendering_thread_exits(backend):
         results[2 * k] = _sample_figure(backend)
         results[2 * k + 1] = _sample_figure(backend)
 
-    threads = [threading.Thread(target=work, args=(k,)) for k in range(2)]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
+    _run_in_threads(work, 2)
     for r in results:
         assert np.array_equal(r, ref)
 
