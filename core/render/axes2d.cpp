@@ -245,9 +245,10 @@ void Axes2D::contour(const VecX& xs, const VecX& ys, const MatX& Z,
     std::vector<ContourLine> lines;
     Color color;
   };
+  std::vector<std::vector<ContourLine>> lines = contour_lines(xs, ys, Z, levels);
   std::vector<Level> out;
-  for (double l : levels)
-    out.push_back({contour_lines(xs, ys, Z, l), colormap_color(cmap, (l - *vmin) / (*vmax - *vmin))});
+  for (size_t k = 0; k < levels.size(); ++k)
+    out.push_back({std::move(lines[k]), colormap_color(cmap, (levels[k] - *vmin) / (*vmax - *vmin))});
   const Axes2DData* d = d_.get();
   d_->items.push_back([d, out = std::move(out), width](Scene& sc) {
     for (const Level& lv : out)

@@ -149,3 +149,72 @@ TEST(Contour, RejectsBadInput) {
   expect_invalid([&] { contour_lines(xs, ys, Z, std::nan("")); }, "level");
   expect_invalid([&] { contour_lines(VecX::Zero(1), ys, MatX::Zero(4, 1), 0.0); }, "xs");
 }
+
+namespace {
+
+// Every level's lines from the one-pass form must be exactly those of the
+// single-level form: same count, same order, same points bit for bit.
+void expect_same_as_single(const VecX& xs, const VecX& ys, const MatX& Z, const std::vector<double>& levels) {
+  const auto multi = motionlab::contour_lines(xs, ys, Z, levels);
+  ASSERT_EQ(multi.size(), levels.size());
+  for (size_t k = 0; k < levels.size(); ++k) {
+    SCOPED_TRACE("level " + std::to_string(levels[k]));
+    const auto single = contour_lines(xs, ys, Z, levels[k]);
+    ASSERT_EQ(multi[k].size(), single.size());
+    for (size_t n = 0; n < single.size(); ++n) {
+      ASSERT_EQ(multi[k][n].rows(), single[n].rows());
+      EXPECT_TRUE((multi[k][n].array() == single[n].array()).all()) << "line " << n;
+    }
+  }
+}
+
+}  // namespace
+
+TEST(ContourLevels, WavyFieldWithSaddlesMatchesSingleLevels) {
+  // Non-uniform grid; cos/sin products have saddles between their bumps.
+  VecX xs(37), ys(29);
+  for (Eigen::Index j = 0; j < xs.size(); ++j) xs[j] = -2.0 + 4.0 * std::pow(j / 36.0, 1.3);
+  for (Eigen::Index i = 0; i < ys.size(); ++i) ys[i] = -1.5 + 3.0 * i / 28.0 + 0.01 * std::sin(double(i));
+  const MatX Z = sample(xs, ys, [](double x, double y) { return std::sin(3 * x) * std::cos(2 * y) + 0.1 * x; });
+  std::vector<double> levels;
+  for (int k = 0; k < 30; ++k) levels.push_back(-1.2 + 2.4 * k / 29.0);
+  expect_same_as_single(xs, ys, Z, levels);
+  // Each level's count of lines is non-trivial somewhere (the test is not vacuous).
+  size_t total = 0;
+  for (const auto& l : motionlab::contour_lines(xs, ys, Z, levels)) total += l.size();
+  EXPECT_GT(total, 30u);
+}
+
+TEST(ContourLevels, LevelsOnSampleValuesUnsortedRepeatedAndOutOfRange) {
+  // Integer samples with levels exactly on them: the cell selection must
+  // treat level == min corner (not crossed) and level == max corner
+  // (crossed) as the single-level marching squares does.
+  const VecX xs = VecX::LinSpaced(12, 0, 11), ys = VecX::LinSpaced(9, 0, 8);
+  const MatX Z = sample(xs, ys, [](double x, double y) { return std::fmod(3 * x + 5 * y, 7.0); });
+  expect_same_as_single(xs, ys, Z, {3.0, 0.0, 6.0, 3.0, -1.0, 2.5, 7.0, 1.0, 3.0, 100.0});
+  EXPECT_TRUE(motionlab::contour_lines(xs, ys, Z, std::vector<double>{-1.0})[0].empty());
+  EXPECT_TRUE(motionlab::contour_lines(xs, ys, Z, std::vector<double>{0.0})[0].empty());  // the minimum
+}
+
+TEST(ContourLevels, HolesAndClosedCirclesMatchSingleLevels) {
+  const VecX xs = VecX::LinSpaced(41, -2, 2), ys = VecX::LinSpaced(41, -2, 2);
+  MatX Z = sample(xs, ys, [](double x, double y) { return x * x + y * y; });
+  Z(20, 30) = std::nan("");
+  Z(5, 5) = INFINITY;
+  expect_same_as_single(xs, ys, Z, {0.25, 1.0, 2.0, 4.0, 7.5});
+  const auto multi = motionlab::contour_lines(xs, ys, Z, std::vector<double>{0.25, 1.0});
+  ASSERT_EQ(multi[0].size(), 1u);
+  EXPECT_TRUE(is_closed(multi[0][0]));   // r = 0.5 avoids both holes
+  ASSERT_EQ(multi[1].size(), 1u);
+  EXPECT_FALSE(is_closed(multi[1][0]));  // r = 1 runs through the NaN node
+}
+
+TEST(ContourLevels, RejectsBadInput) {
+  const VecX xs = VecX::LinSpaced(5, 0, 1), ys = VecX::LinSpaced(4, 0, 1);
+  const MatX Z = MatX::Zero(4, 5);
+  using V = std::vector<double>;
+  expect_invalid([&] { motionlab::contour_lines(xs, ys, Z, V{}); }, "levels");
+  expect_invalid([&] { motionlab::contour_lines(xs, ys, Z, V{0.1, std::nan("")}); }, "levels");
+  expect_invalid([&] { motionlab::contour_lines(xs, ys, MatX::Zero(5, 4), V{0.1}); }, "Z");
+  expect_invalid([&] { motionlab::contour_lines(xs.reverse().eval(), ys, Z, V{0.1}); }, "xs");
+}

@@ -24,4 +24,11 @@ using ContourLine = Eigen::Matrix<double, Eigen::Dynamic, 2>;
 std::vector<ContourLine> contour_lines(const VecX& xs, const VecX& ys, const MatX& Z,
                                        double level);
 
+// The same for many levels in one pass over the grid: element k holds the
+// lines of levels[k], exactly as contour_lines(xs, ys, Z, levels[k]) gives
+// them. Levels may come in any order and repeat; they must be finite and
+// there must be at least one.
+std::vector<std::vector<ContourLine>> contour_lines(const VecX& xs, const VecX& ys, const MatX& Z,
+                                                    const std::vector<double>& levels);
+
 }  // namespace motionlab
