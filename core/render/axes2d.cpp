@@ -1,5 +1,6 @@
 // 2-D axes: recorded commands, then frame, ticks, labels, colour bar, legend.
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "axes_common.hpp"
@@ -23,7 +24,8 @@ void require_range(std::optional<double>& vmin, std::optional<double>& vmax, con
   require(*vmax > *vmin, "vmax", "must be greater than vmin");
 }
 
-std::vector<P3> to_pixels(const Axes2DData& d, const MatX& P) {
+template <class Points>
+std::vector<P3> to_pixels(const Axes2DData& d, const Points& P) {
   std::vector<P3> out(static_cast<size_t>(P.rows()));
   for (Eigen::Index k = 0; k < P.rows(); ++k) out[static_cast<size_t>(k)] = d.px(P(k, 0), P(k, 1));
   return out;
@@ -47,13 +49,96 @@ ClipRect Axes2DData::clip() const {
           static_cast<int>(std::lround(w)), static_cast<int>(std::lround(h)), true};
 }
 
+void Axes2DData::place(double left_px, double top_px, double width_px, double height_px) {
+  x0 = left_px;
+  y0 = top_px;
+  w = width_px;
+  h = height_px;
+  xmin = opt.xmin;
+  xmax = opt.xmax;
+  ymin = opt.ymin;
+  ymax = opt.ymax;
+  if (opt.equal_aspect && w > 0 && h > 0) {
+    // Widen whichever range is too short, keeping its centre.
+    const double ux = (opt.xmax - opt.xmin) / w, uy = (opt.ymax - opt.ymin) / h;
+    if (ux > uy) {
+      const double c = 0.5 * (opt.ymin + opt.ymax), half = 0.5 * ux * h;
+      ymin = c - half;
+      ymax = c + half;
+    } else {
+      const double c = 0.5 * (opt.xmin + opt.xmax), half = 0.5 * uy * w;
+      xmin = c - half;
+      xmax = c + half;
+    }
+  }
+}
+
+Axes2DData::Ticks Axes2DData::ticks() const {
+  Ticks t;
+  t.x = nice_ticks(xmin, xmax, std::clamp(static_cast<int>(w / 95.0), 3, 10), &t.xstep);
+  t.y = nice_ticks(ymin, ymax, std::clamp(static_cast<int>(h / 70.0), 3, 10), &t.ystep);
+  return t;
+}
+
+void Axes2DData::layout(Scene& sc) {
+  const double W = fig_w, H = fig_h;
+  if (opt.rect) {
+    const Rect& r = *opt.rect;
+    place(std::round(r.left * W), std::round((1.0 - r.bottom - r.height) * H), std::round(r.width * W),
+          std::round(r.height * H));
+    return;
+  }
+  // The margins follow the text drawn in draw(): numbers kTickLength + 4
+  // beyond the frame, the x label 14 below them, the y label 12 left of
+  // them, the title's baseline 12 above the frame; kPad is air to the edge.
+  constexpr double kPad = 8.0;
+  const bool umin = sc.font->uses_freetype();
+  const double cap = sc.font->cap_height(static_cast<int>(kTickFont));
+  const double label_cap = sc.font->cap_height(static_cast<int>(kLabelFont));
+  const double label_depth = 0.25 * kLabelFont;  // descenders below the baseline
+  const double title_cap = sc.font->cap_height(static_cast<int>(kTitleFont));
+  auto needed = [&](std::array<double, 4>& m) {  // left, right, top, bottom
+    const Ticks t = ticks();
+    double xw = 0.0, yw = 0.0;
+    for (double v : t.x) xw = std::max(xw, text_width(sc, format_tick(v, t.xstep, umin), kTickFont));
+    for (double v : t.y) yw = std::max(yw, text_width(sc, format_tick(v, t.ystep, umin), kTickFont));
+    double left = kTickLength + 4 + yw + kPad;
+    if (!opt.ylabel.empty()) left += 12 + label_depth + 1.2 * label_cap;
+    double bottom = kTickLength + 4 + cap + kPad;
+    if (!opt.xlabel.empty()) bottom += 14 + label_cap + label_depth;
+    // A number centred on the frame's corner sticks out by half its size.
+    const double top = opt.title.empty() ? 0.5 * cap + kPad : 12 + 1.2 * title_cap + kPad;
+    const double side = 0.5 * xw + kPad;
+    const std::array<double, 4> want = {std::max(left, side), side, top, bottom};
+    bool grew = false;
+    for (int k = 0; k < 4; ++k)
+      if (std::ceil(want[k]) > m[k]) {
+        m[k] = std::ceil(want[k]);
+        grew = true;
+      }
+    return grew;
+  };
+  // Keep at least a quarter of the figure for the data, whatever the text.
+  auto apply = [&](const std::array<double, 4>& m) {
+    const double sx = std::min(1.0, 0.75 * W / std::max(1.0, m[0] + m[1]));
+    const double sy = std::min(1.0, 0.75 * H / std::max(1.0, m[2] + m[3]));
+    const double l = std::round(m[0] * sx), r = std::round(m[1] * sx);
+    const double t = std::round(m[2] * sy), b = std::round(m[3] * sy);
+    place(l, t, W - l - r, H - t - b);
+  };
+  // The numbers depend on the rectangle (tick count, equal_aspect limits),
+  // so measure, place and measure again until the margins stop growing.
+  std::array<double, 4> m = {0.0, 0.0, 0.0, 0.0};
+  place(0.1 * W, 0.1 * H, 0.8 * W, 0.8 * H);
+  for (int pass = 0; pass < 4 && needed(m); ++pass) apply(m);
+}
+
 void Axes2DData::draw(Scene& sc) const {
   const bool umin = sc.font->uses_freetype();
-  const int xt_target = std::clamp(static_cast<int>(w / 95.0), 3, 10);
-  const int yt_target = std::clamp(static_cast<int>(h / 70.0), 3, 10);
-  double xstep = 1, ystep = 1;
-  const std::vector<double> xt = nice_ticks(xmin, xmax, xt_target, &xstep);
-  const std::vector<double> yt = nice_ticks(ymin, ymax, yt_target, &ystep);
+  const Ticks t = ticks();
+  const std::vector<double>& xt = t.x;
+  const std::vector<double>& yt = t.y;
+  const double xstep = t.xstep, ystep = t.ystep;
   // Pixel centres for one-pixel lines, so the frame and ticks stay crisp.
   auto snap = [](double v) { return std::floor(v) + 0.5; };
   const double L = x0 + 0.5, R = x0 + w - 0.5, T = y0 + 0.5, B = y0 + h - 0.5;
@@ -115,7 +200,7 @@ void Axes2DData::draw(Scene& sc) const {
       draw_text(sc, colorbar->label, bx + bw + kTickLength + 4 + max_w + 10, by + 0.5 * bh,
                 kLabelFont, kInk, Anchor::center, VAnchor::top, true);
   }
-  if (legend) draw_legend(sc, legend_entries, *legend, x0, y0, w, h);
+  draw_legend(sc, x0, y0, w, h);
 }
 
 }  // namespace detail
@@ -126,6 +211,11 @@ using detail::Scene;
 
 Axes2D::Axes2D(std::unique_ptr<Axes2DData> d) : d_(std::move(d)) {}
 Axes2D::~Axes2D() = default;
+
+Rect Axes2D::rect() const {
+  const double W = d_->fig_w, H = d_->fig_h;
+  return {d_->x0 / W, (H - d_->y0 - d_->h) / H, d_->w / W, d_->h / H};
+}
 
 std::pair<double, double> Axes2D::xlim() const { return {d_->xmin, d_->xmax}; }
 std::pair<double, double> Axes2D::ylim() const { return {d_->ymin, d_->ymax}; }
@@ -139,9 +229,11 @@ void Axes2D::line(const MatX& P, Color color, double width, LineStyle style,
   detail::require_points(P, 2, 2, "P");
   require_positive(width, "width");
   make_color(color.r, color.g, color.b, color.a, "color");
-  const Axes2DData* d = d_.get();
-  d_->items.push_back([d, P, color, width, style](Scene& sc) {
-    detail::stroke(sc, detail::to_pixels(*d, P), width, color, style);
+  // The limits are fixed, so points go to pixels once, here.
+  std::vector<P3> pts = detail::to_pixels(*d_, P);
+  d_->add_footprint(pts, true);
+  d_->items.push_back([pts = std::move(pts), color, width, style](Scene& sc) {
+    detail::stroke(sc, pts, width, color, style);
   });
   d_->add_entry(detail::LegendEntry::for_line(label, color, width, style));
 }
@@ -152,14 +244,12 @@ void Axes2D::polygon(const MatX& P, std::optional<Color> fill, std::optional<Col
   require_positive(width, "width");
   if (fill) make_color(fill->r, fill->g, fill->b, fill->a, "fill");
   if (edge) make_color(edge->r, edge->g, edge->b, edge->a, "edge");
-  const Axes2DData* d = d_.get();
-  d_->items.push_back([d, P, fill, edge, width](Scene& sc) {
-    std::vector<P3> pts = detail::to_pixels(*d, P);
+  std::vector<P3> pts = detail::to_pixels(*d_, P), ring = pts;
+  ring.push_back(pts.front());
+  d_->add_footprint(ring, true);
+  d_->items.push_back([pts = std::move(pts), ring = std::move(ring), fill, edge, width](Scene& sc) {
     if (fill) detail::fill_polygon(sc, pts, *fill);
-    if (edge) {
-      pts.push_back(pts.front());
-      detail::stroke(sc, pts, width, *edge);
-    }
+    if (edge) detail::stroke(sc, ring, width, *edge);
   });
   d_->add_entry(detail::LegendEntry::for_patch(label, fill, edge, width));
 }
@@ -178,6 +268,8 @@ void Axes2D::circle(const Vec2& center, double radius, std::optional<Color> fill
     if (fill) detail::fill_polygon(sc, detail::circle_points(c, rx, ry, false), *fill);
     if (edge) detail::stroke(sc, detail::circle_points(c, rx, ry, true), width, *edge);
   });
+  const double rx = radius / (d->xmax - d->xmin) * d->w, ry = radius / (d->ymax - d->ymin) * d->h;
+  d_->add_footprint(detail::circle_points(d->px(center.x(), center.y()), rx, ry, true), true);
   d_->add_entry(detail::LegendEntry::for_patch(label, fill, edge, width));
 }
 
@@ -186,9 +278,10 @@ void Axes2D::markers(const MatX& P, Color color, double size, MarkerShape shape,
   detail::require_points(P, 2, 1, "P");
   require_positive(size, "size");
   make_color(color.r, color.g, color.b, color.a, "color");
-  const Axes2DData* d = d_.get();
-  d_->items.push_back([d, P, color, size, shape](Scene& sc) {
-    for (const P3& p : detail::to_pixels(*d, P)) detail::marker(sc, p, size, shape, color);
+  std::vector<P3> pts = detail::to_pixels(*d_, P);
+  d_->add_footprint(pts, false);
+  d_->items.push_back([pts = std::move(pts), color, size, shape](Scene& sc) {
+    for (const P3& p : pts) detail::marker(sc, p, size, shape, color);
   });
   d_->add_entry(detail::LegendEntry::for_marker(label, color, size, shape));
 }
@@ -211,6 +304,10 @@ void Axes2D::quiver(const MatX& P, const MatX& V, Color color, double scale, dou
       detail::arrow(sc, a, b, width, head, color);
     }
   });
+  std::vector<P3> ends = detail::to_pixels(*d, P);  // tails, then tips
+  for (Eigen::Index k = 0; k < P.rows(); ++k)
+    ends.push_back(d->px(P(k, 0) + scale * V(k, 0), P(k, 1) + scale * V(k, 1)));
+  d_->add_footprint(std::move(ends), false);
   d_->add_entry(detail::LegendEntry::for_arrow(label, color, width));
 }
 
@@ -241,22 +338,24 @@ void Axes2D::contour(const VecX& xs, const VecX& ys, const MatX& Z,
   require_positive(width, "width");
   detail::require_range(vmin, vmax, Z);
   // Contours are computed now (the data is fixed), drawn at render time.
+  // Lines go to pixels once, here (the limits are fixed).
   struct Level {
-    std::vector<ContourLine> lines;
+    std::vector<std::vector<P3>> lines;
     Color color;
   };
-  std::vector<std::vector<ContourLine>> lines = contour_lines(xs, ys, Z, levels);
-  std::vector<Level> out;
-  for (size_t k = 0; k < levels.size(); ++k)
-    out.push_back({std::move(lines[k]), colormap_color(cmap, (levels[k] - *vmin) / (*vmax - *vmin))});
   const Axes2DData* d = d_.get();
-  d_->items.push_back([d, out = std::move(out), width](Scene& sc) {
+  const std::vector<std::vector<ContourLine>> lines = contour_lines(xs, ys, Z, levels);
+  std::vector<Level> out(levels.size());
+  for (size_t k = 0; k < levels.size(); ++k) {
+    out[k].color = colormap_color(cmap, (levels[k] - *vmin) / (*vmax - *vmin));
+    for (const ContourLine& line : lines[k]) {
+      out[k].lines.push_back(detail::to_pixels(*d, line));
+      d_->add_footprint(out[k].lines.back(), true);
+    }
+  }
+  d_->items.push_back([out = std::move(out), width](Scene& sc) {
     for (const Level& lv : out)
-      for (const ContourLine& line : lv.lines) {
-        std::vector<P3> pts(static_cast<size_t>(line.rows()));
-        for (Eigen::Index k = 0; k < line.rows(); ++k) pts[static_cast<size_t>(k)] = d->px(line(k, 0), line(k, 1));
-        detail::stroke(sc, pts, width, lv.color);
-      }
+      for (const std::vector<P3>& pts : lv.lines) detail::stroke(sc, pts, width, lv.color);
   });
   d_->add_entry(detail::LegendEntry::for_line(label, colormap_color(cmap, 0.5), width));
 }
@@ -295,6 +394,7 @@ void Axes2D::text(double x, double y, const std::string& s, double size, Color c
     const P3 p = d->px(x, y);
     detail::draw_text(sc, s, p.x, p.y, size, color, anchor, detail::VAnchor::center);
   });
+  d_->add_footprint({d->px(x, y)}, false);
 }
 
 void Axes2D::colorbar(Colormap cmap, double vmin, double vmax, const std::string& label) {

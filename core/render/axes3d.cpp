@@ -18,6 +18,16 @@ constexpr double kLineBias = 0.002;
 
 double dot3(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
+// Pixel positions of the rows of P (k, 3), moved `bias` towards the viewer.
+std::vector<P3> projected(const Axes3DData& d, const MatX& P, double bias) {
+  std::vector<P3> pts(static_cast<size_t>(P.rows()));
+  for (Eigen::Index k = 0; k < P.rows(); ++k) {
+    pts[static_cast<size_t>(k)] = d.project(P(k, 0), P(k, 1), P(k, 2));
+    pts[static_cast<size_t>(k)].z -= bias;
+  }
+  return pts;
+}
+
 }  // namespace
 
 void Axes3DData::setup(int fig_w, int fig_h) {
@@ -154,9 +164,6 @@ void Axes3DData::draw(Scene& sc) const {
   const double cap = sc.font->cap_height(static_cast<int>(kTickFont));
   // Boxes of the numbers drawn so far: where two axes meet at a corner their
   // end labels can collide, and the later one is dropped.
-  struct Box {
-    double x0, y0, x1, y1;
-  };
   std::vector<Box> drawn;
   auto overlaps = [&](const Box& b) {
     for (const Box& o : drawn)
@@ -207,7 +214,7 @@ void Axes3DData::draw(Scene& sc) const {
     }
   }
   draw_title(sc, opt.title, x0 + 0.5 * w, y0 + 30);
-  if (legend) draw_legend(sc, legend_entries, *legend, x0, y0, w, h);
+  draw_legend(sc, x0, y0, w, h);
 }
 
 }  // namespace detail
@@ -239,6 +246,11 @@ void Axes3D::surface(const VecX& xs, const VecX& ys, const MatX& Z, Colormap cma
   if (!vmin && !vmax && v1 == v0) v1 = v0 + 1.0;
   require(v1 > v0, "vmax", "must be greater than vmin");
   const Axes3DData* d = d_.get();
+  std::vector<P3> nodes;
+  for (Eigen::Index i = 0; i < ys.size(); ++i)
+    for (Eigen::Index j = 0; j < xs.size(); ++j)
+      if (std::isfinite(Z(i, j))) nodes.push_back(d->project(xs[j], ys[i], Z(i, j)));
+  d_->add_footprint(std::move(nodes), false);
   d_->items.push_back([d, xs, ys, Z, cmap, v0, v1, shading, wireframe](Scene& sc) {
     const Eigen::Index nx = xs.size(), ny = ys.size();
     // Project every node once; normals from central differences in box space
@@ -328,16 +340,10 @@ void Axes3D::line(const MatX& P, Color color, double width, const std::string& l
   detail::require_points(P, 3, 2, "P");
   require_positive(width, "width");
   make_color(color.r, color.g, color.b, color.a, "color");
-  const Axes3DData* d = d_.get();
-  d_->items.push_back([d, P, color, width](Scene& sc) {
-    std::vector<P3> pts;
-    for (Eigen::Index k = 0; k < P.rows(); ++k) {
-      P3 p = d->project(P(k, 0), P(k, 1), P(k, 2));
-      p.z -= 2 * kLineBias;  // in front of a surface's wireframe too
-      pts.push_back(p);
-    }
-    detail::stroke(sc, pts, width, color);
-  });
+  // In front of a surface's wireframe too.
+  std::vector<P3> pts = detail::projected(*d_, P, 2 * kLineBias);
+  d_->add_footprint(pts, true);
+  d_->items.push_back([pts = std::move(pts), color, width](Scene& sc) { detail::stroke(sc, pts, width, color); });
   d_->add_entry(detail::LegendEntry::for_line(label, color, width));
 }
 
@@ -346,13 +352,10 @@ void Axes3D::markers(const MatX& P, Color color, double size, MarkerShape shape,
   detail::require_points(P, 3, 1, "P");
   require_positive(size, "size");
   make_color(color.r, color.g, color.b, color.a, "color");
-  const Axes3DData* d = d_.get();
-  d_->items.push_back([d, P, color, size, shape](Scene& sc) {
-    for (Eigen::Index k = 0; k < P.rows(); ++k) {
-      P3 p = d->project(P(k, 0), P(k, 1), P(k, 2));
-      p.z -= 3 * kLineBias;
-      detail::marker(sc, p, size, shape, color);
-    }
+  std::vector<P3> pts = detail::projected(*d_, P, 3 * kLineBias);
+  d_->add_footprint(pts, false);
+  d_->items.push_back([pts = std::move(pts), color, size, shape](Scene& sc) {
+    for (const P3& p : pts) detail::marker(sc, p, size, shape, color);
   });
   d_->add_entry(detail::LegendEntry::for_marker(label, color, size, shape));
 }
@@ -373,6 +376,12 @@ void Axes3D::voxels(const VecX& xs, const VecX& ys, const VecX& zs,
   const std::vector<double> ex = detail::cell_edges(xs), ey = detail::cell_edges(ys), ez = detail::cell_edges(zs);
   const Axes3DData* d = d_.get();
   const Color col{color.r, color.g, color.b, alpha};
+  std::vector<P3> centres;
+  for (size_t k = 0; k < nz; ++k)
+    for (size_t j = 0; j < ny; ++j)
+      for (size_t i = 0; i < nx; ++i)
+        if (occupied[i + nx * (j + ny * k)]) centres.push_back(d->project(xs[long(i)], ys[long(j)], zs[long(k)]));
+  d_->add_footprint(std::move(centres), false);
   d_->items.push_back([d, ex, ey, ez, occupied, nx, ny, nz, col](Scene& sc) {
     auto occ = [&](long i, long j, long k) {
       if (i < 0 || j < 0 || k < 0 || i >= long(nx) || j >= long(ny) || k >= long(nz)) return false;

@@ -1,6 +1,7 @@
 // Argument checks, tick placement, tick labels and legends.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 
@@ -127,19 +128,84 @@ void AxesCommon::draw_items(Scene& sc, bool depth, const ClipRect& clip) const {
   }
 }
 
-void draw_legend(Scene& sc, const std::vector<LegendEntry>& entries, LegendLoc loc, double x0,
-                 double y0, double w, double h) {
-  if (entries.empty()) return;
-  const double fs = kLegendFont, row = std::round(fs * 1.55), sample = 34.0, pad = 9.0, gap = 8.0;
+namespace {
+// Legend metrics in pixels.
+constexpr double kLegendSample = 34.0, kLegendPad = 9.0, kLegendGap = 8.0, kLegendInset = 10.0;
+double legend_row() { return std::round(kLegendFont * 1.55); }
+}  // namespace
+
+Box legend_box(Scene& sc, const std::vector<LegendEntry>& entries, LegendLoc loc, double x0,
+               double y0, double w, double h) {
   double tw = 0.0;
-  for (const auto& e : entries) tw = std::max(tw, text_width(sc, e.label, fs));
-  const double bw = std::round(pad + sample + gap + tw + pad);
-  const double bh = std::round(pad * 0.7 * 2 + row * entries.size());
-  const double inset = 10.0;
+  for (const auto& e : entries) tw = std::max(tw, text_width(sc, e.label, kLegendFont));
+  const double bw = std::round(kLegendPad + kLegendSample + kLegendGap + tw + kLegendPad);
+  const double bh = std::round(kLegendPad * 0.7 * 2 + legend_row() * entries.size());
   const bool right = loc == LegendLoc::upper_right || loc == LegendLoc::lower_right;
   const bool upper = loc == LegendLoc::upper_right || loc == LegendLoc::upper_left;
-  const double bx = std::round(right ? x0 + w - inset - bw : x0 + inset);
-  const double by = std::round(upper ? y0 + inset : y0 + h - inset - bh);
+  const double bx = std::round(right ? x0 + w - kLegendInset - bw : x0 + kLegendInset);
+  const double by = std::round(upper ? y0 + kLegendInset : y0 + h - kLegendInset - bh);
+  return {bx, by, bx + bw, by + bh};
+}
+
+namespace {
+bool inside(const P3& p, const Box& b) { return p.x >= b.x0 && p.x <= b.x1 && p.y >= b.y0 && p.y <= b.y1; }
+
+// Whether segment a-b meets the box (Liang-Barsky clipping).
+bool crosses(const P3& a, const P3& b, const Box& box) {
+  double t0 = 0.0, t1 = 1.0;
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {a.x - box.x0, box.x1 - a.x, a.y - box.y0, box.y1 - a.y};
+  for (int k = 0; k < 4; ++k) {
+    if (p[k] == 0.0) {
+      if (q[k] < 0.0) return false;  // parallel to this side and outside it
+    } else {
+      const double t = q[k] / p[k];
+      if (p[k] < 0.0) t0 = std::max(t0, t);
+      else t1 = std::min(t1, t);
+      if (t0 > t1) return false;
+    }
+  }
+  return true;
+}
+}  // namespace
+
+size_t covered(const std::vector<Footprint>& footprints, const Box& box) {
+  size_t n = 0;
+  for (const Footprint& f : footprints) {
+    for (size_t k = 0; k < f.pts.size(); ++k) {
+      if (inside(f.pts[k], box)) {
+        ++n;
+      } else if (f.connected && k > 0 && !inside(f.pts[k - 1], box) && crosses(f.pts[k - 1], f.pts[k], box)) {
+        ++n;
+      }
+    }
+  }
+  return n;
+}
+
+void AxesCommon::draw_legend(Scene& sc, double x0, double y0, double w, double h) const {
+  if (!legend || legend_entries.empty()) return;
+  LegendLoc loc = *legend;
+  if (loc == LegendLoc::best) {
+    size_t least = SIZE_MAX;
+    for (LegendLoc c : {LegendLoc::upper_right, LegendLoc::upper_left, LegendLoc::lower_left,
+                        LegendLoc::lower_right}) {
+      const size_t n = covered(footprints, legend_box(sc, legend_entries, c, x0, y0, w, h));
+      if (n < least) {
+        least = n;
+        loc = c;
+      }
+    }
+  }
+  detail::draw_legend(sc, legend_entries, legend_box(sc, legend_entries, loc, x0, y0, w, h));
+}
+
+void draw_legend(Scene& sc, const std::vector<LegendEntry>& entries, const Box& box) {
+  if (entries.empty()) return;
+  const double fs = kLegendFont, row = legend_row(), sample = kLegendSample, pad = kLegendPad,
+               gap = kLegendGap;
+  const double bx = box.x0, by = box.y0, bw = box.x1 - box.x0, bh = box.y1 - box.y0;
   sc.flat();
   sc.quad({bx, by, 0}, {bx + bw, by, 0}, {bx + bw, by + bh, 0}, {bx, by + bh, 0}, {1, 1, 1, 0.88});
   stroke(sc, {{bx + 0.5, by + 0.5, 0}, {bx + bw - 0.5, by + 0.5, 0}, {bx + bw - 0.5, by + bh - 0.5, 0},

@@ -63,9 +63,26 @@ struct LegendEntry {
   static LegendEntry for_arrow(const std::string& label, const Color& color, double width);
 };
 
-// Draws a legend box in the corner `loc` of the pixel rectangle.
-void draw_legend(Scene& sc, const std::vector<LegendEntry>& entries, LegendLoc loc, double x0,
-                 double y0, double w, double h);
+// A legend box in pixels (top left origin).
+struct Box {
+  double x0, y0, x1, y1;
+};
+// Where the legend of `entries` goes in the corner `loc` (not best) of the
+// pixel rectangle.
+Box legend_box(Scene& sc, const std::vector<LegendEntry>& entries, LegendLoc loc, double x0,
+               double y0, double w, double h);
+// Draws the legend box `box`.
+void draw_legend(Scene& sc, const std::vector<LegendEntry>& entries, const Box& box);
+
+// What an item put on screen, in figure pixels, for placing a legend where
+// it hides the least: points, and for polylines also the segments between.
+struct Footprint {
+  std::vector<P3> pts;
+  bool connected = false;
+};
+// Points of the footprints inside the box plus segments that cross it
+// without a vertex inside.
+size_t covered(const std::vector<Footprint>& footprints, const Box& box);
 
 // ---- axes data -----------------------------------------------------------------
 // What both kinds of axes hold: drawing commands recorded now and run at
@@ -74,6 +91,13 @@ struct AxesCommon {
   std::vector<std::function<void(Scene&)>> items;
   std::vector<LegendEntry> legend_entries;
   std::optional<LegendLoc> legend;
+  std::vector<Footprint> footprints;
+
+  void add_footprint(std::vector<P3> pts, bool connected) {
+    footprints.push_back({std::move(pts), connected});
+  }
+  // The legend, if asked for, in the pixel rectangle (best resolved here).
+  void draw_legend(Scene& sc, double x0, double y0, double w, double h) const;
 
   // Entries without a label stay out of the legend.
   void add_entry(const LegendEntry& e) {
@@ -86,8 +110,21 @@ struct AxesCommon {
 
 struct Axes2DData : AxesCommon {
   Axes2DOptions opt;
+  int fig_w = 1, fig_h = 1;
   double x0 = 0, y0 = 0, w = 0, h = 0;  // pixel rectangle, top left origin
   double xmin = 0, xmax = 1, ymin = 0, ymax = 1;
+
+  // Sets the pixel rectangle and the limits (widened for equal_aspect).
+  void place(double left_px, double top_px, double width_px, double height_px);
+  // Places the axes from opt.rect, or when unset inside margins that the
+  // tick numbers, labels and title need (measured with sc's font).
+  void layout(Scene& sc);
+  struct Ticks {
+    std::vector<double> x, y;
+    double xstep = 1, ystep = 1;
+  };
+  // Tick values for the current rectangle and limits.
+  Ticks ticks() const;
   struct Colorbar {
     Colormap cmap;
     double vmin, vmax;

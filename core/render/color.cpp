@@ -253,7 +253,9 @@ LegendLoc parse_legend_loc(const std::string& s, const std::string& arg) {
   if (s == "upper left") return LegendLoc::upper_left;
   if (s == "lower right") return LegendLoc::lower_right;
   if (s == "lower left") return LegendLoc::lower_left;
-  invalid(arg, "must be 'upper right', 'upper left', 'lower right' or 'lower left', got '" + s + "'");
+  if (s == "best") return LegendLoc::best;
+  invalid(arg, "must be 'best', 'upper right', 'upper left', 'lower right' or 'lower left', got '" + s +
+                   "'");
 }
 
 }  // namespace render

@@ -75,33 +75,18 @@ int Figure::height() const { return impl_->height; }
 int Figure::samples() const { return impl_->samples; }
 
 Axes2D& Figure::axes(const Axes2DOptions& o) {
-  check_rect(o.left, o.bottom, o.width, o.height);
+  if (o.rect) check_rect(o.rect->left, o.rect->bottom, o.rect->width, o.rect->height);
   check_lim(o.xmin, o.xmax, "xlim");
   check_lim(o.ymin, o.ymax, "ylim");
   auto d = std::make_unique<detail::Axes2DData>();
   d->opt = o;
-  const double W = impl_->width, H = impl_->height;
-  d->x0 = std::round(o.left * W);
-  d->w = std::round(o.width * W);
-  d->y0 = std::round((1.0 - o.bottom - o.height) * H);
-  d->h = std::round(o.height * H);
-  d->xmin = o.xmin;
-  d->xmax = o.xmax;
-  d->ymin = o.ymin;
-  d->ymax = o.ymax;
-  if (o.equal_aspect && d->w > 0 && d->h > 0) {
-    // Widen whichever range is too short, keeping its centre.
-    const double ux = (o.xmax - o.xmin) / d->w, uy = (o.ymax - o.ymin) / d->h;
-    if (ux > uy) {
-      const double c = 0.5 * (o.ymin + o.ymax), half = 0.5 * ux * d->h;
-      d->ymin = c - half;
-      d->ymax = c + half;
-    } else {
-      const double c = 0.5 * (o.xmin + o.xmax), half = 0.5 * uy * d->w;
-      d->xmin = c - half;
-      d->xmax = c + half;
-    }
-  }
+  d->fig_w = impl_->width;
+  d->fig_h = impl_->height;
+  // The automatic layout measures text with the font renders will use
+  // (same spec, so the same metrics on any thread).
+  detail::Scene measure;
+  measure.font = &detail::thread_font(impl_->font_spec);
+  d->layout(measure);
   detail::FigureImpl::Slot slot;
   slot.a2.reset(new Axes2D(std::move(d)));
   impl_->axes.push_back(std::move(slot));

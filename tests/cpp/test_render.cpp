@@ -40,20 +40,19 @@ bool near(const Px& p, int r, int g, int b, int tol = 1) {
 }
 int to8(double v) { return static_cast<int>(std::lround(v * 255.0)); }
 
+Axes2DOptions placed(const Rect& r, double xmin, double xmax, double ymin, double ymax) {
+  Axes2DOptions o;
+  o.rect = r;
+  o.xmin = xmin;
+  o.xmax = xmax;
+  o.ymin = ymin;
+  o.ymax = ymax;
+  return o;
+}
+
 // An axes filling the whole figure with data units equal to pixels
 // (y measured upwards from the bottom edge).
-Axes2D& pixel_axes(Figure& fig) {
-  Axes2DOptions o;
-  o.left = 0;
-  o.bottom = 0;
-  o.width = 1;
-  o.height = 1;
-  o.xmin = 0;
-  o.xmax = fig.width();
-  o.ymin = 0;
-  o.ymax = fig.height();
-  return fig.axes(o);
-}
+Axes2D& pixel_axes(Figure& fig) { return fig.axes(placed({0, 0, 1, 1}, 0, fig.width(), 0, fig.height())); }
 
 // 3-D axes looking straight down (x right, y up on screen, larger z nearer).
 Axes3D& top_view(Figure& fig, bool labels = true) {
@@ -189,13 +188,7 @@ TEST_P(Backend, MarkersAreCentredAndSized) {
 
 TEST_P(Backend, HeatmapCellsUseColormap) {
   Figure fig(100, 100, {1, 1, 1, 1}, 1, GetParam());
-  Axes2DOptions o;
-  o.left = o.bottom = 0;
-  o.width = o.height = 1;
-  o.xmin = -0.5;
-  o.xmax = 1.5;
-  o.ymin = -0.5;
-  o.ymax = 1.5;
+  const Axes2DOptions o = placed({0, 0, 1, 1}, -0.5, 1.5, -0.5, 1.5);
   Axes2D& ax = fig.axes(o);
   VecX c(2);
   c << 0, 1;
@@ -326,13 +319,7 @@ namespace {
 std::unique_ptr<Figure> build_sample(const std::string& backend) {
   auto owned = std::make_unique<Figure>(320, 240, Color{1, 1, 1, 1}, 4, backend);
   Figure& fig = *owned;
-  Axes2DOptions o;
-  o.left = 0.15;
-  o.width = 0.5;
-  o.xmin = -1;
-  o.xmax = 1;
-  o.ymin = -1;
-  o.ymax = 1;
+  Axes2DOptions o = placed({0.15, 0.1, 0.5, 0.8}, -1, 1, -1, 1);
   o.title = "field";
   o.xlabel = "x";
   o.ylabel = "y";
@@ -516,6 +503,50 @@ TEST(RenderColors, ParsingAndColormaps) {
   expect_invalid([] { parse_color("#12345", "edge"); }, "edge");
   expect_invalid([] { parse_colormap("rainbow"); }, "colormap");
   expect_invalid([] { make_color(1.2, 0, 0); }, "color");
+}
+
+TEST_P(Backend, LegendBestTakesTheLeastCoveredCorner) {
+  // A two-point line crosses both upper corners (no vertex inside either
+  // box) and two markers sit in the lower left: only the lower right is free.
+  auto draw = [&](LegendLoc loc) {
+    Figure fig(300, 240, {1, 1, 1, 1}, 4, GetParam());
+    Axes2D& ax = pixel_axes(fig);
+    MatX line(2, 2), dots(2, 2);
+    line << 0, 200, 300, 200;
+    dots << 30, 30, 40, 30;
+    ax.line(line, parse_color("C1"), 1.5, LineStyle::solid, "line");
+    ax.markers(dots, parse_color("C0"), 8.0, MarkerShape::circle, "dots");
+    ax.legend(loc);
+    return fig.render().pixels;
+  };
+  const auto best = draw(LegendLoc::best);
+  EXPECT_EQ(best, draw(LegendLoc::lower_right));
+  for (LegendLoc other : {LegendLoc::upper_right, LegendLoc::upper_left, LegendLoc::lower_left})
+    EXPECT_NE(best, draw(other));
+  EXPECT_EQ(parse_legend_loc("best"), LegendLoc::best);
+  expect_invalid([] { parse_legend_loc("centre"); }, "loc");
+}
+
+TEST_P(Backend, AutomaticRectKeepsTextInsideTheFigure) {
+  Figure fig(480, 400, {1, 1, 1, 1}, 4, GetParam());
+  Axes2DOptions o;
+  o.title = "title";
+  o.xlabel = "x label";
+  o.ylabel = "y label";
+  const Rect r = fig.axes(o).rect();
+  // Room for numbers, labels and title on every side, yet most of the figure for data.
+  EXPECT_GT(r.left * 480, 40.0);
+  EXPECT_GT(r.bottom * 400, 40.0);
+  EXPECT_GT((1 - r.bottom - r.height) * 400, 20.0);
+  EXPECT_GT(r.width, 0.6);
+  EXPECT_GT(r.height, 0.6);
+  EXPECT_LT(r.left + r.width, 1.0);
+  o.rect = Rect{0.2, 0.25, 0.5, 0.6};  // given: used exactly
+  const Rect g = fig.axes(o).rect();
+  EXPECT_DOUBLE_EQ(g.left, 0.2);
+  EXPECT_DOUBLE_EQ(g.bottom, 0.25);
+  EXPECT_DOUBLE_EQ(g.width, 0.5);
+  EXPECT_DOUBLE_EQ(g.height, 0.6);
 }
 
 TEST(RenderValidation, RejectsBadArguments) {

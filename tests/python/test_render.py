@@ -235,6 +235,85 @@ def test_alternating_backends_stay_correct(monkeypatch):
         monkeypatch.delenv("MOTIONLAB_GL_BACKEND")
 
 
+def _dark(img):
+    return img.astype(int).sum(axis=2) < 3 * 128
+
+
+def _label_figure(backend, rect, xlabel):
+    fig = mr.Figure(480, 400, backend=backend)
+    ax = fig.axes(rect=rect, xlim=(0, 250), ylim=(-100, 150), title="Potential along the path",
+                  xlabel=xlabel)
+    ax.line([[0, 0], [100, 120], [250, -80]])
+    return fig.render(), ax
+
+
+def test_default_layout_fits_axis_label_at_small_size(backend):
+    label = "distance along the path [m]"
+    with_label, ax = _label_figure(backend, None, label)
+    H, W = with_label.shape[:2]
+    # The same axes without the label: the pixels that differ are the label's.
+    without, _ = _label_figure(backend, ax.rect, "")
+    ink = _dark(with_label) & np.any(with_label != without, axis=2)
+    rows, cols = np.nonzero(ink)
+    # Drawn alone with room around it, the label has this much ink (axis
+    # labels are 16 px, in the axes' ink colour 0.13 grey).
+    alone = mr.Figure(480, 120, backend=backend)
+    alone.text(240, 60, label, size=16, anchor="center", color=(0.13, 0.13, 0.13))
+    full = _dark(alone.render()).sum()
+    assert full > 100
+    assert abs(ink.sum() - full) <= 0.02 * full  # nothing clipped
+    assert rows.max() <= H - 3 and cols.min() >= 2 and cols.max() <= W - 3
+    # The tick numbers lie between the frame and the label, without touching it.
+    x0, bottom = ax.to_pixel(0, -100)
+    ticks = _dark(without)
+    ticks[: int(bottom) + 6] = False  # the frame and the tick marks
+    ticks[:, : int(x0) - 8] = False   # the lowest y tick number
+    tick_rows = np.nonzero(ticks)[0]
+    assert tick_rows.size > 20
+    assert tick_rows.max() + 2 <= rows.min()
+    # The title is not cut at the top either.
+    title_rows = np.nonzero(_dark(without)[: int(ax.to_pixel(0, 150)[1]) - 2])[0]
+    assert title_rows.size > 50 and title_rows.min() >= 2
+    # The measurement sees clipping: the old fixed default rect cuts the label off.
+    old, old_ax = _label_figure(backend, (0.1, 0.1, 0.8, 0.8), label)
+    old_without, _ = _label_figure(backend, (0.1, 0.1, 0.8, 0.8), "")
+    old_ink = _dark(old) & np.any(old != old_without, axis=2)
+    assert old_ink.sum() < 0.9 * full
+
+
+def test_explicit_rect_is_used_as_given():
+    fig = mr.Figure(400, 300)
+    ax = fig.axes(rect=(0.25, 0.2, 0.5, 0.6), xlim=(0, 1), ylim=(0, 1), xlabel="x", title="t")
+    assert ax.rect == pytest.approx((0.25, 0.2, 0.5, 0.6))
+    assert ax.to_pixel(0, 0) == pytest.approx((100.0, 240.0))
+    assert ax.to_pixel(1, 1) == pytest.approx((300.0, 60.0))
+    # The automatic rect leaves more room for a y label than without one.
+    plain = fig.axes(xlim=(0, 1), ylim=(0, 1)).rect
+    labelled = fig.axes(xlim=(0, 1), ylim=(0, 1), ylabel="y").rect
+    assert labelled[0] > plain[0] and labelled[2] < plain[2]
+
+
+def _legend_figure(backend, loc, case):
+    fig = mr.Figure(300, 240, backend=backend)
+    ax = pixel_axes(fig)
+    if case == "markers":  # three corners crowded, the lower left free
+        ax.markers([[30, 210], [270, 210], [270, 30]], color="C0", size=10, label="crowd")
+    else:  # a two-point line through both upper corners, markers lower left
+        ax.line([[0, 200], [300, 200]], color="C1", label="line")
+        ax.markers([[30, 30], [40, 30]], color="C0", label="dots")
+    ax.legend(loc=loc)
+    return fig.render()
+
+
+@pytest.mark.parametrize("case, corner", [("markers", "lower left"), ("line", "lower right")])
+def test_legend_best_takes_the_least_covered_corner(backend, case, corner):
+    best = _legend_figure(backend, "best", case)
+    assert np.array_equal(best, _legend_figure(backend, corner, case))
+    others = [c for c in ("upper right", "upper left", "lower left", "lower right") if c != corner]
+    for c in others:
+        assert not np.array_equal(best, _legend_figure(backend, c, case))
+
+
 def test_colour_parsing():
     assert mr.to_rgba("k") == (0.0, 0.0, 0.0, 1.0)
     assert mr.to_rgba("#ff8000")[:2] == (1.0, 128 / 255)

@@ -149,6 +149,10 @@ clipped to the axes rectangle.
 >>> ax.line([[0, 0], [2, 1]], color="C0", label="diagonal")
 >>> ax.legend()
 )doc")
+      .def_property_readonly("rect", [](const mr::Axes2D& a) {
+        const mr::Rect r = a.rect();
+        return py::make_tuple(r.left, r.bottom, r.width, r.height);
+      }, "(left, bottom, width, height) in use, as figure fractions (the automatic placement when none was given).")
       .def_property_readonly("xlim", &mr::Axes2D::xlim, "x limits in use (after equal_aspect widening).")
       .def_property_readonly("ylim", &mr::Axes2D::ylim, "y limits in use (after equal_aspect widening).")
       .def("to_pixel", [](const mr::Axes2D& a, double x, double y) {
@@ -257,12 +261,16 @@ NaN samples are skipped.
 )doc")
       .def("legend", [](mr::Axes2D& a, const std::string& loc) { a.legend(mr::parse_legend_loc(loc, "loc")); },
            py::arg("loc") = "upper right",
-           R"doc(Legend of every labelled item; loc 'upper right', 'upper left', 'lower right' or 'lower left'.
+           R"doc(Legend of every labelled item; loc 'upper right', 'upper left', 'lower right', 'lower left' or 'best'.
+
+'best' takes the corner whose box covers the fewest drawn points and line
+vertices (and line segments passing through), as matplotlib does.
 
 >>> import motionlab.render as mr
 >>> ax = mr.Figure(64, 64).axes()
 >>> ax.line([[0, 0], [1, 1]], label="path")
 >>> ax.legend("lower right")
+>>> ax.legend("best")
 )doc")
       .def("__repr__", [](const mr::Axes2D& a) {
         std::ostringstream s;
@@ -342,7 +350,7 @@ them sorted back to front.
 )doc")
       .def("legend", [](mr::Axes3D& a, const std::string& loc) { a.legend(mr::parse_legend_loc(loc, "loc")); },
            py::arg("loc") = "upper right",
-           R"doc(Legend of the labelled lines and markers.
+           R"doc(Legend of the labelled lines and markers; loc as for Axes.legend ('best' avoids drawn points).
 
 >>> import motionlab.render as mr
 >>> ax = mr.Figure(64, 64).axes3d()
@@ -392,23 +400,31 @@ A figure belongs to one thread at a time.
       .def("axes", [](mr::Figure& f, py::handle rect, py::handle xlim, py::handle ylim, const std::string& title,
                       const std::string& xlabel, const std::string& ylabel, bool equal_aspect, bool grid) -> mr::Axes2D& {
         mr::Axes2DOptions o;
-        const auto r = to_rect(rect);
-        o.left = r[0]; o.bottom = r[1]; o.width = r[2]; o.height = r[3];
+        if (!rect.is_none()) {
+          const auto r = to_rect(rect);
+          o.rect = mr::Rect{r[0], r[1], r[2], r[3]};
+        }
         std::tie(o.xmin, o.xmax) = to_lim(xlim, "xlim");
         std::tie(o.ymin, o.ymax) = to_lim(ylim, "ylim");
         o.title = title; o.xlabel = xlabel; o.ylabel = ylabel;
         o.equal_aspect = equal_aspect; o.grid = grid;
         return f.axes(o);
       }, py::return_value_policy::reference_internal,
-         py::arg("rect") = py::make_tuple(0.1, 0.1, 0.8, 0.8), py::arg("xlim") = py::make_tuple(0.0, 1.0),
+         py::arg("rect") = py::none(), py::arg("xlim") = py::make_tuple(0.0, 1.0),
          py::arg("ylim") = py::make_tuple(0.0, 1.0), py::arg("title") = "", py::arg("xlabel") = "",
          py::arg("ylabel") = "", py::arg("equal_aspect") = false, py::arg("grid") = false,
          R"doc(New 2-D axes; rect = (left, bottom, width, height) as figure fractions (origin bottom left).
 
+Without rect the axes fill the figure less margins in pixels sized to the
+tick numbers, axis labels and title, so the text fits at any figure size
+(a colour bar needs a rect that leaves room on the right).
+
 >>> import motionlab.render as mr
->>> ax = mr.Figure(200, 100).axes(xlim=(0, 4), ylim=(0, 1), equal_aspect=True)
+>>> ax = mr.Figure(200, 100).axes(rect=(0.1, 0.1, 0.8, 0.8), xlim=(0, 4), ylim=(0, 1), equal_aspect=True)
 >>> ax.xlim
 (0.0, 4.0)
+>>> ax.rect
+(0.1, 0.1, 0.8, 0.8)
 )doc")
       .def("axes3d", [](mr::Figure& f, py::handle rect, py::handle xlim, py::handle ylim, py::handle zlim, double elev,
                         double azim, const std::string& title, const std::string& xlabel, const std::string& ylabel,

@@ -58,7 +58,10 @@ Color colormap_color(Colormap cmap, double t);
 enum class LineStyle { solid, dashed, dotted };
 enum class MarkerShape { circle, square, triangle, cross, plus, star };  // o s ^ x + *
 enum class Anchor { left, center, right };
-enum class LegendLoc { upper_right, upper_left, lower_right, lower_left };
+// best: the corner whose legend box covers the fewest drawn points and
+// line vertices (ties in the order upper right, upper left, lower left,
+// lower right).
+enum class LegendLoc { upper_right, upper_left, lower_right, lower_left, best };
 
 LineStyle parse_line_style(const std::string& s, const std::string& arg = "style");
 MarkerShape parse_marker(const std::string& s, const std::string& arg = "shape");
@@ -91,10 +94,17 @@ struct FigureImpl;
 }  // namespace detail
 
 // ---- 2-D axes ---------------------------------------------------------------
+// Placement as fractions of the figure (origin at the bottom left, as in
+// matplotlib).
+struct Rect {
+  double left = 0.0, bottom = 0.0, width = 1.0, height = 1.0;
+};
+
 struct Axes2DOptions {
-  // Placement as fractions of the figure: left, bottom, width, height
-  // (origin at the bottom left, as in matplotlib).
-  double left = 0.1, bottom = 0.1, width = 0.8, height = 0.8;
+  // Unset: the axes fill the figure less margins in pixels sized to the
+  // tick numbers, axis labels and title (so text fits at any figure size;
+  // a colour bar needs an explicit rect that leaves room on the right).
+  std::optional<Rect> rect;
   double xmin = 0.0, xmax = 1.0, ymin = 0.0, ymax = 1.0;
   std::string title, xlabel, ylabel;
   bool equal_aspect = false;  // widen one range so x and y units have equal pixel size
@@ -142,6 +152,8 @@ class Axes2D {
   void colorbar(Colormap cmap, double vmin, double vmax, const std::string& label = "");
   void legend(LegendLoc loc = LegendLoc::upper_right);
 
+  // The placement actually used (the automatic one when none was given).
+  Rect rect() const;
   // The limits actually used (after equal_aspect widening).
   std::pair<double, double> xlim() const;
   std::pair<double, double> ylim() const;
