@@ -96,32 +96,35 @@ void cmd_potential_field(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) 
                          {"rho0", to_mx(f.rho0())}});
 }
 
-// ml_field_potential(f, P, 'part', p) -> m x 1
-void cmd_field_potential(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
-  if (nrhs < 2) need_args(nrhs, 2, 2, "field_potential");
+// Evaluates the field at the rows of P (m x 2) for ml_field_potential and
+// ml_field_force: writes U (always) and, with want_force, Fx and Fy.
+void evaluate_points(int nrhs, const mxArray* prhs[], const char* cmd, bool want_force, mxArray** out) {
+  if (nrhs < 2) need_args(nrhs, 2, 2, cmd);
   Options opts(nrhs, prhs, 2);
   opts.check_known({"part"});
   const PotentialField f = field_from_struct(prhs[0]);
   const ConstMap P = arg_matrix(prhs[1], "P", -1, 2);
   const FieldPart part = part_option(opts);
   const Eigen::Index m = P.rows();
-  plhs[0] = mxCreateDoubleMatrix(static_cast<mwSize>(m), 1, mxREAL);
-  if (m > 0) f.evaluate(P.col(0).data(), P.col(1).data(), m, mxGetPr(plhs[0]), nullptr, nullptr, part);
+  *out = mxCreateDoubleMatrix(static_cast<mwSize>(m), want_force ? 2 : 1, mxREAL);
+  if (m == 0) return;
+  if (want_force) {
+    VecX U(m);
+    double* F = mxGetPr(*out);  // column-major: Fx column, then Fy column
+    f.evaluate(P.col(0).data(), P.col(1).data(), m, U.data(), F, F + m, part);
+  } else {
+    f.evaluate(P.col(0).data(), P.col(1).data(), m, mxGetPr(*out), nullptr, nullptr, part);
+  }
+}
+
+// ml_field_potential(f, P, 'part', p) -> m x 1
+void cmd_field_potential(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
+  evaluate_points(nrhs, prhs, "field_potential", false, &plhs[0]);
 }
 
 // ml_field_force(f, P, 'part', p) -> m x 2
 void cmd_field_force(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
-  if (nrhs < 2) need_args(nrhs, 2, 2, "field_force");
-  Options opts(nrhs, prhs, 2);
-  opts.check_known({"part"});
-  const PotentialField f = field_from_struct(prhs[0]);
-  const ConstMap P = arg_matrix(prhs[1], "P", -1, 2);
-  const FieldPart part = part_option(opts);
-  const Eigen::Index m = P.rows();
-  plhs[0] = mxCreateDoubleMatrix(static_cast<mwSize>(m), 2, mxREAL);
-  VecX U(m);
-  double* F = mxGetPr(plhs[0]);  // column-major: Fx column, then Fy column
-  if (m > 0) f.evaluate(P.col(0).data(), P.col(1).data(), m, U.data(), F, F + m, part);
+  evaluate_points(nrhs, prhs, "field_force", true, &plhs[0]);
 }
 
 // [U, Fx, Fy] = ml_field_grid(f, xs, ys), each numel(ys) x numel(xs)
