@@ -57,7 +57,11 @@ def test_plan_global_validation():
     with pytest.raises(ValueError, match="^method:"):
         p003.optimizer("pso", [0], [1])
     with pytest.raises(ValueError, match="^env_name:"):
-        p003.run_once("zigzag", "astar", 0)
+        p003.run_once("kitchen", "astar", 0)
+    with pytest.raises(ValueError, match="^b:"):
+        p003.run_once("u_shape_unknown", "emcoa", 0, b=0.5)
+    with pytest.raises(ValueError, match="^envs:"):
+        p003.compare(envs=["kitchen"], seeds=1, progress=False)
     with pytest.raises(ValueError, match="^methods:"):
         p003.compare(methods=["rrt"], seeds=1, progress=False)
     with pytest.raises(ValueError, match="^seeds:"):
@@ -100,11 +104,31 @@ def test_summarize_statistics():
     assert s["length_mean"] == 6.0
 
 
+def test_run_once_plans_any_known_map():
+    # Known maps other than u_shape are planned and driven the same way.
+    row = p003.run_once("two_walls", "emcoa", 3, max_iterations=5)
+    p = p003.plan_global("two_walls", "emcoa", 3, max_iterations=5)
+    assert row["success"] == p.collision_free and row["cost"] == p.cost and row["evaluations"] == p.evaluations
+    if p.collision_free:
+        assert row["length"] == pytest.approx(ml.follow_path(p.path).length)
+
+
+def test_compare_in_a_process_pool_gives_the_same_rows():
+    kw = dict(envs=["u_shape", "u_shape_unknown"], methods=["emcoa", "astar"], seeds=2, progress=False)
+    a = p003.compare(**kw)
+    b = p003.compare(**kw, n_workers=2)
+    strip = lambda rows: [{k: v for k, v in r.items() if k != "cpu_time"} for r in rows]  # noqa: E731
+    assert [(r["env"], r["method"], r["seed"]) for r in b] == [(e, m, s) for e in kw["envs"] for m in kw["methods"]
+                                                               for s in range(2)]
+    assert str(strip(a)) == str(strip(b))  # NaN-aware exact equality
+
+
 def test_command_line(tmp_path):
     out = tmp_path / "c.csv"
-    res = subprocess.run([sys.executable, "-m", "motionlab.p003", "compare", "--seeds", "1", "--envs", "u_shape",
-                          "--methods", "astar", "--out", str(out)], capture_output=True, text=True, timeout=120)
+    res = subprocess.run([sys.executable, "-m", "motionlab.p003", "compare", "--seeds", "2", "--envs", "u_shape",
+                          "--methods", "astar", "--out", str(out), "--workers", "2"], capture_output=True, text=True,
+                         timeout=120)
     assert res.returncode == 0, res.stderr
     assert "u_shape" in res.stdout and out.exists()
     with open(out, newline="") as fh:
-        assert len(list(csv.reader(fh))) == 2
+        assert len(list(csv.reader(fh))) == 3

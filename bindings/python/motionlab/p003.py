@@ -15,7 +15,9 @@ run; ``summarize`` turns the rows into success rate, mean +- sd and best.
 >>> r.status, r.collision_free, round(r.length, 2) > 4.0
 ('reached', True, True)
 
-From a shell: ``python -m motionlab.p003 compare --seeds 30 --out results.csv``.
+From a shell: ``python -m motionlab.p003 compare --seeds 30 --out results.csv``
+(add ``--workers 2`` for a local process pool, ``--client tcp://host:8786``
+for a Dask cluster).
 """
 from __future__ import annotations
 
@@ -24,7 +26,7 @@ import csv
 import dataclasses
 import math
 import time
-from typing import Iterable, List, Optional, Sequence
+from typing import List, Optional, Sequence
 
 import numpy as np
 
@@ -163,13 +165,16 @@ CSV_COLUMNS = ["env", "method", "seed", "success", "status", "time", "length", "
                "collided"]
 
 
-def run_once(env_name: str, method: str, seed: int) -> dict:
+def run_once(env_name: str, method: str, seed: int, **overrides) -> dict:
     """One run of the comparison.
 
-    ``u_shape``: plan on the known map, then drive the plan (``follow_path``).
-    ``u_shape_unknown``: scenario E (every unmapped object present), driven by
-    ``navigate`` with LiDAR and replanning; success = reached without touching
-    the true map.
+    A map of ``scenarios.p003.names()`` (``u_shape``, ``two_walls``,
+    ``zigzag``): plan on the known map (``overrides`` go to the optimiser),
+    then drive the plan (``follow_path``). ``u_shape_unknown``: scenario E
+    (every unmapped object present), driven by ``navigate`` with LiDAR and
+    replanning with the paper's settings; success = reached without
+    touching the true map. Besides ``CSV_COLUMNS`` the row holds ``cost``
+    and ``evaluations`` of the plan (NaN for ``u_shape_unknown``).
 
     >>> from motionlab import p003
     >>> row = p003.run_once("u_shape", "astar", 0)
@@ -177,60 +182,63 @@ def run_once(env_name: str, method: str, seed: int) -> dict:
     (True, True)
     """
     rr = SETTINGS["robot_radius"]
-    if env_name == "u_shape":
-        p = plan_global(env_name, method, seed)
+    if env_name == "u_shape_unknown":
+        if overrides:
+            raise ValueError(f"{next(iter(overrides))}: navigate plans with the paper's settings; they cannot be "
+                             "changed for 'u_shape_unknown'")
+        sc = scenarios.p003.scenario("E")
+        n = core.navigate(sc.world, sc.map, sc.start, sc.goal, planner=method, seed=seed, robot_radius=rr)
+        ok = n.status == core.PlanStatus.reached and not n.collided
+        return {"env": env_name, "method": method, "seed": seed, "success": ok, "status": n.status.name,
+                "time": n.time if ok else math.nan, "length": n.length if ok else math.nan,
+                "cpu_time": n.planning_time / max(1, len(n.log)), "replans": n.replans, "collided": n.collided,
+                "cost": math.nan, "evaluations": math.nan}
+    if env_name in scenarios.p003.names():
+        p = plan_global(env_name, method, seed, **overrides)
         row = {"env": env_name, "method": method, "seed": seed, "success": p.collision_free, "status": p.status,
-               "cpu_time": p.cpu_time, "replans": 0, "collided": False}
+               "cpu_time": p.cpu_time, "replans": 0, "collided": False, "cost": p.cost,
+               "evaluations": p.evaluations}
         if p.collision_free:
             f = core.follow_path(p.path)
             row.update(time=f.time, length=f.length)
         else:
             row.update(time=math.nan, length=math.nan)
         return row
-    if env_name == "u_shape_unknown":
-        sc = scenarios.p003.scenario("E")
-        n = core.navigate(sc.world, sc.map, sc.start, sc.goal, planner=method, seed=seed, robot_radius=rr)
-        ok = n.status == core.PlanStatus.reached and not n.collided
-        return {"env": env_name, "method": method, "seed": seed, "success": ok, "status": n.status.name,
-                "time": n.time if ok else math.nan, "length": n.length if ok else math.nan,
-                "cpu_time": n.planning_time / max(1, len(n.log)), "replans": n.replans, "collided": n.collided}
-    raise ValueError(f"env_name: expected 'u_shape' or 'u_shape_unknown', got {env_name!r}")
+    raise ValueError(f"env_name: expected one of {scenarios.p003.names()}, got {env_name!r}")
 
 
 def compare(envs: Sequence[str] = ("u_shape", "u_shape_unknown"),
             methods: Sequence[str] = ("emcoa", "mcoa", "ga", "astar"), seeds: int = 30,
-            out: Optional[str] = None, progress: bool = True) -> List[dict]:
+            out: Optional[str] = None, progress: bool = True, n_workers: Optional[int] = None,
+            client=None) -> List[dict]:
     """Runs every (env, method, seed) with seeds 0 .. seeds-1 and returns the
-    rows (columns ``CSV_COLUMNS``); writes them to the CSV ``out`` when given.
-    ``cpu_time`` is the CPU time of one global plan (for navigate: the mean
-    over its planner calls).
+    rows (columns ``CSV_COLUMNS``) in that order; writes them to the CSV
+    ``out`` when given. ``cpu_time`` is the CPU time of one global plan (for
+    navigate: the mean over its planner calls). The runs go through
+    ``motionlab.experiments`` (task ``p003_global_plan``): ``n_workers`` runs
+    them in a local process pool, ``client`` on a Dask cluster, with the
+    same rows.
 
     >>> from motionlab import p003
     >>> rows = p003.compare(envs=["u_shape"], methods=["astar"], seeds=2, progress=False)
     >>> len(rows), sorted(rows[0]) == sorted(p003.CSV_COLUMNS)
     (2, True)
     """
+    from . import experiments as ex
+
     for m in methods:
         if m not in METHODS:
             raise ValueError(f"methods: unknown planner {m!r} (one of {METHODS})")
+    for e in envs:
+        if e not in scenarios.p003.names():
+            raise ValueError(f"envs: unknown map {e!r} (one of {scenarios.p003.names()})")
     if int(seeds) < 1:
         raise ValueError(f"seeds: must be at least 1 (got {seeds})")
-    jobs = [(e, m, s) for e in envs for m in methods for s in range(int(seeds))]
-    it: Iterable = jobs
-    bar = None
-    if progress:
-        try:
-            from tqdm.auto import tqdm
-
-            bar = tqdm(jobs, desc="p003 compare", unit="run")
-            it = bar
-        except ImportError:  # pragma: no cover
-            pass
-    rows = []
-    for e, m, s in it:
-        if bar is not None:
-            bar.set_postfix_str(f"{e} {m} seed {s}")
-        rows.append(run_once(e, m, s))
+    g = ex.grid(scenario=list(envs), algorithm=list(methods))
+    df = ex.run(ex.p003_global_plan, g, seeds=int(seeds), n_workers=n_workers, client=client, progress=progress,
+                raise_errors=True, desc="p003 compare")
+    df = df.rename(columns={"scenario": "env", "algorithm": "method"})
+    rows = [{k: r[k] for k in CSV_COLUMNS} for r in df.to_dict("records")]
     if out is not None:
         write_csv(rows, out)
     return rows
@@ -284,8 +292,10 @@ def main(argv=None) -> int:
     c.add_argument("--out", default="results.csv")
     c.add_argument("--envs", nargs="+", default=["u_shape", "u_shape_unknown"])
     c.add_argument("--methods", nargs="+", default=["emcoa", "mcoa", "ga", "astar"])
+    c.add_argument("--workers", type=int, default=None, help="run in a local pool of N processes")
+    c.add_argument("--client", default=None, help="run on the Dask scheduler at this address (tcp://host:port)")
     args = ap.parse_args(argv)
-    rows = compare(args.envs, args.methods, args.seeds, out=args.out)
+    rows = compare(args.envs, args.methods, args.seeds, out=args.out, n_workers=args.workers, client=args.client)
     for s in summarize(rows):
         print(f"{s['env']:16s} {s['method']:6s} success {100 * s['success_rate']:5.1f} %  "
               f"time {s['time_mean']:7.2f} +- {s['time_sd']:5.2f} (best {s['time_best']:6.2f}) s  "
