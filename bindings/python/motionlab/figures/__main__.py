@@ -1,5 +1,6 @@
 """``python -m motionlab.figures [--out DIR] [--quick] [--paper p001 ...]``"""
 import argparse
+import os
 import sys
 
 from . import run
@@ -11,7 +12,11 @@ def main(argv=None) -> int:
     ap.add_argument("--quick", action="store_true", help="reduced sizes (what the tests use)")
     ap.add_argument("--paper", action="append", help="only these papers (p001, p000, p003, p004)")
     ap.add_argument("--no-progress", action="store_true")
+    ap.add_argument("--workers", type=int, default=None,
+                    help="run the 30-seed tables in a pool of N processes (sets MOTIONLAB_WORKERS)")
     a = ap.parse_args(argv)
+    if a.workers is not None:
+        os.environ["MOTIONLAB_WORKERS"] = str(a.workers)
     results = run(a.out, quick=a.quick, papers=a.paper, progress=not a.no_progress)
     for r in results:
         print(f"{r.path}  ({r.seconds * 1000:.0f} ms{', ' + r.backend if r.backend else ''})")

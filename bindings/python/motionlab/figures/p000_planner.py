@@ -153,22 +153,23 @@ def fig14_dynamic_case_I(quick=False):
 
 # ------------------------------------------------------------------- tables
 def _rows(keys, quick):
-    seeds = 1 if quick else 20  # 20 seeds: the statistic the tests assert
+    # The seeds of every case run as one sweep (motionlab.experiments), in a
+    # process pool when MOTIONLAB_WORKERS (the figure command's --workers) asks.
+    from .. import experiments as ex
+
+    seeds = 1 if quick else 30
+    g = ex.Grid([{"dof": dof, "kind": mode, "case": name} for dof, mode, name in keys])
+    df = ex.run(ex.p000_fugatp_case, g, seeds=seeds, n_workers=ex.default_workers(), progress=False,
+                raise_errors=True)
     rows, paper_rows = [], []
     for dof, mode, name in keys:
         case = _P000.case(dof, mode, name)
-        segs, total, per, ok = [], [], [], 0
-        for s in range(seeds):
-            r, t = _plan(case, seed=s)
-            ok += r.status.name == "reached"
-            segs.append(r.segments)
-            total.append(t)
-            per.append(t / max(r.segments, 1))
-        rows.append([case.name, f"{ok}/{seeds}", int(np.median(segs)), float(np.median(total)),
-                     float(np.median(per))])
+        d = df[(df["dof"] == dof) & (df["kind"] == mode) & (df["case"] == name)]
+        rows.append([case.name, f"{int(d['reached'].sum())}/{seeds}", int(np.median(d["segments"])),
+                     float(np.median(d["seconds"])), float(np.median(d["s_per_segment"]))])
         p = case.paper
         paper_rows.append([case.name, "", p["segments"], float(p["seconds"]), p["per_segment"]])
-    return rows, paper_rows
+    return rows, paper_rows, seeds
 
 
 _COLUMNS = ["case", "reached", "segments", "total time (s)", "time per segment (s)"]
@@ -183,8 +184,8 @@ _TIME_NOTE = ("Times: ours are the median wall-clock seconds of the C++ planner 
       "V 170/35/0.20.")
 def table03_static(quick=False):
     keys = [k for k in _P000.cases() if k[1] == "static"]
-    rows, paper_rows = _rows(keys, quick)
-    notes = _TIME_NOTE.format(n=0 if quick else 4)
+    rows, paper_rows, seeds = _rows(keys, quick)
+    notes = _TIME_NOTE.format(n=seeds - 1)
     notes += (" Our choices beyond the paper (fugatp.hpp): against the frozen arm the GA cost carries a steep "
               "obstacle term (apf_weight_settled = 0.6), the GA aims round B's free tip when B blocks the "
               "straight way (detour = 0.5), the units act only on steps that raise the potential, and near the "
@@ -197,8 +198,8 @@ def table03_static(quick=False):
       "II 128/26/0.20, III 138/27/0.20 (the paper labels the last two rows III and III).")
 def table05_dynamic(quick=False):
     keys = [k for k in _P000.cases() if k[1] == "dynamic"]
-    rows, paper_rows = _rows(keys, quick)
-    notes = _TIME_NOTE.format(n=0 if quick else 4)
+    rows, paper_rows, seeds = _rows(keys, quick)
+    notes = _TIME_NOTE.format(n=seeds - 1)
     notes += (" Against a moving arm the GA's obstacle term stays small (apf_weight = 0.05) and there is no "
               "detour until the other arm has (nearly) reached its goal; 7-dof III needs about twice the paper's "
               "segments (the arms sometimes take turns giving way).")

@@ -223,8 +223,13 @@ def fig09_replanning(quick=False):
 
 # --------------------------------------------------------------------- tables
 def _table(env_name, quick, paper_rows, paper_cols):
+    from .. import experiments as ex
+
     seeds = 3 if quick else 30
-    rows = _runner().compare(envs=[env_name], methods=["emcoa", "mcoa", "ga", "astar"], seeds=seeds, progress=False)
+    # compare() runs the seeds through motionlab.experiments; MOTIONLAB_WORKERS
+    # (the figure command's --workers) puts them in a process pool.
+    rows = _runner().compare(envs=[env_name], methods=["emcoa", "mcoa", "ga", "astar"], seeds=seeds, progress=False,
+                             n_workers=ex.default_workers())
     out = []
     summ = _runner().summarize(rows)
     for s in summ:
