@@ -47,3 +47,19 @@ def test_tables_carry_the_papers_numbers_beside_ours():
     t5 = fp.table05_dynamic(quick=True)
     assert [r[2] for r in t5.paper["rows"]] == [71, 128, 138]
     assert "MATLAB" in t5.notes and "this machine" in t5.notes
+
+
+def test_table_rows_are_the_planners_runs(monkeypatch):
+    # quick mode: one seed per case, so each row is the planner's seed-0 run
+    monkeypatch.delenv("MOTIONLAB_WORKERS", raising=False)
+    t5 = fp.table05_dynamic(quick=True)
+    for row, key in zip(t5.rows, [k for k in ml.scenarios.p000.cases() if k[1] == "dynamic"]):
+        case = ml.scenarios.p000.case(*key)
+        r = ml.plan_fugatp(case.cell, case, seed=0)
+        assert row[0] == case.name and row[2] == r.segments
+        assert row[1] == ("1/1" if r.status.name == "reached" else "0/1")
+    assert "seeds 0..0" in t5.notes
+    # the same table from a process pool (the figure command's --workers 2)
+    monkeypatch.setenv("MOTIONLAB_WORKERS", "2")
+    pooled = fp.table05_dynamic(quick=True)
+    assert [r[:3] for r in pooled.rows] == [r[:3] for r in t5.rows]

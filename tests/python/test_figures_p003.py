@@ -38,3 +38,12 @@ def test_map_image_levels():
     unmapped = sc.world.occupied & ~sc.map.occupied
     assert unmapped.any() and np.all(Z[unmapped] == 0.55)
     assert xs[0] == pytest.approx(sc.map.origin[0] + 0.5 * sc.map.resolution)
+
+
+def test_tables_are_the_same_from_a_process_pool(monkeypatch):
+    monkeypatch.delenv("MOTIONLAB_WORKERS", raising=False)
+    a = f.table04_unknown_map(quick=True)
+    monkeypatch.setenv("MOTIONLAB_WORKERS", "2")
+    b = f.table04_unknown_map(quick=True)
+    # every column but the CPU times (the last two) is a function of the seeds
+    assert str([r[:-2] for r in a.rows]) == str([r[:-2] for r in b.rows])
