@@ -133,6 +133,8 @@ def test_a_task_that_cannot_be_pickled_is_refused_for_a_pool():
         ex.run(local_task, ex.grid(x=[1]), n_workers=2, progress=False)
     with pytest.raises(ValueError, match="^task:"):
         ex.run(lambda x, seed: {}, ex.grid(x=[1]), n_workers=2, progress=False)
+    with pytest.raises(ValueError, match="^grid:.*pickled"):
+        ex.run(toy, ex.grid(x=[1], delay=[lambda: 0]), n_workers=2, progress=False)
 
 
 def test_default_workers_reads_the_environment(monkeypatch):
@@ -266,11 +268,16 @@ def test_a_dask_local_cluster_gives_the_same_table(in_process):
             by_address = ex.run(ex.p003_global_plan, P003_GRID, seeds=SEEDS, client=cluster.scheduler_address,
                                 progress=False)
             rrt = ex.run(ex.p004_rrt, ex.grid(example=2, budget=10, dt=[2.0, 0.5]), seeds=1,
-                            client=client, progress=False)
+                         client=client, progress=False)
+            errs = ex.run(toy, ex.grid(x=[1, 13, 2]), seeds=1, client=client, progress=False)
+            with pytest.raises(RuntimeError, match="thirteen"):
+                ex.run(toy, ex.grid(x=[1, 13]), seeds=1, client=client, progress=False, raise_errors=True)
     for k, df in on_dask.items():
         assert df.attrs["executor"] == "dask"
         _same_outputs(in_process[k], df, CLOCKS[k])
     _same_outputs(in_process["p003"], by_address, CLOCKS["p003"])
+    assert errs["status"].tolist() == ["done", "error", "even"] and errs["y"].tolist()[::2] == [10, 20]
+    assert errs["error"][1] == "RuntimeError: thirteen is unlucky"
     assert rrt["nodes"].tolist() == [ex.p004_rrt(2, dt=dt, budget=10)["nodes"] for dt in (2.0, 0.5)]
 
 

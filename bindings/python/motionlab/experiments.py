@@ -331,9 +331,12 @@ def default_workers() -> Optional[int]:
     command's ``--workers N`` sets it, so the papers' tables use a pool.
 
     >>> import os, motionlab.experiments as ex
-    >>> os.environ.pop("MOTIONLAB_WORKERS", None) and None
+    >>> saved = os.environ.pop("MOTIONLAB_WORKERS", None)
     >>> ex.default_workers() is None
     True
+    >>> os.environ["MOTIONLAB_WORKERS"] = "2"; ex.default_workers()
+    2
+    >>> _ = os.environ.pop("MOTIONLAB_WORKERS") if saved is None else os.environ.update(MOTIONLAB_WORKERS=saved)
     """
     v = os.environ.get("MOTIONLAB_WORKERS", "").strip()
     if not v:
@@ -382,6 +385,11 @@ def run(task: Callable[..., Mapping[str, Any]], grid: Union[Grid, Mapping[str, A
         if isinstance(n_workers, bool) or not isinstance(n_workers, numbers.Integral) or n_workers < 1:
             raise ValueError(f"n_workers: expected a positive integer, got {n_workers!r}")
         _check_picklable(task, "a process pool")
+        try:
+            pickle.dumps(g.points)
+        except Exception as e:
+            raise ValueError(f"grid: the settings cannot be pickled for a process pool ({type(e).__name__}: {e}); "
+                             "use names or numbers (e.g. a map's name, not the map)") from None
     if not isinstance(raise_errors, bool):
         raise ValueError(f"raise_errors: expected True or False, got {raise_errors!r}")
 
