@@ -3,7 +3,8 @@
 The algorithms live in the C++ extension ``motionlab._core``; this package
 re-exports them and adds what a classroom needs around them: ``scenarios``
 (the papers' data), ``render`` (offscreen figures), ``figures`` and
-``report`` (the papers' figures and tables), ``exercises`` (lesson checkers).
+``report`` (the papers' figures and tables), ``exercises`` (lesson checkers),
+``experiments`` (seeded parameter sweeps, in-process, on a process pool or Dask).
 
 >>> import motionlab as ml
 >>> arm = ml.PlanarArm([60.0, 60.0], base=(100.0, 0.0))
@@ -19,5 +20,6 @@ try:  # the renderer is optional at build time (MOTIONLAB_RENDERER=OFF)
 except ImportError:  # pragma: no cover
     render = None
 from . import figures, report  # noqa: E402  (figures imports render lazily)
+from . import experiments  # noqa: E402  (pandas, tqdm and dask are imported when a sweep runs)
 
 __version__ = _core.__version__
