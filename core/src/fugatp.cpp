@@ -409,6 +409,7 @@ double fugatp_fitness(const PlanarArm& arm, const Eigen::Ref<const VecX>& q, con
                       double lambda_ext) {
   require_finite(goal, "goal");
   require_finite(lambda_ext, "lambda_ext");
+  require_nonnegative(lambda_ext, "lambda_ext");  // as FugatpOptions: a negative weight can zero the denominator
   const Vec2 tip = arm.end_effector(q);
   return 1.0 / (1.0 + (goal - tip).norm() + lambda_ext * (1.0 - (tip - arm.base()).norm() / arm.reach()));
 }

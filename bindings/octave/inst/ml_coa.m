@@ -20,5 +20,8 @@ function r = ml_coa(cost, lower, upper, varargin)
 %   Example:
 %     r = ml_coa(@(X) sum(X.^2, 1), -5 * ones(1, 3), 5 * ones(1, 3));
 %     r.best_cost    % close to 0
+  if nargin < 3  % a missing argument would call the function of that name
+    print_usage();
+  end
   r = motionlab_mex('coa', cost, lower, upper, varargin{:});
 end

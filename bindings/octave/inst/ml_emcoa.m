@@ -12,5 +12,8 @@ function r = ml_emcoa(cost, lower, upper, varargin)
 %   Example:
 %     r = ml_emcoa(@(X) sum(X.^2, 1), -5 * ones(1, 4), 5 * ones(1, 4), 'b', 1.5);
 %     [r.best_cost, r.evaluations]
+  if nargin < 3  % a missing argument would call the function of that name
+    print_usage();
+  end
   r = motionlab_mex('emcoa', cost, lower, upper, varargin{:});
 end

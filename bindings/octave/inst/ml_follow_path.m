@@ -13,5 +13,8 @@ function r = ml_follow_path(path, varargin)
 %     r.time                 % 10.6 s: 0.6 s up, 9.4 s cruise, 0.6 s down
 %
 %   See also ml_mecanum_inverse.
+  if nargin < 1  % a missing argument would call the function of that name
+    print_usage();
+  end
   r = motionlab_mex('follow_path', path, varargin{:});
 end

@@ -10,5 +10,8 @@ function fs = ml_fuzzy_from_fll(text)
 %   Example:
 %     fs = ml_fuzzy_from_fll(fileread('data/p000/correction_unit.fll'));
 %     ml_fuzzy_evaluate(fs, [1 0.8 0.5])   % 0.85
+  if nargin < 1  % a missing argument would call the function of that name
+    print_usage();
+  end
   fs = motionlab_mex('fuzzy_system', text);
 end

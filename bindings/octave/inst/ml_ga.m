@@ -20,5 +20,8 @@ function r = ml_ga(cost, lower, upper, varargin)
 %   Example:
 %     r = ml_ga('sphere', -5 * ones(1, 3), 5 * ones(1, 3), 'generations', 60);
 %     r.evaluations   % 30 + 60*29 = 1770
+  if nargin < 3  % a missing argument would call the function of that name
+    print_usage();
+  end
   r = motionlab_mex('ga', cost, lower, upper, varargin{:});
 end

@@ -12,5 +12,8 @@ function r = ml_mcoa(cost, lower, upper, varargin)
 %   Example:
 %     r = ml_mcoa('rastrigin', -5.12 * ones(1, 10), 5.12 * ones(1, 10), 'seed', 3);
 %     semilogy(r.history); xlabel('iteration'); ylabel('best cost')
+  if nargin < 3  % a missing argument would call the function of that name
+    print_usage();
+  end
   r = motionlab_mex('mcoa', cost, lower, upper, varargin{:});
 end

@@ -27,9 +27,27 @@ function c = ml_p000_case(dof, mode, name)
     '7dof', 'dynamic', 'II',  [-90 0 0 0 0 0 0],        [0.5 3.5],     [-90 0 0 0 0 0 0],       [5.25 -3.5], [128 26 0.20]
     '7dof', 'dynamic', 'III', [90 0 0 0 0 0 0],         [3.8 -0.5],    [90 0 0 0 0 0 0],        [2 0.5],     [138 27 0.20]
   };
+  % Same checks and messages as Python's scenarios.p000.case.
+  if nargin < 3
+    print_usage();
+  end
+  if isnumeric(dof) && isscalar(dof) && any(dof == [3 7])
+    dof = sprintf('%ddof', dof);
+  end
+  if ~ischar(dof)
+    error('motionlab:invalidArgument', 'dof: must be ''3dof'' or ''7dof''');
+  elseif ~any(strcmp(dof, {'3dof', '7dof'}))
+    error('motionlab:invalidArgument', 'dof: must be ''3dof'' or ''7dof'', got ''%s''', dof);
+  end
+  if ~ischar(mode)
+    error('motionlab:invalidArgument', 'mode: must be a string');
+  end
+  if ~ischar(name)
+    error('motionlab:invalidArgument', 'name: must be a string');
+  end
   k = find(strcmp(T(:, 1), dof) & strcmp(T(:, 2), mode) & strcmp(T(:, 3), name), 1);
   if isempty(k)
-    error('motionlab:invalidArgument', 'case: no case %s %s %s', dof, mode, name);
+    error('motionlab:invalidArgument', 'case: no case %s %s ''%s''', dof, mode, name);
   end
   if strcmp(dof, '3dof')
     L = 0.7 * ones(1, 3); xb = 3.6;

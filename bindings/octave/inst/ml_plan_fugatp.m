@@ -23,5 +23,8 @@ function r = ml_plan_fugatp(cell, case_, varargin)
 %     r.status            % 'reached'
 %
 %   See also ml_p000_case, ml_two_arm_cell.
+  if nargin < 2  % a missing argument would call the function of that name
+    print_usage();
+  end
   r = motionlab_mex('plan_fugatp', cell, case_, varargin{:});
 end

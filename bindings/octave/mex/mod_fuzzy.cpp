@@ -64,12 +64,20 @@ void add_variables(FuzzySystem& f, const mxArray* s, bool output, const char* ar
     const std::string where = std::string(arg) + "(" + std::to_string(k + 1) + ")";
     const std::string name = arg_string(field_of(s, k, "name", where), (where + ".name").c_str());
     const auto range = arg_vector(field_of(s, k, "range", where), (where + ".range").c_str(), 2);
-    if (output) {
-      const mxArray* d = mxGetField(s, k, "default");
-      const double dflt = (d == nullptr || mxIsEmpty(d)) ? 0.0 : arg_scalar(d, (where + ".default").c_str());
-      f.add_output(name, range[0], range[1], dflt);
-    } else {
-      f.add_input(name, range[0], range[1]);
+    // The core names its own parameters (name, lo, hi); prefixed with the
+    // struct element so the message points at inputs(k) / outputs(k).
+    try {
+      if (output) {
+        const mxArray* d = mxGetField(s, k, "default");
+        const double dflt = (d == nullptr || mxIsEmpty(d)) ? 0.0 : arg_scalar(d, (where + ".default").c_str());
+        f.add_output(name, range[0], range[1], dflt);
+      } else {
+        f.add_input(name, range[0], range[1]);
+      }
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      if (what.compare(0, where.size(), where) == 0) throw;
+      invalid(where, what);
     }
     const mxArray* terms = field_of(s, k, "terms", where);
     if (mxIsEmpty(terms)) continue;

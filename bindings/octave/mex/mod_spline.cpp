@@ -50,9 +50,13 @@ CubicSpline spline_from_struct(const mxArray* s) {
   if (!br || !co || !dm) motionlab::invalid("s", "must have fields breaks, coefs and dim");
   const Eigen::VectorXd breaks = arg_vector(br, "s.breaks");
   const double dim = arg_scalar(dm, "s.dim");
-  if (!(dim >= 1.0) || dim != std::floor(dim)) motionlab::invalid("s.dim", "must be a positive integer");
+  // Bounded before the cast: a huge dim must not overflow the int.
+  if (!(dim >= 1.0 && dim <= 1e6) || dim != std::floor(dim))
+    motionlab::invalid("s.dim", "must be a positive integer");
   const int n = static_cast<int>(dim);
   if (breaks.size() < 2) motionlab::invalid("s.breaks", "need at least 2 breaks");
+  for (Eigen::Index i = 1; i < breaks.size(); ++i)
+    if (!(breaks[i] > breaks[i - 1])) motionlab::invalid("s.breaks", "must be strictly increasing");
   const auto C = arg_matrix(co, "s.coefs", (breaks.size() - 1) * n, 4);
   Eigen::MatrixXd local(4, C.rows());
   for (Eigen::Index r = 0; r < C.rows(); ++r)
@@ -156,7 +160,8 @@ static void cmd_time_optimal_spline(int, mxArray* plhs[], int nrhs, const mxArra
   o.xtol_rel = opts.scalar("xtol_rel", o.xtol_rel);
   o.ftol_rel = opts.scalar("ftol_rel", o.ftol_rel);
   const double me = opts.scalar("max_evaluations", o.max_evaluations);
-  if (!(me >= 1.0 && me <= 1e9)) motionlab::invalid("max_evaluations", "must be between 1 and 1e9");
+  if (!(me >= 1.0 && me <= 1e9) || me != std::floor(me))
+    motionlab::invalid("max_evaluations", "must be a whole number between 1 and 1e9");
   o.max_evaluations = static_cast<int>(me);
   const auto r = motionlab::time_optimal_spline(Q, vm, am, jm, optional_vector(opts.get("v_start"), "v_start"),
                                                 optional_vector(opts.get("v_end"), "v_end"), o);
