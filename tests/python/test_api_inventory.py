@@ -1,0 +1,149 @@
+"""docs/api.md must name every public Python name and every Octave wrapper.
+
+The inventory is written by hand (each row states an argument contract that
+was checked against the code), so this test keeps it complete: a new public
+function, class, method, enum value, scenario helper or ``ml_*.m`` wrapper
+that is not in docs/api.md fails here, and so does a wrapper named in the
+document that no longer exists.
+"""
+import importlib
+import inspect
+import re
+from pathlib import Path
+
+import pytest
+
+import motionlab as ml
+from motionlab import _core
+
+ROOT = Path(__file__).resolve().parents[2]
+DOC = (ROOT / "docs" / "api.md").read_text(encoding="utf-8")
+WRAPPERS = sorted(p.stem for p in (ROOT / "bindings" / "octave" / "inst").glob("ml_*.m"))
+
+# Dotted identifiers written inside `code spans` of the document.
+TOKENS = {t for span in re.findall(r"`([^`]+)`", DOC) for t in re.findall(r"[A-Za-z_][A-Za-z0-9_.]*", span)}
+WORDS = {part for t in TOKENS for part in t.split(".")}
+
+
+def documented(qualified: str) -> bool:
+    """`qualified` (e.g. 'PlanarArm.fk', 'scenarios.p003.env') appears as a code token,
+    possibly with a prefix such as 'ml.'."""
+    return any(t == qualified or t.endswith("." + qualified) for t in TOKENS)
+
+
+def _public(names):
+    return [n for n in names if not n.startswith("_")]
+
+
+def core_names():
+    return _public(n for n in dir(_core) if n != "__version__")
+
+
+def core_methods():
+    """(class, method) for every public method of every public _core class (properties are
+    fields of a row, not entries; inherited methods count on the class that defines them)."""
+    out = []
+    for cname in core_names():
+        cls = getattr(_core, cname)
+        if not inspect.isclass(cls) or hasattr(cls, "__members__"):
+            continue
+        for m in _public(dir(cls)) + (["__call__"] if "__call__" in cls.__dict__ else []):
+            if isinstance(inspect.getattr_static(cls, m), property):
+                continue
+            owner = next(k for k in cls.__mro__ if m in k.__dict__)
+            if owner.__module__ != cls.__module__ or owner.__name__ not in core_names():
+                continue  # pybind11 / object plumbing
+            out.append((owner.__name__, m))
+    return sorted(set(out))
+
+
+def enum_values():
+    out = []
+    for cname in core_names():
+        cls = getattr(_core, cname)
+        if inspect.isclass(cls) and hasattr(cls, "__members__"):
+            out.extend((cname, v) for v in cls.__members__)
+    return out
+
+
+def module_names(modname):
+    mod = importlib.import_module(modname)
+    out = []
+    for n, o in vars(mod).items():
+        if n.startswith("_") or inspect.ismodule(o):
+            continue
+        if (inspect.isfunction(o) or inspect.isclass(o)) and o.__module__ != modname:
+            continue  # imported from elsewhere
+        if not (inspect.isfunction(o) or inspect.isclass(o) or n.isupper()):
+            continue
+        out.append(n)
+    return out
+
+
+PY_MODULES = {
+    "motionlab.scenarios": "scenarios",
+    "motionlab.scenarios.p000": "scenarios.p000",
+    "motionlab.scenarios.p003": "scenarios.p003",
+    "motionlab.scenarios.p004": "scenarios.p004",
+    "motionlab.p003": "p003",
+}
+
+
+@pytest.mark.parametrize("name", core_names())
+def test_core_name_documented(name):
+    assert name in WORDS, f"motionlab.{name} is missing from docs/api.md"
+
+
+@pytest.mark.parametrize("cls,method", core_methods())
+def test_core_method_documented(cls, method):
+    assert documented(f"{cls}.{method}"), f"{cls}.{method} is missing from docs/api.md"
+
+
+@pytest.mark.parametrize("enum,value", enum_values())
+def test_status_value_documented(enum, value):
+    assert value in WORDS, f"{enum}.{value} (a status that can come back) is missing from docs/api.md"
+
+
+@pytest.mark.parametrize("modname", sorted(PY_MODULES))
+def test_python_module_names_documented(modname):
+    missing = [n for n in module_names(modname) if not documented(f"{PY_MODULES[modname]}.{n}")]
+    # motionlab.p003 is spelled 'p003.x', never 'scenarios.p003.x'
+    assert not missing, f"{modname}: {missing} missing from docs/api.md"
+
+
+def test_p001_scenario_helpers_documented():
+    names = _public(n for n in dir(ml.scenarios.p001))
+    missing = [n for n in names if not documented(f"scenarios.p001.{n}")]
+    assert not missing, missing
+
+
+def test_render_documented():
+    if ml.render is None:
+        pytest.skip("renderer not built")
+    import motionlab.render as mr
+    missing = [n for n in mr.__all__ if not documented(f"render.{n}") and n not in ("Figure", "Axes", "Axes3D")]
+    for cname in ("Figure", "Axes", "Axes3D"):
+        cls = getattr(mr, cname)
+        if not documented(cname):
+            missing.append(cname)
+        for m in _public(dir(cls)):
+            if not isinstance(inspect.getattr_static(cls, m), property) and not documented(f"{cname}.{m}"):
+                missing.append(f"{cname}.{m}")
+    assert not missing, f"renderer names missing from docs/api.md: {missing}"
+
+
+@pytest.mark.parametrize("wrapper", WRAPPERS)
+def test_octave_wrapper_documented(wrapper):
+    assert wrapper in WORDS, f"Octave wrapper {wrapper}.m is missing from docs/api.md"
+
+
+def test_no_stale_octave_wrapper_in_doc():
+    named = {w for w in WORDS if w.startswith("ml_") and w != "ml_"}  # "ml_*.m" is the glob
+    assert named <= set(WRAPPERS), f"docs/api.md names wrappers that do not exist: {sorted(named - set(WRAPPERS))}"
+
+
+def test_inventory_counts():
+    # The document is not empty boilerplate: it holds one table row or more per module.
+    rows = [line for line in DOC.splitlines() if line.startswith("| `")]
+    assert len(rows) > 100
+    assert len(WRAPPERS) > 70
