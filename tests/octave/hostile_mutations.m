@@ -11,7 +11,8 @@ function cases = hostile_mutations(fn, args, spec, opts, nreq, takes_options)
 %           struct0 as struct, and empty is allowed
 %           str   a string           bool  a logical scalar
 %           cost  function handle or test-function name
-%   opts  {name, kind; ...} name/value options, kinds num | pos | int (whole
+%   opts  {name, kind; ...} name/value options, kinds num | num0 ([] means the
+%         default) | pos | int (whole
 %         number) | posint (whole, > 0) | str (one of a set) | text (any
 %         string) | bool | nf (numbers, non-finite allowed)
 %   nreq  how many of args are required (fewer must fail)
@@ -37,6 +38,12 @@ function cases = hostile_mutations(fn, args, spec, opts, nreq, takes_options)
         bad(end + 1, :) = {'char', 'abc'};
         bad(end + 1, :) = {'cell', {good}};
         bad(end + 1, :) = {'struct', struct('x', 1)};
+        if ~isempty(good)   % an empty array of another class still means "none"
+          bad(end + 1, :) = {'single', single(good)};
+          bad(end + 1, :) = {'int32', int32(good)};
+          bad(end + 1, :) = {'sparse', sparse(double(good))};
+        end
+        bad(end + 1, :) = {'function handle', @sin};
         if ~isempty(good)
           bad(end + 1, :) = {'logical', true(size(good))};
           bad(end + 1, :) = {'complex', good + 1i};
@@ -65,10 +72,12 @@ function cases = hostile_mutations(fn, args, spec, opts, nreq, takes_options)
       case 'str'
         bad(end + 1, :) = {'number', 5};
         bad(end + 1, :) = {'cell', {good}};
+        bad(end + 1, :) = {'char matrix', ['ab'; 'cd']};
       case 'bool'
         bad(end + 1, :) = {'char', 'abc'};
         bad(end + 1, :) = {'two values', [true false]};
         bad(end + 1, :) = {'empty', []};
+        bad(end + 1, :) = {'NaN', NaN};
       case 'cost'
         bad(end + 1, :) = {'number', 5};
         bad(end + 1, :) = {'unknown name', 'no_such_cost'};
@@ -85,19 +94,20 @@ function cases = hostile_mutations(fn, args, spec, opts, nreq, takes_options)
   for i = 1:size(opts, 1)
     name = opts{i, 1}; kind = opts{i, 2};
     bad = {'char', 'abc'; 'cell', {1}};
+    if ~strcmp(kind, 'num0'), bad(end + 1, :) = {'empty', []}; end
     switch kind
-      case {'num', 'pos', 'int', 'posint'}
+      case {'num', 'num0', 'pos', 'int', 'posint'}
         bad(end + 1, :) = {'NaN', NaN};
         bad(end + 1, :) = {'Inf', Inf};
         bad(end + 1, :) = {'vector', [1 2 3]};
         if any(strcmp(kind, {'pos', 'posint'})), bad(end + 1, :) = {'negative', -1}; end
         if any(strcmp(kind, {'int', 'posint'})), bad(end + 1, :) = {'fraction', 2.5}; end
       case 'str'
-        bad = {'number', 5; 'unknown value', 'no_such_value'};
+        bad = {'number', 5; 'unknown value', 'no_such_value'; 'char matrix', ['ab'; 'cd']};
       case 'text'
-        bad = {'number', 5; 'cell', {'a'}};
+        bad = {'number', 5; 'cell', {'a'}; 'char matrix', ['ab'; 'cd']};
       case 'bool'
-        bad = {'char', 'abc'; 'two values', [true false]};
+        bad = {'char', 'abc'; 'two values', [true false]; 'NaN', NaN};
       case 'nf'
         % non-finite allowed: only the type is checked
       otherwise

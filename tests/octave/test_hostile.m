@@ -106,7 +106,7 @@ T = {
  'ml_grid_map_load', {good_yaml}, {'str:path'}, {}, 1
  'ml_ik_halfangle', {1, 1, [1 1; 3 0; 0.5 0.5]}, {'pos:L1', 'pos:L2', 'mat:targets'}, {'base', 'num'; 'base_angle', 'num'}, 3
  'ml_ik_jacobian', {arm2, [1 1], [0.5 0.5]}, {'struct:arm', 'num:target', 'num:q0'}, ...
-   {'tol', 'pos'; 'max_iter', 'posint'; 'damping', 'num'; 'lower', 'nf'; 'upper', 'nf'}, 3
+   {'tol', 'pos'; 'max_iter', 'posint'; 'damping', 'num0'; 'lower', 'nf'; 'upper', 'nf'}, 3
  'ml_kino_rrt', {dyn, [0.2 0.3 0 0], [0.5 0.3 0 0], 'max_nodes', 20, 'max_iterations', 20, 'seed', 1}, ...
    {'struct:robot', 'num:start', 'num:goal', '', '', '', '', '', ''}, ...
    {'propagation', 'str'; 'dt', 'pos'; 'h', 'pos'; 'max_nodes', 'posint'; 'seed', 'posint'; 'goal_tol', 'pos'; 'goal_bias', 'num'; 'Kp', 'num'; 'lower', 'num'}, 3
@@ -155,7 +155,7 @@ T = {
  'ml_segments_intersect', {[0 0], [2 2], [0 2], [2 0]}, {'num:p0', 'num:p1', 'num:q0', 'num:q1'}, {}, 4
  'ml_spline_eval', {spl, [0 0.5 1.5], 1}, {'struct:s', 'num0:t', 'num:derivative'}, {}, 2
  'ml_time_optimal_spline', {[0 0; 1 0.5; 1.5 2], 1, 2, 10}, {'num:Q', 'pos:v_max', 'pos:a_max', 'pos:j_max'}, ...
-   {'v_start', 'num'; 'v_end', 'num'; 'xtol_rel', 'pos'; 'max_evaluations', 'posint'}, 4
+   {'v_start', 'num0'; 'v_end', 'num0'; 'xtol_rel', 'pos'; 'max_evaluations', 'posint'}, 4
  'ml_two_arm_cell', {arm3, armb3}, {'struct:arm_a', 'struct:arm_b'}, {}, 2
  'ml_two_cubic', {0, 0, 0.5, 1.2, 0, 1, 0}, {'num:p0', 'num:v0', 'num:p1', 'num:p2', 'num:v2', 'pos:ts', 'num:t0'}, {}, 6
  'ml_two_link_dynamics', {[1.2 0.9 0.3]}, {'num0:circles'}, {'m1', 'pos'; 'l1', 'pos'; 'r1', 'pos'; 'I1', 'pos'}, 1

@@ -34,15 +34,15 @@ function c = ml_p000_case(dof, mode, name)
   if isnumeric(dof) && isscalar(dof) && any(dof == [3 7])
     dof = sprintf('%ddof', dof);
   end
-  if ~ischar(dof)
+  if ~ischar(dof) || size(dof, 1) > 1
     error('motionlab:invalidArgument', 'dof: must be ''3dof'' or ''7dof''');
   elseif ~any(strcmp(dof, {'3dof', '7dof'}))
     error('motionlab:invalidArgument', 'dof: must be ''3dof'' or ''7dof'', got ''%s''', dof);
   end
-  if ~ischar(mode)
+  if ~ischar(mode) || size(mode, 1) > 1
     error('motionlab:invalidArgument', 'mode: must be a string');
   end
-  if ~ischar(name)
+  if ~ischar(name) || size(name, 1) > 1
     error('motionlab:invalidArgument', 'name: must be a string');
   end
   k = find(strcmp(T(:, 1), dof) & strcmp(T(:, 2), mode) & strcmp(T(:, 3), name), 1);

@@ -6,6 +6,7 @@
 #include <mex.h>
 
 #include <Eigen/Core>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -81,13 +82,16 @@ inline double arg_scalar(const mxArray* a, const char* name, bool finite = true)
 }
 
 inline bool arg_bool(const mxArray* a, const char* name) {
-  if (a == nullptr || mxGetNumberOfElements(a) != 1 || !(mxIsLogical(a) || mxIsDouble(a)))
+  if (a == nullptr || mxGetNumberOfElements(a) != 1 || !(mxIsLogical(a) || mxIsDouble(a)) || mxIsComplex(a) ||
+      (mxIsDouble(a) && std::isnan(mxGetScalar(a))))
     motionlab::invalid(name, "must be a logical scalar");
   return mxIsLogical(a) ? mxIsLogicalScalarTrue(a) : mxGetScalar(a) != 0.0;
 }
 
 inline std::string arg_string(const mxArray* a, const char* name) {
-  if (a == nullptr || !mxIsChar(a)) motionlab::invalid(name, "must be a string");
+  // A char matrix would be read column by column into garbage: one row only.
+  if (a == nullptr || !mxIsChar(a) || mxGetNumberOfDimensions(a) > 2 || (mxGetM(a) > 1))
+    motionlab::invalid(name, "must be a string");
   char* s = mxArrayToString(a);
   std::string out(s ? s : "");
   mxFree(s);
