@@ -11,6 +11,7 @@ import inspect
 import re
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import motionlab as ml
@@ -147,3 +148,58 @@ def test_inventory_counts():
     rows = [line for line in DOC.splitlines() if line.startswith("| `")]
     assert len(rows) > 100
     assert len(WRAPPERS) > 70
+
+
+# ---- the same message in Python and Octave --------------------------------
+# Each pair is one invalid call written in both languages; Octave's message must
+# be Python's ValueError text exactly (both are the C++ std::invalid_argument).
+# The one difference allowed is an element index inside the argument's name,
+# written in each language's own syntax (Python polygons[0], Octave polygons{1}).
+MESSAGE_PAIRS = [
+    (lambda: ml.PlanarArm([1.0, 1.0]).fk([0, 0, 0]), "ml_arm_fk(ml_planar_arm([1 1]), [0 0 0])"),
+    (lambda: ml.PlanarArm([1.0, -1.0]), "ml_planar_arm([1 -1])"),
+    (lambda: ml.ik_jacobian(ml.PlanarArm([1.0, 1.0]), [1, 1], [0, 0], tol=-1.0),
+     "ml_ik_jacobian(ml_planar_arm([1 1]), [1 1], [0 0], 'tol', -1)"),
+    (lambda: ml.cubic_spline([0, 2, 1], [0, 0.5, 1.2]), "ml_cubic_spline([0 2 1], [0 0.5 1.2]')"),
+    (lambda: ml.PotentialField([0, 0], [[0, 0]]), "ml_potential_field([0 0], [0 0])"),
+    (lambda: ml.lcp_lemke([[1, 2, 3], [4, 5, 6]], [1, 1]), "ml_lcp_lemke([1 2 3; 4 5 6], [1; 1])"),
+    (lambda: ml.lcp_pgs([[2, 1], [1, 2]], [1, 1], omega=2.0), "ml_lcp_pgs([2 1; 1 2], [1; 1], 'omega', 2)"),
+    (lambda: ml.astar(ml.GridMap(np.eye(4, dtype=bool), 1.0), [0.5, 0.5], [3.5, 0.5]),
+     "ml_astar(ml_grid_map(eye(4) > 0, 1), [0.5 0.5], [3.5 0.5])"),
+    (lambda: ml.GridMap.load("/nonexistent/map.yaml"), "ml_grid_map_load('/nonexistent/map.yaml')"),
+    (lambda: ml.FuzzySystem.from_fll("hello world"), "ml_fuzzy_from_fll('hello world')"),
+    (lambda: ml.fuzzy_correction_unit().evaluate([[0.0, float("nan"), 0.0]]),
+     "ml_fuzzy_evaluate(ml_fuzzy_correction_unit(), [0 NaN 0])"),
+    (lambda: ml.emcoa_motion_coefficient(2.0, 1.0, True), "ml_emcoa_motion_coefficient(2, 1, true)"),
+    (lambda: ml.PointRobot([[[0, 0], [1, 0]]]), "ml_point_robot({[0 0; 1 0]}, [])", ("polygons[0]", "polygons{1}")),
+    (lambda: ml.PointRobot(circles=[[0, 0, -1]]), "ml_point_robot({}, [0 0 -1])"),
+    (lambda: ml.Mecanum(r=-1.0), "ml_mecanum(-1)"),
+    (lambda: ml.two_cubic(0, 0, 0.5, 1.2, 0, 0.0), "ml_two_cubic(0, 0, 0.5, 1.2, 0, 0)"),
+    (lambda: ml.LineObstacleField([[0, 0, 1, 1]], [5, 5], s=1.0, r=2.0),
+     "ml_line_obstacle_field([0 0 1 1], [5 5], 's', 1, 'r', 2)"),
+]
+
+
+def test_octave_messages_equal_python(tmp_path):
+    import shutil
+    import subprocess
+
+    octave = shutil.which("octave-cli")
+    mex = ROOT / "build" / "octave"
+    if octave is None or not (mex / "motionlab_mex.mex").exists():
+        pytest.skip("octave-cli or the built MEX file is not available")
+    want = []
+    for call, _, *index in MESSAGE_PAIRS:
+        with pytest.raises(ValueError) as e:
+            call()
+        want.append(str(e.value).replace(*index[0]) if index else str(e.value))
+    lines = [f"addpath('{ROOT / 'bindings' / 'octave' / 'inst'}'); addpath('{mex}');"]
+    for _, expr, *_ in MESSAGE_PAIRS:
+        lines.append(f"try, {expr}; printf('NO ERROR\\n'); catch e, printf('%s|%s\\n', e.identifier, e.message); end")
+    script = tmp_path / "messages.m"
+    script.write_text("\n".join(lines) + "\n")
+    out = subprocess.run([octave, "--no-gui", "-q", str(script)], capture_output=True, text=True, timeout=120)
+    got = [line for line in out.stdout.splitlines() if line.startswith("motionlab:") or line == "NO ERROR"]
+    assert len(got) == len(MESSAGE_PAIRS), out.stdout + out.stderr
+    for (_, expr, *_), w, g in zip(MESSAGE_PAIRS, want, got):
+        assert g == "motionlab:invalidArgument|" + w, f"{expr}: Octave said {g!r}, Python {w!r}"

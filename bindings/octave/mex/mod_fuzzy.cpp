@@ -133,7 +133,9 @@ void cmd_fuzzy_evaluate(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs
   const Eigen::Index m = X.rows();
   for (Eigen::Index i = 0; i < m; ++i)
     for (int j = 0; j < ni; ++j)
-      if (!std::isfinite(X(i, j))) invalid(f.inputs()[j].name, "must be finite (row " + fmt(i + 1) + ")");
+      // Word for word the core's batch message (0-based row), as Python reports it.
+      if (!std::isfinite(X(i, j)))
+        invalid(f.inputs()[j].name, "must be finite (row " + fmt(i) + " is " + fmt(X(i, j)) + ")");
   mxArray* Y = mxCreateDoubleMatrix(m, no, mxREAL);
   mxArray* F = mxCreateLogicalMatrix(m, no);
   mxArray* A = mxCreateDoubleMatrix(m, nr, mxREAL);
