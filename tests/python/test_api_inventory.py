@@ -105,9 +105,12 @@ def test_status_value_documented(enum, value):
     assert value in WORDS, f"{enum}.{value} (a status that can come back) is missing from docs/api.md"
 
 
-@pytest.mark.parametrize("modname", sorted(PY_MODULES))
+@pytest.mark.parametrize("modname", sorted(PY_MODULES) + ["motionlab.experiments"])
 def test_python_module_names_documented(modname):
-    missing = [n for n in module_names(modname) if not documented(f"{PY_MODULES[modname]}.{n}")]
+    if modname == "motionlab.experiments":  # lands with the experiment sweeps
+        pytest.importorskip(modname)
+    short = PY_MODULES.get(modname, "experiments")
+    missing = [n for n in module_names(modname) if not documented(f"{short}.{n}")]
     # motionlab.p003 is spelled 'p003.x', never 'scenarios.p003.x'
     assert not missing, f"{modname}: {missing} missing from docs/api.md"
 
