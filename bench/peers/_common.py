@@ -131,13 +131,13 @@ def ratios(res: dict, baseline_tool_prefix: str = "motionlab") -> None:
     base = {}
     for r in res["rows"]:
         if r["tool"].startswith(baseline_tool_prefix) and "median_s" in r:
-            base.setdefault(r["case"], r["median_s"])
+            base.setdefault(r["case"], (r["median_s"], r["tool"]))
     for r in res["rows"]:
         b = base.get(r["case"])
-        if b and "median_s" in r:
-            r["ratio"] = f"{r['median_s'] / b:.3g}"
-            if not r["tool"].startswith(baseline_tool_prefix):
-                print(f"  ratio {r['case']}: {r['tool']} / motionlab = {r['ratio']}")
+        if b and "median_s" in r and b[0] > 0:
+            r["ratio"] = f"{r['median_s'] / b[0]:.3g}"
+            if r["tool"] != b[1]:
+                print(f"  ratio {r['case']}: {r['tool']} / {b[1]} = {r['ratio']}")
 
 
 def note(res: dict, text: str) -> None:
