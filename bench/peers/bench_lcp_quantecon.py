@@ -1,32 +1,21 @@
-"""Optional peer benchmark (printed, never asserted): our Lemke against
-QuantEcon's ``quantecon.optimize.lcp_lemke`` on the same problems (the 2R
-contact LCP, random symmetric PD n = 10, 50, 200, Murty's n = 8 family):
-median times, their ratio and agreement of z. Skips cleanly when
-quantecon is not installed (it is not a project dependency).
+"""Peer benchmark (optional): our Lemke (``ml.lcp_lemke``) against
+QuantEcon's ``quantecon.optimize.lcp_lemke`` (numba) on the same problems:
+the 6-contact 2R contact LCP, random symmetric positive definite n = 10, 50,
+200, and Murty's n = 8 exponential family. Medians (alternating), their
+ratio, and agreement of z (max |dz| <= 1e-8; both are exact pivoting
+methods, so only rounding separates them). Skips cleanly when quantecon is
+not installed (it is not a project dependency).
 
-    PYTHONPATH=bindings/python python bench/peers/bench_lcp_quantecon.py
+    python bench/peers/bench_lcp_quantecon.py [--quick]
 """
 import sys
-import time
 
 import numpy as np
 
-try:
-    from quantecon.optimize import lcp_lemke as qe_lemke
-except ImportError:
-    print("quantecon not installed: peer LCP benchmark skipped")
-    sys.exit(0)
-
+import _common as C
 import motionlab as ml
 
-
-def median_time(f, reps):
-    ts = []
-    for _ in range(reps):
-        t0 = time.perf_counter()
-        f()
-        ts.append(time.perf_counter() - t0)
-    return float(np.median(ts))
+TOL = 1e-8
 
 
 def problems():
@@ -47,18 +36,32 @@ def problems():
     yield "Murty exponential, n = 8", M, q
 
 
-def main():
+def run(quick=False):
+    res = C.result("lcp", "Lemke's method: motionlab vs quantecon.optimize.lcp_lemke")
+    C.header(res)
+    qe = C.optional("quantecon.optimize")
+    if qe is None:
+        return C.skip(res, "quantecon is not installed: bash tools/bench_setup.sh")
+    res["versions"] = {"quantecon": C.version(C.optional("quantecon")), "numba": C.version(C.optional("numba"))}
     for label, M, q in problems():
-        qe_lemke(M, q)  # compile (numba) before timing
-        reps = 21 if M.shape[0] >= 200 else 201
-        ours = median_time(lambda: ml.lcp_lemke(M, q), reps)
-        theirs = median_time(lambda: qe_lemke(M, q), reps)
-        a, b = ml.lcp_lemke(M, q), qe_lemke(M, q)
-        zb = np.asarray(b.z)
-        print(f"{label:34s} ours {ours * 1e6:9.1f} us ({a.pivots} pivots) | quantecon {theirs * 1e6:9.1f} us "
-              f"({getattr(b, 'num_iter', '?')} iters, success {getattr(b, 'success', '?')}) | ratio {theirs / ours:5.2f} "
-              f"| max |dz| {np.abs(a.z - zb).max():.1e}")
+        qe.lcp_lemke(M, q)  # compile (numba) before timing
+        a, b = ml.lcp_lemke(M, q), qe.lcp_lemke(M, q)
+        C.agree(res, f"{label}: max |z_ours - z_quantecon| (success {b.success})",
+                float(np.abs(a.z - np.asarray(b.z)).max()), TOL)
+        big = M.shape[0] >= 200
+        reps = (5 if quick else 21) if big else (21 if quick else 101)
+        t = C.alternate({"ours": lambda: ml.lcp_lemke(M, q), "qe": lambda: qe.lcp_lemke(M, q)}, reps,
+                        inner=1 if big else 10)
+        C.row(res, label, "motionlab", C.median(t["ours"]), pivots=str(a.pivots))
+        C.row(res, label, "quantecon (numba)", C.median(t["qe"]), pivots=str(getattr(b, "num_iter", "?")))
+    C.ratios(res)
+    C.note(res, "Both called from Python on the same NumPy arrays; quantecon compiled before timing.")
+    return res
+
+
+def main():
+    return C.cli(run)
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())
