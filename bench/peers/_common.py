@@ -59,12 +59,22 @@ def skip(res: dict, why: str) -> dict:
     return res
 
 
-def agree(res: dict, check: str, value: float, tolerance: float, ok: bool | None = None) -> bool:
-    """Records an agreement check; ok defaults to value <= tolerance."""
+def agree(res: dict, check: str, value: float | None, tolerance: float | None = None,
+          ok: bool | None = None) -> bool:
+    """Records an agreement check; ok defaults to value <= tolerance. A
+    yes/no check passes value=None and ok."""
     ok = bool(value <= tolerance) if ok is None else bool(ok)
-    res["agreement"].append({"check": check, "value": float(value), "tolerance": float(tolerance), "ok": ok})
-    print(f"  agreement: {check}: {value:.3g} (tolerance {tolerance:.3g}) -> {'OK' if ok else 'DIFFERENT'}")
+    res["agreement"].append({"check": check, "value": None if value is None else float(value),
+                             "tolerance": None if tolerance is None else float(tolerance), "ok": ok})
+    print(f"  agreement: {agree_text(res['agreement'][-1])}")
     return ok
+
+
+def agree_text(a: dict) -> str:
+    verdict = "OK" if a["ok"] else "DIFFERENT"
+    if a["value"] is None:
+        return f"{verdict}: {a['check']}"
+    return f"{verdict}: {a['check']}: {a['value']:.3g} (tolerance {a['tolerance']:.3g})"
 
 
 def time_once(fn) -> float:

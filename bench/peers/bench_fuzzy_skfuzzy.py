@@ -106,7 +106,9 @@ def run(quick=False):
     C.agree(res, "max |ours - skfuzzy| batched (array inputs)", float(np.max(np.abs(ours[okb] - yb[okb]))), TOL)
 
     # Inputs change on every call: skfuzzy caches the result of a repeated input.
-    it = {"k": 0}  # the two tools take turns, so each sees fresh inputs
+    # Start past the agreement inputs (already cached in single_sim); the two
+    # tools take turns, so each sees fresh inputs.
+    it = {"k": n_sk}
 
     def nxt():
         it["k"] = (it["k"] + 1) % n_ours  # each input used once per tool

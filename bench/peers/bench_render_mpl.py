@@ -128,7 +128,7 @@ def run(quick=False):
             a, b = ours_fig(n), mpl_fig(n)
             C.agree(res, f"fig {n}: both {W}x{H} with a drawing (ours {a.shape[1]}x{a.shape[0]}, "
                          f"{100 * drawn(a):.0f} % drawn; matplotlib {b.shape[1]}x{b.shape[0]}, {100 * drawn(b):.0f} % drawn)",
-                    0.0, 0.0, ok=a.shape[:2] == (H, W) == b.shape[:2] and drawn(a) > 0.05 and drawn(b) > 0.05)
+                    None, ok=a.shape[:2] == (H, W) == b.shape[:2] and drawn(a) > 0.05 and drawn(b) > 0.05)
             fns = {}
             for be in backends:
                 def ours(be=be, n=n):

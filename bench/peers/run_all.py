@@ -52,8 +52,10 @@ def cpu_model() -> str:
 def git_commit() -> str:
     try:
         out = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"], capture_output=True,
-                             text=True, timeout=10)
-        return out.stdout.strip() or "?"
+                             text=True, timeout=10).stdout.strip() or "?"
+        dirty = subprocess.run(["git", "-C", str(ROOT), "status", "--porcelain", "--untracked-files=no"],
+                               capture_output=True, text=True, timeout=10).stdout.strip()
+        return out + (" + uncommitted changes" if dirty else "")
     except Exception:
         return "?"
 
@@ -139,8 +141,7 @@ def markdown(results: list, mach: dict, quick: bool) -> str:
         if r["agreement"]:
             L += ["Agreement:", ""]
             for a in r["agreement"]:
-                L.append(f"- {'OK' if a['ok'] else 'DIFFERENT'}: {a['check']}: {a['value']:.3g} "
-                         f"(tolerance {a['tolerance']:.3g})")
+                L.append(f"- {C.agree_text(a)}")
             L.append("")
         if r["rows"]:
             L += table(r["rows"]) + [""]
