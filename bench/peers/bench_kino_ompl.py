@@ -107,7 +107,9 @@ def ompl_setup(ob, oc, pb, ours_inputs):
         result[2], result[3] = float(W * p.v[-1, 0]), float(W * p.v[-1, 1])
 
     def valid(s):
-        return bool(np.isfinite(s[0]) and space.satisfiesBounds(s))
+        # Collisions are found by the propagator (NaN state). The box only
+        # bounds the sampling, as in ours: leaving it is not a failure.
+        return bool(np.isfinite(s[0]))
 
     ss.setStatePropagator(prop)
     ss.setStateValidityChecker(valid)
