@@ -4,6 +4,7 @@
 #include "motionlab/fuzzy.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cmath>
 
@@ -244,7 +245,6 @@ void FuzzySystem::resize_buffers() {
     term_offset_[i] = n;
     n += static_cast<int>(inputs_[i].terms.size());
   }
-  degree_.assign(n, 0.0);
   out_offset_.assign(outputs_.size(), 0);
   int m = 0;
   size_t max_terms = 0;
@@ -253,9 +253,7 @@ void FuzzySystem::resize_buffers() {
     m += static_cast<int>(outputs_[o].terms.size());
     max_terms = std::max(max_terms, outputs_[o].terms.size());
   }
-  strength_.assign(m, 0.0);
-  activation_.assign(rules_.size(), 0.0);
-  fired_.assign(outputs_.size(), 0);
+  max_terms_ = max_terms;
   max_stack_ = 1;
   for (const auto& r : rules_) {
     size_t depth = 0;
@@ -264,14 +262,30 @@ void FuzzySystem::resize_buffers() {
       max_stack_ = std::max(max_stack_, depth);
     }
   }
-  stack_.assign(max_stack_, 0.0);
+  // A process-wide counter, so that a scratch sized for one system is never
+  // taken as sized for another (copies share the id, and the layout).
+  static std::atomic<std::uint64_t> next_layout{1};
+  layout_ = next_layout.fetch_add(1, std::memory_order_relaxed);
+  prepare(last_);
+}
+
+void FuzzySystem::prepare(FuzzyScratch& s) const {
+  const std::size_t n_deg = inputs_.empty() ? 0 : term_offset_.back() + inputs_.back().terms.size();
+  const std::size_t n_str = outputs_.empty() ? 0 : out_offset_.back() + outputs_.back().terms.size();
+  s.degree.assign(n_deg, 0.0);
+  s.strength.assign(n_str, 0.0);
+  s.activation.assign(rules_.size(), 0.0);
+  s.fired.assign(outputs_.size(), 0);
+  s.stack.assign(max_stack_, 0.0);
   // Centroid scratch: universe ends + at most 6 breakpoints per term (4
   // parameters, 2 clip points); crossings of every pair within one piece.
-  pts_.assign(2 + 6 * max_terms, 0.0);
-  sub_.assign(2 + max_terms * (max_terms + 1) / 2, 0.0);
-  seg_a_.assign(max_terms, 0.0);
-  seg_b_.assign(max_terms, 0.0);
-  active_.assign(2 * max_terms, 0);
+  const std::size_t mt = max_terms_;
+  s.pts.assign(2 + 6 * mt, 0.0);
+  s.sub.assign(2 + mt * (mt + 1) / 2, 0.0);
+  s.seg_a.assign(mt, 0.0);
+  s.seg_b.assign(mt, 0.0);
+  s.active.assign(2 * mt, 0);
+  s.layout = layout_;
 }
 
 // ---- inspection ----------------------------------------------------------------
@@ -306,33 +320,38 @@ double FuzzySystem::membership(const std::string& variable_name, const std::stri
 
 // ---- evaluation ------------------------------------------------------------------
 
-bool FuzzySystem::evaluate(const double* in, double* out, Defuzzifier d) {
+bool FuzzySystem::evaluate(const double* in, double* out, Defuzzifier d) { return evaluate(in, out, d, last_); }
+
+bool FuzzySystem::evaluate(const double* in, double* out, Defuzzifier d, FuzzyScratch& sc) const {
+  if (sc.layout != layout_) prepare(sc);  // first use with this system (allocates once)
   // Validate every input before any work.
   for (size_t i = 0; i < inputs_.size(); ++i)
     if (!std::isfinite(in[i])) invalid(inputs_[i].name, "must be finite (got " + fmt(in[i]) + ")");
   for (size_t i = 0; i < inputs_.size(); ++i) {
     const FuzzyVariable& v = inputs_[i];
     const double x = std::min(std::max(in[i], v.lo), v.hi);
-    double* deg = degree_.data() + term_offset_[i];
+    double* deg = sc.degree.data() + term_offset_[i];
     for (size_t t = 0; t < v.terms.size(); ++t) deg[t] = v.terms[t].membership(x);
   }
-  std::fill(strength_.begin(), strength_.end(), 0.0);
-  double* st = stack_.data();
+  std::fill(sc.strength.begin(), sc.strength.end(), 0.0);
+  const double* degree = sc.degree.data();
+  double* strength = sc.strength.data();
+  double* st = sc.stack.data();
   for (size_t r = 0; r < rules_.size(); ++r) {
     const FuzzyRule& rule = rules_[r];
     int top = -1;
     for (const auto& ins : rule.program) {
       switch (ins.op) {
-        case FuzzyRule::Op::degree: st[++top] = degree_[term_offset_[ins.input] + ins.term]; break;
+        case FuzzyRule::Op::degree: st[++top] = degree[term_offset_[ins.input] + ins.term]; break;
         case FuzzyRule::Op::not_: st[top] = 1.0 - st[top]; break;
         case FuzzyRule::Op::and_: st[top - 1] = std::min(st[top - 1], st[top]); --top; break;
         case FuzzyRule::Op::or_: st[top - 1] = std::max(st[top - 1], st[top]); --top; break;
       }
     }
     const double a = rule.weight * st[0];
-    activation_[r] = a;
+    sc.activation[r] = a;
     for (const auto& [o, t] : rule.consequents) {
-      double& s = strength_[out_offset_[o] + t];
+      double& s = strength[out_offset_[o] + t];
       s = std::max(s, a);
     }
   }
@@ -340,20 +359,20 @@ bool FuzzySystem::evaluate(const double* in, double* out, Defuzzifier d) {
   for (size_t o = 0; o < outputs_.size(); ++o) {
     const int n = static_cast<int>(outputs_[o].terms.size());
     bool f = false;
-    for (int t = 0; t < n; ++t) f = f || strength_[out_offset_[o] + t] > 0.0;
-    fired_[o] = f;
+    for (int t = 0; t < n; ++t) f = f || strength[out_offset_[o] + t] > 0.0;
+    sc.fired[o] = f;
     any = any || f;
     if (!f)
       out[o] = outputs_[o].default_value;
     else
-      out[o] = d == Defuzzifier::centroid ? centroid(static_cast<int>(o)) : centre_of_sets(static_cast<int>(o));
+      out[o] = d == Defuzzifier::centroid ? centroid(static_cast<int>(o), sc) : centre_of_sets(static_cast<int>(o), sc);
   }
   return any;
 }
 
-double FuzzySystem::centre_of_sets(int o) const {
+double FuzzySystem::centre_of_sets(int o, const FuzzyScratch& sc) const {
   const FuzzyVariable& v = outputs_[o];
-  const double* s = strength_.data() + out_offset_[o];
+  const double* s = sc.strength.data() + out_offset_[o];
   double num = 0.0, den = 0.0;
   for (size_t t = 0; t < v.terms.size(); ++t) {
     num += s[t] * v.terms[t].centre();
@@ -393,20 +412,21 @@ int breakpoints(const FuzzyTerm& t, double s, double* out) {
 // from two interior samples. Pairwise crossings then split the piece into
 // sub-pieces on which the envelope is one linear function, integrated in
 // closed form.
-double FuzzySystem::centroid(int o) {
+double FuzzySystem::centroid(int o, FuzzyScratch& sc) const {
   const FuzzyVariable& v = outputs_[o];
-  const double* s = strength_.data() + out_offset_[o];
+  const double* s = sc.strength.data() + out_offset_[o];
+  int* active = sc.active.data();
   const double lo = v.lo, hi = v.hi;
   int na = 0;
   for (size_t t = 0; t < v.terms.size(); ++t)
-    if (s[t] > 0.0) active_[na++] = static_cast<int>(t);
-  double* pts = pts_.data();
+    if (s[t] > 0.0) active[na++] = static_cast<int>(t);
+  double* pts = sc.pts.data();
   int np = 0;
   pts[np++] = lo;
   pts[np++] = hi;
   double tmp[6];
   for (int k = 0; k < na; ++k) {
-    const int t = active_[k];
+    const int t = active[k];
     const int nb = breakpoints(v.terms[t], std::min(s[t], 1.0), tmp);
     for (int i = 0; i < nb; ++i)
       if (tmp[i] > lo && tmp[i] < hi) pts[np++] = tmp[i];
@@ -415,10 +435,10 @@ double FuzzySystem::centroid(int o) {
   np = static_cast<int>(std::unique(pts, pts + np) - pts);
 
   double area = 0.0, moment = 0.0;
-  double* ga = seg_a_.data();
-  double* gb = seg_b_.data();
-  double* sub = sub_.data();
-  int* rel = active_.data() + na;  // second half of the buffer: terms relevant on a piece
+  double* ga = sc.seg_a.data();
+  double* gb = sc.seg_b.data();
+  double* sub = sc.sub.data();
+  int* rel = active + na;  // second half of the buffer: terms relevant on a piece
   for (int k = 0; k + 1 < np; ++k) {
     const double a = pts[k], b = pts[k + 1], w = b - a;
     if (!(w > 0.0)) continue;
@@ -426,10 +446,10 @@ double FuzzySystem::centroid(int o) {
     // others are 0 there and never raise the (non-negative) envelope.
     int nr = 0;
     for (int j = 0; j < na; ++j) {
-      const FuzzyTerm& term = v.terms[active_[j]];
+      const FuzzyTerm& term = v.terms[active[j]];
       const double slo = term.kind == TermKind::left_shoulder ? -HUGE_VAL : term.p[0];
       const double shi = term.kind == TermKind::right_shoulder ? HUGE_VAL : term.p[term.num_params() - 1];
-      if (slo < b && shi > a) rel[nr++] = active_[j];
+      if (slo < b && shi > a) rel[nr++] = active[j];
     }
     if (nr == 0) continue;
     const double p1 = a + w / 3.0, p2 = a + 2.0 * w / 3.0;
@@ -465,7 +485,7 @@ double FuzzySystem::centroid(int o) {
       moment += h / 6.0 * (u * (2.0 * fu + fv) + x1 * (fu + 2.0 * fv));
     }
   }
-  if (!(area > 0.0)) return centre_of_sets(o);
+  if (!(area > 0.0)) return centre_of_sets(o, sc);
   return moment / area;
 }
 
@@ -479,6 +499,11 @@ VecX FuzzySystem::evaluate(const Eigen::Ref<const VecX>& inputs, Defuzzifier d) 
 
 void FuzzySystem::evaluate_batch(const double* X, Eigen::Index m, Eigen::Index xr, Eigen::Index xc, double* Y,
                                  Eigen::Index yr, Eigen::Index yc, Defuzzifier d) {
+  evaluate_batch(X, m, xr, xc, Y, yr, yc, d, last_);
+}
+
+void FuzzySystem::evaluate_batch(const double* X, Eigen::Index m, Eigen::Index xr, Eigen::Index xc, double* Y,
+                                 Eigen::Index yr, Eigen::Index yc, Defuzzifier d, FuzzyScratch& scratch) const {
   const int ni = num_inputs(), no = num_outputs();
   // Gather each row into a small fixed buffer when it is strided.
   constexpr int kMax = 64;
@@ -491,7 +516,7 @@ void FuzzySystem::evaluate_batch(const double* X, Eigen::Index m, Eigen::Index x
         invalid(inputs_[j].name, "must be finite (row " + fmt(i) + " is " + fmt(X[i * xr + j * xc]) + ")");
   for (Eigen::Index i = 0; i < m; ++i) {
     for (int j = 0; j < ni; ++j) in[j] = X[i * xr + j * xc];
-    evaluate(in, out, d);
+    evaluate(in, out, d, scratch);
     for (int j = 0; j < no; ++j) Y[i * yr + j * yc] = out[j];
   }
 }

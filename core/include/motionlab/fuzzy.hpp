@@ -46,12 +46,17 @@
 // Inputs outside a universe are clamped to it (fuzzylite's "lock-range");
 // NaN or inf inputs are an error naming the variable.
 //
-// Evaluation allocates nothing: every buffer is sized when the system is
-// built (add_* calls), so evaluate() only writes into them and the caller's
-// output buffer. evaluate() is therefore not const and one FuzzySystem must
-// not be evaluated from two threads at once (give each thread its own copy).
+// Evaluation allocates nothing: its working memory (term degrees, rule
+// activations, centroid buffers) lives in a FuzzyScratch sized once for the
+// system. The two-argument evaluate() uses the system's own scratch, which
+// is what activations(), degree(), strength() and fired() then report; it is
+// therefore not const and not for concurrent use. The const overloads that
+// take a FuzzyScratch are: several threads may evaluate one FuzzySystem at
+// once, each with its own scratch (a scratch is resized on first use with a
+// system, then reused without allocating).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -101,6 +106,23 @@ struct FuzzyRule {
   double weight = 1.0;
 };
 
+class FuzzySystem;
+
+// Working memory of one evaluation (see the note at the top). Fill it by
+// passing it to FuzzySystem::evaluate; after the call its vectors hold that
+// evaluation's state, laid out as the accessors of FuzzySystem describe
+// (degree[term_offset(i) + t], strength[output_offset(o) + t]).
+struct FuzzyScratch {
+  std::vector<double> degree, activation, strength, stack;
+  std::vector<char> fired;
+  std::vector<double> pts, sub, seg_a, seg_b;  // centroid
+  std::vector<int> active;
+
+ private:
+  friend class FuzzySystem;
+  std::uint64_t layout = 0;  // the layout id of the system it was sized for (0: none)
+};
+
 class FuzzySystem {
  public:
   FuzzySystem() = default;
@@ -148,6 +170,11 @@ class FuzzySystem {
   // one rule fired (for every output see fired()).
   bool evaluate(const double* inputs, double* outputs, Defuzzifier d);
   bool evaluate(const double* inputs, double* outputs) { return evaluate(inputs, outputs, defuzzifier_); }
+  // Thread-safe forms: the same computation in a caller's scratch; the
+  // system itself is only read.
+  bool evaluate(const double* inputs, double* outputs, Defuzzifier d, FuzzyScratch& scratch) const;
+  void evaluate_batch(const double* X, Eigen::Index m, Eigen::Index xr, Eigen::Index xc, double* Y,
+                      Eigen::Index yr, Eigen::Index yc, Defuzzifier d, FuzzyScratch& scratch) const;
   // Convenience forms (these allocate the result).
   VecX evaluate(const Eigen::Ref<const VecX>& inputs, Defuzzifier d);
   // X: m x num_inputs rows -> m x num_outputs.
@@ -158,13 +185,16 @@ class FuzzySystem {
 
   // State of the last evaluation:
   // activation of every rule (weight * antecedent degree), in rule order;
-  const std::vector<double>& activations() const { return activation_; }
+  const std::vector<double>& activations() const { return last_.activation; }
   // degree of term t of input i (after clamping the input to its universe);
-  double degree(int input, int term) const { return degree_[term_offset_[input] + term]; }
+  double degree(int input, int term) const { return last_.degree[term_offset_[input] + term]; }
   // strength of term t of output o (max of the activations naming it);
-  double strength(int output, int term) const { return strength_[out_offset_[output] + term]; }
+  double strength(int output, int term) const { return last_.strength[out_offset_[output] + term]; }
   // whether any rule with output o in its consequent had a positive activation.
-  bool fired(int output) const { return fired_[output] != 0; }
+  bool fired(int output) const { return last_.fired[output] != 0; }
+  // Where input i's degrees and output o's strengths start in a scratch.
+  int term_offset(int input) const { return term_offset_[input]; }
+  int output_offset(int output) const { return out_offset_[output]; }
 
   // ---- FLL (fuzzylite) text ----
   // Export: Engine / InputVariable / OutputVariable / RuleBlock; triangles
@@ -188,20 +218,19 @@ class FuzzySystem {
   FuzzyVariable& mutable_variable(const std::string& name, const std::string& arg);
   void check_new_name(const std::string& name, const std::string& arg) const;
   FuzzyRule parse_rule(const std::string& line) const;  // throws RuleError
-  double centroid(int output);
-  double centre_of_sets(int output) const;
+  void prepare(FuzzyScratch& s) const;  // sizes s for this system
+  double centroid(int output, FuzzyScratch& s) const;
+  double centre_of_sets(int output, const FuzzyScratch& s) const;
 
   std::string name_ = "fuzzy";
   Defuzzifier defuzzifier_ = Defuzzifier::centre_of_sets;
   std::vector<FuzzyVariable> inputs_, outputs_;
   std::vector<FuzzyRule> rules_;
-  // Evaluation buffers.
+  // Evaluation layout and the system's own scratch (the last evaluation).
   std::vector<int> term_offset_, out_offset_;
-  std::vector<double> degree_, activation_, strength_, stack_;
-  std::vector<char> fired_;
-  std::vector<double> pts_, sub_, seg_a_, seg_b_;  // centroid scratch
-  std::vector<int> active_;
-  std::size_t max_stack_ = 1;
+  std::size_t max_stack_ = 1, max_terms_ = 0;
+  std::uint64_t layout_ = 0;  // new value on every resize_buffers (process-unique)
+  FuzzyScratch last_;
 };
 
 // The spec 02 section 4 correction unit (one per joint in the fuzzy-GA
