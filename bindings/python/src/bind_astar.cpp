@@ -3,6 +3,7 @@
 
 #include "convert.hpp"
 #include "motionlab/astar.hpp"
+#include "nogil.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -55,8 +56,7 @@ and sqrt(2) cells) and ``expanded`` (nodes taken off the open list).
       [](const GridMap& map, py::handle start, py::handle goal, py::handle inflate) {
         const Vec2 s = to_vector(start, "start", 2), g = to_vector(goal, "goal", 2);
         const double r = to_scalar(inflate, "inflate");
-        py::gil_scoped_release nogil;
-        return astar(map, s, g, r);
+        return without_gil([&] { return astar(map, s, g, r); });
       },
       py::arg("map"), py::arg("start"), py::arg("goal"), py::arg("inflate") = 0.0, R"doc(
 8-connected A* from the cell of ``start`` to the cell of ``goal`` (world

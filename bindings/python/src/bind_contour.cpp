@@ -1,6 +1,7 @@
 // Python binding of the core marching squares (motionlab.contour_lines).
 #include "convert.hpp"
 #include "motionlab/contour.hpp"
+#include "nogil.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -17,7 +18,7 @@ static void init_contour(py::module_& m) {
         const double level = to_scalar(level_, "level");
         std::vector<motionlab::ContourLine> lines;
         {
-          py::gil_scoped_release release;
+          ReleaseGil release;
           lines = motionlab::contour_lines(xs, ys, Z, level);
         }
         py::list out;

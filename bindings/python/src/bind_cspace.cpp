@@ -4,6 +4,7 @@
 
 #include "convert.hpp"
 #include "motionlab/cspace.hpp"
+#include "nogil.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -56,7 +57,7 @@ of n equal cells covering [-pi, pi).
         const int n = to_int(resolution, "resolution");
         CSpaceMap map;
         {
-          py::gil_scoped_release nogil;
+          ReleaseGil nogil;
           map = cspace_map(arm, o, c, n);
         }
         const py::ssize_t N = n;
@@ -97,7 +98,7 @@ within ``clearance`` of a segment ((k, 4) rows x0 y0 x1 y1, or a list of
         const int n = to_int(resolution, "resolution"), s = to_int(samples, "samples_per_link");
         MatX P;
         {
-          py::gil_scoped_release nogil;
+          ReleaseGil nogil;
           P = cspace_potential(arm, field, n, s);
         }
         return grid_numpy(P);
@@ -154,8 +155,7 @@ centres) and ``maxima``, the strict local maxima (angles wrap around) as
          py::handle samples) {
         const Vec2 g = to_vector(goal, "goal", 2);
         const int n = to_int(resolution, "resolution"), s = to_int(samples, "samples_per_link");
-        py::gil_scoped_release nogil;
-        return fitness_space(arm, field, g, n, s);
+        return without_gil([&] { return fitness_space(arm, field, g, n, s); });
       },
       py::arg("arm"), py::arg("field"), py::arg("goal"), py::arg("resolution") = 256,
       py::arg("samples_per_link") = 16, R"doc(

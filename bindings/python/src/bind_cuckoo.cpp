@@ -3,6 +3,7 @@
 
 #include "convert.hpp"
 #include "motionlab/cuckoo.hpp"
+#include "nogil.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -114,11 +115,14 @@ void bind_variant(py::module_& m, const char* name, CuckooVariant variant, const
             bool native = false;
             auto obj = objective_arg(cost, c.dim(), vectorized, native);
             const std::uint64_t s = seed.is_none() ? c.options().seed : to_seed(seed, "seed");
+            // A run writes into the optimiser's buffers, and two Python threads
+            // may run one optimiser at once (the GIL is released, or switched
+            // in a Python cost): each run works on its own copy.
+            T local(c);
             if (native) {
-              py::gil_scoped_release nogil;
-              return c.run(*obj, s);  // copy out of the reused buffer
+              return without_gil([&] { return local.run(*obj, s); });  // copy out of the reused buffer
             }
-            return c.run(*obj, s);
+            return local.run(*obj, s);
           },
           py::arg("cost"), py::arg("seed") = py::none(), py::arg("vectorized") = true,
           R"doc(Minimise ``cost``: an ``ml.Objective`` (native, GIL released) or a Python

@@ -6,6 +6,7 @@
 #include "convert.hpp"
 #include "motionlab/evolution.hpp"
 #include "motionlab/objectives.hpp"
+#include "nogil.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -24,7 +25,7 @@ class PyCallableObjective : public Objective {
       : f_(std::move(f)), dim_(dim), vectorized_(vectorized) {}
   Eigen::Index dim() const override { return dim_; }
   void evaluate(const Eigen::Ref<const MatX>& X, Eigen::Ref<VecX> cost) const override {
-    py::gil_scoped_acquire gil;
+    AcquireGil gil;
     const Eigen::Index m = X.cols();
     if (vectorized_) {
       py::array_t<double> a({m, dim_});
@@ -204,7 +205,7 @@ py::object objective_call(const Objective& o, py::handle X) {
   py::array_t<double> out(M.rows());
   Eigen::Map<VecX> c(out.mutable_data(), M.rows());
   {
-    py::gil_scoped_release nogil;
+    ReleaseGil nogil;
     if (M.rows() > 0) o.evaluate(Xt, c);
   }
   return std::move(out);
@@ -411,11 +412,14 @@ True
             bool native = false;
             auto obj = objective_arg(cost, ga.dim(), vectorized, native);
             const std::uint64_t s = seed.is_none() ? ga.options().seed : to_seed(seed, "seed");
+            // A run writes into the optimiser's buffers, and two Python threads
+            // may run one optimiser at once (the GIL is released, or switched
+            // in a Python cost): each run works on its own copy.
+            GeneticAlgorithm local(ga);
             if (native) {
-              py::gil_scoped_release nogil;
-              return ga.run(*obj, s);  // copy out of the reused buffer
+              return without_gil([&] { return local.run(*obj, s); });  // copy out of the reused buffer
             }
-            return ga.run(*obj, s);
+            return local.run(*obj, s);
           },
           py::arg("cost"), py::arg("seed") = py::none(), py::arg("vectorized") = true,
           R"doc(Minimise ``cost``: an ``ml.Objective`` (native, fast) or a Python callable,

@@ -3,6 +3,7 @@
 
 #include "convert.hpp"
 #include "motionlab/field.hpp"
+#include "nogil.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -28,7 +29,7 @@ py::object potential_py(const PotentialField& f, py::handle obj, FieldPart part)
   py::array_t<double> out(P.rows());
   double* u = out.mutable_data();
   {
-    py::gil_scoped_release nogil;
+    ReleaseGil nogil;
     if (P.rows() > 0) f.evaluate(P.col(0).data(), P.col(1).data(), P.rows(), u, nullptr, nullptr, part);
   }
   return std::move(out);
@@ -42,7 +43,7 @@ py::object force_py(const PotentialField& f, py::handle obj, FieldPart part) {
   py::array_t<double, py::array::f_style> out({m, Eigen::Index(2)});
   double* F = out.mutable_data();
   {
-    py::gil_scoped_release nogil;
+    ReleaseGil nogil;
     VecX U(m);
     if (m > 0) f.evaluate(P.col(0).data(), P.col(1).data(), m, U.data(), F, F + m, part);
   }
@@ -216,7 +217,7 @@ Smallest distance rho to any obstacle rim (inf without obstacles); <= 0 inside.
             py::array_t<double> U({ny, nx}), Fx({ny, nx}), Fy({ny, nx});
             double *u = U.mutable_data(), *fx = Fx.mutable_data(), *fy = Fy.mutable_data();
             {
-              py::gil_scoped_release nogil;
+              ReleaseGil nogil;
               f.grid(xs.data(), nx, ys.data(), ny, u, fx, fy, true);
             }
             return py::make_tuple(U, Fx, Fy);
@@ -273,8 +274,7 @@ random walks (``path[begin:end]``, starting at the stuck point).
         o.seed = static_cast<std::uint64_t>(sd);
         o.n_walk = int_arg(n_walk, "n_walk");
         o.max_escapes = int_arg(max_escapes, "max_escapes");
-        py::gil_scoped_release nogil;
-        return plan_gradient(f, s, o);
+        return without_gil([&] { return plan_gradient(f, s, o); });
       },
       py::arg("field"), py::arg("start"), py::arg("step") = 1.0, py::arg("goal_tol") = 1.0,
       py::arg("max_iter") = 5000, py::arg("escape") = false, py::arg("seed") = 0, py::arg("n_walk") = 20,

@@ -5,6 +5,7 @@
 
 #include "convert.hpp"
 #include "motionlab/fugatp.hpp"
+#include "nogil.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -211,8 +212,7 @@ is the smallest link-link distance after segment k.
         o.ga = ga;
         o.max_segments = max_segments;
         apply_options(o, kw);
-        py::gil_scoped_release nogil;
-        return plan_fugatp(cell, p, o, seed);
+        return without_gil([&] { return plan_fugatp(cell, p, o, seed); });
       },
       py::arg("cell"), py::arg("case"), py::arg("seed") = 0, py::arg("fuzzy") = true, py::arg("ga") = true,
       py::arg("max_segments") = 3000, R"doc(

@@ -4,6 +4,7 @@
 
 #include "convert.hpp"
 #include "motionlab/fuzzy.hpp"
+#include "nogil.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -63,9 +64,14 @@ py::object evaluate_py(FuzzySystem& f, py::handle inputs, py::handle dobj) {
   const double* X = a.data();
   double* Y = out.mutable_data();
   {
-    py::gil_scoped_release nogil;
-    f.evaluate_batch(X, m, ni, 1, Y, no, 1, d);
+    // A scratch of this call's own: other threads may evaluate f meanwhile.
+    FuzzyScratch scratch;
+    ReleaseGil nogil;
+    f.evaluate_batch(X, m, ni, 1, Y, no, 1, d, scratch);
   }
+  // The system's own state (activations, ...) describes the last row, set
+  // while holding the GIL so that it never races another call.
+  if (m > 0) f.evaluate(X + (m - 1) * ni, Y + (m - 1) * no, d);
   return std::move(out);
 }
 
@@ -117,9 +123,10 @@ it; the paper's method) or ``"centroid"`` (the exact centroid of the
 piecewise-linear aggregated set, computed from its breakpoints).
 
 Inputs outside a universe are clamped to it. When no rule fires, an output
-takes its ``default`` (0 unless given) and ``fired`` is False for it. An
-evaluation writes into buffers of the system (it allocates nothing), so
-threads evaluating at the same time need their own copies (``copy.copy``).
+takes its ``default`` (0 unless given) and ``fired`` is False for it. Several
+threads may evaluate one system at once (the batch form runs without the
+GIL, in a working buffer of its own); ``activations`` and the other state
+describe the last evaluation of whichever thread finished last.
 
 >>> import motionlab as ml
 >>> f = ml.FuzzySystem("tipper")

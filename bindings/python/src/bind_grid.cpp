@@ -3,6 +3,7 @@
 
 #include "convert.hpp"
 #include "motionlab/grid.hpp"
+#include "nogil.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -120,7 +121,12 @@ of the map count as occupied in every planning query.
            }),
            py::arg("occupied"), py::arg("resolution"), py::arg("origin") = py::make_tuple(0.0, 0.0))
       .def_static(
-          "load", [](py::handle path) { return GridMap::load(path_arg(path)); }, py::arg("path"), R"doc(
+          "load",
+          [](py::handle path) {
+            const std::string p = path_arg(path);
+            return without_gil([&] { return GridMap::load(p); });  // file reading and parsing
+          },
+          py::arg("path"), R"doc(
 Load a map_server YAML file and the PGM image it names (P5 or P2). Errors
 (missing or unknown key, missing image, wrong magic, truncated data) raise
 ValueError naming ``path`` or the YAML key.
@@ -131,7 +137,13 @@ ValueError naming ``path`` or the YAML key.
 0.05
 )doc")
       .def(
-          "save", [](const GridMap& g, py::handle path) { g.save(path_arg(path)); }, py::arg("path"), R"doc(
+          "save",
+          [](const GridMap& g, py::handle path) {
+            const std::string p = path_arg(path);
+            ReleaseGil nogil;
+            g.save(p);
+          },
+          py::arg("path"), R"doc(
 Write the YAML file ``path`` and the PGM beside it (same stem, ``.pgm``;
 free 254, occupied 0, unknown 205, default thresholds).
 
@@ -231,8 +243,7 @@ is outside the map: (2,) -> bool, (m, 2) -> (m,) bool.
           "inflate",
           [](const GridMap& g, py::handle r) {
             const double radius = to_scalar(r, "radius");
-            py::gil_scoped_release nogil;
-            return g.inflate(radius);
+            return without_gil([&] { return g.inflate(radius); });
           },
           py::arg("radius"), R"doc(
 A new map where every free cell whose centre lies within ``radius`` metres
@@ -250,7 +261,7 @@ of a blocked cell's centre is occupied (exact disc, from the distance transform)
           [](const GridMap& g) {
             MatX C;
             {
-              py::gil_scoped_release nogil;
+              ReleaseGil nogil;
               C = g.clearance();
             }
             return to_numpy(C);
@@ -271,7 +282,7 @@ cells, inf when no cell is blocked). Row 0 is the lowest y.
             const bool single = grid_points_arg(P, "P", pts);
             VecX c(pts.rows());
             {
-              py::gil_scoped_release nogil;
+              ReleaseGil nogil;
               for (Eigen::Index i = 0; i < pts.rows(); ++i) c[i] = g.clearance_at(pts.row(i).transpose());
             }
             if (single) return py::float_(c[0]);

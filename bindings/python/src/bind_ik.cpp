@@ -3,6 +3,7 @@
 
 #include "convert.hpp"
 #include "motionlab/ik.hpp"
+#include "nogil.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -88,8 +89,7 @@ Attributes: ``q`` (n,) joint angles, ``status`` (:class:`IKStatus`),
         // Limits may be +-inf (one-sided); NaN is rejected by the core.
         if (!lower.is_none()) o.lower = to_vector(lower, "lower", arm.n(), false);
         if (!upper.is_none()) o.upper = to_vector(upper, "upper", arm.n(), false);
-        py::gil_scoped_release release;
-        return motionlab::ik_jacobian(arm, motionlab::Vec2(t[0], t[1]), q, o);
+        return without_gil([&] { return motionlab::ik_jacobian(arm, motionlab::Vec2(t[0], t[1]), q, o); });
       },
       py::arg("arm"), py::arg("target"), py::arg("q0"), py::arg("tol") = 1e-10,
       py::arg("max_iter") = 200, py::arg("damping") = py::none(), py::arg("lower") = py::none(),
@@ -154,7 +154,7 @@ the targets inside the workspace; unreachable targets have NaN angles.
         const Eigen::MatrixXd T = to_matrix(targets, "targets", -1, 2);
         motionlab::HalfAngleBatch s;
         {
-          py::gil_scoped_release release;
+          ReleaseGil release;
           motionlab::ik_halfangle_batch(L1, L2, T, bv, phi0, s);
         }
         out.elbow_up = to_numpy(s.elbow_up);

@@ -3,6 +3,7 @@
 
 #include "convert.hpp"
 #include "motionlab/kinematics.hpp"
+#include "nogil.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -94,7 +95,7 @@ Row 0 is the base, the last row the end effector.
             py::array_t<double> out({m, n + 1, Eigen::Index(2)});
             double* dst = out.mutable_data();
             {
-              py::gil_scoped_release release;
+              ReleaseGil release;
               // C-order (m, n+1, 2): x and y of one point are adjacent.
               for (Eigen::Index i = 0; i < m; ++i) {
                 double* row = dst + i * (n + 1) * 2;

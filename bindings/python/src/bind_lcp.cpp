@@ -3,6 +3,7 @@
 
 #include "convert.hpp"
 #include "motionlab/lcp.hpp"
+#include "nogil.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -76,8 +77,7 @@ as ``iterations``), ``residual`` = max |min(z, w)| and
         MatX M;
         VecX q;
         problem_args(M_, q_, M, q);
-        py::gil_scoped_release nogil;
-        return lcp_lemke(M, q, max_pivots);
+        return without_gil([&] { return lcp_lemke(M, q, max_pivots); });
       },
       py::arg("M"), py::arg("q"), py::arg("max_pivots") = kLemkeMaxPivots, R"doc(
 Lemke's complementary pivoting for ``z >= 0, w = M z + q >= 0, z . w = 0``,
@@ -98,8 +98,7 @@ infeasible) or ``max_iterations``.
         MatX M;
         VecX q;
         problem_args(M_, q_, M, q);
-        py::gil_scoped_release nogil;
-        return lcp_pgs(M, q, omega, tol, max_iter);
+        return without_gil([&] { return lcp_pgs(M, q, omega, tol, max_iter); });
       },
       py::arg("M"), py::arg("q"), py::arg("omega") = 1.0, py::arg("tol") = 1e-10, py::arg("max_iter") = 10000,
       R"doc(
@@ -120,8 +119,7 @@ with a positive diagonal (a zero diagonal raises ``ValueError``).
         MatX M;
         VecX q;
         problem_args(M_, q_, M, q);
-        py::gil_scoped_release nogil;
-        return lcp_enum(M, q);
+        return without_gil([&] { return lcp_enum(M, q); });
       },
       py::arg("M"), py::arg("q"), R"doc(
 Solves the LCP by trying the complementary index sets (which z_i may be

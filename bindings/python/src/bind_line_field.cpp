@@ -3,6 +3,7 @@
 
 #include "convert.hpp"
 #include "motionlab/line_field.hpp"
+#include "nogil.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -19,7 +20,7 @@ py::object value_py(const LineObstacleField& f, py::handle obj, FieldPart part) 
   py::array_t<double> out(P.rows());
   double* v = out.mutable_data();
   {
-    py::gil_scoped_release nogil;
+    ReleaseGil nogil;
     if (P.rows() > 0) f.evaluate(P.col(0).data(), P.col(1).data(), P.rows(), v, nullptr, nullptr, part);
   }
   return std::move(out);
@@ -30,7 +31,7 @@ py::object vector_py(const LineObstacleField& f, py::handle obj, bool gradient) 
   const bool single = to_points(obj, "P", P);
   MatX V;
   {
-    py::gil_scoped_release nogil;
+    ReleaseGil nogil;
     V = gradient ? f.gradient_batch(P) : f.repulsive_vector_batch(P);
   }
   if (single) return to_numpy(VecX(V.row(0).transpose()));
@@ -168,7 +169,7 @@ away-direction, not the paper's vector ``repulsive_vector``.
             py::array_t<double> out({ny, nx});
             double* o = out.mutable_data();
             {
-              py::gil_scoped_release nogil;
+              ReleaseGil nogil;
               f.grid(xs.data(), nx, ys.data(), ny, o, true, pt);
             }
             return out;

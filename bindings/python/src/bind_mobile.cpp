@@ -4,6 +4,7 @@
 
 #include "convert.hpp"
 #include "motionlab/mobile.hpp"
+#include "nogil.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -124,8 +125,7 @@ Result of ``follow_path``: traversed ``time`` (s) and ``length`` (m),
         o.a_max = to_scalar(a_max, "a_max");
         o.dt = to_scalar(dt, "dt");
         o.v0 = to_scalar(v0, "v0");
-        py::gil_scoped_release nogil;
-        return follow_path(P, o);
+        return without_gil([&] { return follow_path(P, o); });
       },
       py::arg("path"), py::arg("v_max") = 0.3, py::arg("a_max") = 0.5, py::arg("dt") = 0.05, py::arg("v0") = 0.0,
       R"doc(
@@ -218,7 +218,8 @@ Beam directions relative to the heading, (n,), from -fov/2 upward.
           "scan",
           [](Lidar& l, const GridMap& map, py::handle pose) {
             const Vec3 p = to_vector(pose, "pose", 3);
-            py::gil_scoped_release nogil;
+            // Keeps the GIL: a scan advances the scanner's noise generator,
+            // so two threads scanning with one Lidar must not overlap.
             return l.scan(map, p);
           },
           py::arg("map"), py::arg("pose"), R"doc(

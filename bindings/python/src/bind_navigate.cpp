@@ -3,6 +3,7 @@
 
 #include "convert.hpp"
 #include "motionlab/navigate.hpp"
+#include "nogil.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -16,7 +17,7 @@ namespace {
 GlobalPlanner python_planner(py::object fn) {
   auto holder = std::make_shared<py::object>(std::move(fn));
   return [holder](const PlanRequest& rq, MatX& path) -> bool {
-    py::gil_scoped_acquire gil;
+    AcquireGil gil;
     py::object out = (*holder)(rq.inflated, to_numpy(VecX(rq.start)), to_numpy(VecX(rq.goal)));
     if (out.is_none()) return false;
     path = to_matrix(out, "planner", -1, 2);
@@ -123,8 +124,7 @@ at the end, a ``GridMap``).
         } else {
           throw py::value_error("planner: expected 'astar', 'ga', 'coa', 'mcoa', 'emcoa' or a callable");
         }
-        py::gil_scoped_release nogil;
-        return navigate(world, known, s, g, p, o);
+        return without_gil([&] { return navigate(world, known, s, g, p, o); });
       },
       py::arg("world_map"), py::arg("known_map"), py::arg("start"), py::arg("goal"), py::arg("planner") = "astar",
       py::arg("seed") = 0, py::kw_only(), py::arg("robot_radius") = 0.2, py::arg("body_radius") = 0.15,

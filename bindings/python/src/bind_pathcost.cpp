@@ -8,6 +8,7 @@
 
 #include "convert.hpp"
 #include "motionlab/pathcost.hpp"
+#include "nogil.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -39,7 +40,7 @@ py::object cost_py(const ViaPointCost& c, py::handle X) {
   const MatX cols = rows.transpose();
   VecX out(cols.cols());
   {
-    py::gil_scoped_release nogil;
+    ReleaseGil nogil;
     c.evaluate(cols, out);
   }
   return to_numpy(out);
@@ -52,8 +53,7 @@ void define_methods(Cls& cls, bool define_call) {
             const Vec2 s = to_vector(start, "start", 2), g = to_vector(goal, "goal", 2);
             const double ro = to_scalar(r_o, "r_o"), ga = to_scalar(gamma, "gamma"), cc = to_scalar(c_coll, "c_coll"),
                          inf = to_scalar(inflate, "inflate");
-            py::gil_scoped_release nogil;  // inflation and distance transform
-            return std::make_shared<ViaPointCost>(map, s, g, k, ro, ga, cc, inf);
+            return without_gil([&] { return std::make_shared<ViaPointCost>(map, s, g, k, ro, ga, cc, inf); });  // inflation and distance transform
           }),
           py::arg("map"), py::arg("start"), py::arg("goal"), py::arg("k") = 6, py::arg("r_o") = 0.6,
           py::arg("gamma") = 1.0, py::arg("c_coll") = 1000.0, py::arg("inflate") = 0.2)

@@ -1,6 +1,7 @@
 // Python binding of paper 001's pipeline (field path -> IK -> joint spline).
 #include "convert.hpp"
 #include "motionlab/pipeline.hpp"
+#include "nogil.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -75,8 +76,7 @@ joint angles and times, and the joint spline.
         o.plan.seed = seed;
         o.plan.n_walk = n_walk;
         o.plan.max_escapes = max_escapes;
-        py::gil_scoped_release nogil;
-        return plan_arm_trajectory(arm, field, s, o);
+        return motionlab_py::without_gil([&] { return plan_arm_trajectory(arm, field, s, o); });
       },
       py::arg("arm"), py::arg("field"), py::arg("start"), py::arg("n_nodes") = 10,
       py::arg("elbow") = "up", py::arg("v_max") = 1.0, py::arg("step") = 1.0,

@@ -6,6 +6,7 @@
 
 #include "convert.hpp"
 #include "motionlab/rrt.hpp"
+#include "nogil.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -227,8 +228,7 @@ Budgets: ``max_nodes`` (tree size) and ``max_iterations`` (samples; 0 =
       .def(
           "plan",
           [](const PyKinoRRT& p) {
-            py::gil_scoped_release nogil;
-            return p.planner->plan();
+            return without_gil([&] { return p.planner->plan(); });
           },
           R"doc(
 Grows the tree until a segment enters the goal region or a budget is spent;
@@ -275,8 +275,7 @@ returns an ``RRTResult``.
           // Validate (start / goal in collision, options) before releasing the GIL.
           KinoRRT check(*r, s, g, o);
         }
-        py::gil_scoped_release nogil;
-        return level_expansion(*r, s, g, o);
+        return without_gil([&] { return level_expansion(*r, s, g, o); });
       },
       py::arg("robot"), py::arg("start"), py::arg("goal"), py::arg("dt") = 2.0, py::arg("h") = 0.01,
       py::arg("eps") = 0.01, py::arg("u_max") = 2.0, py::arg("Kp") = py::none(), py::arg("Kd") = py::none(),

@@ -3,6 +3,7 @@
 
 #include "convert.hpp"
 #include "motionlab/spline.hpp"
+#include "nogil.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -57,7 +58,7 @@ py::object eval_two_cubic(const TwoCubic& c, py::handle t_obj, int derivative) {
   if (scalar) return py::float_(c(t(0), derivative));
   Eigen::VectorXd y;
   if (t.size() >= kReleaseGil) {
-    py::gil_scoped_release nogil;
+    ReleaseGil nogil;
     y = c.evaluate(t, derivative);
   } else {
     y = c.evaluate(t, derivative);
@@ -74,7 +75,7 @@ py::object eval_spline(const CubicSpline& s, py::handle t_obj, int derivative) {
   py::array_t<double, py::array::f_style> out({t.size(), Eigen::Index(s.n_joints())});
   Eigen::Map<Eigen::MatrixXd> y(out.mutable_data(), t.size(), s.n_joints());
   if (t.size() >= kReleaseGil) {
-    py::gil_scoped_release nogil;
+    ReleaseGil nogil;
     s.evaluate(t, derivative, y);
   } else {
     s.evaluate(t, derivative, y);
@@ -289,8 +290,7 @@ and the achieved max_velocity / max_acceleration / max_jerk per joint.
         opt.xtol_rel = xtol_rel;
         opt.ftol_rel = ftol_rel;
         opt.max_evaluations = max_evaluations;
-        py::gil_scoped_release nogil;
-        return motionlab::time_optimal_spline(Q, vm, am, jm, vs, ve, opt);
+        return without_gil([&] { return motionlab::time_optimal_spline(Q, vm, am, jm, vs, ve, opt); });
       },
       py::arg("Q_nodes"), py::arg("v_max"), py::arg("a_max"), py::arg("j_max"), py::arg("v_start") = py::none(),
       py::arg("v_end") = py::none(), py::arg("xtol_rel") = 1e-10, py::arg("ftol_rel") = 1e-12,

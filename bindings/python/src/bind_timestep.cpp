@@ -4,6 +4,7 @@
 
 #include "convert.hpp"
 #include "motionlab/timestep.hpp"
+#include "nogil.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -237,9 +238,10 @@ default), or nothing. ``u_max`` / ``u_min`` (scalar or per coordinate;
         if (method != "complementarity" && method != "euler")
           invalid("method", "must be 'complementarity' or 'euler' (got '" + method + "')");
         require_positive(duration, "duration");
-        py::gil_scoped_release nogil;
-        return method == "euler" ? propagate_euler(robot, q, v, in, duration, o)
-                                 : propagate(robot, q, v, in, duration, o);
+        return without_gil([&] {
+          return method == "euler" ? propagate_euler(robot, q, v, in, duration, o)
+                                   : propagate(robot, q, v, in, duration, o);
+        });
       },
       py::arg("robot"), py::arg("q0"), py::arg("v0"), py::arg("u") = py::none(), py::arg("q_goal") = py::none(),
       py::arg("Kp") = py::none(), py::arg("Kd") = py::none(), py::arg("duration") = 1.0, py::arg("h") = 0.01,
