@@ -4,7 +4,9 @@
 #include "motionlab/render.hpp"
 
 #include <dlfcn.h>
+#include <unistd.h>
 
+#include <atomic>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -28,7 +30,15 @@ std::string load_functions(Functions& f, ProcLoader loader, void* user) {
 
 namespace {
 
-void* open_first(const char* const* names, std::string& tried) {
+// `env` names a variable that, when set and non-empty, replaces the list by
+// one library (a path or a soname): to pick a particular Mesa build, or to
+// simulate a machine without the backend (a file that does not exist).
+void* open_first(const char* env, const char* const* names, std::string& tried) {
+  if (const char* only = std::getenv(env); only && *only) {
+    if (void* h = dlopen(only, RTLD_NOW | RTLD_LOCAL)) return h;
+    tried = std::string(only) + " (from " + env + ")";
+    return nullptr;
+  }
   for (const char* const* n = names; *n; ++n) {
     if (void* h = dlopen(*n, RTLD_NOW | RTLD_LOCAL)) return h;
     tried += std::string(tried.empty() ? "" : ", ") + *n;
@@ -62,7 +72,7 @@ const Api& api() {
     static const char* const names[] = {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so",
                                         nullptr};
     std::string tried;
-    void* lib = open_first(names, tried);
+    void* lib = open_first("MOTIONLAB_OSMESA_LIBRARY", names, tried);
     if (!lib) {
       a.error = "could not dlopen any of " + tried;
       return;
@@ -166,7 +176,7 @@ const Api& api() {
   std::call_once(once, [] {
     static const char* const names[] = {"libEGL.so.1", "libEGL.so", nullptr};
     std::string tried;
-    void* lib = open_first(names, tried);
+    void* lib = open_first("MOTIONLAB_EGL_LIBRARY", names, tried);
     if (!lib) {
       a.error = "could not dlopen any of " + tried;
       return;
@@ -272,14 +282,25 @@ class EGLContext final : public GLContext {
   egl::Context ctx_ = nullptr;
 };
 
+// The process that created the first context (0: none yet); a forked child
+// inherits its parent's value (see forked_after_gl).
+std::atomic<pid_t> g_gl_pid{0};
+
 std::unique_ptr<GLContext> make(const std::string& name) {
-  if (name == "osmesa") return std::make_unique<OSMesaContext>();
-  return std::make_unique<EGLContext>();
+  if (forked_after_gl()) throw std::runtime_error(fork_message());
+  std::unique_ptr<GLContext> c;
+  if (name == "osmesa")
+    c = std::make_unique<OSMesaContext>();
+  else
+    c = std::make_unique<EGLContext>();
+  pid_t none = 0;
+  g_gl_pid.compare_exchange_strong(none, getpid());
+  return c;
 }
 
 const char* kInstallHint =
-    "install Mesa's offscreen libraries (Debian: libosmesa6 for OSMesa, or libegl1 and "
-    "libgl1-mesa-dri for EGL)";
+    "install Mesa's offscreen libraries (Debian/Ubuntu: apt-get install libosmesa6 for OSMesa, or "
+    "apt-get install libegl1 libgl1-mesa-dri for EGL); everything else in motionlab works without them";
 
 }  // namespace
 
@@ -290,6 +311,17 @@ std::unique_ptr<GLContext> create_backend_context(const std::string& name) {
 }
 
 const char* install_hint() { return kInstallHint; }
+
+bool forked_after_gl() {
+  const pid_t p = g_gl_pid.load();
+  return p != 0 && p != getpid();
+}
+
+const char* fork_message() {
+  return "this process was forked after OpenGL was used in its parent, and Mesa cannot render in such a "
+         "child (it would hang); start worker processes with multiprocessing's 'spawn' start method "
+         "(multiprocessing.get_context('spawn')), or render only in the parent";
+}
 
 std::string requested_backend(const std::string& backend) {
   std::string want = backend;

@@ -58,5 +58,12 @@ std::unique_ptr<GLContext> create_backend_context(const std::string& name);
 // What to install when no backend works.
 const char* install_hint();
 
+// True in a process forked (without exec) from one that had created a GL
+// context. Mesa's driver threads do not survive fork(), and llvmpipe hangs
+// in such a child even with fresh contexts, so no context is created there:
+// the backends throw std::runtime_error with fork_message() instead.
+bool forked_after_gl();
+const char* fork_message();
+
 }  // namespace render
 }  // namespace motionlab

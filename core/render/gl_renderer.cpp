@@ -312,9 +312,10 @@ namespace {
 //
 // After fork() the child holds a copy of the parent's cache whose contexts
 // belong to driver threads that do not exist in the child: those are
-// abandoned (never touched again). Note that Mesa's llvmpipe cannot render
-// in such a child at all, with fresh contexts too; the child can only exit
-// cleanly.
+// abandoned (never touched again). Mesa's llvmpipe cannot render in such a
+// child at all, with fresh contexts too (it hangs), so thread_renderer
+// refuses with a clear error there (forked_after_gl); the child can still
+// compute everything else and exit cleanly.
 std::atomic<bool> g_exiting{false};
 
 void watch_exit() {
@@ -368,6 +369,7 @@ GLRenderer& slot(ThreadCache& c, const std::string& name) {
 
 GLRenderer& thread_renderer(const std::string& backend) {
   const std::string want = requested_backend(backend);
+  if (forked_after_gl()) throw std::runtime_error(fork_message());  // not "no backend": both exist
   ThreadCache& c = cache();
   if (!want.empty()) {
     try {

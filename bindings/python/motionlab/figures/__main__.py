@@ -12,6 +12,15 @@ def main(argv=None) -> int:
     ap.add_argument("--paper", action="append", help="only these papers (p001, p000, p003, p004)")
     ap.add_argument("--no-progress", action="store_true")
     a = ap.parse_args(argv)
+    # Without a usable OpenGL backend no figure can be drawn: say so in one
+    # line (the renderer's message names both backends and what to install)
+    # before any computation, instead of a traceback from the first figure.
+    from .. import render
+    try:
+        render.Figure(width=8, height=8).render()
+    except RuntimeError as e:
+        print(f"python -m motionlab.figures: error: {e}", file=sys.stderr)
+        return 1
     results = run(a.out, quick=a.quick, papers=a.paper, progress=not a.no_progress)
     for r in results:
         print(f"{r.path}  ({r.seconds * 1000:.0f} ms{', ' + r.backend if r.backend else ''})")
