@@ -1,8 +1,10 @@
 """Threads: planners and the renderer run concurrently with the same results
 as one after the other, long native calls release the GIL, one FuzzySystem
-may be evaluated from several threads, and a daemon thread inside a native
-call does not crash the interpreter as it exits.
+may be evaluated from several threads, a daemon thread inside a native call
+does not crash the interpreter as it exits, and a process forked after
+rendering fails clearly (spawned workers render).
 """
+import json
 import os
 import subprocess
 import sys
@@ -243,3 +245,52 @@ def test_daemon_threads_in_native_calls_at_exit():
                            capture_output=True, text=True, timeout=120)
         assert r.returncode == 0 and "terminate" not in r.stderr, (attempt, r.returncode, r.stderr[-2000:])
         assert r.stdout.strip() == "main exits"
+
+
+# ---- process pools after rendering ------------------------------------------------------
+
+FORK = """
+import json, multiprocessing as mp
+import motionlab as ml
+
+def draw(_):
+    fig = ml.render.Figure(width=32, height=24)
+    fig.axes(xlim=(0, 1), ylim=(0, 1)).line([[0, 0], [1, 1]])
+    return int(fig.render().sum())
+
+def draw_or_error(k):
+    try:
+        return ["ok", draw(k)]
+    except RuntimeError as e:
+        return ["error", str(e)]
+
+def compute(_):
+    return ml.lcp_lemke([[2.0, 1.0], [1.0, 2.0]], [-5.0, -6.0]).z.tolist()
+
+if __name__ == "__main__":
+    parent = draw(0)
+    out = {"parent": parent}
+    with mp.get_context("fork").Pool(2) as p:
+        out["fork_draw"] = p.map(draw_or_error, range(2))
+        out["fork_compute"] = p.map(compute, range(2))
+    with mp.get_context("spawn").Pool(2) as p:
+        out["spawn_draw"] = p.map(draw, range(2))
+    print(json.dumps(out))
+"""
+
+
+@pytest.mark.skipif(not HAVE_GL, reason="no OpenGL backend here")
+def test_fork_after_rendering_fails_clearly_and_spawn_works(tmp_path):
+    script = tmp_path / "pool.py"
+    script.write_text(textwrap.dedent(FORK))
+    env = dict(os.environ, PYTHONPATH=str(ROOT / "bindings" / "python"))
+    r = subprocess.run([sys.executable, str(script)], env=env, capture_output=True, text=True, timeout=240)
+    assert r.returncode == 0, r.stderr[-3000:]
+    out = json.loads(r.stdout.strip().splitlines()[-1])
+    # A forked child cannot render (Mesa would hang): a clear error, not a hang.
+    for kind, msg in out["fork_draw"]:
+        assert kind == "error" and "forked" in msg and "spawn" in msg
+    # Everything else works in the forked child, and spawned workers render.
+    assert len(out["fork_compute"]) == 2
+    assert all(abs(a - 4 / 3) < 1e-12 and abs(b - 7 / 3) < 1e-12 for a, b in out["fork_compute"])
+    assert out["spawn_draw"] == [out["parent"]] * 2
