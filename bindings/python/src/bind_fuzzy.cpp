@@ -64,8 +64,10 @@ py::object evaluate_py(FuzzySystem& f, py::handle inputs, py::handle dobj) {
   const double* X = a.data();
   double* Y = out.mutable_data();
   {
-    // A scratch of this call's own: other threads may evaluate f meanwhile.
-    FuzzyScratch scratch;
+    // A scratch of this thread's own (other threads may evaluate f
+    // meanwhile), kept for the thread's next batch: it is resized only when
+    // the thread moves on to a system of another layout.
+    static thread_local FuzzyScratch scratch;
     ReleaseGil nogil;
     f.evaluate_batch(X, m, ni, 1, Y, no, 1, d, scratch);
   }
