@@ -17,6 +17,15 @@ def main(argv=None) -> int:
     a = ap.parse_args(argv)
     if a.workers is not None:
         os.environ["MOTIONLAB_WORKERS"] = str(a.workers)
+    # Without a usable OpenGL backend no figure can be drawn: say so in one
+    # line (the renderer's message names both backends and what to install)
+    # before any computation, instead of a traceback from the first figure.
+    from .. import render
+    try:
+        render.Figure(width=8, height=8).render()
+    except RuntimeError as e:
+        print(f"python -m motionlab.figures: error: {e}", file=sys.stderr)
+        return 1
     results = run(a.out, quick=a.quick, papers=a.paper, progress=not a.no_progress)
     for r in results:
         print(f"{r.path}  ({r.seconds * 1000:.0f} ms{', ' + r.backend if r.backend else ''})")
