@@ -32,7 +32,7 @@ SEEDS = (3, 11)
 # Result fields that measure the machine, not the algorithm.
 # "seed" is left out too: a result that merely echoes its seed must not pass
 # the different-seeds test on that alone.
-IGNORED = {"cpu", "cpu_time", "planning_time", "seconds", "wall_time", "elapsed", "seed"}
+IGNORED = {"cpu", "cpu_time", "planning_time", "seconds", "s_per_segment", "wall_time", "elapsed", "seed"}
 
 
 def digest(obj) -> str:
@@ -156,6 +156,13 @@ def _run_once(seed):
     return p003.run_once("u_shape", "coa", seed)
 
 
+def _experiment_task(name, **kw):
+    def run(seed):
+        import motionlab.experiments as ex
+        return getattr(ex, name)(seed=seed, **kw)
+    return run
+
+
 CASES = {
     "GA.binary.run": _ga_binary,
     "GA.real.run": _ga_real,
@@ -174,6 +181,11 @@ CASES = {
     "KinoRRT(euler).plan": _kino_rrt("euler"),
     **{f"p003.plan_global({m})": _plan_global(m) for m in p003.METHODS},
     "p003.run_once": _run_once,
+    "experiments.p003_global_plan": _experiment_task("p003_global_plan", scenario="two_walls",
+                                                     algorithm="emcoa", max_iterations=6),
+    "experiments.p000_fugatp_case": _experiment_task("p000_fugatp_case", dof="3dof", kind="static",
+                                                     case="I", max_segments=40),
+    "experiments.p004_rrt": _experiment_task("p004_rrt", example=2, dt=0.5, budget=25),
 }
 
 # The public callables (module.qualname) each case exercises with its seed.
@@ -191,6 +203,8 @@ COVERS = {
     "KinoRRT.__init__": ["KinoRRT(complementarity).plan", "KinoRRT(euler).plan"],
     "p003.plan_global": [f"p003.plan_global({m})" for m in p003.METHODS],
     "p003.run_once": ["p003.run_once"],
+    **{f"experiments.{t}": [f"experiments.{t}"]
+       for t in ("p003_global_plan", "p000_fugatp_case", "p004_rrt")},
 }
 # Callables with a `seed` that are not stochastic entry points.
 NOT_STOCHASTIC = {
