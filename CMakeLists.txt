@@ -144,3 +144,52 @@ if(MOTIONLAB_BENCH)
     set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
   endforeach()
 endif()
+
+# ---- sanitizers and fuzzing (tools/sanitize.sh, tools/fuzz.sh) --------------
+# MOTIONLAB_SANITIZE compiles the core with AddressSanitizer and
+# UndefinedBehaviorSanitizer; the flags are PUBLIC on motionlab_core, so the
+# C++ tests (and anything else linking it) get them too. MOTIONLAB_FUZZ builds
+# every fuzz/fuzz_*.cpp as a libFuzzer executable (clang only) and registers a
+# short fixed-budget run of each with ctest. Meant for a build with the Python
+# module, the Octave gateway and the renderer off (see tools/sanitize.sh).
+option(MOTIONLAB_SANITIZE "Build the core and C++ tests with ASan + UBSan" OFF)
+option(MOTIONLAB_FUZZ     "Build the libFuzzer harnesses in fuzz/ (needs clang)" OFF)
+if(MOTIONLAB_SANITIZE)
+  set(MOTIONLAB_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+                               -fno-omit-frame-pointer -O1 -g)
+  target_compile_options(motionlab_core PUBLIC ${MOTIONLAB_SANITIZE_FLAGS})
+  target_link_options(motionlab_core PUBLIC -fsanitize=address,undefined)
+endif()
+if(MOTIONLAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MOTIONLAB_FUZZ needs clang++ (libFuzzer); got ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  # Coverage feedback from the code under test; the harness gets the driver.
+  target_compile_options(motionlab_core PRIVATE -fsanitize=fuzzer-no-link)
+  set(MOTIONLAB_FUZZ_RUNS 20000 CACHE STRING "Inputs per harness in the ctest fuzz runs")
+  file(GLOB MOTIONLAB_FUZZ_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/fuzz/fuzz_*.cpp)
+  foreach(src ${MOTIONLAB_FUZZ_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE motionlab_core)
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+    set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
+    if(MOTIONLAB_TESTS)
+      # A short run over a scratch copy of the seed corpus: the repository's
+      # corpus is never written by a test.
+      set(work ${CMAKE_BINARY_DIR}/fuzz-ctest/${name})
+      set(seeds ${PROJECT_SOURCE_DIR}/fuzz/corpus/${name})
+      set(dict ${PROJECT_SOURCE_DIR}/fuzz/${name}.dict)
+      set(dict_arg "")
+      if(EXISTS ${dict})
+        set(dict_arg -dict=${dict})
+      endif()
+      add_test(NAME fuzz.${name}
+        COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+                UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+                sh -c "rm -rf '${work}' && mkdir -p '${work}/corpus' && cp -R '${seeds}/.' '${work}/corpus/' && cd '${work}' && exec '$<TARGET_FILE:${name}>' ${dict_arg} -runs=${MOTIONLAB_FUZZ_RUNS} -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 '${work}/corpus'")
+      set_tests_properties(fuzz.${name} PROPERTIES TIMEOUT 300 LABELS fuzz)
+    endif()
+  endforeach()
+endif()

@@ -9,7 +9,19 @@
 #include <atomic>
 #include <cstddef>
 
-#if defined(__GLIBC__)
+// Under AddressSanitizer the allocator belongs to the sanitizer: a malloc
+// forwarded to glibc would hand it blocks it never made, so the count (and
+// the tests that need it) is off in that build.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define MOTIONLAB_MALLOC_IS_SANITIZED 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define MOTIONLAB_MALLOC_IS_SANITIZED 1
+#endif
+
+#if defined(__GLIBC__) && !defined(MOTIONLAB_MALLOC_IS_SANITIZED)
 extern "C" void* __libc_malloc(std::size_t);
 
 namespace motionlab_test {
