@@ -85,6 +85,17 @@ double parse_number(const std::string& text, const std::string& key, const std::
   return v;
 }
 
+// Shortest decimal text that reads back to exactly v, so save() -> load()
+// returns the same resolution and origin bit for bit.
+std::string number_text(double v) {
+  char buf[40];
+  for (int prec = 1; prec <= 17; ++prec) {
+    std::snprintf(buf, sizeof buf, "%.*g", prec, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
 std::string folder_of(const std::string& path) {
   const auto slash = path.find_last_of('/');
   return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
@@ -107,9 +118,12 @@ struct MapYaml {
   bool negate = false;
 };
 
-MapYaml parse_map_yaml(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) invalid("path", "cannot open map YAML '" + path + "'");
+// The YAML text; errors about the text as a whole name `arg`, `source`
+// says where it came from ("'file.yaml'" or "YAML text"), `path` is the
+// same without quotes for the "(in ...)" suffix.
+MapYaml parse_map_yaml(const std::string& text, const char* arg, const std::string& source,
+                       const std::string& path) {
+  std::istringstream in(text);
   MapYaml y;
   bool have_image = false, have_res = false, have_origin = false;
   std::string line;
@@ -120,7 +134,7 @@ MapYaml parse_map_yaml(const std::string& path) {
     if (body.empty() || body == "---") continue;
     const auto colon = body.find(':');
     if (colon == std::string::npos)
-      invalid("path", "'" + path + "' line " + fmt(lineno) + ": expected 'key: value', got '" + body + "'");
+      invalid(arg, source + " line " + fmt(lineno) + ": expected 'key: value', got '" + body + "'");
     const std::string key = trim(body.substr(0, colon));
     const std::string value = trim(body.substr(colon + 1));
     if (key == "image") {
@@ -161,12 +175,12 @@ MapYaml parse_map_yaml(const std::string& path) {
       if (v != "trinary" && v != "scale")
         invalid("mode", "only 'trinary' (or 'scale', read as trinary) is supported, got '" + v + "' (in " + path + ")");
     } else {
-      invalid("path", "'" + path + "' line " + fmt(lineno) + ": unknown key '" + key + "'");
+      invalid(arg, source + " line " + fmt(lineno) + ": unknown key '" + key + "'");
     }
   }
-  if (!have_image) invalid("path", "'" + path + "': missing key 'image'");
-  if (!have_res) invalid("path", "'" + path + "': missing key 'resolution'");
-  if (!have_origin) invalid("path", "'" + path + "': missing key 'origin'");
+  if (!have_image) invalid(arg, source + ": missing key 'image'");
+  if (!have_res) invalid(arg, source + ": missing key 'resolution'");
+  if (!have_origin) invalid(arg, source + ": missing key 'origin'");
   if (!(y.occupied_thresh >= 0 && y.occupied_thresh <= 1))
     invalid("occupied_thresh", "must lie in [0, 1] (in " + path + ")");
   if (!(y.free_thresh >= 0 && y.free_thresh <= 1)) invalid("free_thresh", "must lie in [0, 1] (in " + path + ")");
@@ -180,12 +194,16 @@ struct Pgm {
   std::vector<int> pixels;  // row-major, image row 0 = top
 };
 
-Pgm read_pgm(const std::string& path) {
+std::string read_bytes(const std::string& path, const char* what) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) invalid("path", "cannot open map image '" + path + "'");
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!in) invalid("path", std::string("cannot open ") + what + " '" + path + "'");
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// PGM file bytes; errors name `arg` and describe the data as `source`.
+Pgm parse_pgm(const std::string& data, const char* arg, const std::string& source) {
   size_t pos = 0;
-  auto bad = [&](const std::string& what) { invalid("path", "map image '" + path + "': " + what); };
+  auto bad = [&](const std::string& what) { invalid(arg, source + ": " + what); };
   if (data.size() < 2 || data[0] != 'P' || (data[1] != '5' && data[1] != '2'))
     bad("not a PGM file (expected magic P5 or P2)");
   const bool binary = data[1] == '5';
@@ -223,7 +241,6 @@ Pgm read_pgm(const std::string& path) {
   p.height = static_cast<int>(h);
   p.maxval = static_cast<int>(mv);
   const size_t n = static_cast<size_t>(w * h);
-  p.pixels.resize(n);
   if (binary) {
     // Exactly one whitespace byte separates the header from the raster.
     if (pos >= data.size() || !std::isspace(static_cast<unsigned char>(data[pos]))) bad("truncated header");
@@ -231,9 +248,14 @@ Pgm read_pgm(const std::string& path) {
     const size_t bpp = mv > 255 ? 2 : 1;
     if (data.size() - pos < n * bpp) bad("truncated pixel data (expected " + fmt(n * bpp) + " bytes, found " +
                                          fmt(data.size() - pos) + ")");
+    p.pixels.resize(n);
     const auto* u = reinterpret_cast<const unsigned char*>(data.data() + pos);
     for (size_t i = 0; i < n; ++i) p.pixels[i] = bpp == 1 ? u[i] : (u[2 * i] << 8) | u[2 * i + 1];
   } else {
+    // Every value takes at least one byte: a header claiming more cells than
+    // the file has bytes is truncated (checked before allocating for them).
+    if (data.size() - pos < n) bad("truncated pixel data (expected " + fmt(n) + " values, found fewer bytes)");
+    p.pixels.resize(n);
     for (size_t i = 0; i < n; ++i) {
       while (pos < data.size() && (std::isspace(static_cast<unsigned char>(data[pos])) || data[pos] == '#')) {
         if (data[pos] == '#')
@@ -335,11 +357,27 @@ GridMap& GridMap::operator=(GridMap&& o) noexcept {
 
 // ---- I/O --------------------------------------------------------------------
 
+namespace {
+
+GridMap from_yaml_and_pgm(const MapYaml& y, const Pgm& pgm);
+
+}  // namespace
+
 GridMap GridMap::load(const std::string& path) {
   if (path.empty()) invalid("path", "must not be empty");
-  const MapYaml y = parse_map_yaml(path);
+  const MapYaml y = parse_map_yaml(read_bytes(path, "map YAML"), "path", "'" + path + "'", path);
   const std::string image = (!y.image.empty() && y.image[0] == '/') ? y.image : folder_of(path) + y.image;
-  const Pgm pgm = read_pgm(image);
+  return from_yaml_and_pgm(y, parse_pgm(read_bytes(image, "map image"), "path", "map image '" + image + "'"));
+}
+
+GridMap GridMap::parse(const std::string& yaml, const std::string& pgm) {
+  const MapYaml y = parse_map_yaml(yaml, "yaml", "YAML text", "YAML text");
+  return from_yaml_and_pgm(y, parse_pgm(pgm, "pgm", "PGM data"));
+}
+
+namespace {
+
+GridMap from_yaml_and_pgm(const MapYaml& y, const Pgm& pgm) {
   GridMap m(pgm.width, pgm.height, y.resolution, y.origin, CellState::free);
   const double maxval = pgm.maxval;
   for (int ir = 0; ir < pgm.height; ++ir) {
@@ -350,44 +388,52 @@ GridMap GridMap::load(const std::string& path) {
       CellState s = CellState::unknown;
       if (p > y.occupied_thresh) s = CellState::occupied;
       else if (p < y.free_thresh) s = CellState::free;
-      m.states_[m.index(row, c)] = static_cast<std::uint8_t>(s);
+      m.set_state(row, c, s);
     }
   }
   return m;
 }
 
+}  // namespace
+
+std::string GridMap::to_pgm() const {
+  if (width_ == 0 || height_ == 0) invalid("map", "cannot save an empty map");
+  std::string out = "P5\n# motionlab GridMap\n" + std::to_string(width_) + " " + std::to_string(height_) + "\n255\n";
+  const size_t header = out.size();
+  out.resize(header + states_.size());
+  char* px = &out[header];
+  for (int ir = 0; ir < height_; ++ir) {
+    const int r = height_ - 1 - ir;  // top image row = highest y
+    for (int c = 0; c < width_; ++c) {
+      const CellState s = state(r, c);
+      *px++ = static_cast<char>(s == CellState::free ? kPgmFree : s == CellState::occupied ? kPgmOccupied : kPgmUnknown);
+    }
+  }
+  return out;
+}
+
+std::string GridMap::to_yaml(const std::string& image) const {
+  return "image: " + image + "\n" + "resolution: " + number_text(resolution_) + "\n" + "origin: [" +
+         number_text(origin_.x()) + ", " + number_text(origin_.y()) + ", 0.0]\n" + "negate: 0\n" +
+         "occupied_thresh: " + number_text(kOccupiedThresh) + "\n" + "free_thresh: " + number_text(kFreeThresh) +
+         "\n";
+}
+
 void GridMap::save(const std::string& path) const {
   if (path.empty()) invalid("path", "must not be empty");
   if (width_ == 0 || height_ == 0) invalid("map", "cannot save an empty map");
-  const std::string stem = stem_of(path);
-  const std::string image = stem + ".pgm";
+  const std::string image = stem_of(path) + ".pgm";
   const std::string image_path = folder_of(path) + image;
   {
     std::ofstream out(image_path, std::ios::binary);
     if (!out) invalid("path", "cannot write map image '" + image_path + "'");
-    out << "P5\n# motionlab GridMap\n" << width_ << " " << height_ << "\n255\n";
-    std::vector<char> row(static_cast<size_t>(width_));
-    for (int ir = 0; ir < height_; ++ir) {
-      const int r = height_ - 1 - ir;
-      for (int c = 0; c < width_; ++c) {
-        const CellState s = state(r, c);
-        row[c] = static_cast<char>(s == CellState::free ? kPgmFree : s == CellState::occupied ? kPgmOccupied : kPgmUnknown);
-      }
-      out.write(row.data(), static_cast<std::streamsize>(row.size()));
-    }
+    const std::string pgm = to_pgm();
+    out.write(pgm.data(), static_cast<std::streamsize>(pgm.size()));
     if (!out) invalid("path", "failed writing map image '" + image_path + "'");
   }
   std::ofstream y(path);
   if (!y) invalid("path", "cannot write map YAML '" + path + "'");
-  std::ostringstream s;
-  s.precision(15);
-  s << "image: " << image << "\n"
-    << "resolution: " << resolution_ << "\n"
-    << "origin: [" << origin_.x() << ", " << origin_.y() << ", 0.0]\n"
-    << "negate: 0\n"
-    << "occupied_thresh: " << kOccupiedThresh << "\n"
-    << "free_thresh: " << kFreeThresh << "\n";
-  y << s.str();
+  y << to_yaml(image);
   if (!y) invalid("path", "failed writing map YAML '" + path + "'");
 }
 

@@ -66,9 +66,17 @@ class GridMap {
   // p = (maxval - v)/maxval (negate = 0; v/maxval when negate = 1) is above
   // occupied_thresh, free when below free_thresh, unknown otherwise.
   static GridMap load(const std::string& path);
+  // The same reading from memory: the YAML text and the bytes of the PGM
+  // file (the YAML must still name an image, which is not opened). Errors
+  // about the text as a whole name "yaml" or "pgm", others name the key.
+  static GridMap parse(const std::string& yaml, const std::string& pgm);
   // Writes `path` (YAML) and the PGM beside it (same stem, ".pgm"), P5 with
-  // the grey levels kPgm*, default thresholds, negate 0.
+  // the grey levels kPgm*, default thresholds, negate 0; numbers in the
+  // shortest form that reads back to the same double.
   void save(const std::string& path) const;
+  // The two files' contents as save() writes them (the YAML names `image`).
+  std::string to_yaml(const std::string& image) const;
+  std::string to_pgm() const;
 
   int width() const { return width_; }
   int height() const { return height_; }
