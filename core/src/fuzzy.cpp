@@ -126,9 +126,15 @@ void FuzzySystem::check_new_name(const std::string& name, const std::string& arg
     invalid(arg, "a variable named '" + name + "' already exists");
 }
 
+static void check_magnitude(double x, const char* arg) {
+  if (!(std::fabs(x) <= kMaxMagnitude)) invalid(arg, "must lie in [-1e150, 1e150] (got " + fmt(x) + ")");
+}
+
 static void check_universe(double lo, double hi) {
   require_finite(lo, "lo");
   require_finite(hi, "hi");
+  check_magnitude(lo, "lo");
+  check_magnitude(hi, "hi");
   if (!(lo < hi)) invalid("hi", "must be greater than lo (got lo = " + fmt(lo) + ", hi = " + fmt(hi) + ")");
 }
 
@@ -176,6 +182,7 @@ void FuzzySystem::add_term(const std::string& variable, const std::string& name,
     invalid("name", "'" + name + "' is not a valid term name (letters, digits and '_', not a rule keyword)");
   if (v.term_index(name) >= 0) invalid("name", "variable '" + variable + "' already has a term '" + name + "'");
   for (double x : params) require_finite(x, "params");
+  for (double x : params) check_magnitude(x, "params");
   FuzzyTerm t;
   t.name = name;
   t.kind = kind;

@@ -1,5 +1,6 @@
 // FLL (fuzzylite) import and export of a FuzzySystem, for the subset of the
 // format this engine supports (see fuzzy.hpp).
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -161,6 +162,8 @@ FuzzySystem FuzzySystem::from_fll(const std::string& text) {
           if (w.size() != 2) fail("range takes two numbers (got '" + value + "')");
           const double lo = number(w[0], "range"), hi = number(w[1], "range");
           if (!(lo < hi)) fail("range must have lo < hi (got '" + value + "')");
+          if (!(std::fabs(lo) <= kMaxMagnitude && std::fabs(hi) <= kMaxMagnitude))
+            fail("range must lie in [-1e150, 1e150] (got '" + value + "')");
           var->lo = lo;
           var->hi = hi;
           range_seen = true;

@@ -15,6 +15,12 @@ struct RuleError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Bound on universes and term parameters: with |values| <= 1e150 the
+// centroid's integrals (width times position) and the centre-of-sets sums
+// cannot overflow, so finite inputs always give finite outputs (an FLL file
+// with ranges near 1e308 gave NaN).
+constexpr double kMaxMagnitude = 1e150;
+
 bool is_keyword(const std::string& s);
 bool is_identifier(const std::string& s);
 

@@ -110,6 +110,7 @@ class FuzzySystem {
   // ---- building (each call re-sizes the evaluation buffers) ----
   // Names: letters, digits and '_', not starting with a digit, not a rule
   // keyword (if then is not and or with), unique among all variables.
+  // Universe bounds and term parameters must lie in [-1e150, 1e150].
   void add_input(const std::string& name, double lo, double hi);
   void add_output(const std::string& name, double lo, double hi, double default_value = 0.0);
   // params: triangle 3, trapezoid 4, shoulders 2 (or 3, see above); must be
