@@ -35,6 +35,23 @@ namespace {
 
 const std::string kYaml = "image: m.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n";
 
+#if defined(__linux__) && !defined(MOTIONLAB_TEST_ASAN)
+// Exit code 0: std::invalid_argument; 2: another exception (std::bad_alloc
+// when the reader allocates for cells the data does not have); 1: no error.
+[[noreturn]] void parse_huge_header_in_1gb() {
+  const rlimit lim{1L << 30, 1L << 30};
+  setrlimit(RLIMIT_AS, &lim);
+  try {
+    GridMap::parse(kYaml, "P5\n20000 20000\n255\n0 0 0");
+  } catch (const std::invalid_argument&) {
+    std::_Exit(0);
+  } catch (...) {
+    std::_Exit(2);
+  }
+  std::_Exit(1);
+}
+#endif
+
 }  // namespace
 
 TEST(MapParse, ReadsTheSameMapAsTheFiles) {
@@ -93,20 +110,7 @@ TEST(MapParse, HugeHeaderWithoutDataIsRejectedBeforeAllocating) {
 #if defined(__linux__) && !defined(MOTIONLAB_TEST_ASAN)
   // The same in a child limited to 1 GB of address space: allocating for the
   // claimed cells (1.6 GB) would fail there with std::bad_alloc.
-  EXPECT_EXIT(
-      {
-        const rlimit lim{1L << 30, 1L << 30};
-        setrlimit(RLIMIT_AS, &lim);
-        try {
-          GridMap::parse(kYaml, "P5\n20000 20000\n255\n0 0 0");
-        } catch (const std::invalid_argument&) {
-          std::_Exit(0);
-        } catch (...) {
-          std::_Exit(2);
-        }
-        std::_Exit(1);
-      },
-      ::testing::ExitedWithCode(0), "");
+  EXPECT_EXIT(parse_huge_header_in_1gb(), ::testing::ExitedWithCode(0), "");
 #endif
 }
 
