@@ -156,7 +156,7 @@ option(MOTIONLAB_SANITIZE "Build the core and C++ tests with ASan + UBSan" OFF)
 option(MOTIONLAB_FUZZ     "Build the libFuzzer harnesses in fuzz/ (needs clang)" OFF)
 if(MOTIONLAB_SANITIZE)
   set(MOTIONLAB_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
-                               -fno-omit-frame-pointer -O1 -g)
+                               -fno-omit-frame-pointer -O1 -gline-tables-only)  # line tables are enough for reports and build faster than -g
   target_compile_options(motionlab_core PUBLIC ${MOTIONLAB_SANITIZE_FLAGS})
   target_link_options(motionlab_core PUBLIC -fsanitize=address,undefined)
 endif()

@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
 # Runs every test of motionlab: C++ (GoogleTest) and Octave through ctest,
-# then Python (pytest, including every lesson notebook and the figure
-# scripts at reduced size), then a packaging check (`pip install .` into a
-# throwaway virtual environment). Installs and builds whatever is missing first.
+# the same C++ tests again under AddressSanitizer + UndefinedBehaviorSanitizer
+# with short libFuzzer runs of the loaders (tools/sanitize.sh, build-asan/),
+# then Python (pytest, including every lesson notebook, the figure scripts at
+# reduced size and a bounded Hypothesis profile), then a packaging check
+# (`pip install .` into a throwaway virtual environment). Installs and builds
+# whatever is missing first.
 #   bash tools/test.sh
+# MOTIONLAB_SKIP_SANITIZE=1 / MOTIONLAB_SKIP_PACKAGING=1 skip those steps
+# while iterating; CI runs everything.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
@@ -13,6 +18,11 @@ status=0
 
 echo "[test] ctest (C++ and Octave)"
 ctest --test-dir build --output-on-failure -j"$(nproc)" || status=1
+
+if [ "${MOTIONLAB_SKIP_SANITIZE:-0}" != 1 ]; then
+  echo "[test] sanitizers: ASan + UBSan C++ tests and loader fuzzing (build-asan/)"
+  bash tools/sanitize.sh || status=1
+fi
 
 echo "[test] pytest (Python, lessons, figure scripts)"
 "$PY" -m pytest tests/python -q -p no:cacheprovider || status=1

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -195,9 +196,18 @@ struct Pgm {
 };
 
 std::string read_bytes(const std::string& path, const char* what) {
+  // A directory opens fine as an ifstream on Linux and only fails on the first
+  // read (with an ios_base::failure from the stream buffer), so ask first.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    invalid("path", std::string(what) + " '" + path + "' is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) invalid("path", std::string("cannot open ") + what + " '" + path + "'");
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  try {
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  } catch (const std::exception& e) {
+    invalid("path", std::string("cannot read ") + what + " '" + path + "': " + e.what());
+  }
 }
 
 // PGM file bytes; errors name `arg` and describe the data as `source`.

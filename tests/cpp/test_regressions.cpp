@@ -79,6 +79,15 @@ TEST(MapParse, ErrorsNameTheYamlOrThePgm) {
   EXPECT_TRUE(starts_with(error_of([&] { GridMap::parse(kYaml, ""); }), "pgm"));
 }
 
+// Found by the Octave hostile-input test: a directory opened as a file threw
+// ios_base::failure (motionlab:runtimeError) from the first read.
+TEST(MapParse, ADirectoryIsAnInvalidPath) {
+  const std::string dir = ::testing::TempDir();
+  const std::string msg = error_of([&] { GridMap::load(dir); });
+  EXPECT_TRUE(starts_with(msg, "path: ")) << msg;
+  EXPECT_NE(msg.find("directory"), std::string::npos) << msg;
+}
+
 TEST(MapParse, SaveNumbersReadBackBitForBit) {
   // Found while writing the map fuzzer's round trip: save() printed 15
   // significant digits, so a resolution or origin needing 16-17 came back
