@@ -108,3 +108,29 @@ def test_command_line(tmp_path):
     assert "u_shape" in res.stdout and out.exists()
     with open(out, newline="") as fh:
         assert len(list(csv.reader(fh))) == 2
+
+
+@pytest.mark.parametrize(
+    "call, arg",
+    [
+        (lambda: p003.via_point_cost(None), "env"),  # was an AttributeError
+        (lambda: p003.via_point_cost("zz"), "env"),
+        (lambda: p003.optimizer(np.zeros(2), [0], [1]), "method"),  # was "unhashable type"
+        (lambda: p003.optimizer("astar", [0], [1]), "method"),
+        (lambda: p003.plan_global("two_walls", np.zeros(0)), "method"),  # was numpy's truth-value error
+        (lambda: p003.run_once(np.zeros(0), "astar", 0), "env_name"),
+        (lambda: p003.run_once("u_shape", "zz", 0), "method"),
+        (lambda: p003.compare(envs=["u_shape"], methods=["astar"], seeds="2"), "seeds"),
+        (lambda: p003.compare(envs=["u_shape"], methods=["astar"], seeds=2.5), "seeds"),
+        (lambda: p003.compare(envs=None, methods=["astar"], seeds=1), "envs"),
+        (lambda: p003.compare(envs=["u_shape"], methods="astar", seeds=1), "methods"),
+        (lambda: p003.compare(envs=["u_shape"], methods=["astar"], seeds=1, out=3), "out"),
+        (lambda: p003.summarize(None), "rows"),
+        (lambda: p003.summarize([{"env": "e"}]), "rows"),  # was a KeyError
+        (lambda: p003.write_csv([], 1j), "path"),
+        (lambda: p003.main(5), "argv"),
+    ],
+)
+def test_runner_names_the_bad_argument(call, arg):
+    with pytest.raises(ValueError, match=f"^{arg}:"):
+        call()

@@ -29,3 +29,22 @@ def test_load_returns_a_copy():
 def test_unknown_field_scenario():
     with pytest.raises(ValueError, match="name"):
         ml.scenarios.p001.field("nope")
+
+
+@pytest.mark.parametrize(
+    "call, arg",
+    [
+        (lambda: ml.scenarios.load_yaml(None), "relpath"),
+        (lambda: ml.scenarios.load_yaml("nope.yaml"), "relpath"),
+        (lambda: ml.scenarios.load_yaml("../../README.md"), "relpath"),  # outside the data folder
+        (lambda: ml.scenarios.p001.field(np.zeros(0)), "name"),  # used to be numpy's truth-value error
+        (lambda: ml.scenarios.p001.start("zz"), "name"),  # used to be a KeyError
+        (lambda: ml.scenarios.p000.case("3dof", "zz", "I"), "mode"),
+        (lambda: ml.scenarios.p000.case("3dof", "static", -3), "name"),
+        (lambda: ml.scenarios.p000.case(True, "static", "I"), "dof"),
+        (lambda: ml.scenarios.p000.cell(np.array([3])), "dof"),
+    ],
+)
+def test_scenario_helpers_name_the_bad_argument(call, arg):
+    with pytest.raises(ValueError, match=f"^{arg}:"):
+        call()

@@ -136,3 +136,41 @@ def test_map_files_match_their_descriptions():
     r = subprocess.run([sys.executable, str(ROOT / "tools" / "make_maps.py"), "--check"],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr
+
+
+def _grid():
+    return ml.GridMap(np.zeros((20, 20), bool), 0.1)
+
+
+@pytest.mark.parametrize(
+    "call, arg",
+    [
+        (lambda: ml.scenarios.p003.description(np.zeros(0)), "name"),  # was numpy's truth-value error
+        (lambda: ml.scenarios.p003.env(["u_shape"]), "name"),
+        (lambda: ml.scenarios.p003.scenario(np.array(["A"])), "letter"),  # was "unhashable type"
+        (lambda: ml.scenarios.p003.paint(None, {"rect": [0, 0, 1, 1]}), "grid"),  # was an AttributeError
+        (lambda: ml.scenarios.p003.paint(_grid(), None), "shape"),
+        (lambda: ml.scenarios.p003.paint(_grid(), {"rect": [0, 0, 1, 1]}, value=3), "value"),
+        (lambda: ml.scenarios.p003.paint(_grid(), {"path": [[0, 0], [1, 1]]}), "width"),  # was a KeyError
+        (lambda: ml.scenarios.p003.paint(_grid(), {"path": [[0, 0]], "width": 0.1}), "path"),
+        (lambda: ml.scenarios.p003.paint(_grid(), {"path": "ab", "width": 0.1}), "path"),
+        (lambda: ml.scenarios.p003.paint(_grid(), {"path": [[0, 0], [1, 1]], "width": -1}), "width"),
+        (lambda: ml.scenarios.p003.render(None), "desc"),  # was a TypeError from subscripting
+        (lambda: ml.scenarios.p003.render({"resolution": 0.1}), "desc"),
+        (lambda: ml.scenarios.p003.render(ml.scenarios.p003.description("two_walls"), exclude_ids=None),
+         "exclude_ids"),
+        (lambda: ml.scenarios.p003.render({**ml.scenarios.p003.description("two_walls"), "resolution": -1}),
+         "resolution"),
+        (lambda: ml.scenarios.p003.render({**ml.scenarios.p003.description("two_walls"), "size": [1]}), "size"),
+    ],
+)
+def test_helpers_name_the_bad_argument(call, arg):
+    with pytest.raises(ValueError, match=f"^{arg}:"):
+        call()
+
+
+def test_paint_path_shape_still_paints():
+    g = _grid()
+    n = ml.scenarios.p003.paint(g, {"path": [[0.05, 1.02], [1.95, 1.02]], "width": 0.1})
+    # band y in [0.97, 1.07] over the whole 2 m width: only the row of centres y = 1.05, 20 cells
+    assert n == 20 and int(g.occupied.sum()) == 20

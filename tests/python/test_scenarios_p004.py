@@ -67,3 +67,17 @@ def test_bad_example_number():
         P004.example(3)
     with pytest.raises(ValueError, match="^n"):
         P004.example(True)
+
+
+@pytest.mark.parametrize(
+    "call, arg",
+    [
+        (lambda: ml.scenarios.p004.example(np.zeros(0)), "n"),  # used to be numpy's truth-value error
+        (lambda: ml.scenarios.p004.example(1.0), "n"),
+        (lambda: ml.scenarios.p004.planner_options(None), "ex"),  # used to be a TypeError from subscripting
+        (lambda: ml.scenarios.p004.rrt_options({"dt": 1.0}), "ex"),
+    ],
+)
+def test_helpers_name_the_bad_argument(call, arg):
+    with pytest.raises(ValueError, match=f"^{arg}:"):
+        call()

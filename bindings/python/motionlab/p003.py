@@ -23,6 +23,7 @@ import argparse
 import csv
 import dataclasses
 import math
+import os
 import time
 from typing import Iterable, List, Optional, Sequence
 
@@ -80,7 +81,19 @@ class GlobalPlanResult:
 
 
 def _env(env):
-    return scenarios.p003.env(env) if isinstance(env, str) else env
+    if isinstance(env, str):
+        if env not in scenarios.p003.names():
+            raise ValueError(f"env: unknown p003 environment {env!r} (one of {scenarios.p003.names()})")
+        return scenarios.p003.env(env)
+    if not isinstance(env, scenarios.p003.Environment):
+        raise ValueError(f"env: expected an environment name or a scenarios.p003.Environment, got {env!r}")
+    return env
+
+
+def _method(method, allowed, what="planner"):
+    if not isinstance(method, str) or method not in allowed:
+        raise ValueError(f"method: unknown {what} {method!r} (one of {tuple(allowed)})")
+    return method
 
 
 def via_point_cost(env, start=None, goal=None):
@@ -105,6 +118,7 @@ def optimizer(method: str, lower, upper, **overrides):
     >>> type(p003.optimizer("emcoa", [0, 0], [1, 1])).__name__
     'EMCOA'
     """
+    _method(method, ("ga", "coa", "mcoa", "emcoa"), "optimiser")
     if method == "ga":
         return core.GA.real(lower, upper, **{**SETTINGS["ga"], **overrides})
     cls = {"coa": core.COA, "mcoa": core.MCOA, "emcoa": core.EMCOA}.get(method)
@@ -128,8 +142,7 @@ def plan_global(env, method: str = "emcoa", seed: int = 0, **overrides) -> Globa
     >>> r.method, r.path.shape[1], len(r.history)
     ('emcoa', 2, 11)
     """
-    if method not in METHODS:
-        raise ValueError(f"method: unknown planner {method!r} (one of {METHODS})")
+    _method(method, METHODS)
     e = _env(env)
     rr = SETTINGS["robot_radius"]
     inflated = e.map.inflate(rr)
@@ -176,6 +189,9 @@ def run_once(env_name: str, method: str, seed: int) -> dict:
     >>> row["success"], row["time"] > row["length"] / 0.3
     (True, True)
     """
+    if not isinstance(env_name, str):
+        raise ValueError(f"env_name: expected 'u_shape' or 'u_shape_unknown', got {env_name!r}")
+    _method(method, METHODS)
     rr = SETTINGS["robot_radius"]
     if env_name == "u_shape":
         p = plan_global(env_name, method, seed)
@@ -210,11 +226,17 @@ def compare(envs: Sequence[str] = ("u_shape", "u_shape_unknown"),
     >>> len(rows), sorted(rows[0]) == sorted(p003.CSV_COLUMNS)
     (2, True)
     """
+    if isinstance(envs, str) or not all(isinstance(e, str) for e in _iter_or_none(envs, "envs")):
+        raise ValueError(f"envs: expected a list of environment names, got {envs!r}")
+    if isinstance(methods, str) or not all(isinstance(m, str) for m in _iter_or_none(methods, "methods")):
+        raise ValueError(f"methods: expected a list of planner names, got {methods!r}")
     for m in methods:
         if m not in METHODS:
             raise ValueError(f"methods: unknown planner {m!r} (one of {METHODS})")
-    if int(seeds) < 1:
-        raise ValueError(f"seeds: must be at least 1 (got {seeds})")
+    if isinstance(seeds, bool) or not isinstance(seeds, (int, np.integer)) or int(seeds) < 1:
+        raise ValueError(f"seeds: must be an integer of at least 1 (got {seeds!r})")
+    if out is not None and not isinstance(out, (str, os.PathLike)):
+        raise ValueError(f"out: expected a file path or None, got {out!r}")
     jobs = [(e, m, s) for e in envs for m in methods for s in range(int(seeds))]
     it: Iterable = jobs
     bar = None
@@ -236,8 +258,35 @@ def compare(envs: Sequence[str] = ("u_shape", "u_shape_unknown"),
     return rows
 
 
+def _iter_or_none(x, name):
+    try:
+        return list(x)
+    except TypeError:
+        raise ValueError(f"{name}: expected a list, got {x!r}") from None
+
+
+def _check_rows(rows, columns):
+    if isinstance(rows, (str, bytes, dict)):
+        raise ValueError(f"rows: expected a list of row dicts, got {type(rows).__name__}")
+    rows = _iter_or_none(rows, "rows")
+    for r in rows:
+        if not isinstance(r, dict) or any(k not in r for k in columns):
+            raise ValueError(f"rows: every row must be a dict with the keys {list(columns)}")
+    return rows
+
+
 def write_csv(rows: List[dict], path) -> None:
-    """Writes comparison rows with the columns ``CSV_COLUMNS``."""
+    """Writes comparison rows with the columns ``CSV_COLUMNS``.
+
+    >>> import os, tempfile
+    >>> from motionlab import p003
+    >>> path = os.path.join(tempfile.mkdtemp(), "rows.csv")
+    >>> p003.write_csv([], path); open(path).read().split(",")[:2]
+    ['env', 'method']
+    """
+    rows = _check_rows(rows, CSV_COLUMNS)
+    if not isinstance(path, (str, os.PathLike)):
+        raise ValueError(f"path: expected a file path, got {path!r}")
     with open(path, "w", newline="", encoding="utf-8") as fh:
         w = csv.DictWriter(fh, fieldnames=CSV_COLUMNS)
         w.writeheader()
@@ -257,6 +306,7 @@ def summarize(rows: List[dict]) -> List[dict]:
     >>> s["success_rate"], s["time_mean"], s["time_best"], round(s["time_sd"], 6)
     (1.0, 2.0, 1.0, 1.414214)
     """
+    rows = _check_rows(rows, ("env", "method", "success", "time", "length", "cpu_time"))
     out = []
     keys = []
     for r in rows:
@@ -284,6 +334,8 @@ def main(argv=None) -> int:
     c.add_argument("--out", default="results.csv")
     c.add_argument("--envs", nargs="+", default=["u_shape", "u_shape_unknown"])
     c.add_argument("--methods", nargs="+", default=["emcoa", "mcoa", "ga", "astar"])
+    if argv is not None and (isinstance(argv, str) or not all(isinstance(a, str) for a in _iter_or_none(argv, "argv"))):
+        raise ValueError(f"argv: expected a list of strings, got {argv!r}")
     args = ap.parse_args(argv)
     rows = compare(args.envs, args.methods, args.seeds, out=args.out)
     for s in summarize(rows):

@@ -38,7 +38,18 @@ def _load_cached(relpath: str) -> dict:
 
 
 def load_yaml(relpath: str) -> dict:
-    """A fresh copy of a scenario file's contents (callers may modify it)."""
+    """A fresh copy of a scenario file's contents (callers may modify it).
+
+    >>> import motionlab as ml
+    >>> sorted(ml.scenarios.load_yaml("p004/examples.yaml"))
+    ['example1', 'example2']
+    """
+    if not isinstance(relpath, str) or not relpath:
+        raise ValueError(f"relpath: expected a file name inside the data folder, got {relpath!r}")
+    root = data_dir().resolve()
+    path = (root / relpath).resolve()
+    if root not in path.parents or not path.is_file():
+        raise ValueError(f"relpath: no scenario file {relpath!r} in {root}")
     return copy.deepcopy(_load_cached(relpath))
 
 
@@ -55,7 +66,7 @@ class _P001:
         from .. import _core
 
         sc = self.load()
-        if name not in ("field", "trap"):
+        if not isinstance(name, str) or name not in ("field", "trap"):
             raise ValueError(f"name: unknown p001 field scenario {name!r} (use 'field' or 'trap')")
         base = sc["field"]
         spec = dict(base)
@@ -67,6 +78,8 @@ class _P001:
     def start(self, name: str = "field"):
         import numpy as np
 
+        if not isinstance(name, str) or name not in ("field", "trap"):
+            raise ValueError(f"name: unknown p001 field scenario {name!r} (use 'field' or 'trap')")
         sc = self.load()
         return np.asarray(sc[name]["start"], dtype=float)
 

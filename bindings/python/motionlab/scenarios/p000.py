@@ -145,8 +145,8 @@ def cell(dof: str | int = "7dof"):
 
 
 def _dof_key(dof) -> str:
-    key = f"{dof}dof" if isinstance(dof, int) else str(dof)
-    if key not in ("3dof", "7dof"):
+    key = f"{dof}dof" if isinstance(dof, int) and not isinstance(dof, bool) else dof
+    if not isinstance(key, str) or key not in ("3dof", "7dof"):
         raise ValueError(f"dof: must be '3dof' or '7dof', got {dof!r}")
     return key
 
@@ -177,10 +177,12 @@ def case(dof: str | int, mode: str, name: str) -> ArmCase:
     """
     key = _dof_key(dof)
     data = _cases_data()
-    try:
-        spec = data["cases"][key][mode][name]
-    except KeyError:
-        raise ValueError(f"case: no case {key} {mode} {name!r} (see cases())") from None
+    modes = data["cases"][key]
+    if not isinstance(mode, str) or mode not in modes:
+        raise ValueError(f"mode: must be one of {sorted(modes)}, got {mode!r}")
+    if not isinstance(name, str) or name not in modes[mode]:
+        raise ValueError(f"name: no case {key} {mode} {name!r} (one of {list(modes[mode])}; see cases())")
+    spec = modes[mode][name]
     paper = data["paper_results"][key][mode][name]
     rad = lambda v: tuple(_math.radians(x) for x in v)  # noqa: E731
     return ArmCase(

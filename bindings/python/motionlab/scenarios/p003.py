@@ -20,6 +20,7 @@ gives the world with only the listed unmapped objects present (paper §4.2).
 from __future__ import annotations
 
 import functools
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -49,7 +50,7 @@ def description(name: str) -> dict:
     >>> d["unmapped"], d["scenarios"]["E"]
     ([2, 4, 5, 6], [2, 4, 5, 6])
     """
-    if name not in _NAMES:
+    if not isinstance(name, str) or name not in _NAMES:
         raise ValueError(f"name: unknown p003 environment {name!r} (one of {_NAMES})")
     d = load_yaml(f"p003/{name}.world.yaml")
     if "base" in d:
@@ -82,7 +83,17 @@ def paint(grid, shape: dict, value: str | None = None) -> int:
     >>> ml.scenarios.p003.paint(g, {"name": "box", "rect": [0.0, 0.0, 0.5, 0.2]})
     10
     """
+    from .. import _core
+
+    if not isinstance(grid, _core.GridMap):
+        raise ValueError(f"grid: expected a GridMap, got {type(grid).__name__}")
+    if not isinstance(shape, dict):
+        raise ValueError(f"shape: expected a dict with one of rect, polygon, circle, path, got {type(shape).__name__}")
+    if value is not None and not isinstance(value, str):
+        raise ValueError(f"value: expected 'occupied', 'free' or 'unknown', got {value!r}")
     state = value or shape.get("value", "occupied")
+    if not isinstance(state, str):
+        raise ValueError(f"value: expected 'occupied', 'free' or 'unknown', got {state!r}")
     if "rect" in shape:
         return grid.add_obstacle(rectangle=shape["rect"], state=state)
     if "polygon" in shape:
@@ -90,11 +101,21 @@ def paint(grid, shape: dict, value: str | None = None) -> int:
     if "circle" in shape:
         return grid.add_obstacle(circle=shape["circle"], state=state)
     if "path" in shape:
-        pts = shape["path"]
+        try:
+            pts = np.asarray(shape["path"], dtype=float)
+        except (TypeError, ValueError):
+            raise ValueError(f"path: shape {shape.get('name')!r} needs an (m, 2) array of points") from None
+        if pts.ndim != 2 or pts.shape[1] != 2 or len(pts) < 2 or not np.isfinite(pts).all():
+            raise ValueError(f"path: shape {shape.get('name')!r} needs an (m, 2) array of >= 2 finite points")
+        if "width" not in shape:
+            raise ValueError(f"width: shape {shape.get('name')!r} has a path but no width")
         w = shape["width"]
         widths = w if isinstance(w, list) else [w] * (len(pts) - 1)
         if len(widths) != len(pts) - 1:
             raise ValueError(f"width: shape {shape.get('name')!r} needs one width per path segment")
+        for wi in widths:
+            if isinstance(wi, bool) or not isinstance(wi, (int, float)) or not (0 < wi < math.inf):
+                raise ValueError(f"width: shape {shape.get('name')!r} needs positive finite widths, got {wi!r}")
         return sum(grid.add_obstacle(polygon=_thick_segment(a, b, wi), state=state)
                    for a, b, wi in zip(pts[:-1], pts[1:], widths))
     raise ValueError(f"shape: {shape.get('name')!r} has none of rect, polygon, circle, path")
@@ -111,12 +132,32 @@ def render(desc: dict, exclude_ids=()):
     """
     from .. import _core
 
-    res = float(desc["resolution"])
-    w, h = (int(round(s / res)) for s in desc["size"])
+    if not isinstance(desc, dict):
+        raise ValueError(f"desc: expected a description dict (see description()), got {type(desc).__name__}")
+    for key in ("resolution", "size", "origin", "shapes"):
+        if key not in desc:
+            raise ValueError(f"desc: has no {key!r}")
+    try:
+        exclude = set(exclude_ids)
+    except TypeError:
+        raise ValueError(f"exclude_ids: expected a collection of object ids, got {exclude_ids!r}") from None
+    res = desc["resolution"]
+    if isinstance(res, bool) or not isinstance(res, (int, float)) or not (0 < res < math.inf):
+        raise ValueError(f"resolution: must be a positive number, got {res!r}")
+    res = float(res)
+    size = desc["size"]
+    if (not isinstance(size, (list, tuple)) or len(size) != 2
+            or not all(isinstance(s, (int, float)) and not isinstance(s, bool) and 0 < s < math.inf for s in size)):
+        raise ValueError(f"size: expected (width, height) in metres, got {size!r}")
+    if not isinstance(desc["shapes"], list):
+        raise ValueError(f"shapes: expected a list of shape dicts, got {desc['shapes']!r}")
+    w, h = (int(round(s / res)) for s in size)
     occ = np.full((h, w), desc.get("fill", "free") == "occupied")
-    grid = _core.GridMap(occ, res, origin=tuple(desc["origin"]))
+    grid = _core.GridMap(occ, res, origin=desc["origin"])
     for shape in desc["shapes"]:
-        if shape.get("id") in exclude_ids:
+        if not isinstance(shape, dict):
+            raise ValueError(f"shapes: expected dicts, got {shape!r}")
+        if shape.get("id") in exclude:
             continue
         paint(grid, shape)
     return grid
@@ -182,7 +223,7 @@ def scenario(letter: str) -> Environment:
     """
     e = env("u_shape_unknown")
     sets = e.description["scenarios"]
-    if letter not in sets:
+    if not isinstance(letter, str) or letter not in sets:
         raise ValueError(f"letter: unknown scenario {letter!r} (one of {sorted(sets)})")
     present = list(sets[letter])
     world = e.map.copy()

@@ -53,7 +53,7 @@ def example(n: int) -> dict:
     """
     from .. import _core
 
-    if n not in (1, 2) or isinstance(n, bool):
+    if isinstance(n, bool) or not isinstance(n, int) or n not in (1, 2):
         raise ValueError(f"n: must be 1 or 2 (got {n!r})")
     sc = load()[f"example{n}"]
     out = {
@@ -91,6 +91,12 @@ def example(n: int) -> dict:
     return out
 
 
+def _check_example(ex):
+    keys = ("dt", "h", "eps", "u_max", "Kp", "Kd", "goal_tol", "goal_vel_tol", "actuator_limit", "lower", "upper")
+    if not isinstance(ex, dict) or any(k not in ex for k in keys):
+        raise ValueError("ex: expected an example dict from example(n)")
+
+
 def planner_options(ex: dict, **overrides) -> dict:
     """Keyword arguments of ``ml.KinoRRT`` / ``ml.level_expansion`` for an example.
 
@@ -99,6 +105,7 @@ def planner_options(ex: dict, **overrides) -> dict:
     >>> opts["dt"], opts["Kp"].tolist()
     (0.5, [[3.0, 0.0], [0.0, 3.0]])
     """
+    _check_example(ex)
     opts = {k: ex[k] for k in ("dt", "h", "eps", "u_max", "Kp", "Kd", "goal_tol", "goal_vel_tol",
                                "actuator_limit")}
     opts.update(overrides)
@@ -112,6 +119,7 @@ def rrt_options(ex: dict, **overrides) -> dict:
     >>> sorted(ml.scenarios.p004.rrt_options(ml.scenarios.p004.example(1)))[:3]
     ['Kd', 'Kp', 'actuator_limit']
     """
+    _check_example(ex)
     opts = planner_options(ex, lower=ex["lower"], upper=ex["upper"])
     opts.update(overrides)
     return opts
