@@ -227,7 +227,7 @@ void potential_into(const PlanarArm& arm, const LineObstacleField& field, const 
 }  // namespace
 
 VecX cspace_axis(int resolution) {
-  if (resolution < 2) invalid("resolution", "must be at least 2 (got " + fmt(resolution) + ")");
+  check_resolution(resolution, 1);  // the maps' cell limit: 1e9 would allocate 8 GB
   const double h = 2.0 * kPi / resolution;
   VecX q(resolution);
   for (int k = 0; k < resolution; ++k) q[k] = -kPi + (k + 0.5) * h;

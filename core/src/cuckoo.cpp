@@ -53,6 +53,12 @@ void validate(const CuckooOptions& o) {
   require(o.max_population < 0 || o.max_population >= 2, "max_population",
           "must be at least 2, or negative for 2 * population (got " + fmt(o.max_population) +
               ")");
+  // Bounds on what gets allocated, so a typo is an error rather than bad_alloc.
+  require(o.population <= 1000000, "population", "must be at most 1000000 (got " + fmt(o.population) + ")");
+  require(o.max_population <= 1000000, "max_population",
+          "must be at most 1000000 (got " + fmt(o.max_population) + ")");
+  require(static_cast<double>(o.max_eggs) * std::max(o.population, o.max_population) <= 1e7, "max_eggs",
+          "too large: max_eggs * population exceeds 1e7 eggs per iteration (got " + fmt(o.max_eggs) + ")");
   require(o.clusters >= 1, "clusters", "must be at least 1 (got " + fmt(o.clusters) + ")");
   require(o.kmeans_iterations >= 1, "kmeans_iterations",
           "must be at least 1 (got " + fmt(o.kmeans_iterations) + ")");

@@ -14,6 +14,8 @@ FunctionObjective::FunctionObjective(Eigen::Index dim, Function f) : dim_(dim), 
 
 void validate(const GAOptions& o, Coding coding) {
   require(o.population >= 2, "population", "must be at least 2 (got " + fmt(o.population) + ")");
+  // a bound on what gets allocated, so a typo is an error rather than bad_alloc
+  require(o.population <= 1000000, "population", "must be at most 1000000 (got " + fmt(o.population) + ")");
   require(o.generations >= 0, "generations",
           "must be non-negative (got " + fmt(o.generations) + ")");
   require(o.tournament_size >= 1, "tournament_size",

@@ -329,6 +329,8 @@ GradientPath plan_gradient(const PotentialField& field, const Vec2& start, const
   require_positive(opt.step, "step");
   require_positive(opt.goal_tol, "goal_tol");
   require(opt.max_iter >= 0, "max_iter", "must be non-negative");
+  // every iteration stores a path point: 1e7 of them are 160 MB, 1e9 would not fit
+  require(opt.max_iter <= 10000000, "max_iter", "must be at most 10000000 (got " + fmt(opt.max_iter) + ")");
   require(opt.n_walk >= 1, "n_walk", "must be at least 1");
   require(opt.max_escapes >= 0, "max_escapes", "must be non-negative");
   require(opt.oscillation_lag >= 1, "oscillation_lag", "must be at least 1");

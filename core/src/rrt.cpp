@@ -48,6 +48,8 @@ void RRTOptions::check(int dof, bool sampling) const {
     require((lower.array() < upper.array()).all(), "lower", "must be below upper in every coordinate");
   }
   require(max_nodes >= 1, "max_nodes", "must be at least 1 (got " + fmt(max_nodes) + ")");
+  // every node stores its propagated edge: a bound so a typo is an error, not an out-of-memory kill
+  require(max_nodes <= 10000000, "max_nodes", "must be at most 10000000 (got " + fmt(max_nodes) + ")");
   require(max_iterations >= 0, "max_iterations", "must be non-negative (got " + fmt(max_iterations) + ")");
   require_finite(goal_bias, "goal_bias");
   require(goal_bias >= 0.0 && goal_bias <= 1.0, "goal_bias", "must lie in [0, 1] (got " + fmt(goal_bias) + ")");

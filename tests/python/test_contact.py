@@ -91,3 +91,10 @@ def test_two_link_errors():
         ml.TwoLinkDynamics([(0, 0)])
     with pytest.raises(ValueError, match="^v"):
         ml.TwoLinkDynamics().coriolis((0, 0), (np.nan, 0))
+
+
+@pytest.mark.parametrize("polygons", [5, 1j, "abc"])
+def test_point_robot_polygons_must_be_a_list(polygons):
+    # found by fuzzing: a non-iterable used to raise "'int' object is not iterable"
+    with pytest.raises(ValueError, match="^polygons"):
+        ml.PointRobot(polygons=polygons)

@@ -126,3 +126,14 @@ def test_validation():
 
     with pytest.raises(ZeroDivisionError):
         ml.COA([0], [1]).run(boom)
+
+
+@pytest.mark.parametrize(
+    "kw, arg",
+    [({"population": 10 ** 9}, "population"),  # used to end in MemoryError (std::bad_alloc)
+     ({"max_population": 10 ** 7}, "max_population"),
+     ({"population": 10 ** 5, "max_eggs": 1000}, "max_eggs")],
+)
+def test_allocation_bounds_are_argument_errors(kw, arg):
+    with pytest.raises(ValueError, match=f"^{arg}:"):
+        ml.MCOA([0], [1], **kw)

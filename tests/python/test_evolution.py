@@ -179,3 +179,9 @@ def test_options_and_validation():
     for fn, name in bad:
         with pytest.raises(ValueError, match=f"^{name}"):
             fn()
+
+
+def test_population_bound_is_an_argument_error():
+    # 1e9 individuals used to be accepted (and allocated on run)
+    with pytest.raises(ValueError, match="^population: must be at most"):
+        ml.GA.real([0], [1], population=10 ** 9)

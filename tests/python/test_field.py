@@ -227,3 +227,10 @@ def test_docstring_examples():
             assert t.examples, obj
             failures += doctest.DocTestRunner().run(t).failed
     assert failures == 0
+
+
+def test_max_iter_is_bounded():
+    # every iteration stores a path point: 1e9 iterations with a tiny step used to run for minutes
+    f = ml.PotentialField([100.0, 100.0], [[30.0, 10.0]])
+    with pytest.raises(ValueError, match="^max_iter: must be at most"):
+        ml.plan_gradient(f, [0.0, 0.0], step=1e-9, max_iter=10 ** 9)

@@ -26,7 +26,7 @@ def test_scenario_cases_match_the_spec_table():
     assert cell.arm_b.base_angle == pytest.approx(math.pi)
     # B's zero pose ends at the B goal of tables 1-2 (x_B - reach).
     np.testing.assert_allclose(cell.arm_b.end_effector(np.zeros(7)), [1.75, 0.0], atol=1e-12)
-    with pytest.raises(ValueError, match="^case"):
+    with pytest.raises(ValueError, match="^name: no case"):
         ml.scenarios.p000.case("7dof", "static", "VI")
     with pytest.raises(ValueError, match="^dof"):
         ml.scenarios.p000.case("5dof", "static", "I")

@@ -49,3 +49,12 @@ def test_segment_rejects_bad_points():
         ml.Segment((0, 0), (np.inf, 0))
     with pytest.raises(ValueError, match="^points"):
         ml.Segment((0, 0), (1, 0)).distance(np.zeros((3, 3)))
+
+
+def test_segment_distance_direction_is_a_unit_vector_for_tiny_coordinates():
+    # found by fuzzing: at |x| ~ 1e-187 the squared distance underflows to 0
+    # although the segments do not touch, and the direction was 0/0 = NaN
+    r = ml.segment_segment_distance((-1.2e-187, -2.3e-107), (-1.2e-187, 0.0), (-2.5e-271, 0.0), (0.0, -2.3e-107))
+    assert np.isfinite(r.direction).all()
+    assert np.linalg.norm(r.direction) == pytest.approx(1.0)
+    assert r.distance < 1e-100

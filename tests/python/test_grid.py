@@ -159,9 +159,18 @@ def test_validation_errors_name_the_argument():
         m.inflate(-0.1)
     with pytest.raises(ValueError, match="^state"):
         m.add_obstacle(circle=(0, 0, 1), state="maybe")
-    with pytest.raises(ValueError, match="^add_obstacle"):
+    with pytest.raises(ValueError, match="^polygon: give exactly one"):
         m.add_obstacle()
     with pytest.raises(ValueError, match="^vertices"):
         m.add_obstacle(polygon=[(0, 0), (1, 1)])
     with pytest.raises(ValueError, match="^path"):
         m.save(os.path.join("/nonexistent_dir_xyz", "m.yaml"))
+
+
+def test_loading_a_binary_file_is_a_value_error(tmp_path):
+    # found by fuzzing: the loader quotes the offending line, and bytes that are
+    # not UTF-8 made Python raise UnicodeDecodeError instead of the ValueError
+    p = tmp_path / "not_a_map.yaml"
+    p.write_bytes(b"\x89PNG\r\n\x1a\n\xff\xfe")
+    with pytest.raises(ValueError, match=r"^path: .*\\x89PNG"):
+        ml.GridMap.load(str(p))

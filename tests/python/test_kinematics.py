@@ -101,3 +101,23 @@ def test_invalid_base_and_q():
         arm.fk_batch(np.zeros((3, 3)))
     with pytest.raises(ValueError, match="Q"):
         arm.fk_batch([[0.0, float("nan")]])
+
+
+@pytest.mark.parametrize(
+    "q",
+    [
+        np.array([0.5 + 1j, 0.0]),  # used to be cast silently (imaginary part dropped, ComplexWarning)
+        [0.5j, 0.0],
+        np.array(["0.5", "0"]),  # strings are not numbers
+        np.array([0.5, None], dtype=object),
+    ],
+)
+def test_non_real_arrays_are_refused_naming_the_argument(q):
+    with pytest.raises(ValueError, match="^q:"):
+        ml.PlanarArm([1.0, 1.0]).fk(q)
+
+
+def test_integer_and_bool_arrays_are_still_numbers():
+    arm = ml.PlanarArm([1.0, 1.0])
+    assert arm.fk(np.array([0, 0]))[-1].tolist() == [2.0, 0.0]
+    assert arm.fk(np.array([False, False]))[-1].tolist() == [2.0, 0.0]

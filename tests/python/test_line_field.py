@@ -138,3 +138,11 @@ def test_evaluation_validation():
         f.grid([], [1.0])
     with pytest.raises(ValueError, match=r"^part:"):
         f.grid([1.0], [1.0], part="both")
+
+
+def test_goal_on_an_obstacle_segment_is_an_error():
+    # spec 00: a goal inside an obstacle is invalid input (the attractive minimum would sit on it)
+    with pytest.raises(ValueError, match="^goal: lies on obstacle segment 1"):
+        ml.LineObstacleField([[3, 7, 7, 3], [0, 0, 2, 2]], (1.0, 1.0))
+    f = ml.LineObstacleField([[3, 7, 7, 3], [0, 0, 2, 2]], (1.0, 1.001))  # beside it: fine
+    assert f.attractive((1.0, 1.001)) == 0.0

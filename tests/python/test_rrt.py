@@ -189,3 +189,8 @@ def test_actuator_limit_truncates_and_bounds_every_step(ex2):
         p = ml.propagate(ex2["robot"], seg[0, :2], seg[0, 2:], duration=r.edge_steps[i] * ex2["h"], **kw)
         total = (p.P_app + p.Wp) / ex2["h"]
         assert np.abs(total).max() <= 3.0 + 1e-9
+
+
+def test_max_nodes_is_bounded():
+    with pytest.raises(ValueError, match="^max_nodes: must be at most"):
+        ml.KinoRRT(ml.PointRobot(), (0, 0, 0, 0), (1, 0, 0, 0), max_nodes=10 ** 9)

@@ -95,3 +95,16 @@ def test_errors():
         ml.propagate(robot, (0, 0), (0, 0), lcp="dantzig")
     with pytest.raises(ValueError, match="^u_min"):
         ml.propagate(robot, (0, 0), (0, 0), u_min=(1, 1), u_max=(0, 0))
+
+
+def test_a_state_inside_an_obstacle_is_an_error():
+    # spec 00: like the planners' start, a state in collision is invalid input
+    wall = ml.PointRobot(polygons=[[(1, -5), (2, -5), (2, 5), (1, 5)]])
+    with pytest.raises(ValueError, match="^q: is in collision"):
+        ml.complementarity_step(wall, (1.5, 0), (0, 0))
+    with pytest.raises(ValueError, match="^q0: is in collision"):
+        ml.propagate(wall, (1.5, 0), (0, 0), q_goal=(3, 1))
+    arm = ml.TwoLinkDynamics([(1.5, 0.0, 0.2)])  # the tip of the stretched arm (2, 0) is free, link 2 crosses
+    with pytest.raises(ValueError, match="^q0: is in collision"):
+        ml.propagate(arm, (0.0, 0.0), (0, 0))
+    assert ml.propagate(wall, (0.5, 0), (0, 0), duration=0.05).q[0].tolist() == [0.5, 0.0]  # free start: fine

@@ -202,6 +202,8 @@ array of (x, y, r).
       .def(py::init([](py::object polygons, py::object circles, double mass) {
              Obstacles o;
              if (!polygons.is_none()) {
+               if (!py::isinstance<py::iterable>(polygons) || py::isinstance<py::str>(polygons))
+                 invalid("polygons", "expected a list of (k, 2) vertex arrays");
                size_t i = 0;
                for (py::handle p : polygons) {
                  const std::string name = "polygons[" + std::to_string(i++) + "]";

@@ -342,7 +342,7 @@ Clearance (``clearance_at``) at the points of ``sample_polyline``.
              const std::string& state) {
             const CellState s = state_arg(state);
             const int given = !polygon.is_none() + !circle.is_none() + !rectangle.is_none() + !cells.is_none();
-            if (given != 1) invalid("add_obstacle", "give exactly one of polygon, circle, rectangle, cells");
+            if (given != 1) invalid("polygon", "give exactly one of polygon, circle, rectangle, cells");
             if (!polygon.is_none()) return g.add_polygon(to_matrix(polygon, "polygon", -1, 2), s);
             if (!circle.is_none()) {
               const VecX c = to_vector(circle, "circle", 3);

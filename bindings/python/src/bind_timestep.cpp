@@ -199,6 +199,8 @@ stopped before an obstacle), ``min_clearance`` over the stored states and
          double h, double eps, double activation_extra, py::handle u_min, py::handle u_max, const std::string& lcp,
          double stuck_tol) {
         const VecX qq = to_vector(q, "q", robot.dof()), vv = to_vector(v, "v", robot.dof());
+        // spec 00: a state inside an obstacle is invalid input, as for the planners' start
+        if (robot.clearance(qq) < 0.0) invalid("q", "is in collision (clearance " + fmt(robot.clearance(qq)) + ")");
         const InputLaw in = input_arg(robot, u, q_goal, Kp, Kd);
         const StepOptions o = options_arg(robot, h, eps, activation_extra, u_min, u_max, lcp, stuck_tol, 0.0);
         return complementarity_step(robot, qq, vv, in, o);
@@ -231,6 +233,7 @@ default), or nothing. ``u_max`` / ``u_min`` (scalar or per coordinate;
          py::handle u_max, const std::string& method, const std::string& lcp, double stuck_tol,
          double collision_margin) {
         const VecX q = to_vector(q0, "q0", robot.dof()), v = to_vector(v0, "v0", robot.dof());
+        if (robot.clearance(q) < 0.0) invalid("q0", "is in collision (clearance " + fmt(robot.clearance(q)) + ")");
         const InputLaw in = input_arg(robot, u, q_goal, Kp, Kd);
         const StepOptions o =
             options_arg(robot, h, eps, activation_extra, u_min, u_max, lcp, stuck_tol, collision_margin);

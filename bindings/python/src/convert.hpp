@@ -24,9 +24,16 @@ using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowM
 inline py::array_t<double, py::array::c_style | py::array::forcecast> as_array(py::handle obj,
                                                                                 const char* name) {
   if (obj.is_none()) throw py::value_error(std::string(name) + ": must be an array, got None");
-  auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(obj);
-  if (!a || a.dtype().kind() == 'O')
+  // numpy's own conversion first, so that what a float cast would hide is
+  // refused: complex (the imaginary part would be dropped), strings, objects.
+  auto raw = py::array::ensure(obj);
+  if (!raw) throw py::value_error(std::string(name) + ": could not be converted to a float array");
+  const char kind = raw.dtype().kind();
+  if (kind == 'c') throw py::value_error(std::string(name) + ": complex values are not accepted");
+  if (kind != 'f' && kind != 'i' && kind != 'u' && kind != 'b')
     throw py::value_error(std::string(name) + ": could not be converted to a float array");
+  auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(raw);
+  if (!a) throw py::value_error(std::string(name) + ": could not be converted to a float array");
   return a;
 }
 
@@ -138,6 +145,32 @@ inline double to_scalar(py::handle obj, const char* name, bool finite = true) {
   }
   if (finite) motionlab::require_finite(v, name);
   return v;
+}
+
+// A message as valid UTF-8: bytes that do not form UTF-8 (e.g. quoted from a
+// binary file) become \xNN, so Python gets the ValueError, not a
+// UnicodeDecodeError while building it.
+inline std::string utf8_safe(const std::string& s) {
+  std::string out;
+  out.reserve(s.size());
+  const auto cont = [&s](size_t i) { return i < s.size() && (static_cast<unsigned char>(s[i]) & 0xC0) == 0x80; };
+  for (size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    size_t n = c < 0x80 ? 1 : (c >= 0xC2 && c <= 0xDF) ? 2 : (c >= 0xE0 && c <= 0xEF) ? 3 : (c >= 0xF0 && c <= 0xF4) ? 4 : 0;
+    for (size_t k = 1; k < n; ++k)
+      if (!cont(i + k)) n = 0;
+    if (n == 0) {
+      static const char* hex = "0123456789abcdef";
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+      ++i;
+    } else {
+      out.append(s, i, n);
+      i += n;
+    }
+  }
+  return out;
 }
 
 // Eigen matrix -> numpy array (copy, row-major), shape (rows, cols).

@@ -2,6 +2,9 @@
 // priority order (see registry.hpp).
 #include <algorithm>
 
+#include <stdexcept>
+
+#include "convert.hpp"
 #include "registry.hpp"
 
 PYBIND11_MODULE(_core, m) {
@@ -11,4 +14,13 @@ PYBIND11_MODULE(_core, m) {
   std::stable_sort(list.begin(), list.end(),
                    [](const auto& a, const auto& b) { return a.priority < b.priority; });
   for (const auto& b : list) b.init(m);
+  // A core error may quote bytes of a user's file that are not UTF-8; the
+  // default translation would then raise UnicodeDecodeError, not ValueError.
+  pybind11::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const std::invalid_argument& e) {
+      PyErr_SetString(PyExc_ValueError, motionlab_py::utf8_safe(e.what()).c_str());
+    }
+  });
 }

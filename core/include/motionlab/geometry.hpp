@@ -152,7 +152,11 @@ inline SegmentSegmentDistance segment_segment_distance(const Vec2& p0, const Vec
   if (b.distance < r.distance) { r.distance = b.distance; r.p = p1; r.s = 1.0; r.q = b.closest; r.t = b.t; }
   if (c.distance < r.distance) { r.distance = c.distance; r.q = q0; r.t = 0.0; r.p = c.closest; r.s = c.t; }
   if (d.distance < r.distance) { r.distance = d.distance; r.q = q1; r.t = 1.0; r.p = d.closest; r.s = d.t; }
-  r.direction = (r.p - r.q) / r.distance;  // distance > 0 here: they do not touch
+  // They do not touch, but for tiny coordinates (|x| < 1e-154) the distance
+  // can underflow to 0: normalise with hypot, which does not underflow.
+  const Vec2 w = r.p - r.q;
+  const double wn = std::hypot(w.x(), w.y());
+  r.direction = wn > 0.0 ? Vec2(w / wn) : left_normal(q0, q1);
   return r;
 }
 
