@@ -128,9 +128,16 @@ def test_command_line(tmp_path):
         (lambda: p003.summarize(None), "rows"),
         (lambda: p003.summarize([{"env": "e"}]), "rows"),  # was a KeyError
         (lambda: p003.write_csv([], 1j), "path"),
+        (lambda: p003.write_csv([], "a\0b.csv"), "path"),  # was "embedded null byte" from open()
         (lambda: p003.main(5), "argv"),
     ],
 )
 def test_runner_names_the_bad_argument(call, arg):
     with pytest.raises(ValueError, match=f"^{arg}:"):
         call()
+
+
+def test_compare_progress_must_be_a_bool():
+    # found by fuzzing: an empty array raised numpy's truth-value error
+    with pytest.raises(ValueError, match="^progress"):
+        p003.compare(envs=["u_shape"], methods=["astar"], seeds=1, progress=np.zeros(0))

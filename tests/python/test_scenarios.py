@@ -36,6 +36,7 @@ def test_unknown_field_scenario():
     [
         (lambda: ml.scenarios.load_yaml(None), "relpath"),
         (lambda: ml.scenarios.load_yaml("nope.yaml"), "relpath"),
+        (lambda: ml.scenarios.load_yaml("p001\0.yaml"), "relpath"),  # was "embedded null byte"
         (lambda: ml.scenarios.load_yaml("../../README.md"), "relpath"),  # outside the data folder
         (lambda: ml.scenarios.p001.field(np.zeros(0)), "name"),  # used to be numpy's truth-value error
         (lambda: ml.scenarios.p001.start("zz"), "name"),  # used to be a KeyError

@@ -235,7 +235,9 @@ def compare(envs: Sequence[str] = ("u_shape", "u_shape_unknown"),
             raise ValueError(f"methods: unknown planner {m!r} (one of {METHODS})")
     if isinstance(seeds, bool) or not isinstance(seeds, (int, np.integer)) or int(seeds) < 1:
         raise ValueError(f"seeds: must be an integer of at least 1 (got {seeds!r})")
-    if out is not None and not isinstance(out, (str, os.PathLike)):
+    if not isinstance(progress, (bool, np.bool_)):
+        raise ValueError(f"progress: expected True or False, got {progress!r}")
+    if out is not None and (not isinstance(out, (str, os.PathLike)) or "\0" in os.fspath(out)):
         raise ValueError(f"out: expected a file path or None, got {out!r}")
     jobs = [(e, m, s) for e in envs for m in methods for s in range(int(seeds))]
     it: Iterable = jobs
@@ -285,7 +287,7 @@ def write_csv(rows: List[dict], path) -> None:
     ['env', 'method']
     """
     rows = _check_rows(rows, CSV_COLUMNS)
-    if not isinstance(path, (str, os.PathLike)):
+    if not isinstance(path, (str, os.PathLike)) or "\0" in os.fspath(path):
         raise ValueError(f"path: expected a file path, got {path!r}")
     with open(path, "w", newline="", encoding="utf-8") as fh:
         w = csv.DictWriter(fh, fieldnames=CSV_COLUMNS)

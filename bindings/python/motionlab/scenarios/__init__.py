@@ -44,7 +44,7 @@ def load_yaml(relpath: str) -> dict:
     >>> sorted(ml.scenarios.load_yaml("p004/examples.yaml"))
     ['example1', 'example2']
     """
-    if not isinstance(relpath, str) or not relpath:
+    if not isinstance(relpath, str) or not relpath or "\0" in relpath:
         raise ValueError(f"relpath: expected a file name inside the data folder, got {relpath!r}")
     root = data_dir().resolve()
     path = (root / relpath).resolve()
