@@ -458,3 +458,21 @@ def test_docstring_examples_run(obj):
     runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS)
     result = runner.run(test)
     assert result.failed == 0
+
+
+def test_voxels_reads_occupied_as_numbers(backend):
+    # found by fuzzing: the uint8 cast made 0.5 a free cell and NaN anything (numpy warned "invalid value")
+    fig = mr.Figure(160, 160, backend=backend)
+    c = np.array([0.25, 0.75])
+    occ = np.zeros((2, 2, 2))
+    occ[0, 0, 1] = np.nan
+    with pytest.raises(ValueError, match="^occupied: must contain only finite"):
+        fig.axes3d().voxels(c, c, c, occ)
+    with pytest.raises(ValueError, match="^occupied"):
+        fig.axes3d().voxels(c, c, c, np.full((2, 2, 2), 1j))
+    occ[0, 0, 1] = 0.5  # non-zero: occupied, as numpy's bool() would say
+    ax = fig.axes3d(elev=90.0, azim=-90.0)
+    ax.voxels(c, c, c, occ, color="r")
+    img = fig.render().astype(int)
+    ix, iy, _ = ax.project(0.25, 0.25, 1.0)
+    assert img[int(iy), int(ix), 0] > 100 and img[int(iy), int(ix), 1] < 10

@@ -1,6 +1,7 @@
 // Python binding of the offscreen renderer. The classes live in the private
 // submodule motionlab._core._render; motionlab/render.py re-exports them as
 // motionlab.render (so `from motionlab._core import *` stays uncluttered).
+#include <cmath>
 #include <cstdint>
 #include <exception>
 #include <optional>
@@ -322,8 +323,9 @@ NaN samples leave holes.
       .def("voxels", [](mr::Axes3D& a, py::handle xs_, py::handle ys_, py::handle zs_, py::handle occupied,
                         py::handle color, double alpha) {
         const Eigen::VectorXd xs = to_vector(xs_, "xs"), ys = to_vector(ys_, "ys"), zs = to_vector(zs_, "zs");
-        auto arr = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>::ensure(occupied);
-        if (!arr || arr.ndim() != 3)
+        // read as numbers (a cast to uint8 would turn 0.5 into free and NaN into anything)
+        auto arr = as_array(occupied, "occupied");
+        if (arr.ndim() != 3)
           throw py::value_error("occupied: expected a 3-D boolean array of shape (len(xs), len(ys), len(zs))");
         const size_t nx = size_t(xs.size()), ny = size_t(ys.size()), nz = size_t(zs.size());
         if (size_t(arr.shape(0)) != nx || size_t(arr.shape(1)) != ny || size_t(arr.shape(2)) != nz)
@@ -332,7 +334,9 @@ NaN samples leave holes.
                                 std::to_string(arr.shape(1)) + ", " + std::to_string(arr.shape(2)) + ")");
         // numpy C order (i, j, k) -> x fastest, as the C++ API expects.
         std::vector<std::uint8_t> occ(nx * ny * nz);
-        const std::uint8_t* src = arr.data();
+        const double* src = arr.data();
+        for (size_t i = 0; i < size_t(arr.size()); ++i)
+          if (!std::isfinite(src[i])) throw py::value_error("occupied: must contain only finite values");
         for (size_t i = 0; i < nx; ++i)
           for (size_t j = 0; j < ny; ++j)
             for (size_t k = 0; k < nz; ++k) occ[i + nx * (j + ny * k)] = src[(i * ny + j) * nz + k] != 0;
