@@ -698,6 +698,7 @@ FugatpResult plan_fugatp(const TwoArmCell& cell, const FugatpCase& problem, cons
 FugatpTrajectory FugatpResult::trajectory(double dt) const {
   require_finite(dt, "dt");
   require_positive(dt, "dt");
+  if (!(dt * dt > 0.0)) invalid("dt", "too small: dt^2 underflows, so the accelerations would be 0/0");
   const Eigen::Index k = segments, na = a.q.cols(), nb = b.q.cols();
   FugatpTrajectory t;
   t.times.resize(k + 1);

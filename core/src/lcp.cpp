@@ -183,12 +183,20 @@ LcpResult lcp_pgs(const Eigen::Ref<const MatX>& M, const Eigen::Ref<const VecX>&
   r.status = LCPStatus::max_iterations;
   // Rows of M are read often: a row-major copy keeps them contiguous.
   const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Mr = M;
+  VecX z_prev(n);  // last finite iterate, kept in case the sweeps overflow (tiny diagonal)
   for (r.pivots = 1; r.pivots <= max_iter; ++r.pivots) {
+    z_prev = r.z;
     for (Eigen::Index i = 0; i < n; ++i) {
       const double wi = Mr.row(i).dot(r.z) + q[i];
       r.z[i] = std::max(0.0, r.z[i] - omega * wi / Mr(i, i));
     }
     lcp_measure(M, q, r);
+    if (!r.z.allFinite() || !r.w.allFinite() || !std::isfinite(r.complementarity)) {
+      // diverged (e.g. a tiny diagonal): the last finite iterate, status max_iterations
+      r.z = z_prev;
+      lcp_measure(M, q, r);
+      return r;
+    }
     if (r.residual <= tol) {
       r.status = LCPStatus::solved;
       return r;

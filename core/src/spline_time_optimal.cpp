@@ -359,7 +359,10 @@ TimeOptimalResult time_optimal_spline(const Eigen::MatrixXd& Q_nodes, const Eige
   const double hmax = h.maxCoeff();
   for (Eigen::Index i = 0; i < N - 1; ++i)
     if (!(h(i) > 0.0)) h(i) = hmax > 0.0 ? 0.1 * hmax : 1.0;
+  // tiny limits (e.g. v_max = 5e-324) make the durations overflow: an argument error, not a NaN later
+  if (!std::isfinite(hmax)) invalid("v_max", "too small for these nodes: the segment durations overflow");
   const Eigen::VectorXd h0 = p.scale_to_limits(h);
+  if (!h0.allFinite()) invalid("a_max", "too small (with j_max) for these nodes: the segment durations overflow");
 
   TimeOptimalResult res;
   res.initial_time = h0.sum();

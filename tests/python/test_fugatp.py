@@ -147,3 +147,14 @@ def test_validation():
         ml.plan_fugatp(cell, good, population=2.5)
     with pytest.raises(ValueError, match="^q_a"):
         cell.min_distance([0, 0], [0, 0, 0])
+
+
+def test_trajectory_dt_whose_square_underflows_is_an_error():
+    # found by fuzzing: dt = 1e-300 gave qdd = 0/0 = NaN for joints at rest
+    case = ml.scenarios.p000.case("3dof", "static", "I")
+    r = ml.plan_fugatp(case.cell, case, seed=0, max_segments=5)
+    with pytest.raises(ValueError, match="^dt: too small"):
+        r.trajectory(1e-300)
+    t = r.trajectory(0.5)  # a normal dt still gives the central differences
+    np.testing.assert_allclose(t.qd[1], (t.q[2] - t.q[0]) / 1.0)
+    np.testing.assert_allclose(t.qdd[1], (t.q[2] - 2 * t.q[1] + t.q[0]) / 0.25)

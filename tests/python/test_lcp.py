@@ -105,3 +105,13 @@ def test_bad_input():
         ml.lcp_enum(np.eye(13), np.ones(13))
     with pytest.raises(ValueError, match="^max_pivots"):
         ml.lcp_lemke(M, [-1, -1], max_pivots=0)
+
+
+def test_pgs_that_diverges_reports_a_finite_unsolved_iterate():
+    # found by fuzzing: a tiny positive diagonal makes the sweeps overflow, and
+    # w and z.w came back NaN; now the last finite iterate, status max_iterations
+    M = np.array([[4.2e-237, 1.0], [-1.0, 1.0]])
+    r = ml.lcp_pgs(M, [-1.0, -1.0], max_iter=5)
+    assert r.status.name == "max_iterations"
+    assert np.isfinite(r.z).all() and np.isfinite(r.w).all() and np.isfinite(r.complementarity)
+    np.testing.assert_allclose(r.w, M @ r.z + [-1.0, -1.0])

@@ -273,3 +273,9 @@ def test_docstring_examples(name):
         runner.run(t)
     assert runner.tries > 0
     assert runner.failures == 0
+
+
+def test_time_optimal_spline_limits_too_small_for_the_nodes():
+    # found by fuzzing: v_max = 5e-324 overflowed the durations and the error named an internal t_nodes
+    with pytest.raises(ValueError, match="^v_max: too small"):
+        ml.time_optimal_spline([[0.0, 0.0], [1.0, 0.5]], 5e-324, 1.0, 1.0)
