@@ -476,3 +476,15 @@ def test_voxels_reads_occupied_as_numbers(backend):
     img = fig.render().astype(int)
     ix, iy, _ = ax.project(0.25, 0.25, 1.0)
     assert img[int(iy), int(ix), 0] > 100 and img[int(iy), int(ix), 1] < 10
+
+
+def test_argument_names_of_fuzzing_finds():
+    # found by fuzzing: levels=2**31 raised RuntimeError (failed int cast); Figure.text named "x", not "x_px"
+    fig = mr.Figure(40, 30)
+    xs = np.linspace(0, 1, 5)
+    with pytest.raises(ValueError, match="^levels: out of range"):
+        fig.axes().contour(xs, xs, np.zeros((5, 5)), levels=2 ** 31)
+    with pytest.raises(ValueError, match="^x_px: must be finite"):
+        fig.text(float("nan"), 0.0, "a")
+    with pytest.raises(ValueError, match="^y_px: must be finite"):
+        fig.text(0.0, float("inf"), "a")

@@ -216,7 +216,7 @@ clipped to the axes rectangle.
         const Eigen::MatrixXd Z = to_matrix(Z_, "Z", ys.size(), xs.size(), false);
         const auto lo = to_opt_scalar(vmin, "vmin"), hi = to_opt_scalar(vmax, "vmax");
         if (py::isinstance<py::int_>(levels) && !py::isinstance<py::bool_>(levels)) {
-          a.contour(xs, ys, Z, levels.cast<int>(), to_cmap(colormap), width, lo, hi, to_label(label));
+          a.contour(xs, ys, Z, to_int(levels, "levels"), to_cmap(colormap), width, lo, hi, to_label(label));
         } else {
           const Eigen::VectorXd lv = to_vector(levels, "levels");
           a.contour(xs, ys, Z, std::vector<double>(lv.data(), lv.data() + lv.size()), to_cmap(colormap), width, lo, hi, to_label(label));
@@ -453,6 +453,8 @@ tick numbers, axis labels and title, so the text fits at any figure size
 >>> ax3 = mr.Figure(200, 200).axes3d(zlim=(-1, 1), elev=20.0, azim=30.0)
 )doc")
       .def("text", [](mr::Figure& f, double x, double y, const std::string& s, double size, py::handle color, const std::string& anchor) {
+        motionlab::require_finite(x, "x_px");  // the renderer's own check would say "x"
+        motionlab::require_finite(y, "y_px");
         f.text(x, y, s, size, to_color(color, "color"), mr::parse_anchor(anchor, "anchor"));
       }, py::arg("x_px"), py::arg("y_px"), py::arg("s"), py::arg("size") = 16.0, py::arg("color") = "k",
          py::arg("anchor") = "left",
