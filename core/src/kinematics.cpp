@@ -23,9 +23,15 @@ PlanarArm::PlanarArm(const VecX& lengths, const Vec2& base, double base_angle)
   inner_reach_ = std::max(0.0, 2.0 * lengths.maxCoeff() - reach_);
 }
 
+void PlanarArm::check_angles(const double* q, Eigen::Index count, const char* name) {
+  for (Eigen::Index i = 0; i < count; ++i)
+    if (std::abs(q[i]) > max_joint_angle) invalid(name, "joint angles must lie within +-1e9 rad");
+}
+
 void PlanarArm::check_q(const Eigen::Ref<const VecX>& q, const char* name) const {
   require_size(q, n(), name);
   require_finite(q, name);
+  check_angles(q.data(), q.size(), name);
 }
 
 void PlanarArm::fk_unchecked(const double* q, Eigen::Index q_stride, double* x, double* y,
@@ -112,6 +118,8 @@ Jacobian PlanarArm::jacobian(const Eigen::Ref<const VecX>& q) const {
 void PlanarArm::fk_batch_into(const Eigen::Ref<const MatX>& Q, Eigen::Ref<MatX> out) const {
   require_shape(Q, -1, n(), "Q");
   require_finite(Q, "Q");
+  if (Q.size() && Q.outerStride() == Q.rows()) check_angles(Q.data(), Q.size(), "Q");
+  else for (Eigen::Index j = 0; j < Q.cols(); ++j) check_angles(Q.col(j).data(), Q.rows(), "Q");
   require_shape(out, Q.rows(), 2 * (n() + 1), "out");
   const Eigen::Index m = Q.rows();
   const Eigen::Index ys = (n() + 1) * out.outerStride();
@@ -124,6 +132,8 @@ void PlanarArm::fk_batch_into(const Eigen::Ref<const MatX>& Q, Eigen::Ref<MatX> 
 MatX PlanarArm::fk_batch(const Eigen::Ref<const MatX>& Q) const {
   require_shape(Q, -1, n(), "Q");
   require_finite(Q, "Q");
+  if (Q.size() && Q.outerStride() == Q.rows()) check_angles(Q.data(), Q.size(), "Q");
+  else for (Eigen::Index j = 0; j < Q.cols(); ++j) check_angles(Q.col(j).data(), Q.rows(), "Q");
   MatX out(Q.rows(), 2 * (n() + 1));
   fk_batch_into(Q, out);
   return out;

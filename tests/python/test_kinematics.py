@@ -121,3 +121,18 @@ def test_integer_and_bool_arrays_are_still_numbers():
     arm = ml.PlanarArm([1.0, 1.0])
     assert arm.fk(np.array([0, 0]))[-1].tolist() == [2.0, 0.0]
     assert arm.fk(np.array([False, False]))[-1].tolist() == [2.0, 0.0]
+
+
+def test_astronomical_joint_angles_are_refused_not_nan():
+    # found by the long Hypothesis profile: 1e300 + 1.8e308 overflows the
+    # summed angle to inf and cos(inf) is NaN
+    arm = ml.PlanarArm([1.0, 1.0])
+    for call in (lambda: arm.segments([1e300, 1.7976931348623157e308]),
+                 lambda: arm.fk([2e9, 0.0]), lambda: arm.jacobian([0.0, -2e9])):
+        with pytest.raises(ValueError, match="^q: joint angles must lie within"):
+            call()
+    with pytest.raises(ValueError, match="^Q:"):
+        arm.fk_batch(np.array([[0.0, 1e300]]))
+    # a large but meaningful angle still works: 1e6 rad = 159154.94 turns
+    x = arm.fk([1e6, 0.0])[-1]
+    assert np.allclose(x, 2.0 * np.array([np.cos(1e6), np.sin(1e6)]), atol=1e-9)

@@ -91,6 +91,7 @@ Row 0 is the base, the last row the end effector.
           "fk_batch",
           [](const PlanarArm& a, py::object Q) {
             const Eigen::MatrixXd Qm = to_matrix(Q, "Q", -1, a.n());
+            PlanarArm::check_angles(Qm.data(), Qm.size(), "Q");
             const Eigen::Index m = Qm.rows(), n = a.n();
             py::array_t<double> out({m, n + 1, Eigen::Index(2)});
             double* dst = out.mutable_data();
@@ -139,6 +140,7 @@ Column i is the end-effector velocity when joint i turns at 1 rad/s.
           "segments",
           [](const PlanarArm& a, py::object q) {
             const Eigen::VectorXd qv = to_vector(q, "q", a.n());
+            PlanarArm::check_angles(qv.data(), qv.size(), "q");
             const Eigen::Index n = a.n();
             py::array_t<double> out({n, Eigen::Index(2), Eigen::Index(2)});
             double* dst = out.mutable_data();

@@ -58,6 +58,14 @@ class PlanarArm {
   void fk_batch_into(const Eigen::Ref<const MatX>& Q, Eigen::Ref<MatX> out) const;
   void segments_into(const Eigen::Ref<const VecX>& q, std::vector<Segment>& out) const;
 
+  // Beyond about 1e9 rad a double no longer holds an angle's fraction of a
+  // turn to better than 1e-7 rad, and summed huge angles can overflow to inf
+  // (then cos gives NaN), so larger joint angles are refused.
+  static constexpr double max_joint_angle = 1e9;
+  // Throws invalid_argument naming `name` if any of the `count` angles
+  // exceeds max_joint_angle in magnitude (callers of the kernels below).
+  static void check_angles(const double* q, Eigen::Index count, const char* name);
+
   // ---- unchecked kernels (no validation at all; caller guarantees sizes) --
   // Joint angles q[0], q[q_stride], ...; joint point j is written to
   // x[j * stride], y[j * stride], j = 0..n.
