@@ -361,6 +361,10 @@ TimeOptimalResult time_optimal_spline(const Eigen::MatrixXd& Q_nodes, const Eige
     if (!(h(i) > 0.0)) h(i) = hmax > 0.0 ? 0.1 * hmax : 1.0;
   // tiny limits (e.g. v_max = 5e-324) make the durations overflow: an argument error, not a NaN later
   if (!std::isfinite(hmax)) invalid("v_max", "too small for these nodes: the segment durations overflow");
+  // Nodes 1e-100 apart or less give durations whose cube (in the jerk)
+  // underflows, so the spline's own checks would fail on internal arrays.
+  if (!(h.minCoeff() > 1e-100))
+    invalid("Q_nodes", "consecutive nodes are too close together for these limits (a segment would last under 1e-100 s)");
   const Eigen::VectorXd h0 = p.scale_to_limits(h);
   if (!h0.allFinite()) invalid("a_max", "too small (with j_max) for these nodes: the segment durations overflow");
 

@@ -279,3 +279,10 @@ def test_time_optimal_spline_limits_too_small_for_the_nodes():
     # found by fuzzing: v_max = 5e-324 overflowed the durations and the error named an internal t_nodes
     with pytest.raises(ValueError, match="^v_max: too small"):
         ml.time_optimal_spline([[0.0, 0.0], [1.0, 0.5]], 5e-324, 1.0, 1.0)
+
+
+def test_time_optimal_spline_nodes_too_close_together():
+    # found by the long Hypothesis profile: nodes 1e-169 apart made the
+    # durations underflow and the error named an internal array
+    with pytest.raises(ValueError, match="^Q_nodes: consecutive nodes are too close"):
+        ml.time_optimal_spline([[1.3e-169, 0.0], [0.0, 0.0]], 1, 1, 1)
