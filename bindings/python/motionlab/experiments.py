@@ -495,7 +495,14 @@ def _p000_check(dof="7dof", kind="static", case="I", **options):
 
     if kind not in ("static", "dynamic"):
         raise ValueError(f"kind: expected 'static' or 'dynamic', got {kind!r}")
-    scenarios.p000.case(dof, kind, case)  # raises naming dof or case
+    try:
+        scenarios.p000.case(dof, kind, case)
+    except ValueError as e:  # scenarios.p000.case calls them dof, mode and name; the task says dof, kind, case
+        msg = str(e)
+        for theirs, ours in (("mode:", "kind:"), ("name:", "case:")):
+            if msg.startswith(theirs):
+                msg = ours + msg[len(theirs):]
+        raise ValueError(msg) from None
 
 
 def p000_fugatp_case(dof: str = "7dof", kind: str = "static", case: str = "I", seed: int = 0, **options) -> dict:
