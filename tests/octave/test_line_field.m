@@ -63,3 +63,6 @@ ml_assert_error(@() ml_lfield_potential(f, [1 2], 'part', 'both'), id, 'part');
 ml_assert_error(@() ml_lfield_potential(struct('a', 1), [1 2]), id, 'f');
 ml_assert_error(@() ml_lfield_grid(f, [], [1 2]), id, 'xs');
 disp('test_line_field: ok');
+
+% A goal on an obstacle segment is invalid input, as in Python.
+ml_assert_error(@() ml_line_obstacle_field([0 0 2 0], [1 0]), 'motionlab:invalidArgument', 'goal');

@@ -35,3 +35,10 @@ ml_assert_error(@() ml_via_point_cost(m, [1 1], [7 7], 'speed', 1), id, 'speed')
 ml_assert_error(@() ml_cost_evaluate(c, [1 2 3]), id, 'X');
 ml_assert_error(@() ml_cost_evaluate(struct('k', 2), [1 2 3 4]), id, 'c');
 ml_assert_error(@() ml_cost_path(c, [1 2 NaN 4]), id, 'x');
+
+% A start or goal in an occupied cell is invalid input, as in Python.
+occ = false(4, 10); occ(1, 4) = true;
+ml_assert_error(@() ml_via_point_cost(ml_grid_map(occ, 1), [3.5 0.5], [6.5 0.5], 'inflate', 0), ...
+                'motionlab:invalidArgument', 'start');
+ml_assert_error(@() ml_via_point_cost(ml_grid_map(occ, 1), [0.5 0.5], [3.5 0.5], 'inflate', 0), ...
+                'motionlab:invalidArgument', 'goal');

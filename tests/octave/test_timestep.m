@@ -74,3 +74,11 @@ d = ml_point_polygon_distance([2 2], sq(end:-1:1, :));   % clockwise input is fi
 assert(abs(d.distance - sqrt(2)) < 1e-12);
 ml_assert_error(@() ml_point_polygon_distance([0 0], [0 0; 1 0]), 'motionlab:invalidArgument', 'vertices');
 ml_assert_error(@() ml_point_polygon_distance([NaN 0], sq), 'motionlab:invalidArgument', 'p');
+
+% A state inside an obstacle is invalid input, as in Python.
+wall = ml_point_robot({[1 -5; 2 -5; 2 5; 1 5]}, []);
+ml_assert_error(@() ml_complementarity_step(wall, [1.5 0], [0 0]), 'motionlab:invalidArgument', 'q');
+ml_assert_error(@() ml_propagate(wall, [1.5 0], [0 0]), 'motionlab:invalidArgument', 'q0');
+try, ml_propagate(wall, [1.5 0], [0 0]); catch e, assert(strncmp(e.message, 'q0: is in collision', 19)); end
+p = ml_propagate(wall, [0.5 0], [0 0], 'duration', 0.05);   % a free start is fine
+assert(isfield(p, 'status'));

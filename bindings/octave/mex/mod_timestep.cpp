@@ -177,6 +177,8 @@ static void cmd_complementarity_step(int, mxArray* plhs[], int nrhs, const mxArr
   const std::unique_ptr<Robot> robot = robot_from_struct(prhs[0], "robot");
   const int n = robot->dof();
   const VecX q = arg_vector(prhs[1], "q", n), v = arg_vector(prhs[2], "v", n);
+  // spec 00: a state inside an obstacle is invalid input (as in Python)
+  if (robot->clearance(q) < 0.0) invalid("q", "is in collision (clearance " + fmt(robot->clearance(q)) + ")");
   const Options o(nrhs, prhs, 3);
   o.check_known(kStepOptions);
   const StepResult r = complementarity_step(*robot, q, v, input_from_options(o, n), step_options(o, n));
@@ -197,6 +199,7 @@ static void cmd_propagate(int, mxArray* plhs[], int nrhs, const mxArray* prhs[])
   const std::unique_ptr<Robot> robot = robot_from_struct(prhs[0], "robot");
   const int n = robot->dof();
   const VecX q0 = arg_vector(prhs[1], "q0", n), v0 = arg_vector(prhs[2], "v0", n);
+  if (robot->clearance(q0) < 0.0) invalid("q0", "is in collision (clearance " + fmt(robot->clearance(q0)) + ")");
   const Options o(nrhs, prhs, 3);
   std::vector<std::string> known = kStepOptions;
   known.insert(known.end(), {"duration", "method", "collision_margin"});

@@ -85,12 +85,13 @@ the goal, and ``potential = attractive + repulsive``.
                        py::handle mm) {
              const MatX seg = to_segments(segments, "segments");
              const Vec2 g = to_vector(goal, "goal", 2);
+             LineFieldParams p{to_scalar(s, "s"), to_scalar(r, "r"), to_scalar(beta, "beta"), to_scalar(mm, "m")};
+             LineObstacleField f(seg, g, p);  // validates the parameters first, as Octave does
              // spec 00: a goal on an obstacle is invalid input (the planners' own fields are built in C++)
              for (Eigen::Index i = 0; i < seg.rows(); ++i)
                if (point_segment_distance(g, Vec2(seg(i, 0), seg(i, 1)), Vec2(seg(i, 2), seg(i, 3))).distance == 0.0)
                  invalid("goal", "lies on obstacle segment " + std::to_string(i));
-             LineFieldParams p{to_scalar(s, "s"), to_scalar(r, "r"), to_scalar(beta, "beta"), to_scalar(mm, "m")};
-             return LineObstacleField(seg, g, p);
+             return f;
            }),
            py::arg("segments"), py::arg("goal"), py::arg("s") = 2.0, py::arg("r") = 0.3, py::arg("beta") = 2.0,
            py::arg("m") = 10.0)
