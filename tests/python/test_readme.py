@@ -41,3 +41,16 @@ def test_octave_example_runs():
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
     assert "converged" in r.stdout and "readme ok" in r.stdout
+
+
+def test_experiments_example_runs(tmp_path):
+    blocks = re.findall(r"```python\n(.*?)```", README, flags=re.S)
+    code = next(b for b in blocks if "motionlab.experiments" in b)
+    env = dict(os.environ, PYTHONPATH=str(ROOT / "bindings" / "python"), MPLBACKEND="Agg")
+    r = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env, capture_output=True, text=True,
+                       timeout=300)
+    assert r.returncode == 0, r.stderr
+    table = r.stdout.split("\n")
+    assert table[0].split() == ["success", "length"] and table[1].split() == ["b"]
+    assert [ln.split()[0] for ln in table[2:5]] == ["0.5", "1.0", "2.0"]
+    assert all(0.0 <= float(ln.split()[1]) <= 1.0 for ln in table[2:5])
