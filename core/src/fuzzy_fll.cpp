@@ -11,18 +11,6 @@ namespace motionlab {
 
 using namespace fuzzy_detail;
 
-namespace fuzzy_detail {
-
-std::string number_text(double v) {
-  char buf[40];
-  for (int prec = 1; prec <= 17; ++prec) {
-    std::snprintf(buf, sizeof buf, "%.*g", prec, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
-}
-
-}  // namespace fuzzy_detail
 
 std::string FuzzySystem::to_fll() const {
   std::ostringstream s;

@@ -40,8 +40,7 @@ inline std::string strip_comment_and_trim(const std::string& s) {
 // The rule regenerated in fuzzylite's grammar (see FuzzySystem::to_fll).
 std::string canonical_rule(const FuzzySystem& f, const FuzzyRule& r);
 
-// Shortest decimal text that reads back to exactly v.
-std::string number_text(double v);
+// number_text (shortest round-trip decimal) is in common.hpp, shared with the map writer.
 
 }  // namespace fuzzy_detail
 }  // namespace motionlab

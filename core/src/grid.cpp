@@ -86,17 +86,6 @@ double parse_number(const std::string& text, const std::string& key, const std::
   return v;
 }
 
-// Shortest decimal text that reads back to exactly v, so save() -> load()
-// returns the same resolution and origin bit for bit.
-std::string number_text(double v) {
-  char buf[40];
-  for (int prec = 1; prec <= 17; ++prec) {
-    std::snprintf(buf, sizeof buf, "%.*g", prec, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
-}
-
 std::string folder_of(const std::string& path) {
   const auto slash = path.find_last_of('/');
   return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);

@@ -12,6 +12,17 @@ bool inside_box(const GridMap& m, const Vec2& p) {
 }
 }  // namespace
 
+void ViaPointCost::require_free_endpoints(const GridMap& map, const Vec2& start, const Vec2& goal) {
+  // bounds are the constructor's check; here only cells marked occupied count
+  auto in_obstacle = [&map](const Vec2& p) {
+    int r = 0, c = 0;
+    map.to_cell(p, r, c);
+    return map.in_bounds(r, c) && map.state(r, c) == CellState::occupied;
+  };
+  if (in_obstacle(start)) invalid("start", "lies in an occupied cell of the map");
+  if (in_obstacle(goal)) invalid("goal", "lies in an occupied cell of the map");
+}
+
 ViaPointCost::ViaPointCost(const GridMap& map, const Vec2& start, const Vec2& goal, int k, double r_o, double gamma,
                            double c_coll, double inflate)
     : start_(start), goal_(goal), k_(k), r_o_(r_o), gamma_(gamma), c_coll_(c_coll), inflate_(inflate) {

@@ -39,14 +39,7 @@ void cmd_via_point_cost(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   opts.check_known({"k", "r_o", "gamma", "c_coll", "inflate"});
   const GridMap m = map_from_struct(prhs[0], "m");
   const Vec2 start = arg_vector(prhs[1], "start", 2), goal = arg_vector(prhs[2], "goal", 2);
-  // spec 00: a start or goal inside an obstacle is invalid input (as in Python; bounds are the core's check)
-  auto in_obstacle = [&m](const Vec2& p) {
-    int r = 0, c = 0;
-    m.to_cell(p, r, c);
-    return m.in_bounds(r, c) && m.state(r, c) == CellState::occupied;
-  };
-  if (in_obstacle(start)) invalid("start", "lies in an occupied cell of the map");
-  if (in_obstacle(goal)) invalid("goal", "lies in an occupied cell of the map");
+  ViaPointCost::require_free_endpoints(m, start, goal);  // spec 00: invalid input for a user, as in Python
   const ViaPointCost c(m, start, goal,
                        k_value(opts.scalar("k", 6)), opts.scalar("r_o", 0.6), opts.scalar("gamma", 1.0),
                        opts.scalar("c_coll", 1000.0), opts.scalar("inflate", 0.2));

@@ -51,14 +51,7 @@ void define_methods(Cls& cls, bool define_call) {
   cls.def(py::init([](const GridMap& map, py::handle start, py::handle goal, int k, py::handle r_o, py::handle gamma,
                       py::handle c_coll, py::handle inflate) {
             const Vec2 s = to_vector(start, "start", 2), g = to_vector(goal, "goal", 2);
-            // spec 00: a start or goal inside an obstacle is invalid input (bounds are the core's check)
-            auto in_obstacle = [&map](const Vec2& p) {
-              int r = 0, c = 0;
-              map.to_cell(p, r, c);
-              return map.in_bounds(r, c) && map.state(r, c) == CellState::occupied;
-            };
-            if (in_obstacle(s)) invalid("start", "lies in an occupied cell of the map");
-            if (in_obstacle(g)) invalid("goal", "lies in an occupied cell of the map");
+            ViaPointCost::require_free_endpoints(map, s, g);  // spec 00: invalid input for a user
             const double ro = to_scalar(r_o, "r_o"), ga = to_scalar(gamma, "gamma"), cc = to_scalar(c_coll, "c_coll"),
                          inf = to_scalar(inflate, "inflate");
             return without_gil([&] { return std::make_shared<ViaPointCost>(map, s, g, k, ro, ga, cc, inf); });  // inflation and distance transform

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <type_traits>
 
@@ -24,6 +26,17 @@ std::string fmt(T v) {
     s << static_cast<double>(v);
     return s.str();
   }
+}
+
+// Shortest decimal text that reads back to exactly v (writers whose files
+// must load back bit for bit: map YAML, FLL).
+inline std::string number_text(double v) {
+  char buf[40];
+  for (int prec = 1; prec <= 17; ++prec) {
+    std::snprintf(buf, sizeof buf, "%.*g", prec, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
 }
 
 using Vec2 = Eigen::Vector2d;

@@ -38,7 +38,11 @@ struct PathCostTerms {
 class ViaPointCost : public Objective {
  public:
   // start and goal must lie inside the map's bounds (they may be in an
-  // obstacle: the cost then simply counts those samples as collisions).
+  // obstacle: the cost then simply counts those samples as collisions, which
+  // the core's replanning relies on when the robot stands near a new wall).
+  // The user-facing constructors (Python, Octave) call require_free_endpoints
+  // first, since for a user a start or goal in an obstacle is invalid input.
+  static void require_free_endpoints(const GridMap& map, const Vec2& start, const Vec2& goal);
   ViaPointCost(const GridMap& map, const Vec2& start, const Vec2& goal, int k = 6, double r_o = 0.6,
                double gamma = 1.0, double c_coll = 1000.0, double inflate = 0.2);
 
