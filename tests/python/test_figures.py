@@ -105,3 +105,47 @@ def test_contour_figure_shows_path_in_red_region():
     assert close.sum() > 200
     # background is white almost everywhere outside the axes (top-left corner)
     assert (img[:10, :10] == 255).all()
+
+
+def test_claim_verdicts_and_reasons_are_checked():
+    assert mf.Claim("x", "1", "1", "holds").row() == ["x", "1", "1", "holds", ""]
+    with pytest.raises(ValueError, match="verdict"):
+        mf.Claim("x", "1", "2", "mostly", "r")
+    with pytest.raises(ValueError, match="reason"):
+        mf.Claim("x", "1", "2", "does not hold")
+
+
+def test_claims_item_writes_csv_and_opens_the_papers_section(tmp_path):
+    from motionlab import report
+
+    calls = []
+
+    def sweep():
+        calls.append(1)
+        return 7.0
+
+    @mf.item("p999", "table", 1, "scratch", "a number")
+    def _t(quick=False):
+        return mf.Table(["x"], [[mf.shared(("p999", quick), sweep)]])
+
+    @mf.claims("p999")
+    def _c(quick=False):
+        v = mf.shared(("p999", quick), sweep)
+        return [mf.Claim("the number is seven", "7", f"{v:g}", "holds"),
+                mf.Claim("the number is eight", "8", f"{v:g}", "does not hold", "it is seven")]
+
+    try:
+        its = mf.items("p999")
+        assert [i.kind for i in its] == ["table", "claims"] and its[1].filename == "p999_claims.csv"
+        mf._SHARED.clear()
+        outs = [mf.produce(i, tmp_path, quick=True) for i in its]
+        assert calls == [1]                      # one sweep for the table and the claims
+        with open(tmp_path / "p999_claims.csv", newline="") as fh:
+            rows = list(csv.reader(fh))
+        assert rows[0] == mf.CLAIM_COLUMNS and rows[2][3] == "does not hold"
+        report.write(outs, tmp_path, quick=True)
+        md = (tmp_path / "report.md").read_text()
+        assert md.index("Claims of p999") < md.index("Table 1")
+        assert "1 holds, 1 does not hold" in md
+    finally:
+        mf._REGISTRY[:] = [i for i in mf._REGISTRY if i.paper != "p999"]

@@ -70,7 +70,7 @@ def write(results: List, out: Path, quick: bool = False) -> None:
     hp = ["<!doctype html><html><head><meta charset='utf-8'><title>motionlab figure report</title>",
           "<style>body{font-family:sans-serif;max-width:1100px;margin:auto;padding:1em}"
           "img{max-width:100%;border:1px solid #ccc}table{border-collapse:collapse;margin:.5em 0}"
-          "td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}th{background:#eee}"
+          "td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}td:first-child{text-align:left}th{background:#eee}"
           ".paper{color:#444;font-style:italic}.item{margin-bottom:2.5em}</style></head><body>",
           "<h1>motionlab figure report</h1>", f"<p>{html.escape(md[2])}</p>"]
     by_paper = {}
@@ -80,7 +80,13 @@ def write(results: List, out: Path, quick: bool = False) -> None:
         title = PAPERS.get(paper, paper)
         md += [f"## {paper}: {title}", ""]
         hp.append(f"<h2>{html.escape(paper)}: {html.escape(title)}</h2>")
+        # The claims table opens the paper's section: what holds, before the detail.
+        rs = sorted(rs, key=lambda r: r.item.kind != "claims")
         for r in rs:
+            if r.item.kind == "claims":
+                md += _claims_md(r)
+                hp.append(_claims_html(r))
+                continue
             it = r.item
             label = f"{'Figure' if it.kind == 'fig' else 'Table'} {it.number} ({it.slug.replace('_', ' ')})"
             md += [f"### {label}", "", f"*Paper:* {it.paper_says}", ""]
@@ -111,6 +117,31 @@ def write(results: List, out: Path, quick: bool = False) -> None:
     hp.append("</body></html>")
     (out / "report.md").write_text("\n".join(md), encoding="utf-8")
     (out / "index.html").write_text("\n".join(hp), encoding="utf-8")
+
+
+def _verdict_counts(rows) -> str:
+    counts = {}
+    for row in rows:
+        counts[row[3]] = counts.get(row[3], 0) + 1
+    return ", ".join(f"{n} {v}" for v, n in counts.items())
+
+
+def _claims_md(r) -> list:
+    t = r.table
+    return ([f"### Claims of {r.item.paper}", "",
+             f"Each claim of the paper beside the value this run measured ({_verdict_counts(t.rows)}).", "",
+             _md_table(t.columns, t.rows), ""]
+            + ([f"*Ours:* {t.notes}", ""] if t.notes else [])
+            + [f"Data: [{r.path.name}]({r.path.name})", ""])
+
+
+def _claims_html(r) -> str:
+    t = r.table
+    return (f"<div class='item'><h3>Claims of {html.escape(r.item.paper)}</h3>"
+            f"<p>Each claim of the paper beside the value this run measured "
+            f"({html.escape(_verdict_counts(t.rows))}).</p>" + _html_table(t.columns, t.rows)
+            + (f"<p>Ours: {html.escape(t.notes)}</p>" if t.notes else "")
+            + f"<p>Data: <a href='{html.escape(r.path.name)}'>{html.escape(r.path.name)}</a></p></div>")
 
 
 def _differences(t) -> str:

@@ -8,6 +8,12 @@ report (``index.html`` and ``report.md``) with the paper's values beside ours.
 >>> [i.name for i in mf.items("p001")][:2]
 ['p001_fig03_spline_profiles', 'p001_fig04_arm_poses']
 
+A paper's claims table (:func:`claims`) lists each quantitative or
+comparative claim of the paper with its value, ours and a verdict; it is
+written as ``pNNN_claims.csv`` and opens the paper's section of the report.
+Items of one run share expensive sweeps through :func:`shared`, so a claim's
+"ours" is the very number the paper's table shows.
+
 From a shell: ``python -m motionlab.figures --out figures/out`` (add
 ``--quick`` for the reduced sizes the test suite uses).
 """
@@ -39,10 +45,43 @@ class Table:
                 w.writerow([_fmt(v) for v in r])
 
 
+VERDICTS = ("holds", "partly", "does not hold")
+CLAIM_COLUMNS = ["claim", "paper", "ours", "verdict", "reason"]
+
+
+@dataclasses.dataclass
+class Claim:
+    """One claim of a paper: its value in the paper, ours, and whether it holds.
+
+    >>> Claim("A* path length (m)", "8.13", "5.96", "partly", "our map is smaller").verdict
+    'partly'
+    """
+
+    claim: str
+    paper: str
+    ours: str
+    verdict: str
+    reason: str = ""
+
+    def __post_init__(self):
+        if self.verdict not in VERDICTS:
+            raise ValueError(f"verdict must be one of {VERDICTS}, got {self.verdict!r}")
+        if self.verdict != "holds" and not self.reason:
+            raise ValueError(f"reason: a claim that does not fully hold needs a measured reason ({self.claim!r})")
+
+    def row(self) -> list:
+        return [self.claim, self.paper, self.ours, self.verdict, self.reason]
+
+
+def claims_table(claims: List[Claim], notes: str = "") -> Table:
+    """The claims as a :class:`Table` with the columns claim, paper, ours, verdict, reason."""
+    return Table(list(CLAIM_COLUMNS), [c.row() for c in claims], notes=notes)
+
+
 @dataclasses.dataclass
 class Item:
     paper: str
-    kind: str  # "fig" | "table"
+    kind: str  # "fig" | "table" | "claims"
     number: int
     slug: str
     paper_says: str
@@ -50,6 +89,8 @@ class Item:
 
     @property
     def name(self) -> str:
+        if self.kind == "claims":
+            return f"{self.paper}_claims"
         return f"{self.paper}_{self.kind}{self.number:02d}_{self.slug}"
 
     @property
@@ -81,6 +122,44 @@ def item(paper: str, kind: str, number: int, slug: str, paper_says: str):
     return deco
 
 
+def claims(paper: str, paper_says: str = "the claims of the paper's text and tables"):
+    """Decorator registering a paper's claims table: the function takes ``quick``
+    and returns a list of :class:`Claim` (or ``(claims, notes)``). It runs after
+    the paper's figures and tables, so it can reuse their sweeps via :func:`shared`."""
+
+    def deco(fn):
+        def table(quick=False):
+            res = fn(quick=quick)
+            notes = ""
+            if isinstance(res, tuple):
+                res, notes = res
+            return claims_table(list(res), notes)
+
+        table.__name__ = fn.__name__
+        table.__doc__ = fn.__doc__
+        _REGISTRY.append(Item(paper, "claims", 0, "claims", paper_says, table))
+        return fn
+
+    return deco
+
+
+_SHARED: dict = {}
+
+
+def shared(key, compute: Callable):
+    """``compute()`` once per figure run and key: the tables and the claims of a
+    paper read one sweep, so every number in the report comes from one run.
+    Outside :func:`run` (a lesson calling a table function) the value is cached
+    too; :func:`run` starts with an empty cache.
+
+    >>> shared(("doc", 1), lambda: 41 + 1)
+    42
+    """
+    if key not in _SHARED:
+        _SHARED[key] = compute()
+    return _SHARED[key]
+
+
 def _fmt(v):
     if isinstance(v, (float, np.floating)):
         return f"{float(v):.6g}"
@@ -91,7 +170,8 @@ def items(paper: Optional[str] = None) -> List[Item]:
     """Registered items, optionally of one paper, in paper/number order."""
     _import_papers()
     out = [i for i in _REGISTRY if paper is None or i.paper == paper]
-    return sorted(out, key=lambda i: (i.paper, i.kind != "fig", i.number))
+    order = {"fig": 0, "table": 1, "claims": 2}
+    return sorted(out, key=lambda i: (i.paper, order[i.kind], i.number))
 
 
 def _import_papers():
@@ -140,6 +220,7 @@ def run(out="figures/out", quick: bool = False, papers=None, progress: bool = Tr
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
+    _SHARED.clear()
     todo = [i for i in items() if papers is None or i.paper in papers]
     bar = None
     if progress:
