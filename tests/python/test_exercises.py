@@ -71,10 +71,10 @@ def test_unknown_exercise_and_bad_answer():
         ml.exercises.check("99.9", 1)
     fb = ml.exercises.check("01.1", "not a number")
     assert not fb.correct and "could not read" in fb.message
-    assert len(ml.exercises.list_exercises("01")) == 7
+    assert len(ml.exercises.list_exercises("01")) == 8
 
 
-@pytest.mark.parametrize("key", [f"01.{i}" for i in range(1, 8)])
+@pytest.mark.parametrize("key", [f"01.{i}" for i in range(1, 9)])
 def test_placeholder_answer_is_feedback_not_an_error(key):
     # The lesson's answer cells hold None until the student fills them in.
     fb = ml.exercises.check(key, None)
@@ -132,3 +132,32 @@ def test_01_7_attractive_force():
     fb = ml.exercises.check("01.7", F / np.linalg.norm(F))
     assert not fb.correct and "unit vector" in fb.message
     assert not ml.exercises.check("01.7", (0.0, 0.0)).correct
+
+
+def test_01_8_error_exponent():
+    # measured independently: a two-link arm, one undamped Newton step towards
+    # a target h away along a fixed direction; the error's log-log slope is 2
+    L1 = L2 = 1.0
+
+    def fk(q):
+        return np.array([L1 * math.cos(q[0]) + L2 * math.cos(q[0] + q[1]),
+                         L1 * math.sin(q[0]) + L2 * math.sin(q[0] + q[1])])
+
+    def jac(q):
+        s1, c1 = math.sin(q[0]), math.cos(q[0])
+        s12, c12 = math.sin(q[0] + q[1]), math.cos(q[0] + q[1])
+        return np.array([[-L1 * s1 - L2 * s12, -L2 * s12], [L1 * c1 + L2 * c12, L2 * c12]])
+
+    q = np.array([0.4, 1.1])
+    hs = np.array([1e-3, 1e-2])
+    errs = []
+    for h in hs:
+        target = fk(q) + h * np.array([0.6, 0.8])
+        q1 = q + np.linalg.solve(jac(q), target - fk(q))
+        errs.append(np.linalg.norm(fk(q1) - target))
+    p = np.log(errs[1] / errs[0]) / np.log(hs[1] / hs[0])
+    assert abs(p - 2) < 0.05
+    assert ml.exercises.check("01.8", p).correct
+    fb = ml.exercises.check("01.8", 1)
+    assert not fb.correct and "one order higher" in fb.message
+    assert not ml.exercises.check("01.8", 3).correct

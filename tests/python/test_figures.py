@@ -17,7 +17,9 @@ ROOT = Path(__file__).resolve().parents[2]
 EXPECTED_P001 = [
     "p001_fig03_spline_profiles.png", "p001_fig04_arm_poses.png", "p001_fig05_potential_mesh.png",
     "p001_fig06_potential_contour.png", "p001_fig07_force_quiver.png",
+    "p001_fig08_ik_error_vs_spacing.png", "p001_fig09_path_start.png",
     "p001_table01_ik_errors.csv", "p001_table02_path_nodes.csv", "p001_table03_scenario.csv",
+    "p001_claims.csv",
 ]
 
 
@@ -66,8 +68,12 @@ def test_figure_script_runs_through_each_backend(tmp_path, backend):
         if name.endswith(".png"):
             w, h = _png_size(out / name)
             assert (w, h) == (512, 384), (name, w, h)
-    # the paper's table 1 values appear beside ours
+    # the paper's table 1 values appear beside ours, and the node spacing they depend on is stated
     assert "0.0432" in report and "0.0664" in report
+    assert "node spacing" in report
+    with open(out / "p001_claims.csv", newline="") as fh:
+        claims = list(csv.reader(fh))
+    assert claims[0] == mf.CLAIM_COLUMNS and len(claims) > 5
     # GL figures record which backend drew them
     assert backend in report
 
@@ -75,8 +81,31 @@ def test_figure_script_runs_through_each_backend(tmp_path, backend):
 def test_table01_iterated_errors_reach_tolerance():
     t = mf.p001.table01_ik_errors(quick=True)
     one, it = t.rows
-    assert all(0 < v < 5 for v in one[1:]), one          # one update leaves a visible error
+    assert "node spacing" in one[0] and "node spacing" in it[0]
+    # the default spacing is chosen so one update leaves errors of the paper's size
+    # (0.0107-0.0664): each within a factor 3 of that range
+    paper = t.paper["rows"][0]
+    assert all(min(paper) / 3 < v < 3 * max(paper) for v in one[1:]), one
     assert all(v < 1e-8 for v in it[1:]), it              # iterating removes it
+
+
+def test_one_update_error_grows_like_spacing_squared():
+    # A Jacobian step is exact to first order, so the error it leaves is second
+    # order in the step: doubling the node spacing multiplies it by about 4.
+    e1, h1 = mf.p001.ik_tracking_errors(1.0)
+    e2, h2 = mf.p001.ik_tracking_errors(2.0)
+    ratio = np.mean(e2) / np.mean(e1)
+    assert 0.8 * (h2 / h1) ** 2 < ratio < 1.25 * (h2 / h1) ** 2, ratio
+
+
+def test_nodes_at_spacing_are_evenly_spaced_on_the_path():
+    P = np.array([[0.0, 0.0], [3.0, 0.0], [3.0, 4.0]])      # length 7
+    nodes, h = mf.p001.nodes_at_spacing(P, 2.0)
+    assert len(nodes) == 5 and h == pytest.approx(7 / 4)
+    np.testing.assert_allclose(nodes[[0, -1]], P[[0, -1]])
+    np.testing.assert_allclose(nodes[2], [3.0, 0.5])        # arc length 3.5
+    with pytest.raises(ValueError, match="spacing"):
+        mf.p001.nodes_at_spacing(P, 0.0)
 
 
 def test_table02_path_starts_at_start_with_unit_steps():
@@ -84,6 +113,28 @@ def test_table02_path_starts_at_start_with_unit_steps():
     pts = np.array([[r[1], r[2]] for r in t.rows])
     steps = np.linalg.norm(np.diff(np.vstack([[0.0, 0.0], pts]), axis=0), axis=1)
     np.testing.assert_allclose(steps, 1.0, atol=1e-9)
+    # the paper's nodes are kept beside ours, as printed and swapped
+    assert [r[3] for r in t.rows] == [2, 3, 4, 5, 6, 7, 8, 9, 10]
+    assert [r[6] for r in t.rows] == [2, 3, 4, 5, 6, 7, 8, 9, 10]
+
+
+def test_default_gains_are_the_best_swapped_fit_of_the_scan():
+    scan = mf.p001._gain_scan()
+    f = ml.scenarios.p001.field()
+    assert (scan["best"]["eta"], scan["best"]["rho0"]) == (f.eta, f.rho0)
+    # no gain pair turns from (5, 5) towards (6, 4), the literal reading of table 2
+    assert not any(r["literal_turn"] for r in scan["rows"])
+
+
+def test_p001_claims_use_the_tables_numbers():
+    mf._SHARED.clear()
+    t1 = mf.p001.table01_ik_errors(quick=True)
+    c = mf.p001.claims_p001(quick=True)[0]
+    by = {x.claim.split(":")[0]: x for x in c}
+    one = t1.rows[0][1:]
+    assert f"{min(one):.4f}-{max(one):.4f}" in by["table 1"].ours
+    assert by["the path bends round the obstacles (fig. 6)"].verdict == "holds"
+    assert by["table 2"].verdict == "partly"
 
 
 def test_table03_matches_paper_input(tmp_path):

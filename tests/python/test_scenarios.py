@@ -20,6 +20,44 @@ def test_p001_arm_reaches_every_path_point():
     assert (r <= L1 + L2).all() and (r >= abs(L1 - L2)).all()
 
 
+def test_p001_default_path_leaves_the_diagonal_and_reaches_the_goal():
+    # issue 14 acceptance: the default field's path bends round the obstacles
+    # (more than min_offset away from the start-goal diagonal) and still arrives
+    sc = ml.scenarios.p001.load()
+    fs = sc["field"]
+    f = ml.scenarios.p001.field()
+    p = ml.plan_gradient(f, ml.scenarios.p001.start(), step=fs["step"], goal_tol=fs["goal_tol"])
+    assert p.status.name == "reached"
+    assert np.linalg.norm(p.path[-1] - fs["goal"]) < fs["goal_tol"]
+    # distance to the line y = x through start (0, 0) and goal (100, 100), by hand
+    off = np.abs(p.path[:, 1] - p.path[:, 0]) / np.sqrt(2.0)
+    assert sc["table2_scan"]["min_offset"] >= 10.0
+    assert off.max() > sc["table2_scan"]["min_offset"], off.max()
+    assert f.clearance(p.path).min() > 1.0                 # and keeps clear of every obstacle
+    # it turns to the side of the swapped reading of table 2 (y > x), not to (6, 4)
+    first = p.path[np.argmax(off > 1.0)]
+    assert first[1] > first[0]
+
+
+def test_p001_literal_table2_turn_is_impossible_for_any_gains():
+    # At (5, 5) the downhill direction never has Fx > 0 > Fy (a step to (6, 4)):
+    # the nearest obstacle (30, 10) pushes mostly in -x, and (30, 50), which
+    # pushes more in -y, is farther away, so the repulsion's x part is the larger.
+    rng = np.random.default_rng(1)
+    for _ in range(300):
+        eta = 10 ** rng.uniform(2, 8)
+        rho0 = rng.uniform(1.0, 200.0)
+        d = rng.uniform(1.0, 200.0)
+        F = ml.scenarios.p001.field(eta=eta, rho0=rho0, d=d).force(np.array([5.0, 5.0]))
+        assert not (F[0] > 0 > F[1]), (eta, rho0, d, F)
+        assert F[1] >= F[0] - 1e-12 * np.abs(F).max()
+
+
+def test_p001_trap_keeps_its_own_gains():
+    t = ml.scenarios.p001.field("trap")
+    assert (t.eta, t.rho0) == (2e4, 15.0)
+
+
 def test_load_returns_a_copy():
     a = ml.scenarios.p001.load()
     a["field"]["goal"] = [0, 0]

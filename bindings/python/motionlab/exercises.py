@@ -246,3 +246,24 @@ def _ex01_7(answer):
         return False, (f"right direction, but that is a unit vector; the cone's force has magnitude "
                        f"d * zeta = {d * zeta:g}.")
     return False, f"your force is {np.linalg.norm(got - want):.3g} away from the right one."
+
+
+@_exercise("01.8",
+           "Table 1's error is what ONE Jacobian update leaves when the arm moves from one node to the next, "
+           "a distance h along the path. It grows like h^p. What is p? Answer a number.",
+           "The update solves the linearised problem exactly. Expand the forward kinematics around the "
+           "current pose: which term of the Taylor series does the linearisation leave out?")
+def _ex01_8(answer):
+    p = float(np.asarray(answer, float).ravel()[0])
+    if not math.isfinite(p):
+        raise ValueError(f"expected a finite exponent, got {p}")
+    if abs(p - 2.0) <= 0.25:
+        return True, ("p = 2: fk(q + dq) = fk(q) + J dq + O(|dq|^2), and the update makes the first two terms "
+                      "hit the target, so the error is the quadratic remainder; dq is proportional to h. "
+                      "Halving the node spacing quarters the error (figure 8 of the p001 report).")
+    if abs(p - 1.0) <= 0.25:
+        return False, ("the joint step dq grows like h, but the error is what the linear model misses "
+                       "after that step, which is one order higher.")
+    if abs(p) <= 0.25:
+        return False, "the error does depend on the spacing: with nodes closer together each update has less to do."
+    return False, f"not {p:g}: compare the errors at two spacings, or think about the Taylor series of fk."

@@ -1,4 +1,6 @@
-"""Paper 001 (two-link planar arm): figures 3-7 and tables 1-3.
+"""Paper 001 (two-link planar arm): figures 3-7 and tables 1-3, two figures of
+ours (8: IK error against the node spacing; 9: the start of the path beside the
+paper's table 2 in both readings) and the claims table.
 
 Every function takes ``quick`` (smaller grids and images, for the tests) and
 returns a figure (plus notes for the report) or a :class:`Table`.
@@ -14,7 +16,7 @@ import numpy as np
 
 from .. import _core as core
 from .. import scenarios
-from . import Table, item
+from . import Claim, Table, claims, item, shared
 
 # Display cap for the potential: the repulsive part is unbounded at a point
 # obstacle, so pictures clip it (the values themselves are not changed).
@@ -48,6 +50,89 @@ def _mark_scene(ax, sc, path=None):
     ax.markers(obs, color="k", size=11, shape="x", label="obstacles")
     ax.markers(np.asarray([sc["start"]]), color="C2", size=11, shape="o", label="start")
     ax.markers(np.asarray([sc["goal"]]), color="C1", size=14, shape="*", label="goal")
+
+
+def diagonal_offset(P, start, goal):
+    """Signed distance of the points ``P`` from the start-goal line (positive to
+    its left, i.e. on the side of (30, 50) for paper 001's scene).
+
+    >>> diagonal_offset(np.array([[0.0, 1.0], [1.0, 0.0]]), (0, 0), (1, 1)).round(4).tolist()
+    [0.7071, -0.7071]
+    """
+    P = np.atleast_2d(np.asarray(P, float))
+    a = np.asarray(start, float)
+    u = np.asarray(goal, float) - a
+    u = u / np.linalg.norm(u)
+    w = P - a
+    return u[0] * w[:, 1] - u[1] * w[:, 0]
+
+
+def _dist_to_polyline(X, P):
+    """Distance of each point of X to the polyline P (the nearest of its segments)."""
+    A, B = P[:-1], P[1:]
+    AB = B - A
+    L2 = np.maximum(np.einsum("kd,kd->k", AB, AB), 1e-300)
+    w = np.clip(np.einsum("ikd,kd->ik", X[:, None, :] - A[None], AB) / L2, 0.0, 1.0)
+    C = A[None] + w[..., None] * AB[None]
+    return np.linalg.norm(X[:, None, :] - C, axis=2).min(axis=1)
+
+
+def paper_nodes(reading=None):
+    """The paper's table 2 nodes as points: ``"literal"`` (x, y) as printed, or
+    ``"swapped"`` (y, x), the reading our scenario uses (``None``: the scenario's)."""
+    pn = scenarios.p001.load()["paper_path_nodes"]
+    reading = reading or pn["reading"]
+    if reading not in ("literal", "swapped"):
+        raise ValueError(f"reading: expected 'literal' or 'swapped', got {reading!r}")
+    x, y = np.asarray(pn["x"], float), np.asarray(pn["y"], float)
+    return np.c_[y, x] if reading == "swapped" else np.c_[x, y]
+
+
+def _path_summary(f, sc):
+    """Planner run and the numbers the table 2 / fig 6 notes and the claims quote."""
+    start, goal = np.asarray(sc["start"], float), np.asarray(sc["goal"], float)
+    path = core.plan_gradient(f, start, step=sc["step"], goal_tol=sc["goal_tol"])
+    P = path.path
+    off = diagonal_offset(P, start, goal)
+    k = int(np.argmax(np.abs(off) > 1.0)) if (np.abs(off) > 1.0).any() else -1
+    # which way round (30, 50), the obstacle on the left of the diagonal: the path
+    # passes beyond it when it gets farther from the diagonal than the obstacle
+    far = float(diagonal_offset(np.asarray(sc["obstacles"], float), start, goal).max())
+    side = "round the left of all obstacles" if off.max() > far else "between the obstacles"
+    return dict(path=path, offset=off, max_offset=float(np.abs(off).max()), side=side,
+                leave_at=P[k] if k >= 0 else None, clearance=float(f.clearance(P).min()),
+                fit_swapped=float(_dist_to_polyline(paper_nodes("swapped"), P).max()),
+                fit_literal=float(_dist_to_polyline(paper_nodes("literal"), P).max()))
+
+
+def _gain_scan():
+    """Every gain pair of the scenario's ``table2_scan``: does the path reach the
+    goal, how far does it leave the diagonal, how close does it come to the
+    paper's nodes in each reading, and can the step after (5, 5) go to (6, 4)?"""
+    sc = scenarios.p001.load()
+    fsc, grid = sc["field"], sc["table2_scan"]
+    rows = []
+    for eta in grid["eta"]:
+        for rho0 in grid["rho0"]:
+            f = scenarios.p001.field(eta=eta, rho0=rho0)
+            s = _path_summary(f, fsc)
+            F = f.force(np.array([5.0, 5.0]))
+            rows.append(dict(eta=float(eta), rho0=float(rho0), reached=s["path"].status.name == "reached",
+                             max_offset=s["max_offset"], fit_swapped=s["fit_swapped"],
+                             fit_literal=s["fit_literal"],
+                             literal_turn=bool(F[0] > 0.0 > F[1])))  # downhill towards (6, 4)
+    ok = [r for r in rows if r["reached"]]
+    best = min(ok, key=lambda r: r["fit_swapped"]) if ok else None
+    return dict(rows=rows, best=best)
+
+
+def _table2_data():
+    sc = scenarios.p001.load()["field"]
+    return dict(summary=_path_summary(scenarios.p001.field(), sc), scan=_gain_scan())
+
+
+def _t2():
+    return shared(("p001", "table2"), _table2_data)
 
 
 # --------------------------------------------------------------------- fig 3
@@ -184,8 +269,13 @@ def contour_figure(quick=False, width=None, height=None):
       "Contour plot of the potential: obstacle peaks, the goal's global minimum and the collision-free path.")
 def fig06_potential_contour(quick=False):
     fig, path = contour_figure(quick)
-    return fig, (f"Gradient descent with step 1 and goal tolerance 1 (our choices): status "
-                 f"{path.status.name}, {len(path.path)} points, {path.iterations} iterations.")
+    sm = _t2()["summary"]
+    f = scenarios.p001.field()
+    return fig, (f"Gradient descent with step 1 and goal tolerance 1, gains eta = {f.eta:g}, rho0 = {f.rho0:g} "
+                 f"(our choices, see table 2): status {path.status.name}, {len(path.path)} points, "
+                 f"{path.iterations} iterations. The path bends {sm['side']}, up to "
+                 f"{sm['max_offset']:.1f} from the start-goal diagonal, never closer than {sm['clearance']:.1f} "
+                 f"to an obstacle; the paper's table 2 is {_reading_text()}.")
 
 
 # --------------------------------------------------------------------- fig 7
@@ -217,56 +307,204 @@ def fig07_force_quiver(quick=False):
     return fig, "Arrows have a common length and show the force's direction; the force grows without bound at a point obstacle."
 
 
+# --------------------------------------------------------------------- fig 9
+@item("p001", "fig", 9, "path_start",
+      "Not in the paper: the start of our path beside the paper's table 2 nodes, read as printed and "
+      "with x and y swapped, and the path of textbook-sized gains.")
+def fig09_path_start(quick=False):
+    from matplotlib.figure import Figure
+
+    sc = scenarios.p001.load()["field"]
+    sm = _t2()["summary"]
+    weak = core.plan_gradient(scenarios.p001.field(eta=2e4, rho0=15.0), np.asarray(sc["start"], float),
+                              step=sc["step"], goal_tol=sc["goal_tol"])
+    f = scenarios.p001.field()
+    w, h = _size(quick)
+    fig = Figure(figsize=(w / 100, h / 100), dpi=100)
+    obs = np.asarray(sc["obstacles"], float)
+    for k, lim in enumerate([(-10, 110), (-1, 13)]):
+        ax = fig.add_subplot(1, 2, k + 1)
+        P = sm["path"].path
+        ax.plot(P[:, 0], P[:, 1], ".-", color="C3", ms=3, lw=1.5, label=f"ours, eta {f.eta:g}, rho0 {f.rho0:g}")
+        ax.plot(weak.path[:, 0], weak.path[:, 1], "-", color="0.5", lw=1.2, label="eta 2e4, rho0 15")
+        lit, swp = paper_nodes("literal"), paper_nodes("swapped")
+        ax.plot(lit[:, 0], lit[:, 1], "s--", color="k", ms=4, lw=0.8, mfc="none", label="paper, as printed")
+        ax.plot(swp[:, 0], swp[:, 1], "^-", color="C0", ms=5, lw=0.8, label="paper, x and y swapped")
+        ax.plot(obs[:, 0], obs[:, 1], "kx", ms=9, mew=2, label="obstacles")
+        ax.plot(*sc["goal"], "*", color="C1", ms=12)
+        ax.set_xlim(*lim)
+        ax.set_ylim(*lim)
+        ax.set_aspect("equal")
+        ax.grid(alpha=0.3)
+        ax.set_title("whole path" if k == 0 else "first nodes")
+        if k == 1:
+            ax.legend(loc="upper right", fontsize=6 if quick else 8)
+    fig.tight_layout()
+    notes = (f"Our path (status {sm['path'].status.name}) leaves the diagonal at ({sm['leave_at'][0]:.1f}, "
+             f"{sm['leave_at'][1]:.1f}) on the side the swapped reading turns to; the largest distance of a "
+             f"swapped paper node to it is {sm['fit_swapped']:.2f} (as printed: {sm['fit_literal']:.2f}). With "
+             f"eta 2e4, rho0 15 the path stays within {np.abs(diagonal_offset(weak.path, sc['start'], sc['goal'])).max():.2f} "
+             "of the diagonal.")
+    return fig, notes
+
+
 # ------------------------------------------------------------------ tables
+def nodes_at_spacing(P, spacing):
+    """Nodes along the polyline ``P`` at equal arc-length spacing as close to
+    ``spacing`` as fits a whole number of intervals (both ends included).
+    Returns (nodes, actual spacing).
+
+    >>> n, h = nodes_at_spacing(np.array([[0.0, 0.0], [10.0, 0.0]]), 3.0)
+    >>> len(n), round(h, 4)
+    (4, 3.3333)
+    """
+    if not np.isfinite(spacing) or spacing <= 0:
+        raise ValueError(f"spacing: expected a positive number, got {spacing!r}")
+    P = np.asarray(P, float)
+    s = np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(P, axis=0), axis=1))]
+    n = max(1, int(round(s[-1] / spacing)))
+    t = np.linspace(0.0, s[-1], n + 1)
+    return np.c_[np.interp(t, s, P[:, 0]), np.interp(t, s, P[:, 1])], s[-1] / n
+
+
+def ik_tracking_errors(spacing, iterate=False):
+    """|x|, |y| position errors at the intermediate (middle) and final node when
+    the arm follows the field path through nodes ``spacing`` apart, each node
+    reached from the previous configuration by one undamped Jacobian update
+    (``iterate=False``, what a non-iterated method leaves) or iterated to the
+    scenario's tolerance. Returns ([xerr1, yerr1, xerr2, yerr2], actual spacing)."""
+    sc = scenarios.p001.load()
+    arm = scenarios.p001.arm()
+    _, _, _, path = _field_setup()
+    nodes, h = nodes_at_spacing(path.path, spacing)
+    L1, L2 = arm.lengths
+    trk = sc["ik_tracking"]
+    s0 = core.ik_halfangle(L1, L2, nodes[0], base=tuple(arm.base), base_angle=arm.base_angle)
+    q = np.array(s0.elbow_up if trk["elbow"] == "up" else s0.elbow_down, float)
+    kw = dict(max_iter=200, tol=trk["tol"]) if iterate else dict(max_iter=1, damping=0.0, tol=trk["tol"])
+    mid, last = len(nodes) // 2, len(nodes) - 1
+    errs = {}
+    for k in range(1, len(nodes)):
+        q = np.asarray(core.ik_jacobian(arm, nodes[k], q, **kw).q)
+        if k in (mid, last):
+            errs[k] = np.abs(arm.end_effector(q) - nodes[k])
+    return [errs[mid][0], errs[mid][1], errs[last][0], errs[last][1]], h
+
+
+def _spacing_sweep():
+    trk = scenarios.p001.load()["ik_tracking"]
+    rows = [(h, e) for e, h in (ik_tracking_errors(s) for s in trk["spacing_sweep"])]
+    H = np.array([r[0] for r in rows])
+    E = np.array([r[1] for r in rows])
+    # slope of log(mean error) against log(spacing): 2 for a second-order residual
+    slope = float(np.polyfit(np.log(H), np.log(E.mean(axis=1)), 1)[0])
+    one, h = ik_tracking_errors(trk["node_spacing"])
+    it, _ = ik_tracking_errors(trk["node_spacing"], iterate=True)
+    return dict(spacing=H, errors=E, slope=slope, default=dict(spacing=h, one=one, iterated=it))
+
+
+def _sweep():
+    return shared(("p001", "spacing"), _spacing_sweep)
+
+
+def _paper_ik():
+    pe = scenarios.p001.load()["paper_ik_errors"]
+    return [pe["xerr1"], pe["yerr1"], pe["xerr2"], pe["yerr2"]]
+
+
 @item("p001", "table", 1, "ik_errors",
       "Position errors of the Jacobian IK at the intermediate and final nodes: "
       "xerr1 0.0190, yerr1 0.0432, xerr2 0.0107, yerr2 0.0664.")
 def table01_ik_errors(quick=False):
-    sc = scenarios.p001.load()
-    arm = scenarios.p001.arm()
-    _, path = _ik_targets()
-    P = path.path
-    mid = len(P) // 2
-    L1, L2 = arm.lengths
-    elbow = sc["ik_tracking"]["elbow"]
-    s0 = core.ik_halfangle(L1, L2, P[0], base=tuple(arm.base), base_angle=arm.base_angle)
-    q_start = s0.elbow_up if elbow == "up" else s0.elbow_down
-    tol = sc["ik_tracking"]["tol"]
-    rows = []
-    for label, kw in (("one Jacobian update per node", dict(max_iter=1, damping=0.0, tol=tol)),
-                      (f"iterated to tol {tol:g}", dict(max_iter=200, tol=tol))):
-        q = np.array(q_start, float)
-        errs = {}
-        for k in range(1, len(P)):
-            r = core.ik_jacobian(arm, P[k], q, **kw)
-            q = np.asarray(r.q)
-            if k in (mid, len(P) - 1):
-                e = np.abs(arm.end_effector(q) - P[k])
-                errs[k] = e
-        rows.append([label, errs[mid][0], errs[mid][1], errs[len(P) - 1][0], errs[len(P) - 1][1]])
-    pe = sc["paper_ik_errors"]
-    paper = {"columns": ["xerr1", "yerr1", "xerr2", "yerr2"],
-             "rows": [[pe["xerr1"], pe["yerr1"], pe["xerr2"], pe["yerr2"]]]}
-    notes = (f"The end effector tracks the field path point by point (points 1 unit apart), elbow {elbow}. The paper "
-             "does not say where its nodes or arm are; ours are our choices, so only the order of "
-             "magnitude of the one-update errors is comparable. Iterating removes the error to the tolerance.")
+    trk = scenarios.p001.load()["ik_tracking"]
+    d = _sweep()["default"]
+    h = d["spacing"]
+    rows = [[f"one Jacobian update per node, node spacing {h:.3g}"] + list(d["one"]),
+            [f"iterated to tol {trk['tol']:g}, node spacing {h:.3g}"] + list(d["iterated"])]
+    paper = {"columns": ["xerr1", "yerr1", "xerr2", "yerr2"], "rows": [_paper_ik()]}
+    one = np.asarray(d["one"])
+    notes = (f"The end effector follows the field path through nodes {h:.3f} apart (our choice, nearest to "
+             f"{trk['node_spacing']:g} that divides the path evenly), elbow {trk['elbow']}; the intermediate node is "
+             f"the middle one. One update per node leaves errors {one.min():.4f}-{one.max():.4f} against the "
+             f"paper's {min(_paper_ik()):.4f}-{max(_paper_ik()):.4f}. The error grows like the spacing to the power "
+             f"{_sweep()['slope']:.2f} (fig. 8): a Jacobian step is exact to first order only. The paper does not say "
+             "where its nodes or arm are, so only the magnitude is comparable. Iterating removes the error to the "
+             "tolerance.")
     return Table(["method", "xerr1", "yerr1", "xerr2", "yerr2"], rows, paper, notes)
+
+
+@item("p001", "fig", 8, "ik_error_vs_spacing",
+      "Not in the paper: the one-update IK errors of table 1 against the node spacing, "
+      "with the paper's four values marked.")
+def fig08_ik_error_vs_spacing(quick=False):
+    from matplotlib.figure import Figure
+
+    sw = _sweep()
+    d = sw["default"]
+    w, h = _size(quick)
+    fig = Figure(figsize=(w / 100, h / 100), dpi=100)
+    ax = fig.add_subplot()
+    names = ["xerr1 (intermediate)", "yerr1 (intermediate)", "xerr2 (final)", "yerr2 (final)"]
+    cols = ["tab:blue", "tab:orange", "tab:green", "tab:red"]
+    for k in range(4):
+        ax.loglog(sw["spacing"], sw["errors"][:, k], "o-", color=cols[k], lw=1.5, ms=4, label=names[k])
+        ax.axhline(_paper_ik()[k], color=cols[k], ls="--", lw=1)
+    ax.plot([], [], "k--", lw=1, label="paper table 1 (dashed, same colours)")
+    ax.axvline(d["spacing"], color="0.4", ls=":", lw=1.2, label=f"our default spacing {d['spacing']:.2f}")
+    ref = sw["errors"].mean(axis=1)[0] * (sw["spacing"] / sw["spacing"][0]) ** 2
+    ax.loglog(sw["spacing"], ref, color="0.6", lw=3, alpha=0.4, label="slope 2 (spacing squared)")
+    ax.set_xlabel("node spacing along the path")
+    ax.set_ylabel("position error after one Jacobian update")
+    ax.set_title(f"Table 1's error grows like spacing^{sw['slope']:.2f}")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(loc="upper left", fontsize=8)
+    fig.tight_layout()
+    notes = (f"Spacings {', '.join(f'{v:.3g}' for v in sw['spacing'])} (each the nearest to the asked value that "
+             f"divides the path evenly). Fitted slope of log(mean error) against log(spacing): {sw['slope']:.3f}. "
+             f"The paper's values lie between our spacings {_bracket(sw)}.")
+    return fig, notes
+
+
+def _bracket(sw):
+    """The sweep's spacings whose largest error lies just below and above the paper's largest."""
+    top = max(_paper_ik())
+    emax = sw["errors"].max(axis=1)
+    lo = [h for h, e in zip(sw["spacing"], emax) if e <= top]
+    hi = [h for h, e in zip(sw["spacing"], emax) if e > top]
+    return f"{max(lo):.3g} and {min(hi):.3g}" if lo and hi else "(outside the sweep)"
+
+
+def _reading_text():
+    return ("read with x and y swapped (MATLAB's row/column order), the paper's turn (5, 5) -> (4, 6) is away "
+            "from (30, 10)")
 
 
 @item("p001", "table", 2, "path_nodes",
       "A subset of the path nodes from the potential field: x 2..10, y 2, 3, 4, 5, 4, 4, 4, 4, 4.")
 def table02_path_nodes(quick=False):
     sc = scenarios.p001.load()
-    _, _, _, path = _field_setup()
-    P = path.path[1:10]
-    pn = sc["paper_path_nodes"]
-    rows = [[k + 1, P[k, 0], P[k, 1], pn["x"][k], pn["y"][k]] for k in range(len(P))]
-    notes = ("Our first nodes beside the paper's. The paper's gains and step are unknown, so the numbers "
-             "are not expected to agree. (30, 10) and (30, 50) lie 14.1 from the start-goal diagonal, just "
-             "inside our rho0 = 15, and push with at most 2 % of the attraction, so our path bends by about "
-             "a degree and looks straight; the paper's path leaves the diagonal after (5, 5), a sign of "
-             "a stronger or wider repulsion.")
-    return Table(["node", "x (ours)", "y (ours)", "x (paper)", "y (paper)"], rows, None, notes)
+    d = _t2()
+    sm, scan = d["summary"], d["scan"]
+    P = sm["path"].path[1:10]
+    lit, swp = paper_nodes("literal"), paper_nodes("swapped")
+    dist = _dist_to_polyline(swp, sm["path"].path)
+    rows = [[k + 1, P[k, 0], P[k, 1], lit[k, 0], lit[k, 1], swp[k, 0], swp[k, 1], dist[k]] for k in range(len(P))]
+    f = scenarios.p001.field()
+    n_turn = sum(r["literal_turn"] for r in scan["rows"])
+    b = scan["best"]
+    la = sm["leave_at"]
+    notes = (f"Reading: {_reading_text()}; literally it would turn towards the two lower obstacles, which no gain "
+             f"pair of our scan allows ({n_turn} of {len(scan['rows'])} pairs have a downhill direction towards "
+             f"(6, 4) at (5, 5): the nearer obstacles push harder in -x than in -y). Gains eta = {f.eta:g}, "
+             f"rho0 = {f.rho0:g} (our choice: the best fit in the scan, eta {b['eta']:g}, rho0 {b['rho0']:g}, "
+             f"among the {sum(r['reached'] for r in scan['rows'])} pairs that reach the goal). Our path leaves the "
+             f"diagonal (by more than 1) at ({la[0]:.1f}, {la[1]:.1f}), goes up to {sm['max_offset']:.1f} from it "
+             f"{sm['side']} and reaches the goal ({sm['path'].status.name}). Our nodes are 1 apart "
+             f"along the path, the paper's lie on an integer grid, so node k is compared by position only: the "
+             f"last column is the distance of the paper's swapped node to our path (largest "
+             f"{sm['fit_swapped']:.2f}; literal reading {sm['fit_literal']:.2f}).")
+    return Table(["node", "x (ours)", "y (ours)", "x (paper)", "y (paper)", "x (paper, swapped)",
+                  "y (paper, swapped)", "distance to our path"], rows, None, notes)
 
 
 @item("p001", "table", 3, "scenario",
@@ -278,3 +516,128 @@ def table03_scenario(quick=False):
     rows.append(["goal", float(sc["goal"][0]), float(sc["goal"][1])])
     paper = {"columns": ["x", "y"], "rows": [[30, 10], [30, 50], [50, 10], [0, 0], [100, 100]]}
     return Table(["what", "x", "y"], rows, paper, "Identical to the paper (this is its input).")
+
+
+# ------------------------------------------------------------------ claims
+def _spline_checks():
+    """Fig. 3's two cubics: the jumps of position, velocity and acceleration at
+    the via node, and the peak speed over the curve against v_max."""
+    import numpy.polynomial.polynomial as npp
+
+    s = scenarios.p001.load()["spline"]
+    ts = core.min_node_spacing(s["p0"], s["v0"], s["p1"], s["p2"], s["v2"], s["v_max"])
+    c = core.two_cubic(s["p0"], s["v0"], s["p1"], s["p2"], s["v2"], ts)
+    a = np.asarray(c.coeffs)  # (2, 4), absolute time, ascending powers
+    t1 = float(np.asarray(c.t_nodes)[1])
+    jumps = []
+    for k in range(3):  # derivative k of each cubic at t1, from its coefficients
+        vals = [npp.polyval(t1, npp.polyder(a[i], k)) for i in range(2)]
+        jumps.append(abs(vals[0] - vals[1]))
+    t = np.linspace(0.0, 2.0 * ts, 20001)
+    vpeak = float(np.abs(np.ravel(c(t, derivative=1))).max())
+    return dict(jumps=jumps, vpeak=vpeak, v_max=s["v_max"], ts=ts)
+
+
+def _halfangle_vs_acos():
+    """End-effector error of the half-angle IK and of the law-of-cosines (acos)
+    form for targets just inside the reach of our arm."""
+    arm = scenarios.p001.arm()
+    L1, L2 = arm.lengths
+    base = np.asarray(arm.base, float)
+    worst_h = worst_a = 0.0
+    for eps in (1e-8, 1e-10, 1e-12):
+        for ang in np.linspace(0.3, 2.8, 6):
+            r = (L1 + L2) * (1.0 - eps)
+            x = base + r * np.array([np.cos(ang), np.sin(ang)])
+            s = core.ik_halfangle(L1, L2, x, base=tuple(base), base_angle=arm.base_angle)
+            worst_h = max(worst_h, float(np.linalg.norm(arm.end_effector(np.asarray(s.elbow_up)) - x)))
+            c2 = np.clip((r * r - L1 * L1 - L2 * L2) / (2 * L1 * L2), -1.0, 1.0)
+            q2 = -np.arccos(c2)
+            q1 = ang - np.arctan2(L2 * np.sin(q2), L1 + L2 * np.cos(q2))
+            worst_a = max(worst_a, float(np.linalg.norm(arm.end_effector(np.array([q1, q2])) - x)))
+    return worst_h, worst_a
+
+
+def _trap_escape(n_seeds=20):
+    sc = scenarios.p001.load()["field"]
+    trap = scenarios.p001.field("trap")
+    st = scenarios.p001.start("trap")
+    plain = core.plan_gradient(trap, st, step=sc["step"], goal_tol=sc["goal_tol"])
+    ok = sum(core.plan_gradient(trap, st, step=sc["step"], goal_tol=sc["goal_tol"], escape=True,
+                                seed=k).status.name == "reached" for k in range(n_seeds))
+    return plain.status.name, ok, n_seeds
+
+
+@claims("p001")
+def claims_p001(quick=False):
+    """The claims of paper 001's text and tables, with the numbers of this run."""
+    t2 = _t2()
+    sm, scan = t2["summary"], t2["scan"]
+    sw = _sweep()
+    d = sw["default"]
+    one, it = np.asarray(d["one"]), np.asarray(d["iterated"])
+    pe = np.asarray(_paper_ik())
+    f = scenarios.p001.field()
+    sc = scenarios.p001.load()
+    n_turn = sum(r["literal_turn"] for r in scan["rows"])
+    sp = _spline_checks()
+    hh, ha = _halfangle_vs_acos()
+    plain, n_ok, n_seeds = _trap_escape(6 if quick else 20)
+    xs = np.linspace(*sc["field"]["domain"][:2], 121)
+    ys = np.linspace(*sc["field"]["domain"][2:], 121)
+    U = f.grid(xs, ys)[0]
+    iy, ix = np.unravel_index(np.argmin(U), U.shape)
+    ratio = one / pe
+    in_mag = bool((ratio > 1 / 3).all() and (ratio < 3).all())
+    out = [
+        Claim("the potential field gives a collision-free path from (0, 0) to the goal (100, 100)",
+              "collision-free path (figs. 5, 6)",
+              f"{sm['path'].status.name} in {len(sm['path'].path)} points, closest obstacle {sm['clearance']:.2f}",
+              "holds" if sm["path"].status.name == "reached" and sm["clearance"] > 0 else "does not hold",
+              "" if sm["path"].status.name == "reached" else "the planner did not reach the goal"),
+        Claim("the path bends round the obstacles (fig. 6)", "visibly leaves the start-goal diagonal",
+              f"up to {sm['max_offset']:.1f} from the diagonal, {sm['side']} (eta {f.eta:g}, rho0 {f.rho0:g})",
+              "holds" if sm["max_offset"] > sc["table2_scan"]["min_offset"] else "does not hold",
+              "" if sm["max_offset"] > sc["table2_scan"]["min_offset"] else "the path stays near the diagonal"),
+        Claim("table 2: path nodes (2, 2) ... (5, 5), (6, 4), (7, 4) ... (10, 4)",
+              "(5, 5) -> (6, 4), then y = 4",
+              f"as printed: {n_turn} of {len(scan['rows'])} gain pairs turn that way; x and y swapped: every paper "
+              f"node within {sm['fit_swapped']:.2f} of our path",
+              "partly",
+              "the printed turn cannot come out of this field (the nearer obstacles push harder in -x than in -y "
+              "at (5, 5)); only the swapped reading matches, and our nodes are 1 apart, not on a grid"),
+        Claim("table 1: one-update Jacobian IK errors at the intermediate and final nodes",
+              f"{pe.min():.4f}-{pe.max():.4f}",
+              f"{one.min():.4f}-{one.max():.4f} at node spacing {d['spacing']:.2f}",
+              "holds" if in_mag else "partly",
+              f"the error grows like spacing^{sw['slope']:.2f} and the spacing is our choice"
+              + ("" if in_mag else "; some errors differ from the paper's by more than a factor 3")),
+        Claim("iterating the Jacobian IK with a low tolerance increases the accuracy",
+              "stated in the conclusion, no number",
+              f"largest error {it.max():.1e} after iterating (tol {sc['ik_tracking']['tol']:g}) vs {one.max():.4f}",
+              "holds" if it.max() < 1e-8 else "does not hold",
+              "" if it.max() < 1e-8 else "the iteration did not converge"),
+        Claim("the half-angle formula avoids the inaccuracy of arccos", "stated, no number",
+              f"end-effector error near full reach: half-angle {hh:.1e}, acos {ha:.1e}",
+              "holds" if hh < ha else "does not hold", "" if hh < ha else "acos was as accurate here"),
+        Claim("the spline is continuous in position, velocity and acceleration at the via node",
+              "continuity (figs. 2, 3)",
+              "jumps at t1: " + ", ".join(f"{v:.1e}" for v in sp["jumps"]),
+              "holds" if max(sp["jumps"]) < 1e-9 else "does not hold",
+              "" if max(sp["jumps"]) < 1e-9 else "a derivative jumps at the via node"),
+        Claim("the joint velocity does not exceed the specified limit", f"v_max (ours {sp['v_max']:g} rad/s)",
+              f"max |q'| = {sp['vpeak']:.6f} rad/s at node spacing {sp['ts']:.4f} s",
+              "holds" if sp["vpeak"] <= sp["v_max"] * (1 + 1e-9) else "does not hold",
+              "" if sp["vpeak"] <= sp["v_max"] * (1 + 1e-9) else "the peak exceeds the limit"),
+        Claim("the goal is the single global minimum of the potential", "stated",
+              f"grid minimum at ({xs[ix]:.0f}, {ys[iy]:.0f})",
+              "holds" if np.hypot(xs[ix] - 100, ys[iy] - 100) < 1.5 else "does not hold",
+              "" if np.hypot(xs[ix] - 100, ys[iy] - 100) < 1.5 else "the grid minimum is elsewhere"),
+        Claim("a random walk avoids the local-minimum problem", "suggested in the conclusion, not run",
+              f"trap field: plain descent {plain}; with random walks {n_ok} of {n_seeds} seeds reach the goal",
+              "holds" if n_ok == n_seeds else ("partly" if n_ok else "does not hold"),
+              "" if n_ok == n_seeds else f"{n_seeds - n_ok} seeds still fail within the walk budget"),
+    ]
+    notes = ("The paper has no timing or speed numbers; its 'fast' is not tested. Gains, arm, spline inputs and "
+             "node spacing are our choices (data/p001/scenario.yaml).")
+    return out, notes
