@@ -16,7 +16,7 @@ field:
   # table2_scan whose path reaches the goal, to the paper's table 2 read with
   # x and y swapped (see paper_path_nodes).
   eta: 200000.0    # choice
-  rho0: 60.0       # choice
+  rho0: 80.0       # choice
   step: 1.0        # choice
   goal_tol: 1.0    # choice
 # paper table 2: the first path nodes it printed (its gains are unknown).

@@ -89,6 +89,12 @@ def test_table01_iterated_errors_reach_tolerance():
     assert all(v < 1e-8 for v in it[1:]), it              # iterating removes it
 
 
+def test_default_spacing_gives_the_papers_mean_error():
+    sw = mf.p001._sweep()
+    assert sw["best"] == pytest.approx(sw["default"]["spacing"])
+    assert 1.8 < sw["slope"] < 2.2
+
+
 def test_one_update_error_grows_like_spacing_squared():
     # A Jacobian step is exact to first order, so the error it leaves is second
     # order in the step: doubling the node spacing multiplies it by about 4.

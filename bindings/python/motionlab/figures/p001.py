@@ -398,9 +398,11 @@ def _spacing_sweep():
     E = np.array([r[1] for r in rows])
     # slope of log(mean error) against log(spacing): 2 for a second-order residual
     slope = float(np.polyfit(np.log(H), np.log(E.mean(axis=1)), 1)[0])
+    # the sweep's spacing whose mean error is nearest (in ratio) to the paper's mean
+    best = float(H[np.argmin(np.abs(np.log(E.mean(axis=1) / np.mean(_paper_ik()))))])
     one, h = ik_tracking_errors(trk["node_spacing"])
     it, _ = ik_tracking_errors(trk["node_spacing"], iterate=True)
-    return dict(spacing=H, errors=E, slope=slope, default=dict(spacing=h, one=one, iterated=it))
+    return dict(spacing=H, errors=E, slope=slope, best=best, default=dict(spacing=h, one=one, iterated=it))
 
 
 def _sweep():
@@ -424,7 +426,8 @@ def table01_ik_errors(quick=False):
     paper = {"columns": ["xerr1", "yerr1", "xerr2", "yerr2"], "rows": [_paper_ik()]}
     one = np.asarray(d["one"])
     notes = (f"The end effector follows the field path through nodes {h:.3f} apart (our choice, nearest to "
-             f"{trk['node_spacing']:g} that divides the path evenly), elbow {trk['elbow']}; the intermediate node is "
+             f"{trk['node_spacing']:g} that divides the path evenly; of the spacings of fig. 8, {_sweep()['best']:.3g} "
+             f"gives the mean error nearest the paper's), elbow {trk['elbow']}; the intermediate node is "
              f"the middle one. One update per node leaves errors {one.min():.4f}-{one.max():.4f} against the "
              f"paper's {min(_paper_ik()):.4f}-{max(_paper_ik()):.4f}. The error grows like the spacing to the power "
              f"{_sweep()['slope']:.2f} (fig. 8): a Jacobian step is exact to first order only. The paper does not say "
@@ -453,6 +456,11 @@ def fig08_ik_error_vs_spacing(quick=False):
     ax.axvline(d["spacing"], color="0.4", ls=":", lw=1.2, label=f"our default spacing {d['spacing']:.2f}")
     ref = sw["errors"].mean(axis=1)[0] * (sw["spacing"] / sw["spacing"][0]) ** 2
     ax.loglog(sw["spacing"], ref, color="0.6", lw=3, alpha=0.4, label="slope 2 (spacing squared)")
+    from matplotlib.ticker import NullFormatter, ScalarFormatter
+
+    ax.set_xticks([0.5, 1, 2, 3, 4, 6])
+    ax.xaxis.set_major_formatter(ScalarFormatter())
+    ax.xaxis.set_minor_formatter(NullFormatter())
     ax.set_xlabel("node spacing along the path")
     ax.set_ylabel("position error after one Jacobian update")
     ax.set_title(f"Table 1's error grows like spacing^{sw['slope']:.2f}")
@@ -475,7 +483,7 @@ def _bracket(sw):
 
 
 def _reading_text():
-    return ("read with x and y swapped (MATLAB's row/column order), the paper's turn (5, 5) -> (4, 6) is away "
+    return ("read with x and y swapped (MATLAB's row/column order), so that its turn (5, 5) -> (4, 6) is away "
             "from (30, 10)")
 
 
@@ -493,7 +501,7 @@ def table02_path_nodes(quick=False):
     n_turn = sum(r["literal_turn"] for r in scan["rows"])
     b = scan["best"]
     la = sm["leave_at"]
-    notes = (f"Reading: {_reading_text()}; literally it would turn towards the two lower obstacles, which no gain "
+    notes = (f"Reading: the paper's table is {_reading_text()}; literally it would turn towards the two lower obstacles, which no gain "
              f"pair of our scan allows ({n_turn} of {len(scan['rows'])} pairs have a downhill direction towards "
              f"(6, 4) at (5, 5): the nearer obstacles push harder in -x than in -y). Gains eta = {f.eta:g}, "
              f"rho0 = {f.rho0:g} (our choice: the best fit in the scan, eta {b['eta']:g}, rho0 {b['rho0']:g}, "
@@ -539,22 +547,22 @@ def _spline_checks():
 
 
 def _halfangle_vs_acos():
-    """End-effector error of the half-angle IK and of the law-of-cosines (acos)
-    form for targets just inside the reach of our arm."""
-    arm = scenarios.p001.arm()
-    L1, L2 = arm.lengths
-    base = np.asarray(arm.base, float)
+    """Largest round-trip error |fk(ik(x)) - x| of the half-angle IK and of the
+    law of cosines (acos for both angles) for targets just inside the reach."""
+    L1, L2 = scenarios.p001.arm().lengths
+    arm0 = core.PlanarArm([L1, L2])
+    th = np.linspace(-3.0, 3.0, 41)
     worst_h = worst_a = 0.0
-    for eps in (1e-8, 1e-10, 1e-12):
-        for ang in np.linspace(0.3, 2.8, 6):
-            r = (L1 + L2) * (1.0 - eps)
-            x = base + r * np.array([np.cos(ang), np.sin(ang)])
-            s = core.ik_halfangle(L1, L2, x, base=tuple(base), base_angle=arm.base_angle)
-            worst_h = max(worst_h, float(np.linalg.norm(arm.end_effector(np.asarray(s.elbow_up)) - x)))
-            c2 = np.clip((r * r - L1 * L1 - L2 * L2) / (2 * L1 * L2), -1.0, 1.0)
-            q2 = -np.arccos(c2)
-            q1 = ang - np.arctan2(L2 * np.sin(q2), L1 + L2 * np.cos(q2))
-            worst_a = max(worst_a, float(np.linalg.norm(arm.end_effector(np.array([q1, q2])) - x)))
+    for dl in (1e-8, 1e-10, 1e-12, 1e-14):
+        r = (L1 + L2) * (1.0 - dl)
+        T = np.c_[r * np.cos(th), r * np.sin(th)]
+        r2 = (T ** 2).sum(axis=1)
+        q2 = -np.arccos(np.clip((r2 - L1 ** 2 - L2 ** 2) / (2 * L1 * L2), -1, 1))  # elbow up
+        q1 = np.arctan2(T[:, 1], T[:, 0]) + np.arccos(
+            np.clip((r2 + L1 ** 2 - L2 ** 2) / (2 * L1 * np.sqrt(r2)), -1, 1))
+        qh = np.asarray(core.ik_halfangle(L1, L2, T).elbow_up)
+        worst_a = max(worst_a, float(np.linalg.norm(arm0.fk_batch(np.c_[q1, q2])[:, -1] - T, axis=1).max()))
+        worst_h = max(worst_h, float(np.linalg.norm(arm0.fk_batch(qh)[:, -1] - T, axis=1).max()))
     return worst_h, worst_a
 
 
@@ -612,13 +620,18 @@ def claims_p001(quick=False):
               "holds" if in_mag else "partly",
               f"the error grows like spacing^{sw['slope']:.2f} and the spacing is our choice"
               + ("" if in_mag else "; some errors differ from the paper's by more than a factor 3")),
+        Claim("table 1: order of the four errors", "yerr2 > yerr1 > xerr1 > xerr2",
+              " > ".join(n for _, n in sorted(zip(one, ["xerr1", "yerr1", "xerr2", "yerr2"]), reverse=True)),
+              "holds" if list(np.argsort(-one)) == list(np.argsort(-pe)) else "partly",
+              "" if list(np.argsort(-one)) == list(np.argsort(-pe)) else "our arm and nodes are our choice"),
         Claim("iterating the Jacobian IK with a low tolerance increases the accuracy",
               "stated in the conclusion, no number",
               f"largest error {it.max():.1e} after iterating (tol {sc['ik_tracking']['tol']:g}) vs {one.max():.4f}",
               "holds" if it.max() < 1e-8 else "does not hold",
               "" if it.max() < 1e-8 else "the iteration did not converge"),
         Claim("the half-angle formula avoids the inaccuracy of arccos", "stated, no number",
-              f"end-effector error near full reach: half-angle {hh:.1e}, acos {ha:.1e}",
+              f"round-trip end-effector error within 1e-8 of full reach: half-angle {hh:.1e}, "
+              f"law of cosines {ha:.1e}",
               "holds" if hh < ha else "does not hold", "" if hh < ha else "acos was as accurate here"),
         Claim("the spline is continuous in position, velocity and acceleration at the via node",
               "continuity (figs. 2, 3)",
