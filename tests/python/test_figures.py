@@ -136,11 +136,15 @@ def test_p001_claims_use_the_tables_numbers():
     mf._SHARED.clear()
     t1 = mf.p001.table01_ik_errors(quick=True)
     c = mf.p001.claims_p001(quick=True)[0]
-    by = {x.claim.split(":")[0]: x for x in c}
+
+    def by(prefix):
+        (x,) = [x for x in c if x.claim.startswith(prefix)]
+        return x
+
     one = t1.rows[0][1:]
-    assert f"{min(one):.4f}-{max(one):.4f}" in by["table 1"].ours
-    assert by["the path bends round the obstacles (fig. 6)"].verdict == "holds"
-    assert by["table 2"].verdict == "partly"
+    assert f"{min(one):.4f}-{max(one):.4f}" in by("table 1: one-update").ours
+    assert by("the path bends round").verdict == "holds"
+    assert by("table 2").verdict == "partly"
 
 
 def test_table03_matches_paper_input(tmp_path):
