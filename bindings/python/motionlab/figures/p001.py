@@ -364,7 +364,7 @@ def nodes_at_spacing(P, spacing):
     s = np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(P, axis=0), axis=1))]
     n = max(1, int(round(s[-1] / spacing)))
     t = np.linspace(0.0, s[-1], n + 1)
-    return np.c_[np.interp(t, s, P[:, 0]), np.interp(t, s, P[:, 1])], s[-1] / n
+    return np.c_[np.interp(t, s, P[:, 0]), np.interp(t, s, P[:, 1])], float(s[-1] / n)
 
 
 def ik_tracking_errors(spacing, iterate=False):
