@@ -45,12 +45,13 @@ arm:
 paper_ik_errors: {xerr1: 0.0190, yerr1: 0.0432, xerr2: 0.0107, yerr2: 0.0664}
 ik_tracking:
   # choice: how table 1 is reproduced. The end effector follows the field
-  # path point by point; at each point the IK either takes a single Jacobian
-  # update from the previous configuration (what a non-iterated method gives)
-  # or iterates to tol. Errors are read at the path's middle point
-  # ("intermediate") and at its last point ("final"). Elbow down: with elbow
-  # up the second link passes within 0.01 of the obstacle at (30, 10) (the
-  # field only keeps the end effector clear); elbow down keeps 8 away.
+  # path through nodes node_spacing apart; at each node the IK either takes a
+  # single Jacobian update from the previous configuration (what a
+  # non-iterated method gives) or iterates to tol. Errors are read at the
+  # middle node ("intermediate") and the last ("final"). Elbow down (choice).
+  # Along the default path neither branch keeps its links clear: elbow up
+  # passes within 0.01 of (30, 10), elbow down within 0.05 of (30, 50); the
+  # field only keeps the end effector clear (lesson 01, section 6).
   elbow: down
   tol: 1.0e-10
   # choice: distance between consecutive IK nodes along the path (the path's
