@@ -337,9 +337,12 @@ def fig09_path_start(quick=False):
         ax.set_aspect("equal")
         ax.grid(alpha=0.3)
         ax.set_title("whole path" if k == 0 else "first nodes")
-        if k == 1:
-            ax.legend(loc="upper right", fontsize=6 if quick else 8)
-    fig.tight_layout()
+        ax.set_xlabel("x")
+        ax.set_ylabel("y")
+    fig.tight_layout(rect=(0.0, 0.12, 1.0, 1.0))
+    # one legend below both panels, in the room the equal aspect leaves
+    fig.legend(*ax.get_legend_handles_labels(), loc="lower center", ncol=3, fontsize=7 if quick else 10,
+               frameon=False)
     notes = (f"Our path (status {sm['path'].status.name}) leaves the diagonal at ({sm['leave_at'][0]:.1f}, "
              f"{sm['leave_at'][1]:.1f}) on the side the swapped reading turns to; the largest distance of a "
              f"swapped paper node to it is {sm['fit_swapped']:.2f} (as printed: {sm['fit_literal']:.2f}). With "
@@ -465,7 +468,7 @@ def fig08_ik_error_vs_spacing(quick=False):
     ax.set_ylabel("position error after one Jacobian update")
     ax.set_title(f"Table 1's error grows like spacing^{sw['slope']:.2f}")
     ax.grid(alpha=0.3, which="both")
-    ax.legend(loc="upper left", fontsize=8)
+    ax.legend(loc="lower right", fontsize=7 if quick else 8)
     fig.tight_layout()
     notes = (f"Spacings {', '.join(f'{v:.3g}' for v in sw['spacing'])} (each the nearest to the asked value that "
              f"divides the path evenly). Fitted slope of log(mean error) against log(spacing): {sw['slope']:.3f}. "
