@@ -142,7 +142,7 @@ def test_p001_claims_use_the_tables_numbers():
         return x
 
     one = t1.rows[0][1:]
-    assert f"{min(one):.4f}-{max(one):.4f}" in by("table 1: one-update").ours
+    assert f"{min(one):.4f}-{max(one):.4f}" in by("table 1: size").ours
     assert by("the path bends round").verdict == "holds"
     assert by("table 2").verdict == "partly"
 

@@ -598,6 +598,14 @@ def claims_p001(quick=False):
     ys = np.linspace(*sc["field"]["domain"][2:], 121)
     U = f.grid(xs, ys)[0]
     iy, ix = np.unravel_index(np.argmin(U), U.shape)
+    at_goal = bool(np.hypot(xs[ix] - sc["field"]["goal"][0], ys[iy] - sc["field"]["goal"][1]) < 1.5)
+    # plain descent from a grid of starts (outside the obstacles): a second
+    # minimum would catch some of them
+    g = np.linspace(*sc["field"]["domain"][:2], 11)
+    starts = [(x, y) for x in g for y in g if f.clearance(np.array([x, y])) > 1.0]
+    n_starts = len(starts)
+    n_reach = sum(core.plan_gradient(f, s0, step=sc["field"]["step"], goal_tol=sc["field"]["goal_tol"])
+                  .status.name == "reached" for s0 in starts)
     ratio = one / pe
     in_mag = bool((ratio > 1 / 3).all() and (ratio < 3).all())
     out = [
@@ -617,7 +625,7 @@ def claims_p001(quick=False):
               "partly",
               "the printed turn cannot come out of this field (the nearer obstacles push harder in -x than in -y "
               "at (5, 5)); only the swapped reading matches, and our nodes are 1 apart, not on a grid"),
-        Claim("table 1: one-update Jacobian IK errors at the intermediate and final nodes",
+        Claim("table 1: size of the one-update Jacobian IK errors at the intermediate and final nodes",
               f"{pe.min():.4f}-{pe.max():.4f}",
               f"{one.min():.4f}-{one.max():.4f} at node spacing {d['spacing']:.2f}",
               "holds" if in_mag else "partly",
@@ -642,13 +650,15 @@ def claims_p001(quick=False):
               "holds" if max(sp["jumps"]) < 1e-9 else "does not hold",
               "" if max(sp["jumps"]) < 1e-9 else "a derivative jumps at the via node"),
         Claim("the joint velocity does not exceed the specified limit", f"v_max (ours {sp['v_max']:g} rad/s)",
-              f"max |q'| = {sp['vpeak']:.6f} rad/s at node spacing {sp['ts']:.4f} s",
+              f"peak joint speed {sp['vpeak']:.6f} rad/s at node spacing {sp['ts']:.4f} s",
               "holds" if sp["vpeak"] <= sp["v_max"] * (1 + 1e-9) else "does not hold",
               "" if sp["vpeak"] <= sp["v_max"] * (1 + 1e-9) else "the peak exceeds the limit"),
         Claim("the goal is the single global minimum of the potential", "stated",
-              f"grid minimum at ({xs[ix]:.0f}, {ys[iy]:.0f})",
-              "holds" if np.hypot(xs[ix] - 100, ys[iy] - 100) < 1.5 else "does not hold",
-              "" if np.hypot(xs[ix] - 100, ys[iy] - 100) < 1.5 else "the grid minimum is elsewhere"),
+              f"grid minimum at ({xs[ix]:.0f}, {ys[iy]:.0f}); descent from {n_starts} starts on a grid: "
+              f"{n_reach} reach the goal",
+              "holds" if at_goal and n_reach == n_starts else ("partly" if at_goal else "does not hold"),
+              "" if at_goal and n_reach == n_starts else
+              (f"{n_starts - n_reach} starts end elsewhere" if at_goal else "the grid minimum is elsewhere")),
         Claim("a random walk avoids the local-minimum problem", "suggested in the conclusion, not run",
               f"trap field: plain descent {plain}; with random walks {n_ok} of {n_seeds} seeds reach the goal",
               "holds" if n_ok == n_seeds else ("partly" if n_ok else "does not hold"),
