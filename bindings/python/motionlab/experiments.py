@@ -32,17 +32,20 @@ COA, MCOA, EMCOA or A* on a paper-003 map, then driven),
 """
 from __future__ import annotations
 
+import base64
 import inspect
 import itertools
+import json
 import math
 import numbers
 import os
 import pickle
 import sys
 import time
+import zlib
 from typing import Any, Callable, Dict, Iterable, Iterator, List, Mapping, Optional, Sequence, Union
 
-__all__ = ["Grid", "grid", "run", "default_workers", "p003_global_plan", "p000_fugatp_case", "p004_rrt"]
+__all__ = ["Grid", "grid", "run", "summary", "read_checkpoint", "default_workers", "p003_global_plan", "p000_fugatp_case", "p004_rrt"]
 
 #: Columns every result table ends with, after the grid coordinates, the seed and the outputs.
 RUN_COLUMNS = ("status", "error", "wall_time")
@@ -189,8 +192,14 @@ def _plain(v):
     return v
 
 
-def _run_one(task: Callable, params: Dict[str, Any], seed: int, raise_errors: bool) -> Dict[str, Any]:
-    """Runs one (point, seed); module level so worker processes can unpickle it."""
+def _run_one(task: Callable, params: Dict[str, Any], seed: int, raise_errors: bool,
+             timeout: Optional[float] = None) -> Dict[str, Any]:
+    """Runs one (point, seed); module level so worker processes can unpickle it.
+
+    ``timeout`` (Dask only; the pool stops a late task by killing its
+    worker) runs the task in a thread and gives up waiting after that long."""
+    if timeout is not None:
+        return _run_one_thread(task, params, seed, raise_errors, timeout)
     t0 = time.perf_counter()
     try:
         out = task(**params, seed=seed)
@@ -208,6 +217,50 @@ def _run_one(task: Callable, params: Dict[str, Any], seed: int, raise_errors: bo
         res = {"status": "error", "error": f"{type(e).__name__}: {e}"}
     res["wall_time"] = time.perf_counter() - t0
     return res
+
+
+def _run_one_thread(task, params, seed, raise_errors, timeout):
+    import threading
+
+    box: Dict[str, Any] = {}
+
+    def target():
+        try:
+            box["row"] = _run_one(task, params, seed, raise_errors)
+        except BaseException as e:  # handed to the waiting thread (raise_errors)
+            box["exc"] = e
+
+    t0 = time.perf_counter()
+    th = threading.Thread(target=target, daemon=True, name="motionlab-task")
+    th.start()
+    th.join(timeout)
+    if th.is_alive():  # a thread cannot be stopped: it runs on, its row is the timeout row
+        return _fault_row("timeout", _timeout_message(timeout, "its thread is left running on the Dask worker"),
+                          time.perf_counter() - t0)
+    if "exc" in box:
+        raise box["exc"]
+    return box["row"]
+
+
+def _fault_row(status: str, message: str, wall_time: float) -> Dict[str, Any]:
+    return {"status": status, "error": message, "wall_time": wall_time}
+
+
+def _timeout_message(timeout, what) -> str:
+    return f"TimeoutError: the task ran past timeout={timeout:g} s ({what})"
+
+
+def _death_message(exitcode, when="running this task") -> str:
+    import signal
+
+    if exitcode is not None and exitcode < 0:
+        try:
+            how = f"signal {signal.Signals(-exitcode).name}"
+        except ValueError:
+            how = f"signal {-exitcode}"
+    else:
+        how = f"exit code {exitcode}"
+    return f"WorkerDied: the worker process died {when} ({how})"
 
 
 # ------------------------------------------------------------- validation
@@ -251,47 +304,407 @@ def _name(task) -> str:
     return getattr(task, "__qualname__", None) or getattr(task, "__name__", None) or repr(task)
 
 
+def _task_id(task) -> str:
+    """The task's identity in a checkpoint: module and qualified name."""
+    mod = getattr(task, "__module__", None)
+    return f"{mod}.{_name(task)}" if mod else _name(task)
+
+
+def _check_checkpoint_arg(checkpoint) -> Optional[str]:
+    if checkpoint is None:
+        return None
+    if isinstance(checkpoint, bool) or not isinstance(checkpoint, (str, os.PathLike)):
+        raise ValueError(f"checkpoint: expected a file path (str or os.PathLike) or None, got "
+                         f"{type(checkpoint).__name__}")
+    path = os.fspath(checkpoint)
+    if isinstance(path, bytes):
+        raise ValueError("checkpoint: expected a text path, got bytes")
+    if not path or "\0" in path:
+        raise ValueError(f"checkpoint: not a usable file path: {path!r}")
+    if os.path.splitext(path)[1].lower() in (".parquet", ".pq", ".csv", ".feather", ".arrow"):
+        raise ValueError(f"checkpoint: {path!r}: the checkpoint is a JSON Lines file (one checksummed record per "
+                         "row, see motionlab.experiments); name it *.jsonl and save the returned table with "
+                         "df.to_parquet / df.to_csv if you want those formats")
+    if os.path.isdir(path):
+        raise ValueError(f"checkpoint: {path!r} is a directory, expected a file path")
+    parent = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(parent):
+        raise ValueError(f"checkpoint: the directory {parent!r} does not exist")
+    return path
+
+
+def _check_timeout_arg(timeout, n_workers, client) -> Optional[float]:
+    if timeout is None:
+        return None
+    if isinstance(timeout, bool) or not isinstance(timeout, numbers.Real) or not (
+            math.isfinite(float(timeout)) and float(timeout) > 0):
+        raise ValueError(f"timeout: expected a positive finite number of seconds, got {timeout!r}")
+    if n_workers is None and client is None:
+        raise ValueError("timeout: a per-task timeout needs worker processes (this process cannot stop a hung "
+                         "native call): give n_workers (1 or more) or a Dask client")
+    return float(timeout)
+
+
+# ------------------------------------------------------------- checkpoints
+#: The first field of a checkpoint's header line (the format and its version).
+CHECKPOINT_FORMAT = "motionlab-sweep-1"
+
+_SCALARS = (str, int, float, bool, type(None))
+
+
+def _enc(v):
+    """One value as JSON that decodes to an equal value of the same type:
+    str, int, bool and None as themselves, finite floats through repr
+    (shortest round trip, exact), non-finite floats and anything else
+    (numpy integers, tuples ...) tagged."""
+    if v is None or isinstance(v, (bool, str)):
+        return v
+    if isinstance(v, int) and type(v) is int:
+        return v
+    if isinstance(v, float):
+        f = float(v)
+        return f if math.isfinite(f) else {"$float": repr(f)}
+    return {"$pickle": base64.b64encode(pickle.dumps(v, protocol=4)).decode("ascii")}
+
+
+def _dec(v):
+    if isinstance(v, dict):
+        if "$float" in v:
+            return float(v["$float"])
+        return pickle.loads(base64.b64decode(v["$pickle"]))
+    return v
+
+
+def _enc_dict(d: Mapping[str, Any]) -> Dict[str, Any]:
+    return {k: _enc(v) for k, v in d.items()}
+
+
+def _dec_dict(d: Mapping[str, Any]) -> Dict[str, Any]:
+    return {k: _dec(v) for k, v in d.items()}
+
+
+def _record(obj) -> bytes:
+    # json.dumps escapes every control character, so a record never holds a
+    # raw tab or newline: the tab before the checksum and the newline ending
+    # the record are unambiguous.
+    body = json.dumps(obj, separators=(",", ":"), allow_nan=False)
+    return f"{body}\t{zlib.crc32(body.encode('ascii')):08x}\n".encode("ascii")
+
+
+def _parse_record(line: bytes):
+    """The object of one complete line, or None when its checksum fails."""
+    try:
+        text = line.decode("ascii")
+        body, crc = text.rsplit("\t", 1)
+        if len(crc) != 8 or int(crc, 16) != zlib.crc32(body.encode("ascii")):
+            return None
+        return json.loads(body)
+    except (UnicodeDecodeError, ValueError):
+        return None
+
+
+def _header(task_id: str, points: List[Dict[str, Any]], seeds: List[int]) -> Dict[str, Any]:
+    return {"format": CHECKPOINT_FORMAT, "task": task_id, "points": [_enc_dict(p) for p in points],
+            "seeds": list(seeds)}
+
+
+def _read_checkpoint(path: str):
+    """Reads a checkpoint: (header, {job index: row}, end of the last good
+    record, bytes dropped after it). A record counts only when its line is
+    complete (ends in a newline) and its checksum holds, so an interrupted
+    write (the unterminated last line) is dropped; a complete line that
+    fails its checksum is damage, not an interruption, and is refused."""
+    with open(path, "rb") as f:
+        data = f.read()
+    what = f"checkpoint: {path!r}"
+    nl = data.find(b"\n")
+    head = _parse_record(data[:nl]) if nl >= 0 else None
+    if not isinstance(head, dict) or head.get("format") != CHECKPOINT_FORMAT:
+        if data.startswith(b'{"format":"motionlab-sweep'):
+            raise ValueError(f"{what} has a damaged header line (truncated or altered); it cannot be resumed: "
+                             "delete it (or pass another checkpoint) to start afresh")
+        raise ValueError(f"{what} is not a motionlab sweep checkpoint (no {CHECKPOINT_FORMAT} header); refusing "
+                         "to overwrite it: pass another checkpoint path")
+    points = [_dec_dict(p) for p in head["points"]]
+    keys = [{**p, "seed": s} for p in head["points"] for s in head["seeds"]]  # as the rows store them
+    rows: Dict[int, Dict[str, Any]] = {}
+    pos = nl + 1
+    lineno = 1
+    while True:
+        end = data.find(b"\n", pos)
+        if end < 0:
+            break  # the rest (if any) is an unterminated record: cut while being written
+        lineno += 1
+        rec = _parse_record(data[pos:end])
+        i = rec.get("i") if isinstance(rec, dict) else None
+        if (not isinstance(i, int) or not 0 <= i < len(keys) or rec.get("key") != keys[i]
+                or not isinstance(rec.get("row"), dict)):
+            raise ValueError(f"{what}: line {lineno} is damaged (its checksum or its grid key does not match); "
+                             "this is not an interrupted write, so the file is refused rather than guessed at: "
+                             "delete it to start afresh")
+        rows[i] = _dec_dict(rec["row"])  # a rerun (rerun_failed) replaces the earlier record
+        pos = end + 1
+    return head, points, rows, pos, len(data) - pos
+
+
+class _Checkpoint:
+    """The append-only results file of one sweep (see the module notes)."""
+
+    def __init__(self, path: str, header: Dict[str, Any]):
+        self.path = path
+        self.seconds = 0.0  # time spent encoding and writing rows
+        self.rows: Dict[int, Dict[str, Any]] = {}
+        self.dropped = 0
+        if os.path.exists(path) and os.path.getsize(path) > 0:
+            old, _, self.rows, end, self.dropped = _read_checkpoint(path)
+            _check_resume(path, old, header)
+        else:
+            end = self._create(header)
+        self.fd = os.open(path, os.O_WRONLY | os.O_APPEND)
+        try:
+            self._lock()
+            os.ftruncate(self.fd, end)  # drop an unterminated last record before appending
+        except BaseException:
+            os.close(self.fd)
+            raise
+
+    def _create(self, header) -> int:
+        rec = _record(header)
+        tmp = f"{self.path}.tmp{os.getpid()}"
+        # the header appears whole or not at all: written aside, then renamed
+        with open(tmp, "wb") as f:
+            f.write(rec)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, self.path)
+        return len(rec)
+
+    def _lock(self):
+        try:
+            import fcntl
+        except ImportError:  # pragma: no cover (Windows: no advisory lock)
+            return
+        try:
+            fcntl.flock(self.fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            raise ValueError(f"checkpoint: {self.path!r} is in use by another running sweep") from None
+
+    def write(self, i: int, key: Dict[str, Any], row: Dict[str, Any]) -> None:
+        t0 = time.perf_counter()
+        # one write() per record: a kill leaves at most one unterminated line
+        os.write(self.fd, _record({"i": i, "key": _enc_dict(key), "row": _enc_dict(row)}))
+        self.seconds += time.perf_counter() - t0
+
+    def close(self) -> None:
+        if self.fd is not None:
+            try:
+                os.fsync(self.fd)
+            finally:
+                os.close(self.fd)
+                self.fd = None
+
+
+def _check_resume(path, old, new) -> None:
+    if old.get("task") != new["task"]:
+        raise ValueError(f"checkpoint: {path!r} holds a sweep of task {old.get('task')!r}, not {new['task']!r}: "
+                         "pass another checkpoint path, or delete the file to start afresh")
+    if old.get("points") != new["points"]:
+        raise ValueError(f"checkpoint: {path!r} holds a different grid ({len(old.get('points', []))} points, "
+                         f"this run has {len(new['points'])} or other settings): pass another checkpoint path, or "
+                         "delete the file to start afresh")
+    if old.get("seeds") != new["seeds"]:
+        raise ValueError(f"checkpoint: {path!r} holds other seeds ({old.get('seeds')!r}, this run has "
+                         f"{new['seeds']!r}): pass another checkpoint path, or delete the file to start afresh")
+
+
 # --------------------------------------------------------------- executors
-def _bar(total, desc, progress):
+class _Sink:
+    """Collects finished rows: the results list, the checkpoint, the bar."""
+
+    def __init__(self, jobs, results, ckpt, bar, resumed):
+        self.jobs, self.results, self.ckpt, self.bar = jobs, results, ckpt, bar
+        self.resumed = resumed
+        self.executed = 0
+        self.failed = sum(1 for r in results if r is not None and r.get("error"))
+        self.retried = 0
+        if bar is not None and (resumed or self.failed):
+            self._postfix()
+            bar.refresh()
+
+    def _postfix(self):
+        self.bar.set_postfix_str(f"failed {self.failed}, resumed {self.resumed}", refresh=False)
+
+    def __call__(self, i: int, row: Dict[str, Any]) -> None:
+        self.results[i] = row
+        self.executed += 1
+        if row.get("error"):
+            self.failed += 1
+        if self.ckpt is not None:
+            p, s = self.jobs[i]
+            self.ckpt.write(i, {**p, "seed": s}, row)
+        if self.bar is not None:
+            self._postfix()
+            self.bar.update()
+
+
+def _bar(total, desc, progress, initial=0):
     if not progress:
         return None
     try:
         from tqdm.auto import tqdm
     except ImportError:  # pragma: no cover
         return None
-    return tqdm(total=total, desc=desc, unit="run")
+    return tqdm(total=total, initial=initial, desc=desc, unit="run")
 
 
-def _in_process(task, jobs, raise_errors, bar):
-    out = []
-    for params, seed in jobs:
-        out.append(_run_one(task, params, seed, raise_errors))
-        if bar is not None:
-            bar.update()
-    return out
+def _in_process(task, todo, raise_errors, sink):
+    for i, p, s in todo:
+        sink(i, _run_one(task, p, s, raise_errors))
 
 
-def _pool(task, jobs, raise_errors, bar, n_workers):
-    import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor, as_completed
+def _worker_main(conn, task, raise_errors):  # pragma: no cover (runs in the worker processes)
+    """A pool worker: runs the jobs the parent sends, one at a time."""
+    import signal
 
-    out: List[Optional[dict]] = [None] * len(jobs)
-    ctx = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(max_workers=n_workers, mp_context=ctx) as pool:
-        futs = {pool.submit(_run_one, task, p, s, raise_errors): i for i, (p, s) in enumerate(jobs)}
+    # Ctrl-C in a terminal reaches the whole process group: the parent
+    # handles it (and stops the workers), so the workers ignore it.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    conn.send(("ready", None, None))
+    while True:
         try:
-            for f in as_completed(futs):
-                out[futs[f]] = f.result()  # re-raises a task's error when raise_errors
-                if bar is not None:
-                    bar.update()
-        except BaseException:
-            for f in futs:
-                f.cancel()
-            raise
-    return out
+            msg = conn.recv()
+        except (EOFError, OSError):  # the parent is gone
+            return
+        if msg is None:
+            return
+        i, p, s = msg
+        try:
+            row = _run_one(task, p, s, raise_errors)
+        except BaseException as e:  # raise_errors: the parent re-raises it
+            try:
+                conn.send(("raise", i, e))
+            except Exception:
+                conn.send(("raise", i, RuntimeError(f"{type(e).__name__}: {e}")))
+            continue
+        try:
+            conn.send(("row", i, row))
+        except Exception as e:  # an output that cannot be pickled
+            conn.send(("row", i, _fault_row("error", f"{type(e).__name__}: the task's outputs cannot be sent back "
+                                                     f"from the worker ({e})", row.get("wall_time", 0.0))))
 
 
-def _dask(task, jobs, raise_errors, bar, client):
+#: How often in a row a pool worker may die before it has run anything.
+_MAX_START_FAILURES = 3
+
+
+class _Worker:
+    def __init__(self, ctx, task, raise_errors):
+        self.conn, child = ctx.Pipe(duplex=True)
+        self.proc = ctx.Process(target=_worker_main, args=(child, task, raise_errors), daemon=True,
+                                name="motionlab-sweep-worker")
+        self.proc.start()
+        child.close()
+        self.ready = False
+        self.job = None  # (i, params, seed) while running one
+        self.t0 = 0.0
+
+    def stop(self, kill=False):
+        try:
+            if kill:
+                self.proc.kill()
+            else:
+                self.conn.send(None)
+        except Exception:
+            pass
+        self.proc.join(2.0 if not kill else 5.0)
+        if self.proc.is_alive():
+            self.proc.kill()
+            self.proc.join(5.0)
+        self.conn.close()
+
+
+def _pool(task, todo, raise_errors, sink, n_workers, timeout):
+    """A pool of spawned worker processes, one job at a time each, so the
+    parent always knows which job a worker runs: a worker that dies takes
+    only its own job with it (a "crashed" row), one past ``timeout`` is
+    killed (a "timeout" row), and either is replaced by a fresh worker."""
+    import multiprocessing
+    from multiprocessing.connection import wait
+
+    ctx = multiprocessing.get_context("spawn")
+    pending = list(reversed(todo))  # pop() takes them in grid order
+    workers: List[_Worker] = []
+    start_failures = 0
+    try:
+        workers = [_Worker(ctx, task, raise_errors) for _ in range(min(n_workers, len(todo)))]
+        while pending or any(w.job is not None for w in workers):
+            for w in workers:
+                if w.ready and w.job is None and pending:
+                    w.job = pending.pop()
+                    w.t0 = time.perf_counter()
+                    try:
+                        w.conn.send(w.job)
+                    except (BrokenPipeError, OSError):
+                        pass  # the worker is dead: its sentinel reports it below
+            wait_for = None
+            if timeout is not None:
+                busy = [w.t0 + timeout - time.perf_counter() for w in workers if w.job is not None]
+                wait_for = max(0.0, min(busy)) if busy else None
+            ready = wait([w.conn for w in workers] + [w.proc.sentinel for w in workers], wait_for)
+            replace = []
+            for w in workers:
+                if w.conn in ready or w.proc.sentinel in ready:
+                    msg = None
+                    try:
+                        if w.conn.poll():
+                            msg = w.conn.recv()
+                    except (EOFError, OSError):  # the pipe closed: the worker is gone or going
+                        w.proc.join(5.0)
+                    if msg is not None:
+                        kind, i, payload = msg
+                        if kind == "ready":
+                            w.ready = True
+                            start_failures = 0
+                        elif kind == "row":
+                            w.job = None
+                            sink(i, payload)
+                        else:  # "raise"
+                            raise payload
+                        continue
+                    if not w.proc.is_alive() or w.proc.sentinel in ready:
+                        w.proc.join(5.0)
+                        if w.job is not None:
+                            i = w.job[0]
+                            sink(i, _fault_row("crashed", _death_message(w.proc.exitcode),
+                                               time.perf_counter() - w.t0))
+                            w.job = None
+                        elif not w.ready:
+                            start_failures += 1
+                            if start_failures > _MAX_START_FAILURES * n_workers:
+                                raise RuntimeError("n_workers: the worker processes die as they start "
+                                                   f"({_death_message(w.proc.exitcode, 'before its first task')})")
+                        replace.append(w)
+                elif timeout is not None and w.job is not None and time.perf_counter() - w.t0 >= timeout:
+                    i = w.job[0]
+                    elapsed = time.perf_counter() - w.t0
+                    w.job = None
+                    w.stop(kill=True)
+                    sink(i, _fault_row("timeout", _timeout_message(timeout, "its worker process was stopped"),
+                                       elapsed))
+                    replace.append(w)
+            for w in replace:
+                if w.proc.is_alive():
+                    w.stop(kill=True)
+                else:
+                    w.conn.close()
+                workers[workers.index(w)] = _Worker(ctx, task, raise_errors)
+    finally:
+        for w in workers:
+            if w.proc.is_alive():
+                w.stop(kill=bool(pending) or w.job is not None)
+
+
+def _dask(task, todo, raise_errors, sink, client, timeout):
     try:
         import distributed
     except ImportError as e:  # pragma: no cover
@@ -307,22 +720,46 @@ def _dask(task, jobs, raise_errors, bar, client):
     else:
         raise ValueError(f"client: expected a scheduler address 'tcp://host:port' or a distributed.Client, "
                          f"got {type(client).__name__}")
-    out: List[Optional[dict]] = [None] * len(jobs)
     try:
-        futs = [c.submit(_run_one, task, p, s, raise_errors, pure=False) for p, s in jobs]
-        index = {f.key: i for i, f in enumerate(futs)}
+        t_sub = time.perf_counter()
+        # A worker that dies takes its running tasks with it; the scheduler
+        # reruns them elsewhere (up to its allowed-failures), so nothing here
+        # needs resubmitting. A task that keeps killing workers ends as
+        # KilledWorker: a "crashed" row.
+        futs = [c.submit(_run_one, task, p, s, raise_errors, timeout, pure=False) for _, p, s in todo]
+        index = {f.key: todo[n][0] for n, f in enumerate(futs)}
         try:
             for f in distributed.as_completed(futs):
-                out[index[f.key]] = f.result()
-                if bar is not None:
-                    bar.update()
+                i = index[f.key]
+                try:
+                    sink(i, f.result())
+                except distributed.KilledWorker as e:
+                    sink(i, _fault_row("crashed", f"WorkerDied: the Dask workers running this task died ({e})",
+                                       time.perf_counter() - t_sub))
+                except Exception as e:
+                    if raise_errors:
+                        raise
+                    sink(i, _fault_row("error", f"{type(e).__name__}: {e}", time.perf_counter() - t_sub))
+            sink.retried += _dask_reruns(c, [f.key for f in futs])
         except BaseException:
             c.cancel(futs)
             raise
     finally:
         if own:
             c.close()
-    return out
+
+
+def _dask_reruns(c, keys) -> int:
+    """How many times the scheduler restarted our tasks after their worker
+    died (its per-task count of such deaths)."""
+    def count(dask_scheduler, keys):
+        ts = dask_scheduler.tasks
+        return sum(getattr(ts[k], "suspicious", 0) for k in keys if k in ts)
+
+    try:
+        return int(c.run_on_scheduler(count, keys=keys))
+    except Exception:  # an older scheduler without the count: report none
+        return 0
 
 
 def default_workers() -> Optional[int]:
@@ -348,9 +785,56 @@ def default_workers() -> Optional[int]:
     return n if n >= 2 else None
 
 
+class _SigtermAsInterrupt:
+    """While a sweep runs in the main thread, SIGTERM (left at its default)
+    raises KeyboardInterrupt like Ctrl-C, so both keep the finished rows and
+    stop the workers."""
+
+    def __enter__(self):
+        import signal
+        import threading
+
+        self.old = None
+        if threading.current_thread() is threading.main_thread():
+            try:
+                if signal.getsignal(signal.SIGTERM) == signal.SIG_DFL:
+                    self.old = signal.signal(signal.SIGTERM, self._raise)
+            except (ValueError, OSError, AttributeError):  # pragma: no cover
+                self.old = None
+        return self
+
+    @staticmethod
+    def _raise(signum, frame):
+        raise KeyboardInterrupt("SIGTERM")
+
+    def __exit__(self, *exc):
+        import signal
+
+        if self.old is not None:
+            signal.signal(signal.SIGTERM, self.old)
+        return False
+
+
+def _table(axes, jobs, results, attrs):
+    import pandas as pd
+
+    out_cols: Dict[str, None] = {}
+    for r in results:
+        for k in r:
+            if k not in RUN_COLUMNS:
+                out_cols.setdefault(k)
+    columns = list(axes) + ["seed"] + list(out_cols) + list(RUN_COLUMNS)
+    rows = [{**p, "seed": s, **r} for (p, s), r in zip(jobs, results)]
+    df = pd.DataFrame.from_records(rows, columns=columns)
+    df.attrs.update(attrs)
+    return df
+
+
 def run(task: Callable[..., Mapping[str, Any]], grid: Union[Grid, Mapping[str, Any], Sequence[Mapping[str, Any]]],
         seeds: Union[int, Iterable[int]] = 1, *, n_workers: Optional[int] = None, client=None,
-        progress: bool = True, raise_errors: bool = False, desc: Optional[str] = None):
+        progress: bool = True, raise_errors: bool = False, desc: Optional[str] = None,
+        checkpoint: Union[str, "os.PathLike[str]", None] = None, timeout: Optional[float] = None,
+        rerun_failed: bool = False):
     """Runs ``task(**point, seed=s)`` for every grid point and seed and
     returns a pandas DataFrame, one row per run in grid order (seeds
     fastest): the grid coordinates, ``seed``, the task's outputs, then
@@ -364,7 +848,18 @@ def run(task: Callable[..., Mapping[str, Any]], grid: Union[Grid, Mapping[str, A
     "error" and the message (other runs go on); ``raise_errors=True``
     re-raises the first error instead. The task's ``check(**point)``
     attribute, when it has one, validates every point before anything
-    runs. ``df.attrs`` records the task and the executor.
+    runs.
+
+    ``checkpoint``: a ``.jsonl`` file the rows are appended to as they
+    finish; rerunning with the same file runs only the rows it lacks (the
+    task, grid and seeds must be the same, else a ``ValueError`` naming
+    ``checkpoint``), and ``rerun_failed=True`` reruns its failed rows too.
+    ``timeout`` (s, needs ``n_workers`` or ``client``): a run that takes
+    longer becomes a row with status "timeout"; a pool worker that dies
+    (a crash in native code, a kill) becomes a row with status "crashed".
+    Ctrl-C or SIGTERM stops the sweep keeping every finished row in the
+    checkpoint. ``df.attrs`` records the task, the executor and the counts
+    that :func:`summary` reports.
 
     >>> import motionlab.experiments as ex
     >>> df = ex.run(ex.p004_rrt, ex.grid(example=2, variant=["euler", "complementarity"], budget=20),
@@ -374,8 +869,6 @@ def run(task: Callable[..., Mapping[str, Any]], grid: Union[Grid, Mapping[str, A
     >>> list(df.columns[-3:]), df.attrs["executor"]
     (['status', 'error', 'wall_time'], 'in-process')
     """
-    import pandas as pd
-
     g = _as_grid(grid)
     seed_list = _seed_list(seeds)
     _check_task(task, g)
@@ -392,35 +885,127 @@ def run(task: Callable[..., Mapping[str, Any]], grid: Union[Grid, Mapping[str, A
                              "use names or numbers (e.g. a map's name, not the map)") from None
     if not isinstance(raise_errors, bool):
         raise ValueError(f"raise_errors: expected True or False, got {raise_errors!r}")
+    path = _check_checkpoint_arg(checkpoint)
+    tmo = _check_timeout_arg(timeout, n_workers, client)
+    if not isinstance(rerun_failed, bool):
+        raise ValueError(f"rerun_failed: expected True or False, got {rerun_failed!r}")
+    if rerun_failed and path is None:
+        raise ValueError("rerun_failed: reruns the failed rows of a checkpoint; give checkpoint too")
 
     points = g.points
     jobs = [(p, s) for p in points for s in seed_list]
-    bar = _bar(len(jobs), desc or _name(task), progress)
+    results: List[Optional[Dict[str, Any]]] = [None] * len(jobs)
+    ckpt = None
+    rerun = 0
+    if path is not None:
+        if n_workers is None and client is None:
+            try:  # the rows are decoded exactly; settings must survive the same encoding
+                pickle.dumps(g.points)
+            except Exception as e:
+                raise ValueError(f"checkpoint: the grid's settings cannot be stored ({type(e).__name__}: {e}); "
+                                 "use names or numbers") from None
+        ckpt = _Checkpoint(path, _header(_task_id(task), points, seed_list))
+        for i, row in ckpt.rows.items():
+            if rerun_failed and row.get("error"):
+                rerun += 1
+                continue
+            results[i] = row
+    resumed = sum(r is not None for r in results)
+    todo = [(i, p, s) for i, (p, s) in enumerate(jobs) if results[i] is None]
+
+    if client is not None:
+        executor = "dask"
+    elif n_workers is not None:
+        executor = f"process pool ({int(n_workers)} workers, spawn)"
+    else:
+        executor = "in-process"
+    bar = _bar(len(jobs), desc or _name(task), progress, initial=resumed)
+    sink = _Sink(jobs, results, ckpt, bar, resumed)
+    sink.retried = rerun
     try:
-        if client is not None:
-            results = _dask(task, jobs, raise_errors, bar, client)
-            executor = "dask"
-        elif n_workers is not None:
-            results = _pool(task, jobs, raise_errors, bar, int(n_workers))
-            executor = f"process pool ({int(n_workers)} workers, spawn)"
+        with _SigtermAsInterrupt():
+            if not todo:
+                pass
+            elif client is not None:
+                _dask(task, todo, raise_errors, sink, client, tmo)
+            elif n_workers is not None:
+                _pool(task, todo, raise_errors, sink, int(n_workers), tmo)
+            else:
+                _in_process(task, todo, raise_errors, sink)
+    except KeyboardInterrupt:
+        done = sum(r is not None for r in results)
+        if path is not None:
+            sys.stderr.write(f"motionlab.experiments.run: interrupted; {done} of {len(jobs)} rows are kept in "
+                             f"{path}: rerun with the same checkpoint={path!r} to run the {len(jobs) - done} "
+                             "missing ones\n")
         else:
-            results = _in_process(task, jobs, raise_errors, bar)
-            executor = "in-process"
+            sys.stderr.write(f"motionlab.experiments.run: interrupted after {done} of {len(jobs)} rows; they are "
+                             "lost: pass checkpoint='sweep.jsonl' to keep finished rows and resume\n")
+        raise
     finally:
+        if ckpt is not None:
+            ckpt.close()
         if bar is not None:
             bar.close()
 
-    out_cols: Dict[str, None] = {}
-    for r in results:
-        for k in r:
-            if k not in RUN_COLUMNS:
-                out_cols.setdefault(k)
-    columns = g.axes + ["seed"] + list(out_cols) + list(RUN_COLUMNS)
-    rows = [{**p, "seed": s, **r} for (p, s), r in zip(jobs, results)]
-    df = pd.DataFrame.from_records(rows, columns=columns)
-    df.attrs.update(task=_name(task), executor=executor, seeds=seed_list)
-    return df
+    fails = [r for r in results if r.get("error")]
+    attrs = dict(task=_name(task), executor=executor, seeds=seed_list, checkpoint=path, resumed=resumed,
+                 executed=sink.executed, retried=sink.retried, failed=len(fails),
+                 timeouts=sum(r.get("status") == "timeout" for r in fails),
+                 crashed=sum(r.get("status") == "crashed" for r in fails),
+                 checkpoint_seconds=ckpt.seconds if ckpt is not None else 0.0,
+                 checkpoint_dropped_bytes=ckpt.dropped if ckpt is not None else 0)
+    return _table(g.axes, jobs, results, attrs)
 
+
+def summary(df) -> Dict[str, Any]:
+    """The counts of a sweep's table: ``rows``, ``ok`` (no error),
+    ``failed`` (an error, a timeout or a crash), ``timeouts``, ``crashed``,
+    ``resumed`` (rows read back from the checkpoint), ``executed`` (runs
+    made by this call), ``retried`` (runs repeated after a fault: Dask's
+    restarts after a worker died, and failed rows rerun with
+    ``rerun_failed``) and ``checkpoint_seconds`` (time spent writing rows).
+
+    >>> import motionlab.experiments as ex
+    >>> s = ex.summary(ex.run(ex.p004_rrt, ex.grid(example=2, budget=10), seeds=2, progress=False))
+    >>> s["rows"], s["failed"], s["resumed"], s["executed"]
+    (2, 0, 0, 2)
+    """
+    import pandas as pd
+
+    if not isinstance(df, pd.DataFrame) or "error" not in df.columns or "status" not in df.columns:
+        raise ValueError("df: expected a table returned by motionlab.experiments.run")
+    err = df["error"].fillna("").astype(str) != ""
+    a = df.attrs
+    return {"rows": int(len(df)), "ok": int((~err).sum()), "failed": int(err.sum()),
+            "timeouts": int((err & (df["status"] == "timeout")).sum()),
+            "crashed": int((err & (df["status"] == "crashed")).sum()),
+            "resumed": int(a.get("resumed", 0)), "executed": int(a.get("executed", len(df))),
+            "retried": int(a.get("retried", 0)), "checkpoint_seconds": float(a.get("checkpoint_seconds", 0.0))}
+
+
+def read_checkpoint(checkpoint) -> "Any":
+    """The finished rows of a checkpoint as a table (grid order; rows not
+    yet run are absent), read up to its last complete record: a record cut
+    by an interrupted write is dropped (``attrs['dropped_bytes']``), a
+    damaged one is an error naming ``checkpoint``.
+
+    >>> import os, tempfile, motionlab.experiments as ex
+    >>> path = os.path.join(tempfile.mkdtemp(), "sweep.jsonl")
+    >>> _ = ex.run(ex.p004_rrt, ex.grid(example=2, budget=10), seeds=2, progress=False, checkpoint=path)
+    >>> back = ex.read_checkpoint(path)
+    >>> len(back), back.attrs["total"], back.attrs["task"]
+    (2, 2, 'motionlab.experiments.p004_rrt')
+    """
+    path = _check_checkpoint_arg(checkpoint)
+    if not os.path.isfile(path):
+        raise ValueError(f"checkpoint: no such file {path!r}")
+    head, points, rows, _, dropped = _read_checkpoint(path)
+    jobs = [(p, s) for p in points for s in head["seeds"]]
+    order = sorted(rows)
+    return _table(Grid(points).axes, [jobs[i] for i in order], [rows[i] for i in order],
+                  dict(task=head["task"], seeds=head["seeds"], total=len(jobs), dropped_bytes=dropped,
+                       checkpoint=path))
 
 # ------------------------------------------------------------ paper tasks
 _P003_ALIASES = {"a*": "astar"}
