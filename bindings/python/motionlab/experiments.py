@@ -734,7 +734,8 @@ def _dask(task, todo, raise_errors, sink, client, timeout):
                 try:
                     sink(i, f.result())
                 except distributed.KilledWorker as e:
-                    sink(i, _fault_row("crashed", f"WorkerDied: the Dask workers running this task died ({e})",
+                    sink(i, _fault_row("crashed", f"WorkerDied: the Dask workers running this task died "
+                                                  f"({type(e).__name__}: {e})",
                                        time.perf_counter() - t_sub))
                 except Exception as e:
                     if raise_errors:
@@ -750,8 +751,8 @@ def _dask(task, todo, raise_errors, sink, client, timeout):
 
 
 def _dask_reruns(c, keys) -> int:
-    """How many times the scheduler restarted our tasks after their worker
-    died (its per-task count of such deaths)."""
+    """How many times the scheduler rescheduled our tasks because the worker
+    holding them (running or queued) died: its per-task count of such deaths."""
     def count(dask_scheduler, keys):
         ts = dask_scheduler.tasks
         return sum(getattr(ts[k], "suspicious", 0) for k in keys if k in ts)
