@@ -17,6 +17,13 @@ process that has used the GL renderer can hang) or on a Dask cluster
 seeded and the rows come back in grid order, so the table is the same
 whichever executor ran it (only ``wall_time`` and other clocks differ).
 
+Long sweeps survive faults (see *Checkpoints and faults* below):
+``checkpoint="sweep.jsonl"`` appends every row to a file as it finishes and
+a rerun with the same file runs only the rows it lacks; a task that raises,
+a worker that dies and (with ``timeout=``) a task that hangs each cost one
+row, marked by its ``status`` ("error", "crashed", "timeout"), never the
+sweep. :func:`summary` counts the resumed, rerun and failed rows.
+
 Built-in tasks for the papers: :func:`p003_global_plan` (one plan with GA,
 COA, MCOA, EMCOA or A* on a paper-003 map, then driven),
 :func:`p000_fugatp_case` (the fuzzy-GA planner on one case of paper 000) and
@@ -29,6 +36,65 @@ COA, MCOA, EMCOA or A* on a paper-003 map, then driven),
 [['emcoa', 0, 'reached'], ['emcoa', 1, 'reached']]
 >>> len(df), df.to_csv(index=False).splitlines()[0].split(",")[:4]
 (4, ['scenario', 'algorithm', 'max_iterations', 'seed'])
+
+Checkpoints and faults
+----------------------
+*The file.* A checkpoint is a JSON Lines file: a header line (the format
+``CHECKPOINT_FORMAT``, the task's module and name, the grid points and the
+seeds), then one record per finished run (its index in the sweep, its grid
+key -- the settings and the seed -- and its row: outputs, ``status``,
+``error``, ``wall_time``). Each line ends with a tab and the CRC-32 of its
+JSON text. Why this and not Parquet or CSV: a Parquet file is readable only
+once its footer is written, so streaming rows means rewriting the whole file
+per row (temp file and rename: O(n) per row, O(n^2) per sweep) or writing
+batches whose unfinished rows a kill loses; CSV appends cheaply but is
+untyped (ints, floats, bools and text all come back as text, NaN and "" and
+"nan" blur) and a cut line can parse as a shorter valid row. Appending one
+self-checking line costs O(1) per row (bench/bench_sweep_checkpoint.py measures it) and makes
+"read up to the last complete row" checkable record by record: a record
+counts only when its line is complete (ends in a newline) and its checksum
+holds. Each record is one ``write()``, so a kill at any moment leaves at
+most one unterminated last line; the reader drops it and a resume cuts it
+off before appending. A *complete* line that fails its checksum is not
+something an interruption produces, so it is refused (an error naming
+``checkpoint``), never guessed at. The header is written to a temporary
+file and renamed in, so it is whole or absent. Values keep their type and
+bits: finite floats are written by ``repr`` (the shortest text that reads
+back to the same double), ints of any size, bools, None and text as
+themselves, and anything else (NaN and infinities, numpy integers,
+tuples ...) tagged, so a resumed table equals an uninterrupted one. Rows go
+to the operating system as they finish (a killed process loses none) and
+are synced to disk when the sweep ends; a sweep holds an advisory lock on
+its file, so a second sweep on the same file is refused.
+
+*Resume.* A rerun with the same ``checkpoint`` reads the file, checks that
+the task (module and name), the grid points and the seeds are the ones it
+was written for (else a ``ValueError`` naming ``checkpoint``; the executor
+may differ), runs only the missing keys and returns the table a single
+uninterrupted run would return (the resumed rows carry their stored
+clocks). ``rerun_failed=True`` also reruns the rows that failed; the new
+record of a key supersedes the old one.
+
+*Faults.* A task that raises is an "error" row, as without a checkpoint.
+The process pool (``n_workers``) is a set of spawned workers that each run
+one task at a time, so the parent always knows which task a worker holds: a
+worker that dies (killed, a segfault or ``abort`` in native code) turns its
+task into a "crashed" row naming the signal, a task that runs past
+``timeout`` seconds has its worker killed and becomes a "timeout" row, and
+in both cases a fresh worker takes the dead one's place and the sweep goes
+on. On Dask the scheduler reruns the tasks of a dead worker elsewhere (up to
+its ``distributed.scheduler.allowed-failures``); a task that keeps killing
+workers ends as ``KilledWorker``, a "crashed" row. A Dask task cannot be
+killed, so ``timeout`` there runs the task in a thread of its worker and
+gives up waiting at the deadline: the row is "timeout", the thread runs on
+until it returns or its worker restarts. In this process nothing can stop a
+hung native call or survive a segfault, so ``timeout`` without
+``n_workers`` or ``client`` is refused (``n_workers=1`` gives one worker
+process); a segfault in-process ends the process, and the checkpoint still
+holds every finished row for the rerun. Ctrl-C and SIGTERM stop the sweep:
+the workers are stopped, the checkpoint is closed after its last complete
+record, one line on stderr says how to resume, and the KeyboardInterrupt
+goes on up.
 """
 from __future__ import annotations
 
