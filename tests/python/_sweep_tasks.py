@@ -67,3 +67,11 @@ def odd_values(x, seed):
     return {"a": 0.1 + 0.2 * x, "tiny": 5e-324 * (seed + 1), "neg0": -0.0, "nan": math.nan, "inf": -math.inf,
             "big": 2 ** 70 + seed, "i64": np.int64(7), "flag": bool(seed % 2), "none": None, "pair": (x, "b"),
             "text": "tab\there\nnewline \u00e9", "status": "fine"}
+
+
+def unstorable(x, seed):
+    """An output no checkpoint can hold (a function defined in a function)."""
+    def inner():
+        return x
+
+    return {"f": inner} if x == BAD else value(x, seed)

@@ -308,3 +308,12 @@ def test_rerun_failed_and_the_progress_bar_counts(tmp_path, capsys):
     assert (s["resumed"], s["executed"], s["retried"], s["failed"]) == (4, 2, 2, 2)
     # the rerun rows replace the old ones in the file (the last record of a key wins)
     assert len(ex.read_checkpoint(ckpt)) == 6 and _rows_in(ckpt) == 8
+
+
+def test_an_output_the_checkpoint_cannot_hold_is_an_error_row(tmp_path):
+    ckpt = tmp_path / "u.jsonl"
+    df = ex.run(tasks.unstorable, ex.grid(x=[1, tasks.BAD, 5]), seeds=1, progress=False, checkpoint=ckpt)
+    assert df["status"].tolist() == ["ok", "error", "ok"] and "cannot be stored" in df["error"][1]
+    assert df["y"][[0, 2]].tolist() == [tasks.value(1, 0)["y"], tasks.value(5, 0)["y"]]
+    again = ex.run(tasks.unstorable, ex.grid(x=[1, tasks.BAD, 5]), seeds=1, progress=False, checkpoint=ckpt)
+    pd.testing.assert_frame_equal(again, df, check_exact=True)

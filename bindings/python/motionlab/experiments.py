@@ -62,7 +62,8 @@ file and renamed in, so it is whole or absent. Values keep their type and
 bits: finite floats are written by ``repr`` (the shortest text that reads
 back to the same double), ints of any size, bools, None and text as
 themselves, and anything else (NaN and infinities, numpy integers,
-tuples ...) tagged, so a resumed table equals an uninterrupted one. Rows go
+tuples ...) tagged, so a resumed table equals an uninterrupted one (those
+others are pickled: resume only checkpoints you trust, as with any pickle). Rows go
 to the operating system as they finish (a killed process loses none) and
 are synced to disk when the sweep ends; a sweep holds an advisory lock on
 its file, so a second sweep on the same file is refused.
@@ -521,11 +522,13 @@ class _Checkpoint:
         self.seconds = 0.0  # time spent encoding and writing rows
         self.rows: Dict[int, Dict[str, Any]] = {}
         self.dropped = 0
+        self.fd = None
         if os.path.exists(path) and os.path.getsize(path) > 0:
             old, _, self.rows, end, self.dropped = _read_checkpoint(path)
             _check_resume(path, old, header)
         else:
             end = self._create(header)
+        self.stored = set(self.rows)  # the job indices the file holds a row for
         self.fd = os.open(path, os.O_WRONLY | os.O_APPEND)
         try:
             self._lock()
@@ -557,8 +560,12 @@ class _Checkpoint:
 
     def write(self, i: int, key: Dict[str, Any], row: Dict[str, Any]) -> None:
         t0 = time.perf_counter()
-        # one write() per record: a kill leaves at most one unterminated line
-        os.write(self.fd, _record({"i": i, "key": _enc_dict(key), "row": _enc_dict(row)}))
+        rec = memoryview(_record({"i": i, "key": _enc_dict(key), "row": _enc_dict(row)}))
+        # One write() per record (a regular file takes it whole unless the
+        # disk is full): a kill leaves at most one unterminated line.
+        while rec:
+            rec = rec[os.write(self.fd, rec):]
+        self.stored.add(i)
         self.seconds += time.perf_counter() - t0
 
     def close(self) -> None:
@@ -603,11 +610,18 @@ class _Sink:
     def __call__(self, i: int, row: Dict[str, Any]) -> None:
         self.results[i] = row
         self.executed += 1
-        if row.get("error"):
-            self.failed += 1
         if self.ckpt is not None:
             p, s = self.jobs[i]
-            self.ckpt.write(i, {**p, "seed": s}, row)
+            try:
+                self.ckpt.write(i, {**p, "seed": s}, row)
+            except (pickle.PicklingError, TypeError, AttributeError, ValueError) as e:
+                # an output that cannot be stored must not stop the sweep: the row records why
+                row = _fault_row("error", f"{type(e).__name__}: the task's outputs cannot be stored in the "
+                                          f"checkpoint ({e})", row.get("wall_time", 0.0))
+                self.results[i] = row
+                self.ckpt.write(i, {**p, "seed": s}, row)
+        if row.get("error"):
+            self.failed += 1
         if self.bar is not None:
             self._postfix()
             self.bar.update()
@@ -710,8 +724,10 @@ def _pool(task, todo, raise_errors, sink, n_workers, timeout):
                     w.t0 = time.perf_counter()
                     try:
                         w.conn.send(w.job)
-                    except (BrokenPipeError, OSError):
-                        pass  # the worker is dead: its sentinel reports it below
+                    except (BrokenPipeError, OSError):  # it died idle: the job goes to another worker
+                        pending.append(w.job)
+                        w.job = None
+                        sink.retried += 1
             wait_for = None
             if timeout is not None:
                 busy = [w.t0 + timeout - time.perf_counter() for w in workers if w.job is not None]
@@ -1001,6 +1017,8 @@ def run(task: Callable[..., Mapping[str, Any]], grid: Union[Grid, Mapping[str, A
                 _in_process(task, todo, raise_errors, sink)
     except KeyboardInterrupt:
         done = sum(r is not None for r in results)
+        if ckpt is not None:
+            done = len(ckpt.stored)  # what the file holds, even if the signal came between row and record
         if path is not None:
             sys.stderr.write(f"motionlab.experiments.run: interrupted; {done} of {len(jobs)} rows are kept in "
                              f"{path}: rerun with the same checkpoint={path!r} to run the {len(jobs) - done} "
