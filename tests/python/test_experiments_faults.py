@@ -159,6 +159,9 @@ def test_pool_workers_that_die_segfault_or_hang_cost_only_their_own_rows(tmp_pat
     again = ex.run(tasks.fault, g, seeds=1, n_workers=2, timeout=3.0, progress=False, checkpoint=ckpt)
     assert ex.summary(again)["executed"] == 0
     pd.testing.assert_frame_equal(again, df, check_exact=True)
+    # raise_errors stops at a crash as at an exception
+    with pytest.raises(RuntimeError, match="^crashed: WorkerDied.*SIGSEGV"):
+        ex.run(tasks.fault, ex.grid(mode="segv", x=[tasks.BAD]), n_workers=1, raise_errors=True, progress=False)
 
 
 # ------------------------------------------------------------ dask faults

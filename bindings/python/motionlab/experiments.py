@@ -594,8 +594,9 @@ def _check_resume(path, old, new) -> None:
 class _Sink:
     """Collects finished rows: the results list, the checkpoint, the bar."""
 
-    def __init__(self, jobs, results, ckpt, bar, resumed):
+    def __init__(self, jobs, results, ckpt, bar, resumed, raise_errors=False):
         self.jobs, self.results, self.ckpt, self.bar = jobs, results, ckpt, bar
+        self.raise_errors = raise_errors
         self.resumed = resumed
         self.executed = 0
         self.failed = sum(1 for r in results if r is not None and r.get("error"))
@@ -625,6 +626,10 @@ class _Sink:
         if self.bar is not None:
             self._postfix()
             self.bar.update()
+        if self.raise_errors and row.get("error"):
+            # a task's own exception was raised where it ran; this is a crash, a timeout or an
+            # unstorable output, recorded first and then raised like one
+            raise RuntimeError(f"{row['status']}: {row['error']}")
 
 
 def _bar(total, desc, progress, initial=0):
@@ -659,18 +664,25 @@ def _worker_main(conn, task, raise_errors):  # pragma: no cover (runs in the wor
             return
         i, p, s = msg
         try:
-            row = _run_one(task, p, s, raise_errors)
-        except BaseException as e:  # raise_errors: the parent re-raises it
             try:
-                conn.send(("raise", i, e))
-            except Exception:
-                conn.send(("raise", i, RuntimeError(f"{type(e).__name__}: {e}")))
-            continue
-        try:
-            conn.send(("row", i, row))
-        except Exception as e:  # an output that cannot be pickled
-            conn.send(("row", i, _fault_row("error", f"{type(e).__name__}: the task's outputs cannot be sent back "
-                                                     f"from the worker ({e})", row.get("wall_time", 0.0))))
+                row = _run_one(task, p, s, raise_errors)
+            except BaseException as e:  # raise_errors: the parent re-raises it
+                try:
+                    conn.send(("raise", i, e))
+                except (EOFError, OSError):
+                    raise
+                except Exception:
+                    conn.send(("raise", i, RuntimeError(f"{type(e).__name__}: {e}")))
+                continue
+            try:
+                conn.send(("row", i, row))
+            except (EOFError, OSError):
+                raise
+            except Exception as e:  # an output that cannot be pickled
+                conn.send(("row", i, _fault_row("error", f"{type(e).__name__}: the task's outputs cannot be sent "
+                                                         f"back from the worker ({e})", row.get("wall_time", 0.0))))
+        except (EOFError, OSError):  # the parent is gone (killed): nobody to report to
+            return
 
 
 #: How often in a row a pool worker may die before it has run anything.
@@ -929,7 +941,8 @@ def run(task: Callable[..., Mapping[str, Any]], grid: Union[Grid, Mapping[str, A
     picklable module-level function). ``client``: a Dask scheduler address
     or ``distributed.Client``. A run that raises becomes a row with status
     "error" and the message (other runs go on); ``raise_errors=True``
-    re-raises the first error instead. The task's ``check(**point)``
+    re-raises the first error instead (a crash or a timeout as a
+    ``RuntimeError``, after its row is stored). The task's ``check(**point)``
     attribute, when it has one, validates every point before anything
     runs.
 
@@ -1003,7 +1016,7 @@ def run(task: Callable[..., Mapping[str, Any]], grid: Union[Grid, Mapping[str, A
     else:
         executor = "in-process"
     bar = _bar(len(jobs), desc or _name(task), progress, initial=resumed)
-    sink = _Sink(jobs, results, ckpt, bar, resumed)
+    sink = _Sink(jobs, results, ckpt, bar, resumed, raise_errors)
     sink.retried = rerun
     try:
         with _SigtermAsInterrupt():
