@@ -791,11 +791,14 @@ def _pool(task, todo, raise_errors, sink, n_workers, timeout):
                     w.stop(kill=True)
                 else:
                     w.conn.close()
-                workers[workers.index(w)] = _Worker(ctx, task, raise_errors)
+                if pending:  # a fresh worker only when there is work left for it
+                    workers[workers.index(w)] = _Worker(ctx, task, raise_errors)
+                else:
+                    workers.remove(w)
     finally:
         for w in workers:
             if w.proc.is_alive():
-                w.stop(kill=bool(pending) or w.job is not None)
+                w.stop(kill=bool(pending) or w.job is not None or not w.ready)
 
 
 def _dask(task, todo, raise_errors, sink, client, timeout):
