@@ -173,26 +173,27 @@ def test_a_dask_worker_that_dies_mid_sweep_loses_nothing(tmp_path):
     (tmp_path / "killed-once").touch()  # the reference runs in-process with the fault disarmed
     ref = ex.run(tasks.fault, once, seeds=1, progress=False)
     os.remove(tmp_path / "killed-once")
-    # One sweep, three faults: a task that kills its worker once (Dask reruns it elsewhere), one that kills
-    # every worker it runs on (with allowed-failures 1 it ends as KilledWorker: a "crashed" row) and one that
-    # hangs past the timeout.
-    g = once + ex.Grid([{"mode": "kill", "x": tasks.BAD}, {"mode": "hang", "x": tasks.BAD}])
+    # Three faults: a task that kills its worker once (Dask reruns it elsewhere) and one that hangs past
+    # the timeout, in one sweep; then, alone (its deaths would count against the tasks queued beside it),
+    # a task that kills every worker it runs on: with allowed-failures 1 it ends as KilledWorker, a
+    # "crashed" row.
+    g = once + ex.Grid([{"mode": "hang", "x": tasks.BAD}])
     with dask.config.set({"distributed.scheduler.allowed-failures": 1}):
         with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                       dashboard_address=None) as cluster, distributed.Client(cluster) as client:
             df = ex.run(tasks.fault, g, seeds=1, client=client, progress=False, timeout=4.0,
                         checkpoint=tmp_path / "d.jsonl")
+            killer = ex.run(tasks.fault, ex.grid(mode="kill", x=tasks.BAD), seeds=1, client=client,
+                            progress=False)
     head = df.iloc[:len(ref)]
     pd.testing.assert_frame_equal(head.drop(columns=CLOCKS), ref.drop(columns=CLOCKS), check_exact=True,
-                                  check_dtype=False)  # n is float in df: the fault rows have none
+                                  check_dtype=False)  # n is float in df: the timeout row has none
     assert head["y"].tolist() == _expected_y(head) and (head["status"] == "ok").all()
-    tail = df.iloc[len(ref):]
-    assert tail["status"].tolist() == ["crashed", "timeout"]
-    assert "KilledWorker" in tail["error"].iloc[0] and "timeout=4 s" in tail["error"].iloc[1]
-    # the scheduler rescheduled the kill_once task once and the killer twice (and whatever
-    # else was queued on the dying workers)
-    s = ex.summary(df)
-    assert s["retried"] >= 3 and (s["failed"], s["crashed"], s["timeouts"]) == (2, 1, 1)
+    assert df["status"].iloc[-1] == "timeout" and "timeout=4 s" in df["error"].iloc[-1]
+    s = ex.summary(df)  # the scheduler rescheduled the kill_once task (and any task queued beside it)
+    assert s["retried"] >= 1 and (s["failed"], s["crashed"], s["timeouts"]) == (1, 0, 1)
+    assert killer["status"].tolist() == ["crashed"] and "KilledWorker" in killer["error"][0]
+    assert ex.summary(killer)["retried"] == 2
 
 
 # --------------------------------------------------------------- damage
