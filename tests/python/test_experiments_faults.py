@@ -321,3 +321,10 @@ def test_an_output_the_checkpoint_cannot_hold_is_an_error_row(tmp_path):
     assert df["y"][[0, 2]].tolist() == [tasks.value(1, 0)["y"], tasks.value(5, 0)["y"]]
     again = ex.run(tasks.unstorable, ex.grid(x=[1, tasks.BAD, 5]), seeds=1, progress=False, checkpoint=ckpt)
     pd.testing.assert_frame_equal(again, df, check_exact=True)
+
+
+def test_an_unwritable_checkpoint_is_refused_naming_it():
+    if not os.path.isdir("/proc/self"):
+        pytest.skip("needs /proc (a directory nobody can create files in)")
+    with pytest.raises(ValueError, match="^checkpoint: cannot write"):
+        ex.run(tasks.square, ex.grid(x=[1]), progress=False, checkpoint="/proc/self/sweep.jsonl")

@@ -520,33 +520,45 @@ class _Checkpoint:
     def __init__(self, path: str, header: Dict[str, Any]):
         self.path = path
         self.seconds = 0.0  # time spent encoding and writing rows
-        self.rows: Dict[int, Dict[str, Any]] = {}
-        self.dropped = 0
         self.fd = None
-        if os.path.exists(path) and os.path.getsize(path) > 0:
+        try:
+            if not os.path.exists(path) or os.path.getsize(path) == 0:
+                self._create(header)
+            self.fd = os.open(path, os.O_WRONLY | os.O_APPEND)
+        except OSError as e:
+            raise ValueError(f"checkpoint: cannot write {path!r} ({e.strerror or e})") from None
+        try:
+            self._lock()  # before reading: a sweep still writing the file is refused, not truncated
             old, _, self.rows, end, self.dropped = _read_checkpoint(path)
             _check_resume(path, old, header)
-        else:
-            end = self._create(header)
-        self.stored = set(self.rows)  # the job indices the file holds a row for
-        self.fd = os.open(path, os.O_WRONLY | os.O_APPEND)
-        try:
-            self._lock()
             os.ftruncate(self.fd, end)  # drop an unterminated last record before appending
         except BaseException:
             os.close(self.fd)
+            self.fd = None
             raise
+        self.stored = set(self.rows)  # the job indices the file holds a row for
 
-    def _create(self, header) -> int:
+    def _create(self, header) -> None:
         rec = _record(header)
         tmp = f"{self.path}.tmp{os.getpid()}"
-        # the header appears whole or not at all: written aside, then renamed
+        # the header appears whole or not at all: written aside, then linked in
         with open(tmp, "wb") as f:
             f.write(rec)
             f.flush()
             os.fsync(f.fileno())
-        os.replace(tmp, self.path)
-        return len(rec)
+        try:
+            if os.path.exists(self.path):  # an empty file: nothing to lose
+                os.replace(tmp, self.path)
+            else:
+                try:  # a link never replaces a file another sweep created meanwhile
+                    os.link(tmp, self.path)
+                except FileExistsError:
+                    pass  # theirs is read (and locked) like any existing checkpoint
+                except OSError:  # pragma: no cover (a file system without hard links)
+                    os.replace(tmp, self.path)
+        finally:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
 
     def _lock(self):
         try:
