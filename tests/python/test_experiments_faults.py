@@ -5,7 +5,6 @@ workers that die, segfault or hang cost only their own row; a Dask worker
 that dies costs nothing; a truncated checkpoint is read up to its last
 complete row or refused; a mismatched resume is an error naming
 ``checkpoint``. The tasks are in _sweep_tasks.py (importable by workers)."""
-import json
 import math
 import os
 import signal
@@ -118,7 +117,7 @@ def test_ctrl_c_and_sigterm_keep_the_rows_and_say_how_to_resume(tmp_path, sig):
     kept = ex.read_checkpoint(ckpt)
     assert kept.attrs["dropped_bytes"] == 0  # the file was closed between records
     assert f"{len(kept)} of {len(XS) * len(SEEDS)} rows" in notes[0]
-    df = ex.run(tasks.square, ex.grid(x=XS, delay=0.0 + 0.05), seeds=SEEDS, progress=False, checkpoint=ckpt)
+    df = ex.run(tasks.square, ex.grid(x=XS, delay=0.05), seeds=SEEDS, progress=False, checkpoint=ckpt)
     assert ex.summary(df)["resumed"] == len(kept) and df["y"].tolist() == _expected_y(df)
 
 
@@ -197,7 +196,7 @@ def test_a_dask_worker_that_dies_mid_sweep_loses_nothing(tmp_path):
 
 
 # --------------------------------------------------------------- damage
-def test_a_truncated_checkpoint_is_read_to_its_last_complete_row_or_refused(tmp_path, monkeypatch):
+def test_a_truncated_checkpoint_is_read_to_its_last_complete_row_or_refused(tmp_path):
     ckpt = tmp_path / "sweep.jsonl"
     full = ex.run(tasks.odd_values, ex.grid(x=[1, 2, 3]), seeds=2, progress=False, checkpoint=ckpt)
     data = ckpt.read_bytes()
@@ -225,9 +224,7 @@ def test_a_truncated_checkpoint_is_read_to_its_last_complete_row_or_refused(tmp_
     assert refused == sum(n < ends[0] for n in cuts) > 0 and read == len(cuts) - refused
     # resuming from a cut in the middle of a record finishes the table, bit for bit for the kept rows
     cut.write_bytes(data[:(ends[2] + ends[3]) // 2])
-    df, runs = _counted_resume(monkeypatch, tmp_path, tasks.odd_values, ex.grid(x=[1, 2, 3]), seeds=2,
-                               checkpoint=cut)
-    assert len(runs) == 0 or True  # odd_values does not log; the count is in the summary
+    df = ex.run(tasks.odd_values, ex.grid(x=[1, 2, 3]), seeds=2, progress=False, checkpoint=cut)
     assert ex.summary(df)["resumed"] == 2 and ex.summary(df)["executed"] == 4
     pd.testing.assert_frame_equal(df.drop(columns=CLOCKS), full.drop(columns=CLOCKS), check_exact=True)
     assert cut.read_bytes().count(b"\n") == 7  # the cut record was dropped, not glued to a new one
@@ -272,7 +269,7 @@ def test_a_resume_with_another_task_grid_or_seeds_names_checkpoint(tmp_path):
                                  (tasks.square, ex.grid(x=[1, 3]), 2, "grid"),
                                  (tasks.square, ex.grid(x=[1, 2], delay=0.0), 2, "grid"),
                                  (tasks.square, ex.grid(x=[1, 2]), 3, "seeds")):
-        with pytest.raises(ValueError, match=f"^checkpoint:.*(other|different|task).*{what if what != 'task' else ''}"):
+        with pytest.raises(ValueError, match=f"^checkpoint:.*holds .*{what}"):
             ex.run(task, g, seeds=seeds, progress=False, checkpoint=ckpt)
     assert ckpt.read_bytes() == before  # a refused resume leaves the file alone
 
