@@ -43,13 +43,32 @@ LineFieldParams field_params(const FugatpOptions& o) {
   return p;
 }
 
+// The options the run actually uses: the paper variant switches every
+// addition of ours off (docs/models/p000.md, "Variants").
+FugatpOptions effective_options(const FugatpOptions& in) {
+  FugatpOptions o = in;
+  if (o.variant == FugatpVariant::paper) {
+    o.apf_weight = o.apf_weight_settled = 0.0;
+    o.detour = 0.0;
+    o.goal_fade = false;
+    o.escape_window = 0;
+    o.fuzzy_gate = false;
+    o.guard = 0.0;
+  }
+  return o;
+}
+
 void validate_options(const FugatpOptions& o) {
+  require(o.variant == FugatpVariant::enhanced || o.variant == FugatpVariant::paper, "variant",
+          "must be 'enhanced' or 'paper'");
   require(o.bits >= 2 && o.bits <= 16, "bits", "must be in 2..16");
   require_finite(o.dq_max, "dq_max");
   require_finite(o.lambda_ext, "lambda_ext");
   require_nonnegative(o.lambda_ext, "lambda_ext");
   require_finite(o.kappa, "kappa");
   require(o.kappa >= 0.0 && o.kappa <= 1.0, "kappa", "must be in [0, 1]");
+  require_finite(o.correction_gain, "correction_gain");
+  require(o.correction_gain > 0.0 && o.correction_gain <= 10.0, "correction_gain", "must be in (0, 10]");
   require_positive(o.fd_step, "fd_step");
   require_positive(o.goal_tol, "goal_tol");
   require(o.max_segments >= 1, "max_segments", "must be >= 1");
@@ -368,7 +387,7 @@ void fuzzy_correction(ArmPlanner& ap, const Pose& other, Eigen::Index n_other, F
   double acc = 0.0;
   for (Eigen::Index i = n - 1; i >= 0; --i) {
     acc = ap.corr[i] + o.kappa * acc;
-    ap.dq_fuzzy[i] = acc * ap.dq_max;
+    ap.dq_fuzzy[i] = o.correction_gain * acc * ap.dq_max;
   }
 }
 
@@ -385,6 +404,26 @@ void check_arm_inputs(const PlanarArm& arm, const VecX& start, const Vec2& goal,
 }
 
 }  // namespace
+
+FugatpVariant fugatp_variant(const std::string& name) {
+  if (name == "enhanced") return FugatpVariant::enhanced;
+  if (name == "paper") return FugatpVariant::paper;
+  invalid("variant", "must be 'enhanced' or 'paper' (got '" + name + "')");
+}
+
+const char* to_string(FugatpVariant v) { return v == FugatpVariant::paper ? "paper" : "enhanced"; }
+
+FugatpOptions fugatp_options(FugatpVariant v) {
+  FugatpOptions o;
+  o.variant = v;
+  if (v == FugatpVariant::paper) {
+    // docs/models/p000.md, "The paper variant": each value measured there.
+    o.kappa = 1.0;
+    o.correction_gain = 4.0;
+    o.s = 0.35;
+  }
+  return o;
+}
 
 double TwoArmCell::min_distance(const Eigen::Ref<const VecX>& q_a, const Eigen::Ref<const VecX>& q_b) const {
   require_size(q_a, a_.n(), "q_a");
@@ -446,9 +485,10 @@ VecX fugatp_correction(const PlanarArm& arm, const Eigen::Ref<const VecX>& q, co
   require_size(q_other, other.n(), "q_other");
   require_finite(q_other, "q_other");
   validate_options(options);
-  const LineFieldParams lp = field_params(options);
+  const FugatpOptions o = effective_options(options);
+  const LineFieldParams lp = field_params(o);
   ArmPlanner ap;
-  ap.setup(arm, goal, options);
+  ap.setup(arm, goal, o);
   ap.start_error = start_error;
   ap.q_trial = q;
   Pose B;
@@ -457,17 +497,18 @@ VecX fugatp_correction(const PlanarArm& arm, const Eigen::Ref<const VecX>& q, co
   B.bounds();
   FuzzySystem unit = correction_unit();
   if (inputs != nullptr) inputs->setZero(arm.n(), 3);
-  fuzzy_correction(ap, B, other.n(), unit, lp, lp.beta * (lp.s - lp.r), options, inputs);
+  fuzzy_correction(ap, B, other.n(), unit, lp, lp.beta * (lp.s - lp.r), o, inputs);
   return ap.dq_fuzzy;
 }
 
-FugatpResult plan_fugatp(const TwoArmCell& cell, const FugatpCase& problem, const FugatpOptions& o,
+FugatpResult plan_fugatp(const TwoArmCell& cell, const FugatpCase& problem, const FugatpOptions& options,
                          std::uint64_t seed) {
   const PlanarArm& A = cell.arm_a();
   const PlanarArm& B = cell.arm_b();
   check_arm_inputs(A, problem.start_a, problem.goal_a, "start_a", "goal_a");
   check_arm_inputs(B, problem.start_b, problem.goal_b, "start_b", "goal_b");
-  validate_options(o);
+  validate_options(options);
+  const FugatpOptions o = effective_options(options);
   const LineFieldParams lp = field_params(o);
   // The unit's apf input is 1 at the edge of the contact zone (DO = r):
   // the corrections are then at full strength before contact.

@@ -66,10 +66,13 @@ static motionlab::FugatpOptions fugatp_options(const Options& opts, std::vector<
                                     "apf_weight_settled", "population", "generations", "tournament", "crossover",
                                     "mutation", "elitism", "kappa", "guard", "s", "r", "beta", "m", "goal_tol",
                                     "stall_window", "escape_window", "escape_segments", "max_escapes",
-                                    "retract_fraction", "detour", "fuzzy_gate", "goal_fade"};
+                                    "retract_fraction", "detour", "fuzzy_gate", "goal_fade", "variant",
+                                    "correction_gain"};
   known.insert(known.end(), extra.begin(), extra.end());
   opts.check_known(known);
+  // The variant selects the defaults that the other options then override.
   motionlab::FugatpOptions o;
+  if (const mxArray* v = opts.get("variant")) o = motionlab::fugatp_options(motionlab::fugatp_variant(arg_string(v, "variant")));
   o.fuzzy = opts.flag("fuzzy", o.fuzzy);
   o.ga = opts.flag("ga", o.ga);
   o.max_segments = int_option(opts, "max_segments", o.max_segments);
@@ -85,6 +88,7 @@ static motionlab::FugatpOptions fugatp_options(const Options& opts, std::vector<
   o.mutation = opts.scalar("mutation", o.mutation);
   o.elitism = int_option(opts, "elitism", o.elitism);
   o.kappa = opts.scalar("kappa", o.kappa);
+  o.correction_gain = opts.scalar("correction_gain", o.correction_gain);
   o.guard = opts.scalar("guard", o.guard);
   o.s = opts.scalar("s", o.s);
   o.r = opts.scalar("r", o.r);

@@ -52,7 +52,19 @@ int int_option(py::handle v, const std::string& name) {
 }
 
 // Keyword options -> FugatpOptions; unknown names are an error naming them.
+// "variant" first: it selects the defaults the other options then override.
 void apply_options(FugatpOptions& o, const py::kwargs& kw) {
+  if (kw.contains("variant")) {
+    py::handle v = kw["variant"];
+    if (!py::isinstance<py::str>(v)) throw py::value_error("variant: must be 'enhanced' or 'paper'");
+    const FugatpOptions base = fugatp_options(fugatp_variant(v.cast<std::string>()));
+    const bool fuzzy = o.fuzzy, ga = o.ga;
+    const int max_segments = o.max_segments;
+    o = base;
+    o.fuzzy = fuzzy;
+    o.ga = ga;
+    o.max_segments = max_segments;
+  }
   for (auto item : kw) {
     const std::string k = py::str(item.first);
     py::handle v = item.second;
@@ -62,6 +74,7 @@ void apply_options(FugatpOptions& o, const py::kwargs& kw) {
       if (!py::isinstance<py::bool_>(v)) throw py::value_error(k + ": must be True or False");
       field = v.cast<bool>();
     };
+    if (k == "variant") continue;
     if (k == "bits") integer(o.bits);
     else if (k == "dq_max") real(o.dq_max);
     else if (k == "lambda_ext") real(o.lambda_ext);
@@ -74,6 +87,7 @@ void apply_options(FugatpOptions& o, const py::kwargs& kw) {
     else if (k == "mutation") real(o.mutation);
     else if (k == "elitism") integer(o.elitism);
     else if (k == "kappa") real(o.kappa);
+    else if (k == "correction_gain") real(o.correction_gain);
     else if (k == "fd_step") real(o.fd_step);
     else if (k == "guard") real(o.guard);
     else if (k == "s") real(o.s);

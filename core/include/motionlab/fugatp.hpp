@@ -95,7 +95,35 @@ struct FugatpCase {
   bool dynamic = false;  // false: B frozen at start_b (its goal is then only reported)
 };
 
+// Which planner runs (docs/models/p000.md):
+//  paper    - the paper's structure: the simple GA on eq. 4 alone, then the
+//             fuzzy correction units with distal propagation as the only
+//             avoidance (no GA obstacle term, no detour, no goal fade, no
+//             escape, no gate, no contact guard);
+//  enhanced - the planner with our additions (the default, unchanged).
+enum class FugatpVariant { enhanced, paper };
+
+// "enhanced" / "paper"; anything else is invalid_argument naming "variant".
+FugatpVariant fugatp_variant(const std::string& name);
+const char* to_string(FugatpVariant v);
+
+struct FugatpOptions;
+// The default options of a variant. enhanced: FugatpOptions(). paper: the
+// paper's structure with our reconstruction of its open values (each
+// measured in docs/models/p000.md): kappa = 1 (a proximal joint takes the
+// whole correction of every distal unit), correction_gain = 4 (the output
+// universe spans 4 dq_max, so a unit can reverse the GA's step, as the
+// paper says it may) and s = 0.35 (a narrower influence zone lets the arm
+// slide closer round the other arm). With FugatpOptions() and only
+// variant = paper, the units stall 3-dof II/III and 7-dof II/V.
+FugatpOptions fugatp_options(FugatpVariant v);
+
 struct FugatpOptions {
+  // The planner's structure (see FugatpVariant). With paper, the options of
+  // the additions (apf_weight*, detour, goal_fade, escape_window,
+  // fuzzy_gate, guard) are ignored; start from fugatp_options(paper) for
+  // the paper variant's values of kappa, correction_gain and s.
+  FugatpVariant variant = FugatpVariant::enhanced;
   // GA (simple-GABTP step). dq_max <= 0 selects the spec default per arm:
   // 3 degrees for arms with at most 3 joints, 1 degree otherwise.
   int bits = 5;                // b bits per joint: 1 sign bit + (b-1) magnitude bits
@@ -124,6 +152,9 @@ struct FugatpOptions {
   bool fuzzy = true;           // false: dq = dq_GA (no collision avoidance at all)
   bool ga = true;              // false: dq_GA = 0 (the fuzzy units alone have no goal)
   double kappa = 0.5;          // distal propagation weight
+  // Scale of the units' output: the correction universe [-1, 1] is in
+  // units of correction_gain * dq_max.
+  double correction_gain = 1.0;
   double fd_step = 1e-4;
   // Contact guard of the fuzzy layer (our addition): with fuzzy on, a final
   // increment that would end closer than guard * r to the other arm (and
