@@ -503,16 +503,24 @@ def _p000_check(dof="7dof", kind="static", case="I", **options):
             if msg.startswith(theirs):
                 msg = ours + msg[len(theirs):]
         raise ValueError(msg) from None
+    v = options.get("variant", "enhanced")
+    if v not in ("enhanced", "paper"):
+        raise ValueError(f"variant: expected 'enhanced' (our planner) or 'paper' (the paper's structure), got {v!r}")
 
 
 def p000_fugatp_case(dof: str = "7dof", kind: str = "static", case: str = "I", seed: int = 0, **options) -> dict:
     """Paper 000, one run: the fuzzy-GA planner (``plan_fugatp``) on a case
     of tables 1, 2 and 4 (``scenarios.p000.case(dof, kind, case)``);
-    ``options`` go to the planner.
+    ``options`` go to the planner, e.g. ``variant="paper"`` (the paper's
+    structure) or ``"enhanced"`` (the default), ``fuzzy=False``.
 
     Outputs: ``reached`` (bool), ``segments``, ``min_distance`` (smallest
     link-link distance over the motion), ``evaluations``, ``seconds``
-    (wall time of the planner call), ``s_per_segment`` and ``status``.
+    (wall time of the planner call), ``s_per_segment``, ``status``,
+    ``route`` (``"cw"`` / ``"ccw"``: the way A's shoulder turns from start
+    to end, which tells apart the two ways round B of the bimodal cases)
+    and ``max_correction_deg`` (largest fuzzy correction of one joint in one
+    segment, either arm).
 
     >>> import motionlab.experiments as ex
     >>> r = ex.p000_fugatp_case("3dof", "static", "I", seed=0)
@@ -521,15 +529,19 @@ def p000_fugatp_case(dof: str = "7dof", kind: str = "static", case: str = "I", s
     """
     from . import _core, scenarios
 
-    _p000_check(dof, kind, case)
+    _p000_check(dof, kind, case, **options)
     c = scenarios.p000.case(dof, kind, case)
     t0 = time.perf_counter()
     r = _core.plan_fugatp(c.cell, c, seed=seed, **options)
     t = time.perf_counter() - t0
     md = r.min_distance
+    qa = r.q_a
+    turn = float(qa[-1, 0] - qa[0, 0])
+    corr = max([float(abs(x).max()) for x in (r.dq_fuzzy_a, r.dq_fuzzy_b) if x.size] or [0.0])
     return {"reached": r.status.name == "reached", "segments": int(r.segments),
             "min_distance": float(md.min()) if len(md) else math.nan, "evaluations": int(r.evaluations),
-            "seconds": t, "s_per_segment": t / max(int(r.segments), 1), "status": r.status.name}
+            "seconds": t, "s_per_segment": t / max(int(r.segments), 1), "status": r.status.name,
+            "route": "ccw" if turn > 0 else "cw", "max_correction_deg": math.degrees(corr)}
 
 
 def _p004_check(example=2, variant="complementarity", dt=2.0, budget=100, **options):

@@ -172,32 +172,51 @@ def fig03_potential_workspace_cspace(quick=False):
     return fig, notes
 
 
-# --------------------------------------------------------------------- fig 4
-@item("p000", "fig", 4, "fitness_space",
-      "Fitness of the GA over the 2-dof C-space for the goal (1.7, 0.5): two maxima, the two solutions; "
-      "the fitness falls near the obstacle.")
-def fig04_fitness_space(quick=False):
-    sc = P000.cspace2()
-    arm, f, goal = sc["arm"], sc["field"], sc["goal"]
-    n = 128 if quick else sc["resolution"]
-    fs = core.fitness_space(arm, f, goal, resolution=n, samples_per_link=sc["samples_per_link"])
-    ik = _ik(sc)
-    fig = _figure(quick)
-    ax = _cspace_axes(fig, (0.12, 0.1), "Fitness 1 / (Po + exp|fk(q) - goal|), goal (1.7, 0.5)",
-                      width=0.8 * fig.height / fig.width)
-    ax.heatmap(fs.q1, fs.q2, fs.F, colormap="viridis", vmin=0.0, vmax=1.0)
-    ax.contour(fs.q1, fs.q2, fs.F, levels=[0.3, 0.5, 0.7, 0.9], colormap="gray", width=1.0, vmin=0.0, vmax=1.0)
+def fitness_maxima(quick=False):
+    """The fitness space of fig. 4, its two highest maxima and their distance
+    (in cells, wrapped) to the half-angle IK solutions; computed once per
+    figure run (figure 4 and the claims read the same numbers).
+
+    >>> sc, fs, ik, n, top, cells = fitness_maxima(quick=True)
+    >>> max(cells(ik.elbow_up), cells(ik.elbow_down)) <= 1.0
+    True
+    """
+    from . import shared
+
+    def compute():
+        sc = P000.cspace2()
+        n = 128 if quick else sc["resolution"]
+        fs = core.fitness_space(sc["arm"], sc["field"], sc["goal"], resolution=n,
+                                samples_per_link=sc["samples_per_link"])
+        return sc, fs, _ik(sc), n
+
+    sc, fs, ik, n = shared(("p000", "fitness_space", quick), compute)
     top = np.array([m[:2] for m in fs.maxima[:2]])
-    ax.markers(np.array([ik.elbow_up, ik.elbow_down]), color="w", size=14, shape="o", label="half-angle IK")
-    ax.markers(top, color="r", size=18, shape="+", label="two highest maxima")
-    ax.legend(loc="lower left")
-    ax.colorbar(colormap="viridis", vmin=0.0, vmax=1.0, label="fitness")
     h = 2 * np.pi / n
 
     def cells(sol):
         d = np.abs(np.remainder(top - sol + np.pi, 2 * np.pi) - np.pi) / h
         return float(np.min(np.max(d, axis=1)))
 
+    return sc, fs, ik, n, top, cells
+
+
+# --------------------------------------------------------------------- fig 4
+@item("p000", "fig", 4, "fitness_space",
+      "Fitness of the GA over the 2-dof C-space for the goal (1.7, 0.5): two maxima, the two solutions; "
+      "the fitness falls near the obstacle.")
+def fig04_fitness_space(quick=False):
+    sc, fs, ik, n, top, cells = fitness_maxima(quick)
+    f = sc["field"]
+    fig = _figure(quick)
+    ax = _cspace_axes(fig, (0.12, 0.1), "Fitness 1 / (Po + exp|fk(q) - goal|), goal (1.7, 0.5)",
+                      width=0.8 * fig.height / fig.width)
+    ax.heatmap(fs.q1, fs.q2, fs.F, colormap="viridis", vmin=0.0, vmax=1.0)
+    ax.contour(fs.q1, fs.q2, fs.F, levels=[0.3, 0.5, 0.7, 0.9], colormap="gray", width=1.0, vmin=0.0, vmax=1.0)
+    ax.markers(np.array([ik.elbow_up, ik.elbow_down]), color="w", size=14, shape="o", label="half-angle IK")
+    ax.markers(top, color="r", size=18, shape="+", label="two highest maxima")
+    ax.legend(loc="lower left")
+    ax.colorbar(colormap="viridis", vmin=0.0, vmax=1.0, label="fitness")
     rest = [m[2] for m in fs.maxima[2:]]
     rest_po = [float(fs.Po[i2, i1]) for i1, i2 in fs.maxima_index[2:]]
     notes = (f"{n} x {n} cells, {sc['samples_per_link']} samples per link. Highest maxima at q = "
