@@ -152,30 +152,110 @@ def fig14_dynamic_case_I(quick=False):
 
 
 # ------------------------------------------------------------------- tables
-def _rows(keys, quick):
-    # The seeds of every case run as one sweep (motionlab.experiments), in a
-    # process pool when MOTIONLAB_WORKERS (the figure command's --workers) asks.
-    from .. import experiments as ex
+VARIANTS = ("paper", "enhanced")
 
-    seeds = 1 if quick else 30
-    g = ex.Grid([{"dof": dof, "kind": mode, "case": name} for dof, mode, name in keys])
-    df = ex.run(ex.p000_fugatp_case, g, seeds=seeds, n_workers=ex.default_workers(), progress=False,
-                raise_errors=True)
+
+def sweep(quick=False):
+    """Every case of tables 1, 2 and 4 with both variants (and the paper
+    variant without the fuzzy units, the ablation) over seeds 0..29 (0 in
+    quick form): one data frame, computed once per figure run so that the
+    tables, the claims and lesson 03 read the same runs.
+
+    >>> df = sweep(quick=True)
+    >>> sorted(df["config"].unique())
+    ['enhanced', 'paper', 'paper, no fuzzy']
+    """
+    from . import shared
+
+    def compute():
+        # The seeds of every case run as one sweep (motionlab.experiments), in
+        # a process pool when MOTIONLAB_WORKERS (the figure command's
+        # --workers) asks.
+        from .. import experiments as ex
+
+        seeds = 1 if quick else 30
+        cfgs = [("paper", {"variant": "paper"}), ("enhanced", {"variant": "enhanced"}),
+                ("paper, no fuzzy", {"variant": "paper", "fuzzy": False})]
+        frames = []
+        for label, opts in cfgs:
+            g = ex.Grid([dict(dof=dof, kind=mode, case=name, **opts) for dof, mode, name in _P000.cases()])
+            d = ex.run(ex.p000_fugatp_case, g, seeds=seeds, n_workers=ex.default_workers(), progress=False,
+                       raise_errors=True)
+            d["config"] = label
+            frames.append(d)
+        import pandas as pd
+
+        out = pd.concat(frames, ignore_index=True)
+        out.attrs["seeds"] = seeds
+        return out
+
+    return shared(("p000", "sweep", quick), compute)
+
+
+def case_stats(df, dof, mode, name, config):
+    """Reached count, seeds, per-route (share of reached runs, median
+    segments over the reached runs of that route), median seconds per
+    segment (all runs) and median total seconds (reached runs) of one case."""
+    d = df[(df["dof"] == dof) & (df["kind"] == mode) & (df["case"] == name) & (df["config"] == config)]
+    ok = d[d["reached"]]
+    routes = []
+    for route, g in ok.groupby("route"):
+        routes.append((route, len(g) / len(ok), int(np.median(g["segments"]))))
+    routes.sort(key=lambda t: -t[1])
+    return {"reached": int(len(ok)), "seeds": int(len(d)), "routes": routes,
+            "median": int(np.median(ok["segments"])) if len(ok) else None,
+            "s_per_segment": float(np.median(d["s_per_segment"])),
+            "seconds": float(np.median(ok["seconds"])) if len(ok) else float("nan"),
+            "min_distance": float(d["min_distance"].min()),
+            "max_correction_deg": float(d["max_correction_deg"].max())}
+
+
+def _segments_text(st):
+    if not st["routes"]:
+        return "-"
+    if len(st["routes"]) == 1:
+        return str(st["routes"][0][2])
+    # Two ways round B: each mode with its share (a median across both would describe no run).
+    return " / ".join(f"{m} ({share:.0%} {route})" for route, share, m in st["routes"])
+
+
+def _rows(keys, quick):
+    df = sweep(quick)
+    seeds = df.attrs["seeds"]
     rows, paper_rows = [], []
     for dof, mode, name in keys:
         case = _P000.case(dof, mode, name)
-        d = df[(df["dof"] == dof) & (df["kind"] == mode) & (df["case"] == name)]
-        rows.append([case.name, f"{int(d['reached'].sum())}/{seeds}", int(np.median(d["segments"])),
-                     float(np.median(d["seconds"])), float(np.median(d["s_per_segment"]))])
+        for v in VARIANTS:
+            st = case_stats(df, dof, mode, name, v)
+            rows.append([case.name, v, f"{st['reached']}/{st['seeds']}", _segments_text(st),
+                         st["seconds"], st["s_per_segment"], st["min_distance"]])
         p = case.paper
-        paper_rows.append([case.name, "", p["segments"], float(p["seconds"]), p["per_segment"]])
-    return rows, paper_rows, seeds
+        paper_rows.append([case.name, "paper's own", "", p["segments"], float(p["seconds"]), p["per_segment"], ""])
+    return rows, paper_rows, seeds, df
 
 
-_COLUMNS = ["case", "reached", "segments", "total time (s)", "time per segment (s)"]
-_TIME_NOTE = ("Times: ours are the median wall-clock seconds of the C++ planner on this machine "
-              "(2 shared cores), the paper's are MATLAB seconds from about 2006. Segment counts are medians "
-              "over seeds 0..{n}; a segment moves each joint by at most dq_max (3 deg for 3 dof, 1 deg for 7).")
+_COLUMNS = ["case", "variant", "reached", "segments (median of reached runs; per route)", "total time (s)",
+            "time per segment (s)", "min link-link distance"]
+_TIME_NOTE = ("Seeds 0..{n}. Segments: medians over the reached runs only; where the reached runs take two "
+              "ways round arm B (told apart by the way A's shoulder turns, cw / ccw), each route's median is "
+              "given with its share of the reached runs. Total time: median of the reached runs; time per "
+              "segment: median over all runs. Ours are wall-clock seconds of the C++ planner on this machine "
+              "(2 shared cores), the paper's MATLAB seconds from about 2006. A segment moves each joint of the "
+              "GA step by at most dq_max (3 deg for 3 dof, 1 deg for 7); the paper variant's fuzzy correction "
+              "comes on top (up to {corr:.0f} deg on one joint in one segment here). Variant paper: the GA on "
+              "eq. 4 alone plus the fuzzy units (kappa = 1, correction gain 4, s = 0.35, docs/models/p000.md); "
+              "enhanced: with our additions (GA obstacle term, detour, gate, fade, escape, contact guard).")
+
+
+def _per_segment_note(df):
+    out = []
+    for v in VARIANTS:
+        d = df[(df["config"] == v) & (df["dof"] == "7dof")]
+        st = float(np.median(d[d["kind"] == "static"]["s_per_segment"]))
+        dy = float(np.median(d[d["kind"] == "dynamic"]["s_per_segment"]))
+        out.append(f"{v} {1e3 * st:.2f} ms static vs {1e3 * dy:.2f} ms dynamic ({dy / st:.1f}x)")
+    return ("Time per segment, 7 dof, median: " + "; ".join(out) +
+            " (the paper: 0.19-0.20 s in both, as if a dynamic segment cost no more though it plans two arms).")
 
 
 @item("p000", "table", 3, "static",
@@ -184,12 +264,14 @@ _TIME_NOTE = ("Times: ours are the median wall-clock seconds of the C++ planner 
       "V 170/35/0.20.")
 def table03_static(quick=False):
     keys = [k for k in _P000.cases() if k[1] == "static"]
-    rows, paper_rows, seeds = _rows(keys, quick)
-    notes = _TIME_NOTE.format(n=seeds - 1)
-    notes += (" Our choices beyond the paper (fugatp.hpp): against the frozen arm the GA cost carries a steep "
-              "obstacle term (apf_weight_settled = 0.6), the GA aims round B's free tip when B blocks the "
-              "straight way (detour = 0.5), the units act only on steps that raise the potential, and near the "
-              "goal both fade out (needed for 7-dof IV, whose goal lies inside B's influence zone).")
+    rows, paper_rows, seeds, df = _rows(keys, quick)
+    corr = float(df[df["config"] == "paper"]["max_correction_deg"].max())
+    notes = _TIME_NOTE.format(n=seeds - 1, corr=corr) + " " + _per_segment_note(df)
+    bad = [f"{r[0]} ({r[2]})" for r in rows if r[1] == "paper" and int(r[2].split("/")[0]) < 0.9 * seeds]
+    if bad:
+        notes += (" The paper variant misses 90 % in " + ", ".join(bad) + ": the greedy eq. 4 step drives the "
+                  "arm over B's links, where the units hold it at the edge of their zone (it would have to go "
+                  "round B's free tip, away from its goal first).")
     return Table(_COLUMNS, rows, {"columns": _COLUMNS, "rows": paper_rows}, notes)
 
 
@@ -198,9 +280,19 @@ def table03_static(quick=False):
       "II 128/26/0.20, III 138/27/0.20 (the paper labels the last two rows III and III).")
 def table05_dynamic(quick=False):
     keys = [k for k in _P000.cases() if k[1] == "dynamic"]
-    rows, paper_rows, seeds = _rows(keys, quick)
-    notes = _TIME_NOTE.format(n=seeds - 1)
-    notes += (" Against a moving arm the GA's obstacle term stays small (apf_weight = 0.05) and there is no "
-              "detour until the other arm has (nearly) reached its goal; 7-dof III needs about twice the paper's "
-              "segments (the arms sometimes take turns giving way).")
+    rows, paper_rows, seeds, df = _rows(keys, quick)
+    corr = float(df[df["config"] == "paper"]["max_correction_deg"].max())
+    notes = _TIME_NOTE.format(n=seeds - 1, corr=corr) + " " + _per_segment_note(df)
+    # The ratio to the paper's segments, per variant and case, from this run.
+    ratios = []
+    for dof, mode, name in keys:
+        case = _P000.case(dof, mode, name)
+        for v in VARIANTS:
+            st = case_stats(df, dof, mode, name, v)
+            if st["median"] is not None:
+                ratios.append((st["median"] / case.paper["segments"], v, case.name))
+    if ratios:
+        top = max(ratios)
+        notes += (f" The largest ratio to the paper's segments is {top[0]:.2f}x ({top[1]}, {top[2]}); "
+                  + ", ".join(f"{n.split()[-1]} {v} {x:.2f}x" for x, v, n in ratios) + ".")
     return Table(_COLUMNS, rows, {"columns": _COLUMNS, "rows": paper_rows}, notes)
