@@ -17,7 +17,7 @@ import numpy as np
 
 from .. import _core as core
 from .. import scenarios
-from . import Table, item
+from . import Table, claims, item
 
 _P000 = scenarios.p000
 
@@ -296,3 +296,93 @@ def table05_dynamic(quick=False):
         notes += (f" The largest ratio to the paper's segments is {top[0]:.2f}x ({top[1]}, {top[2]}); "
                   + ", ".join(f"{n.split()[-1]} {v} {x:.2f}x" for x, v, n in ratios) + ".")
     return Table(_COLUMNS, rows, {"columns": _COLUMNS, "rows": paper_rows}, notes)
+
+
+# ------------------------------------------------------------------- claims
+def _verdict_segments(st, paper):
+    if st["median"] is None:
+        return "does not hold", "no seed reached"
+    lo, hi = min(m for _, _, m in st["routes"]), max(m for _, _, m in st["routes"])
+    ratio_lo, ratio_hi = lo / paper, hi / paper
+    ok = st["reached"] >= 0.9 * st["seeds"]
+    if ok and max(abs(np.log(ratio_lo)), abs(np.log(ratio_hi))) <= np.log(1.5):
+        return "holds", ""
+    why = []
+    if not ok:
+        why.append(f"reached in {st['reached']}/{st['seeds']} seeds")
+    if max(ratio_hi, 1 / ratio_lo) > 1.5:
+        why.append(f"median {ratio_lo:.2f}-{ratio_hi:.2f}x the paper's" if lo != hi else
+                   f"median {ratio_lo:.2f}x the paper's")
+    return "partly", "; ".join(why)
+
+
+@claims("p000")
+def claims_p000(quick=False):
+    """The claims of paper 000 against the runs of tables 3 and 5 (one sweep)
+    and the fitness space of fig. 4.
+
+    >>> rows = claims_p000(quick=True)
+    >>> any(c.claim.startswith("fuzzy units avoid") for c in rows)
+    True
+    """
+    from . import Claim
+    from .p000_cspace import fitness_maxima
+
+    df = sweep(quick)
+    out = []
+    for dof, mode, name in _P000.cases():
+        case = _P000.case(dof, mode, name)
+        p = case.paper["segments"]
+        st = case_stats(df, dof, mode, name, "paper")
+        en = case_stats(df, dof, mode, name, "enhanced")
+        verdict, reason = _verdict_segments(st, p)
+        if verdict == "does not hold":
+            reason = (f"paper variant: 0/{st['seeds']} reached: the greedy step stalls against the other arm, "
+                      f"which the units keep at >= {st['min_distance']:.2f}; enhanced: {en['reached']}/{en['seeds']}, "
+                      f"{_segments_text(en)}")
+        elif reason:
+            reason = "paper variant " + reason + f"; enhanced {en['reached']}/{en['seeds']}, {_segments_text(en)}"
+        out.append(Claim(claim=f"{case.name}: trajectory segments", paper=str(p),
+                         ours=f"paper variant {st['reached']}/{st['seeds']} reached, {_segments_text(st)}",
+                         verdict=verdict, reason=reason))
+    # Time per segment: the paper's MATLAB 0.14-0.28 s; ours in C++.
+    per = {v: df[df["config"] == v]["s_per_segment"] for v in VARIANTS}
+    d7 = df[(df["dof"] == "7dof") & (df["config"] == "paper")]
+    st7, dy7 = (float(np.median(d7[d7["kind"] == k]["s_per_segment"])) for k in ("static", "dynamic"))
+    out.append(Claim(claim="time per segment", paper="0.14-0.28 s (MATLAB, ca. 2006)",
+                     ours=f"paper variant median {1e3 * float(np.median(per['paper'])):.2f} ms, enhanced "
+                          f"{1e3 * float(np.median(per['enhanced'])):.2f} ms (C++)",
+                     verdict="holds" if float(np.median(per["paper"])) < 0.28 else "does not hold",
+                     reason="" if float(np.median(per["paper"])) < 0.28 else "slower than the paper"))
+    out.append(Claim(claim="time per segment the same in static and dynamic cases (7 dof)",
+                     paper="0.19-0.20 s static, 0.20 s dynamic",
+                     ours=f"paper variant {1e3 * st7:.2f} ms static, {1e3 * dy7:.2f} ms dynamic",
+                     verdict="holds" if dy7 < 1.25 * st7 else "partly",
+                     reason="" if dy7 < 1.25 * st7 else
+                     f"a dynamic segment plans two arms and costs {dy7 / st7:.1f}x a static one"))
+    # The units are the avoidance: without them the paper variant collides where the arms meet.
+    meet, hold = [], []
+    for dof, mode, name in _P000.cases():
+        off = case_stats(df, dof, mode, name, "paper, no fuzzy")
+        on = case_stats(df, dof, mode, name, "paper")
+        if off["reached"] == 0:
+            meet.append(f"{_P000.case(dof, mode, name).name} {on['reached']}/{on['seeds']} vs 0/{off['seeds']}")
+        else:
+            hold.append(f"{_P000.case(dof, mode, name).name} ({off['reached']}/{off['seeds']} without units)")
+    dmin = min(case_stats(df, *k, "paper")["min_distance"] for k in _P000.cases())
+    out.append(Claim(claim="fuzzy units avoid the other arm", paper="the units move the links away; no collision",
+                     ours=(f"paper variant, reached with vs without units: " + "; ".join(meet) +
+                           f"; with units the link-link distance never fell below {dmin:.3f} (r = 0.1)"),
+                     verdict="holds" if dmin > 0.1 else "partly",
+                     reason="" if dmin > 0.1 else f"a run with the units came within {dmin:.3f} < r"))
+    # Fitness maxima vs the half-angle IK (fig. 4).
+    sc, fs, ik, n, top, cells = fitness_maxima(quick)
+    cu, cd = cells(ik.elbow_up), cells(ik.elbow_down)
+    out.append(Claim(claim="fitness-space maxima are the IK solutions (fig. 4)", paper="two maxima, elbow up and down",
+                     ours=f"two highest maxima {cu:.2f} and {cd:.2f} cells from the half-angle IK ({n} x {n} grid)",
+                     verdict="holds" if max(cu, cd) <= 1.0 else "partly",
+                     reason="" if max(cu, cd) <= 1.0 else "a maximum lies more than one cell from its IK solution"))
+    notes = ("Segment claims judge the paper variant (the paper's structure): holds = reached in >= 90 % of the "
+             "seeds and every route's median within 1.5x of the paper's. Cases where the runs without units "
+             "still reach: " + (", ".join(hold) if hold else "none") + " (there A can pass B on its far side).")
+    return out, notes
