@@ -46,12 +46,23 @@ def _tip_path(arm, Q):
 
 
 def _plan(case, seed=0, **kw):
+    # One run, timed (the figures draw single runs beside the sweep's tables).
     t0 = time.perf_counter()
     r = core.plan_fugatp(case.cell, case, seed=seed, **kw)
     return r, time.perf_counter() - t0
 
 
 # -------------------------------------------------------------------- fig 12
+def _median_seed(df, dof, mode, name, config):
+    """The seed whose segment count is the median of the reached runs (the
+    representative run), or the first seed when none reached."""
+    d = df[(df["dof"] == dof) & (df["kind"] == mode) & (df["case"] == name) & (df["config"] == config)]
+    ok = d[d["reached"]].sort_values(["segments", "seed"])
+    if not len(ok):
+        return int(d["seed"].min())
+    return int(ok.iloc[(len(ok) - 1) // 2]["seed"])
+
+
 @item("p000", "fig", 12, "planner_step",
       "One step of the planner: the arm's current pose, the GA's estimate of the next pose, and the pose "
       "after the fuzzy correction, which moves the links away from the other arm.")
@@ -59,29 +70,55 @@ def fig12_planner_step(quick=False):
     from .. import render
 
     case = _P000.case("3dof", "static", "II")
-    r, _ = _plan(case, seed=0)
+    seed = _median_seed(sweep(quick), "3dof", "static", "II", "paper")
+    r, _ = _plan(case, seed=seed, variant="paper")
     # The segment whose fuzzy correction is largest shows the units at work.
     k = int(np.argmax(np.abs(r.dq_fuzzy_a).sum(axis=1)))
     q = r.q_a[k]
     q_ga = q + r.dq_ga_a[k]
     q_new = r.q_a[k + 1]
+    arm = case.cell.arm_a
+    P0, Pg, Pn = arm.fk(q), arm.fk(q_ga), arm.fk(q_new)
+    pb = case.cell.arm_b.fk(r.q_b[k])
     w, h = _size(quick)
     fig = render.Figure(width=w, height=h)
-    ax = fig.axes(rect=(0.08, 0.1, 0.86, 0.8), xlim=(-0.3, 2.8), ylim=(-1.2, 1.4),
-                  title=f"3-dof case II, segment {k}: GA estimate and fuzzy correction",
+    # Left: the whole cell (arm B from its base at x = 3.6 to its tip inside the frame).
+    ax = fig.axes(rect=(0.06, 0.12, 0.5, 0.76), xlim=(-0.4, 3.9), ylim=(-1.6, 2.3),
+                  title=f"3-dof II, paper variant, seed {seed}, segment {k}",
                   xlabel="x", ylabel="y", equal_aspect=True, grid=True)
-    pb = case.cell.arm_b.fk(r.q_b[k])
     ax.line(pb, color="C1", width=4.0, label="arm B (frozen)")
-    ax.line(case.cell.arm_a.fk(q), color="k", width=3.0, label="current pose")
-    ax.line(case.cell.arm_a.fk(q_ga), color="C3", width=2.0, style="dashed", label="GA estimate")
-    ax.line(case.cell.arm_a.fk(q_new), color="C2", width=2.5, label="after fuzzy correction")
-    ax.markers(np.asarray([case.goal_a]), color="C1", size=14, shape="*", label="goal of A")
-    ax.legend(loc="best")
+    ax.markers(pb[:-1], color="C1", size=6, shape="o")
+    ax.line(P0, color="C0", width=3.0, label="A: current pose")
+    ax.line(Pg, color="C3", width=2.0, style="dashed", label="A: GA estimate")
+    ax.line(Pn, color="C2", width=2.5, label="A: after fuzzy correction")
+    ax.markers(np.asarray([case.goal_a]), color="C0", size=14, shape="*", label="goal of A")
+    ax.markers(np.asarray([case.goal_b]), color="C1", size=14, shape="*", label="goal of B (reached)")
+    ax.legend(loc="lower left")
+    # Right: zoom on the links the units corrected; arrows from the GA's joint
+    # positions to the corrected ones, each joint's correction in degrees.
+    pts = np.vstack([Pg[1:], Pn[1:]])
+    cx, cy = pts.mean(axis=0)
+    half = max(0.35, 0.6 * float(np.ptp(pts, axis=0).max()))
+    ax2 = fig.axes(rect=(0.64, 0.12, 0.34, 0.76), xlim=(cx - half, cx + half), ylim=(cy - half, cy + half),
+                   title="zoom", xlabel="x", ylabel="y", equal_aspect=True, grid=True)
+    ax2.line(pb, color="C1", width=4.0)
+    ax2.line(P0, color="C0", width=2.0)
+    ax2.line(Pg, color="C3", width=2.0, style="dashed")
+    ax2.line(Pn, color="C2", width=2.5)
+    ax2.quiver(Pg[1:], Pn[1:] - Pg[1:], color="k", scale=1.0, width=1.5, head=0.06,
+               label="fuzzy correction")
     d = np.degrees
-    notes = (f"Segment {k} of 3-dof static case II (seed 0). GA increment {np.round(d(r.dq_ga_a[k]), 2).tolist()} deg, "
-             f"fuzzy correction {np.round(d(r.dq_fuzzy_a[k]), 2).tolist()} deg, applied "
-             f"{np.round(d(r.dq_a[k]), 2).tolist()} deg; link-link distance after the step "
-             f"{r.min_distance[k]:.3f} (contact distance r = {r.r:g}).")
+    for j in range(arm.n):  # at each joint: its correction
+        x, y = Pn[j]
+        ax2.text(float(x), float(y), f"  dq{j + 1} {d(r.dq_fuzzy_a[k][j]):+.1f} deg", size=12, color="C2")
+    ax2.legend(loc="lower left")
+    notes = (f"Paper variant (GA on eq. 4 plus the fuzzy units), 3-dof static case II, seed {seed}: the run "
+             f"with the median segment count ({r.segments}) of the reached seeds of table 3; segment {k}, the one "
+             f"with the largest fuzzy correction. GA increment {np.round(d(r.dq_ga_a[k]), 2).tolist()} deg, "
+             f"fuzzy correction {np.round(d(r.dq_fuzzy_a[k]), 2).tolist()} deg (kappa = 1: joint 1 carries the "
+             f"corrections of the distal units too), applied {np.round(d(r.dq_a[k]), 2).tolist()} deg; link-link "
+             f"distance after the step {r.min_distance[k]:.3f} (r = {r.r:g}). Arrows: where the correction moves "
+             f"the joints of the GA's estimate.")
     return fig, notes
 
 
