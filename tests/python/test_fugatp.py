@@ -158,3 +158,36 @@ def test_trajectory_dt_whose_square_underflows_is_an_error():
     t = r.trajectory(0.5)  # a normal dt still gives the central differences
     np.testing.assert_allclose(t.qd[1], (t.q[2] - t.q[0]) / 1.0)
     np.testing.assert_allclose(t.qdd[1], (t.q[2] - 2 * t.q[1] + t.q[0]) / 0.25)
+
+
+def test_paper_variant_is_eq4_plus_the_units():
+    case = ml.scenarios.p000.case("3dof", "static", "II")
+    on = ml.plan_fugatp(case.cell, case, seed=3, variant="paper")
+    off = ml.plan_fugatp(case.cell, case, seed=3, variant="paper", fuzzy=False)
+    # Until the units first act the two runs are the same eq. 4 GA steps (no obstacle term in the GA).
+    acts = np.flatnonzero(np.abs(on.dq_fuzzy_a).sum(axis=1) > 0)
+    assert acts.size > 0
+    k = int(acts[0])
+    np.testing.assert_array_equal(on.dq_ga_a[: k + 1], off.dq_ga_a[: k + 1])
+    # The units are its only avoidance: with them it keeps r and reaches, without them it collides.
+    assert on.status.name == "reached" and on.min_distance.min() > 0.1
+    assert off.status.name == "collision" and off.min_distance[-1] <= 0.1
+    # The variant's defaults are overridable: with the enhanced planner's kappa and gain it stalls here.
+    weak = ml.plan_fugatp(case.cell, case, seed=3, variant="paper", kappa=0.5, correction_gain=1.0, s=0.5)
+    assert weak.status.name in ("oscillation", "local_minimum")
+
+
+def test_variant_errors_name_variant():
+    case = ml.scenarios.p000.case("3dof", "static", "I")
+    with pytest.raises(ValueError, match="^variant"):
+        ml.plan_fugatp(case.cell, case, variant="papers")
+    with pytest.raises(ValueError, match="^variant"):
+        ml.plan_fugatp(case.cell, case, variant=1)
+    with pytest.raises(ValueError, match="^correction_gain"):
+        ml.plan_fugatp(case.cell, case, correction_gain=0.0)
+    import motionlab.experiments as ex
+
+    with pytest.raises(ValueError, match="^variant"):
+        ex.p000_fugatp_case("3dof", "static", "I", variant="fuzzy")
+    r = ex.p000_fugatp_case("3dof", "static", "II", seed=0, variant="paper")
+    assert r["reached"] and r["route"] in ("cw", "ccw") and r["max_correction_deg"] > 3.0
