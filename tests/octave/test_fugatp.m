@@ -34,6 +34,18 @@ r = ml_plan_fugatp(c2.cell, c2, 'fuzzy', false, 'apf_weight', 0, 'apf_weight_set
 assert(strcmp(r.status, 'collision'));
 assert(r.min_distance(end) <= 0.1);
 
+% The paper variant (eq. 4 plus the fuzzy units only): its units keep the arms
+% apart in case II, and without them it collides; same outcome as Python.
+r = ml_plan_fugatp(c2.cell, c2, 'seed', 3, 'variant', 'paper');
+assert(strcmp(r.status, 'reached'));
+assert(min(r.min_distance) > 0.1);
+assert(max(abs(r.dq_fuzzy_a(:))) > 3 * pi / 180);  % the units act, beyond dq_max
+r = ml_plan_fugatp(c2.cell, c2, 'seed', 3, 'variant', 'paper', 'fuzzy', false);
+assert(strcmp(r.status, 'collision'));
+ml_assert_error(@() ml_plan_fugatp(c2.cell, c2, 'variant', 'papers'), 'motionlab:invalidArgument', 'variant');
+ml_assert_error(@() ml_plan_fugatp(c2.cell, c2, 'variant', 3), 'motionlab:invalidArgument', 'variant');
+ml_assert_error(@() ml_plan_fugatp(c2.cell, c2, 'correction_gain', 0), 'motionlab:invalidArgument', 'correction_gain');
+
 % A hand-made cell and case struct work the same way.
 a = ml_planar_arm([0.7 0.7 0.7]);
 b = ml_planar_arm([0.7 0.7 0.7], [3.6 0], pi);

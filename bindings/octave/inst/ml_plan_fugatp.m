@@ -5,9 +5,12 @@ function r = ml_plan_fugatp(cell, case_, varargin)
 %   cell: struct from ml_two_arm_cell; case: struct with start_a, goal_a,
 %   start_b, goal_b (radians; end-effector goals) and mode ('static': B
 %   frozen, 'dynamic': both arms move), e.g. from ml_p000_case.
-%   Options (name/value): seed, fuzzy, ga, max_segments, bits, dq_max,
-%   lambda_ext, apf_weight, apf_weight_settled, population, generations, tournament, crossover,
-%   mutation, elitism, kappa, guard, s, r, beta, m, goal_tol, stall_window,
+%   Options (name/value): seed, variant ('enhanced', the default: with our
+%   additions; 'paper': the simple GA on eq. 4 plus the fuzzy units only,
+%   with kappa 1, correction_gain 4, s 0.35 unless given), fuzzy, ga,
+%   max_segments, bits, dq_max, lambda_ext, apf_weight, apf_weight_settled,
+%   population, generations, tournament, crossover, mutation, elitism,
+%   kappa, correction_gain, guard, s, r, beta, m, goal_tol, stall_window,
 %   escape_window, escape_segments, max_escapes, retract_fraction, detour,
 %   fuzzy_gate, goal_fade, and dt
 %   (segment duration of r.trajectory, default 0.05 s).
@@ -21,6 +24,7 @@ function r = ml_plan_fugatp(cell, case_, varargin)
 %     c = ml_p000_case('3dof', 'static', 'I');
 %     r = ml_plan_fugatp(c.cell, c, 'seed', 1);
 %     r.status            % 'reached'
+%     p = ml_plan_fugatp(c.cell, c, 'seed', 1, 'variant', 'paper');
 %
 %   See also ml_p000_case, ml_two_arm_cell.
   if nargin < 2  % a missing argument would call the function of that name
