@@ -247,7 +247,8 @@ add("TwoArmCell.min_distance", target=m("min_distance"), make=lambda: ml.TwoArmC
     args=dict(q_a=Q3, q_b=Q3))
 add("plan_fugatp", target=f(ml.plan_fugatp),
     args=dict(cell=st.just(ml.TwoArmCell.paper(3)), case=CASE, seed=SEED, fuzzy=st.booleans(), ga=st.booleans(),
-              max_segments=ints(1, 4), population=ints(4, 8), generations=ints(1, 3)),
+              max_segments=ints(1, 4), population=ints(4, 8), generations=ints(1, 3),
+              variant=choice("enhanced", "paper", "papers")),
     names=("goal_a", "goal_b", "start_a", "start_b", "mode", "case"), weight=0.3)
 add("FugatpResult.trajectory", target=m("trajectory"), make=fugatp_result, args=dict(dt=pos(0.01, 0.5)))
 add("fugatp_fitness", target=f(ml.fugatp_fitness),

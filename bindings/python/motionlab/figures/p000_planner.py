@@ -6,8 +6,8 @@ magnitude compare, and the segment counts (steps of at most dq_max per joint).
 
 >>> from motionlab.figures import p000_planner
 >>> t = p000_planner.table05_dynamic(quick=True)
->>> [r[0] for r in t.rows]
-['7dof dynamic I', '7dof dynamic II', '7dof dynamic III']
+>>> [(r[0], r[1]) for r in t.rows][:2]
+[('7dof dynamic I', 'paper'), ('7dof dynamic I', 'enhanced')]
 """
 from __future__ import annotations
 
@@ -358,7 +358,7 @@ def claims_p000(quick=False):
     """The claims of paper 000 against the runs of tables 3 and 5 (one sweep)
     and the fitness space of fig. 4.
 
-    >>> rows = claims_p000(quick=True)
+    >>> rows, notes = claims_p000(quick=True)
     >>> any(c.claim.startswith("fuzzy units avoid") for c in rows)
     True
     """
