@@ -237,7 +237,11 @@ Plans both arms of ``cell`` with the fuzzy-GA planner (spec 02 sections 3-5).
 "dynamic": both arms move); ``ml.scenarios.p000.case(...)`` gives the
 paper's. ``fuzzy=False`` removes the correction units (and the contact
 guard), ``ga=False`` removes the GA (the units alone have no goal).
-Further keyword options: bits, dq_max, lambda_ext, apf_weight,
+``variant="paper"`` runs the paper's structure (the GA on eq. 4 alone plus
+the fuzzy units, with kappa 1, correction_gain 4 and s 0.35 unless given);
+``"enhanced"`` (the default) adds our GA obstacle term, detour, gate, fade,
+escape and contact guard. An unknown variant is a ValueError naming it.
+Further keyword options: bits, dq_max, lambda_ext, apf_weight, correction_gain,
 apf_weight_settled, population,
 generations, tournament, crossover, mutation, elitism, kappa, fd_step,
 guard, s, r, beta, m, goal_tol, stall_window, stall_tol, escape_window,
@@ -250,6 +254,8 @@ of reach is a ValueError naming ``goal_a`` / ``goal_b``.
 >>> r = ml.plan_fugatp(case.cell, case, seed=0)
 >>> r.status.name, bool(r.min_distance.min() > 0.1)
 ('reached', True)
+>>> ml.plan_fugatp(case.cell, case, seed=0, variant="paper").status.name
+'reached'
 )doc");
 
   m.def(
