@@ -53,6 +53,9 @@
 // link-link distance <= r after a segment), oscillation / local_minimum (no
 // progress of the summed routes for stall_window segments, still moving /
 // standing still) or max_iterations.
+// Steps 1 (its obstacle term), 4, 5, 6, the gate and the guard are the
+// enhanced variant; variant = paper keeps only the eq. 4 GA and the units
+// (FugatpVariant, fugatp_options(); docs/models/p000.md).
 // Both arms are planned in the same loop (dynamic case: both move, each
 // sees the other's links where they are at the start of the segment; static
 // case: arm B is frozen at its start).
