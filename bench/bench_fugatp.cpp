@@ -63,48 +63,48 @@ int main(int argc, char** argv) {
   std::printf("fuzzy-GA planner, %d seeds per case (median); paper = MATLAB ca. 2006 (0.14-0.28 s per segment)\n",
               seeds);
   for (const FugatpVariant variant : {FugatpVariant::enhanced, FugatpVariant::paper}) {
-  const FugatpOptions opts = fugatp_options(variant);
-  std::printf("variant %s\n", to_string(variant));
-  std::printf("%-18s %9s %9s %12s %12s %10s %10s %12s\n", "case", "reached", "segments", "ms/segment",
-              "total s", "paper seg", "paper s", "paper s/seg");
-  std::vector<double> per7, per_static, per_dynamic;
-  for (const Row& r : rows) {
-    const TwoArmCell cell = two_arm_cell_paper(r.dof);
-    FugatpCase c;
-    c.start_a = rad(r.sa);
-    c.start_b = rad(r.sb);
-    c.goal_a = Vec2(r.ga[0], r.ga[1]);
-    c.goal_b = Vec2(r.gb[0], r.gb[1]);
-    c.dynamic = std::string(r.mode) == "dynamic";
-    std::vector<double> per, segs, total;
-    int ok = 0;
-    for (int s = 0; s < seeds; ++s) {
-      const auto t0 = Clock::now();
-      const FugatpResult res = plan_fugatp(cell, c, opts, static_cast<std::uint64_t>(s));
-      const double t = std::chrono::duration<double>(Clock::now() - t0).count();
-      if (res.segments > 0) per.push_back(t / res.segments);
-      if (res.status == PlanStatus::reached) {
-        ++ok;
-        segs.push_back(res.segments);
-        total.push_back(t);
+    const FugatpOptions opts = fugatp_options(variant);
+    std::printf("variant %s\n", to_string(variant));
+    std::printf("%-18s %9s %9s %12s %12s %10s %10s %12s\n", "case", "reached", "segments", "ms/segment",
+                "total s", "paper seg", "paper s", "paper s/seg");
+    std::vector<double> per7, per_static, per_dynamic;
+    for (const Row& r : rows) {
+      const TwoArmCell cell = two_arm_cell_paper(r.dof);
+      FugatpCase c;
+      c.start_a = rad(r.sa);
+      c.start_b = rad(r.sb);
+      c.goal_a = Vec2(r.ga[0], r.ga[1]);
+      c.goal_b = Vec2(r.gb[0], r.gb[1]);
+      c.dynamic = std::string(r.mode) == "dynamic";
+      std::vector<double> per, segs, total;
+      int ok = 0;
+      for (int s = 0; s < seeds; ++s) {
+        const auto t0 = Clock::now();
+        const FugatpResult res = plan_fugatp(cell, c, opts, static_cast<std::uint64_t>(s));
+        const double t = std::chrono::duration<double>(Clock::now() - t0).count();
+        if (res.segments > 0) per.push_back(t / res.segments);
+        if (res.status == PlanStatus::reached) {
+          ++ok;
+          segs.push_back(res.segments);
+          total.push_back(t);
+        }
       }
+      const double ms = 1e3 * median(per);
+      if (r.dof == 7) per7.insert(per7.end(), per.begin(), per.end());
+      if (r.dof == 7) (c.dynamic ? per_dynamic : per_static).insert((c.dynamic ? per_dynamic : per_static).end(),
+                                                                   per.begin(), per.end());
+      char name[32];
+      std::snprintf(name, sizeof name, "%ddof %s %s", r.dof, r.mode, r.name);
+      std::printf("%-18s %5d/%-3d %9.0f %12.3f %12.4f %10d %10.0f %12.2f\n", name, ok, seeds, median(segs), ms,
+                  median(total), r.paper_segments, r.paper_seconds, r.paper_per_segment);
     }
-    const double ms = 1e3 * median(per);
-    if (r.dof == 7) per7.insert(per7.end(), per.begin(), per.end());
-    if (r.dof == 7) (c.dynamic ? per_dynamic : per_static).insert((c.dynamic ? per_dynamic : per_static).end(),
-                                                                 per.begin(), per.end());
-    char name[32];
-    std::snprintf(name, sizeof name, "%ddof %s %s", r.dof, r.mode, r.name);
-    std::printf("%-18s %5d/%-3d %9.0f %12.3f %12.4f %10d %10.0f %12.2f\n", name, ok, seeds, median(segs), ms,
-                median(total), r.paper_segments, r.paper_seconds, r.paper_per_segment);
-  }
-  const double m7 = median(per7);
-  std::printf("7-dof median: %.3f ms per segment (target <= 0.2 ms; paper ~0.2 s per segment: %.0fx faster)\n", 1e3 * m7,
-              0.2 / m7);
-  // The paper reports the same time per segment for static and dynamic
-  // cases; here a dynamic segment plans two arms.
-  std::printf("7-dof static %.3f ms, dynamic %.3f ms per segment (paper 0.19-0.20 s both)\n",
-              1e3 * median(per_static), 1e3 * median(per_dynamic));
+    const double m7 = median(per7);
+    std::printf("7-dof median: %.3f ms per segment (target <= 0.2 ms; paper ~0.2 s per segment: %.0fx faster)\n",
+                1e3 * m7, 0.2 / m7);
+    // The paper reports the same time per segment for static and dynamic
+    // cases; here a dynamic segment plans two arms.
+    std::printf("7-dof static %.3f ms, dynamic %.3f ms per segment (paper 0.19-0.20 s both)\n",
+                1e3 * median(per_static), 1e3 * median(per_dynamic));
   }
   return 0;
 }
