@@ -52,7 +52,19 @@ int int_option(py::handle v, const std::string& name) {
 }
 
 // Keyword options -> FugatpOptions; unknown names are an error naming them.
+// "variant" first: it selects the defaults the other options then override.
 void apply_options(FugatpOptions& o, const py::kwargs& kw) {
+  if (kw.contains("variant")) {
+    py::handle v = kw["variant"];
+    if (!py::isinstance<py::str>(v)) throw py::value_error("variant: must be 'enhanced' or 'paper'");
+    const FugatpOptions base = fugatp_options(fugatp_variant(v.cast<std::string>()));
+    const bool fuzzy = o.fuzzy, ga = o.ga;
+    const int max_segments = o.max_segments;
+    o = base;
+    o.fuzzy = fuzzy;
+    o.ga = ga;
+    o.max_segments = max_segments;
+  }
   for (auto item : kw) {
     const std::string k = py::str(item.first);
     py::handle v = item.second;
@@ -62,6 +74,7 @@ void apply_options(FugatpOptions& o, const py::kwargs& kw) {
       if (!py::isinstance<py::bool_>(v)) throw py::value_error(k + ": must be True or False");
       field = v.cast<bool>();
     };
+    if (k == "variant") continue;
     if (k == "bits") integer(o.bits);
     else if (k == "dq_max") real(o.dq_max);
     else if (k == "lambda_ext") real(o.lambda_ext);
@@ -74,6 +87,7 @@ void apply_options(FugatpOptions& o, const py::kwargs& kw) {
     else if (k == "mutation") real(o.mutation);
     else if (k == "elitism") integer(o.elitism);
     else if (k == "kappa") real(o.kappa);
+    else if (k == "correction_gain") real(o.correction_gain);
     else if (k == "fd_step") real(o.fd_step);
     else if (k == "guard") real(o.guard);
     else if (k == "s") real(o.s);
@@ -223,7 +237,11 @@ Plans both arms of ``cell`` with the fuzzy-GA planner (spec 02 sections 3-5).
 "dynamic": both arms move); ``ml.scenarios.p000.case(...)`` gives the
 paper's. ``fuzzy=False`` removes the correction units (and the contact
 guard), ``ga=False`` removes the GA (the units alone have no goal).
-Further keyword options: bits, dq_max, lambda_ext, apf_weight,
+``variant="paper"`` runs the paper's structure (the GA on eq. 4 alone plus
+the fuzzy units, with kappa 1, correction_gain 4 and s 0.35 unless given);
+``"enhanced"`` (the default) adds our GA obstacle term, detour, gate, fade,
+escape and contact guard. An unknown variant is a ValueError naming it.
+Further keyword options: bits, dq_max, lambda_ext, apf_weight, correction_gain,
 apf_weight_settled, population,
 generations, tournament, crossover, mutation, elitism, kappa, fd_step,
 guard, s, r, beta, m, goal_tol, stall_window, stall_tol, escape_window,
@@ -236,6 +254,8 @@ of reach is a ValueError naming ``goal_a`` / ``goal_b``.
 >>> r = ml.plan_fugatp(case.cell, case, seed=0)
 >>> r.status.name, bool(r.min_distance.min() > 0.1)
 ('reached', True)
+>>> ml.plan_fugatp(case.cell, case, seed=0, variant="paper").status.name
+'reached'
 )doc");
 
   m.def(

@@ -6,8 +6,8 @@ magnitude compare, and the segment counts (steps of at most dq_max per joint).
 
 >>> from motionlab.figures import p000_planner
 >>> t = p000_planner.table05_dynamic(quick=True)
->>> [r[0] for r in t.rows]
-['7dof dynamic I', '7dof dynamic II', '7dof dynamic III']
+>>> [(r[0], r[1]) for r in t.rows][:2]
+[('7dof dynamic I', 'paper'), ('7dof dynamic I', 'enhanced')]
 """
 from __future__ import annotations
 
@@ -17,7 +17,7 @@ import numpy as np
 
 from .. import _core as core
 from .. import scenarios
-from . import Table, item
+from . import Table, claims, item
 
 _P000 = scenarios.p000
 
@@ -46,12 +46,23 @@ def _tip_path(arm, Q):
 
 
 def _plan(case, seed=0, **kw):
+    # One run, timed (the figures draw single runs beside the sweep's tables).
     t0 = time.perf_counter()
     r = core.plan_fugatp(case.cell, case, seed=seed, **kw)
     return r, time.perf_counter() - t0
 
 
 # -------------------------------------------------------------------- fig 12
+def _median_seed(df, dof, mode, name, config):
+    """The seed whose segment count is the median of the reached runs (the
+    representative run), or the first seed when none reached."""
+    d = df[(df["dof"] == dof) & (df["kind"] == mode) & (df["case"] == name) & (df["config"] == config)]
+    ok = d[d["reached"]].sort_values(["segments", "seed"])
+    if not len(ok):
+        return int(d["seed"].min())
+    return int(ok.iloc[(len(ok) - 1) // 2]["seed"])
+
+
 @item("p000", "fig", 12, "planner_step",
       "One step of the planner: the arm's current pose, the GA's estimate of the next pose, and the pose "
       "after the fuzzy correction, which moves the links away from the other arm.")
@@ -59,29 +70,55 @@ def fig12_planner_step(quick=False):
     from .. import render
 
     case = _P000.case("3dof", "static", "II")
-    r, _ = _plan(case, seed=0)
+    seed = _median_seed(sweep(quick), "3dof", "static", "II", "paper")
+    r, _ = _plan(case, seed=seed, variant="paper")
     # The segment whose fuzzy correction is largest shows the units at work.
     k = int(np.argmax(np.abs(r.dq_fuzzy_a).sum(axis=1)))
     q = r.q_a[k]
     q_ga = q + r.dq_ga_a[k]
     q_new = r.q_a[k + 1]
+    arm = case.cell.arm_a
+    P0, Pg, Pn = arm.fk(q), arm.fk(q_ga), arm.fk(q_new)
+    pb = case.cell.arm_b.fk(r.q_b[k])
     w, h = _size(quick)
     fig = render.Figure(width=w, height=h)
-    ax = fig.axes(rect=(0.08, 0.1, 0.86, 0.8), xlim=(-0.3, 2.8), ylim=(-1.2, 1.4),
-                  title=f"3-dof case II, segment {k}: GA estimate and fuzzy correction",
+    # Left: the whole cell (arm B from its base at x = 3.6 to its tip inside the frame).
+    ax = fig.axes(rect=(0.06, 0.12, 0.5, 0.76), xlim=(-0.4, 3.9), ylim=(-1.6, 2.3),
+                  title=f"3-dof II, paper variant, seed {seed}, segment {k}",
                   xlabel="x", ylabel="y", equal_aspect=True, grid=True)
-    pb = case.cell.arm_b.fk(r.q_b[k])
     ax.line(pb, color="C1", width=4.0, label="arm B (frozen)")
-    ax.line(case.cell.arm_a.fk(q), color="k", width=3.0, label="current pose")
-    ax.line(case.cell.arm_a.fk(q_ga), color="C3", width=2.0, style="dashed", label="GA estimate")
-    ax.line(case.cell.arm_a.fk(q_new), color="C2", width=2.5, label="after fuzzy correction")
-    ax.markers(np.asarray([case.goal_a]), color="C1", size=14, shape="*", label="goal of A")
-    ax.legend(loc="best")
+    ax.markers(pb[:-1], color="C1", size=6, shape="o")
+    ax.line(P0, color="C0", width=3.0, label="A: current pose")
+    ax.line(Pg, color="C3", width=2.0, style="dashed", label="A: GA estimate")
+    ax.line(Pn, color="C2", width=2.5, label="A: after fuzzy correction")
+    ax.markers(np.asarray([case.goal_a]), color="C0", size=14, shape="*", label="goal of A")
+    ax.markers(np.asarray([case.goal_b]), color="C1", size=14, shape="*", label="goal of B (reached)")
+    ax.legend(loc="lower left")
+    # Right: zoom on the links the units corrected; arrows from the GA's joint
+    # positions to the corrected ones, each joint's correction in degrees.
+    pts = np.vstack([Pg[1:], Pn[1:]])
+    cx, cy = pts.mean(axis=0)
+    half = max(0.35, 0.6 * float(np.ptp(pts, axis=0).max()))
+    ax2 = fig.axes(rect=(0.64, 0.12, 0.34, 0.76), xlim=(cx - half, cx + half), ylim=(cy - half, cy + half),
+                   title="zoom", xlabel="x", ylabel="y", equal_aspect=True, grid=True)
+    ax2.line(pb, color="C1", width=4.0)
+    ax2.line(P0, color="C0", width=2.0)
+    ax2.line(Pg, color="C3", width=2.0, style="dashed")
+    ax2.line(Pn, color="C2", width=2.5)
+    ax2.quiver(Pg[1:], Pn[1:] - Pg[1:], color="k", scale=1.0, width=1.5, head=0.06,
+               label="fuzzy correction")
     d = np.degrees
-    notes = (f"Segment {k} of 3-dof static case II (seed 0). GA increment {np.round(d(r.dq_ga_a[k]), 2).tolist()} deg, "
-             f"fuzzy correction {np.round(d(r.dq_fuzzy_a[k]), 2).tolist()} deg, applied "
-             f"{np.round(d(r.dq_a[k]), 2).tolist()} deg; link-link distance after the step "
-             f"{r.min_distance[k]:.3f} (contact distance r = {r.r:g}).")
+    for j in range(arm.n):  # at each joint: its correction
+        x, y = Pn[j]
+        ax2.text(float(x), float(y), f"  dq{j + 1} {d(r.dq_fuzzy_a[k][j]):+.1f} deg", size=12, color="C2")
+    ax2.legend(loc="lower left")
+    notes = (f"Paper variant (GA on eq. 4 plus the fuzzy units), 3-dof static case II, seed {seed}: the run "
+             f"with the median segment count ({r.segments}) of the reached seeds of table 3; segment {k}, the one "
+             f"with the largest fuzzy correction. GA increment {np.round(d(r.dq_ga_a[k]), 2).tolist()} deg, "
+             f"fuzzy correction {np.round(d(r.dq_fuzzy_a[k]), 2).tolist()} deg (kappa = 1: joint 1 carries the "
+             f"corrections of the distal units too), applied {np.round(d(r.dq_a[k]), 2).tolist()} deg; link-link "
+             f"distance after the step {r.min_distance[k]:.3f} (r = {r.r:g}). Arrows: where the correction moves "
+             f"the joints of the GA's estimate.")
     return fig, notes
 
 
@@ -152,30 +189,110 @@ def fig14_dynamic_case_I(quick=False):
 
 
 # ------------------------------------------------------------------- tables
-def _rows(keys, quick):
-    # The seeds of every case run as one sweep (motionlab.experiments), in a
-    # process pool when MOTIONLAB_WORKERS (the figure command's --workers) asks.
-    from .. import experiments as ex
+VARIANTS = ("paper", "enhanced")
 
-    seeds = 1 if quick else 30
-    g = ex.Grid([{"dof": dof, "kind": mode, "case": name} for dof, mode, name in keys])
-    df = ex.run(ex.p000_fugatp_case, g, seeds=seeds, n_workers=ex.default_workers(), progress=False,
-                raise_errors=True)
+
+def sweep(quick=False):
+    """Every case of tables 1, 2 and 4 with both variants (and the paper
+    variant without the fuzzy units, the ablation) over seeds 0..29 (0 in
+    quick form): one data frame, computed once per figure run so that the
+    tables, the claims and lesson 03 read the same runs.
+
+    >>> df = sweep(quick=True)
+    >>> sorted(df["config"].unique())
+    ['enhanced', 'paper', 'paper, no fuzzy']
+    """
+    from . import shared
+
+    def compute():
+        # The seeds of every case run as one sweep (motionlab.experiments), in
+        # a process pool when MOTIONLAB_WORKERS (the figure command's
+        # --workers) asks.
+        from .. import experiments as ex
+
+        seeds = 1 if quick else 30
+        cfgs = [("paper", {"variant": "paper"}), ("enhanced", {"variant": "enhanced"}),
+                ("paper, no fuzzy", {"variant": "paper", "fuzzy": False})]
+        frames = []
+        for label, opts in cfgs:
+            g = ex.Grid([dict(dof=dof, kind=mode, case=name, **opts) for dof, mode, name in _P000.cases()])
+            d = ex.run(ex.p000_fugatp_case, g, seeds=seeds, n_workers=ex.default_workers(), progress=False,
+                       raise_errors=True)
+            d["config"] = label
+            frames.append(d)
+        import pandas as pd
+
+        out = pd.concat(frames, ignore_index=True)
+        out.attrs["seeds"] = seeds
+        return out
+
+    return shared(("p000", "sweep", quick), compute)
+
+
+def case_stats(df, dof, mode, name, config):
+    """Reached count, seeds, per-route (share of reached runs, median
+    segments over the reached runs of that route), median seconds per
+    segment (all runs) and median total seconds (reached runs) of one case."""
+    d = df[(df["dof"] == dof) & (df["kind"] == mode) & (df["case"] == name) & (df["config"] == config)]
+    ok = d[d["reached"]]
+    routes = []
+    for route, g in ok.groupby("route"):
+        routes.append((route, len(g) / len(ok), int(np.median(g["segments"]))))
+    routes.sort(key=lambda t: -t[1])
+    return {"reached": int(len(ok)), "seeds": int(len(d)), "routes": routes,
+            "median": int(np.median(ok["segments"])) if len(ok) else None,
+            "s_per_segment": float(np.median(d["s_per_segment"])),
+            "seconds": float(np.median(ok["seconds"])) if len(ok) else float("nan"),
+            "min_distance": float(d["min_distance"].min()),
+            "max_correction_deg": float(d["max_correction_deg"].max())}
+
+
+def _segments_text(st):
+    if not st["routes"]:
+        return "-"
+    if len(st["routes"]) == 1:
+        return str(st["routes"][0][2])
+    # Two ways round B: each mode with its share (a median across both would describe no run).
+    return " / ".join(f"{m} ({share:.0%} {route})" for route, share, m in st["routes"])
+
+
+def _rows(keys, quick):
+    df = sweep(quick)
+    seeds = df.attrs["seeds"]
     rows, paper_rows = [], []
     for dof, mode, name in keys:
         case = _P000.case(dof, mode, name)
-        d = df[(df["dof"] == dof) & (df["kind"] == mode) & (df["case"] == name)]
-        rows.append([case.name, f"{int(d['reached'].sum())}/{seeds}", int(np.median(d["segments"])),
-                     float(np.median(d["seconds"])), float(np.median(d["s_per_segment"]))])
+        for v in VARIANTS:
+            st = case_stats(df, dof, mode, name, v)
+            rows.append([case.name, v, f"{st['reached']}/{st['seeds']}", _segments_text(st),
+                         st["seconds"], st["s_per_segment"], st["min_distance"]])
         p = case.paper
-        paper_rows.append([case.name, "", p["segments"], float(p["seconds"]), p["per_segment"]])
-    return rows, paper_rows, seeds
+        paper_rows.append([case.name, "paper's own", "", p["segments"], float(p["seconds"]), p["per_segment"], ""])
+    return rows, paper_rows, seeds, df
 
 
-_COLUMNS = ["case", "reached", "segments", "total time (s)", "time per segment (s)"]
-_TIME_NOTE = ("Times: ours are the median wall-clock seconds of the C++ planner on this machine "
-              "(2 shared cores), the paper's are MATLAB seconds from about 2006. Segment counts are medians "
-              "over seeds 0..{n}; a segment moves each joint by at most dq_max (3 deg for 3 dof, 1 deg for 7).")
+_COLUMNS = ["case", "variant", "reached", "segments (median of reached runs; per route)", "total time (s)",
+            "time per segment (s)", "min link-link distance"]
+_TIME_NOTE = ("Seeds 0..{n}. Segments: medians over the reached runs only; where the reached runs take two "
+              "ways round arm B (told apart by the way A's shoulder turns, cw / ccw), each route's median is "
+              "given with its share of the reached runs. Total time: median of the reached runs; time per "
+              "segment: median over all runs. Ours are wall-clock seconds of the C++ planner on this machine "
+              "(2 shared cores), the paper's MATLAB seconds from about 2006. A segment moves each joint of the "
+              "GA step by at most dq_max (3 deg for 3 dof, 1 deg for 7); the paper variant's fuzzy correction "
+              "comes on top (up to {corr:.0f} deg on one joint in one segment here). Variant paper: the GA on "
+              "eq. 4 alone plus the fuzzy units (kappa = 1, correction gain 4, s = 0.35, docs/models/p000.md); "
+              "enhanced: with our additions (GA obstacle term, detour, gate, fade, escape, contact guard).")
+
+
+def _per_segment_note(df):
+    out = []
+    for v in VARIANTS:
+        d = df[(df["config"] == v) & (df["dof"] == "7dof")]
+        st = float(np.median(d[d["kind"] == "static"]["s_per_segment"]))
+        dy = float(np.median(d[d["kind"] == "dynamic"]["s_per_segment"]))
+        out.append(f"{v} {1e3 * st:.2f} ms static vs {1e3 * dy:.2f} ms dynamic ({dy / st:.1f}x)")
+    return ("Time per segment, 7 dof, median: " + "; ".join(out) +
+            " (the paper: 0.19-0.20 s in both, as if a dynamic segment cost no more though it plans two arms).")
 
 
 @item("p000", "table", 3, "static",
@@ -184,12 +301,14 @@ _TIME_NOTE = ("Times: ours are the median wall-clock seconds of the C++ planner 
       "V 170/35/0.20.")
 def table03_static(quick=False):
     keys = [k for k in _P000.cases() if k[1] == "static"]
-    rows, paper_rows, seeds = _rows(keys, quick)
-    notes = _TIME_NOTE.format(n=seeds - 1)
-    notes += (" Our choices beyond the paper (fugatp.hpp): against the frozen arm the GA cost carries a steep "
-              "obstacle term (apf_weight_settled = 0.6), the GA aims round B's free tip when B blocks the "
-              "straight way (detour = 0.5), the units act only on steps that raise the potential, and near the "
-              "goal both fade out (needed for 7-dof IV, whose goal lies inside B's influence zone).")
+    rows, paper_rows, seeds, df = _rows(keys, quick)
+    corr = float(df[df["config"] == "paper"]["max_correction_deg"].max())
+    notes = _TIME_NOTE.format(n=seeds - 1, corr=corr) + " " + _per_segment_note(df)
+    bad = [f"{r[0]} ({r[2]})" for r in rows if r[1] == "paper" and int(r[2].split("/")[0]) < 0.9 * seeds]
+    if bad:
+        notes += (" The paper variant misses 90 % in " + ", ".join(bad) + ": the greedy eq. 4 step drives the "
+                  "arm over B's links, where the units hold it at the edge of their zone (it would have to go "
+                  "round B's free tip, away from its goal first).")
     return Table(_COLUMNS, rows, {"columns": _COLUMNS, "rows": paper_rows}, notes)
 
 
@@ -198,9 +317,109 @@ def table03_static(quick=False):
       "II 128/26/0.20, III 138/27/0.20 (the paper labels the last two rows III and III).")
 def table05_dynamic(quick=False):
     keys = [k for k in _P000.cases() if k[1] == "dynamic"]
-    rows, paper_rows, seeds = _rows(keys, quick)
-    notes = _TIME_NOTE.format(n=seeds - 1)
-    notes += (" Against a moving arm the GA's obstacle term stays small (apf_weight = 0.05) and there is no "
-              "detour until the other arm has (nearly) reached its goal; 7-dof III needs about twice the paper's "
-              "segments (the arms sometimes take turns giving way).")
+    rows, paper_rows, seeds, df = _rows(keys, quick)
+    corr = float(df[df["config"] == "paper"]["max_correction_deg"].max())
+    notes = _TIME_NOTE.format(n=seeds - 1, corr=corr) + " " + _per_segment_note(df)
+    # The ratio to the paper's segments, per variant and case, from this run.
+    ratios = []
+    for dof, mode, name in keys:
+        case = _P000.case(dof, mode, name)
+        for v in VARIANTS:
+            st = case_stats(df, dof, mode, name, v)
+            if st["median"] is not None:
+                ratios.append((st["median"] / case.paper["segments"], v, case.name))
+    if ratios:
+        top = max(ratios)
+        notes += (f" The largest ratio to the paper's segments is {top[0]:.2f}x ({top[1]}, {top[2]}); "
+                  + ", ".join(f"{n.split()[-1]} {v} {x:.2f}x" for x, v, n in ratios) + ".")
     return Table(_COLUMNS, rows, {"columns": _COLUMNS, "rows": paper_rows}, notes)
+
+
+# ------------------------------------------------------------------- claims
+def _verdict_segments(st, paper):
+    if st["median"] is None:
+        return "does not hold", "no seed reached"
+    lo, hi = min(m for _, _, m in st["routes"]), max(m for _, _, m in st["routes"])
+    ratio_lo, ratio_hi = lo / paper, hi / paper
+    ok = st["reached"] >= 0.9 * st["seeds"]
+    if ok and max(abs(np.log(ratio_lo)), abs(np.log(ratio_hi))) <= np.log(1.5):
+        return "holds", ""
+    why = []
+    if not ok:
+        why.append(f"reached in {st['reached']}/{st['seeds']} seeds")
+    if max(ratio_hi, 1 / ratio_lo) > 1.5:
+        why.append(f"median {ratio_lo:.2f}-{ratio_hi:.2f}x the paper's" if lo != hi else
+                   f"median {ratio_lo:.2f}x the paper's")
+    return "partly", "; ".join(why)
+
+
+@claims("p000")
+def claims_p000(quick=False):
+    """The claims of paper 000 against the runs of tables 3 and 5 (one sweep)
+    and the fitness space of fig. 4.
+
+    >>> rows, notes = claims_p000(quick=True)
+    >>> any(c.claim.startswith("fuzzy units avoid") for c in rows)
+    True
+    """
+    from . import Claim
+    from .p000_cspace import fitness_maxima
+
+    df = sweep(quick)
+    out = []
+    for dof, mode, name in _P000.cases():
+        case = _P000.case(dof, mode, name)
+        p = case.paper["segments"]
+        st = case_stats(df, dof, mode, name, "paper")
+        en = case_stats(df, dof, mode, name, "enhanced")
+        verdict, reason = _verdict_segments(st, p)
+        if verdict == "does not hold":
+            reason = (f"paper variant: 0/{st['seeds']} reached: the greedy step stalls against the other arm, "
+                      f"which the units keep at >= {st['min_distance']:.2f}; enhanced: {en['reached']}/{en['seeds']}, "
+                      f"{_segments_text(en)}")
+        elif reason:
+            reason = "paper variant " + reason + f"; enhanced {en['reached']}/{en['seeds']}, {_segments_text(en)}"
+        out.append(Claim(claim=f"{case.name}: trajectory segments", paper=str(p),
+                         ours=f"paper variant {st['reached']}/{st['seeds']} reached, {_segments_text(st)}",
+                         verdict=verdict, reason=reason))
+    # Time per segment: the paper's MATLAB 0.14-0.28 s; ours in C++.
+    per = {v: df[df["config"] == v]["s_per_segment"] for v in VARIANTS}
+    d7 = df[(df["dof"] == "7dof") & (df["config"] == "paper")]
+    st7, dy7 = (float(np.median(d7[d7["kind"] == k]["s_per_segment"])) for k in ("static", "dynamic"))
+    out.append(Claim(claim="time per segment", paper="0.14-0.28 s (MATLAB, ca. 2006)",
+                     ours=f"paper variant median {1e3 * float(np.median(per['paper'])):.2f} ms, enhanced "
+                          f"{1e3 * float(np.median(per['enhanced'])):.2f} ms (C++)",
+                     verdict="holds" if float(np.median(per["paper"])) < 0.28 else "does not hold",
+                     reason="" if float(np.median(per["paper"])) < 0.28 else "slower than the paper"))
+    out.append(Claim(claim="time per segment the same in static and dynamic cases (7 dof)",
+                     paper="0.19-0.20 s static, 0.20 s dynamic",
+                     ours=f"paper variant {1e3 * st7:.2f} ms static, {1e3 * dy7:.2f} ms dynamic",
+                     verdict="holds" if dy7 < 1.25 * st7 else "partly",
+                     reason="" if dy7 < 1.25 * st7 else
+                     f"a dynamic segment plans two arms and costs {dy7 / st7:.1f}x a static one"))
+    # The units are the avoidance: without them the paper variant collides where the arms meet.
+    meet, hold = [], []
+    for dof, mode, name in _P000.cases():
+        off = case_stats(df, dof, mode, name, "paper, no fuzzy")
+        on = case_stats(df, dof, mode, name, "paper")
+        if off["reached"] == 0:
+            meet.append(f"{_P000.case(dof, mode, name).name} {on['reached']}/{on['seeds']} vs 0/{off['seeds']}")
+        else:
+            hold.append(f"{_P000.case(dof, mode, name).name} ({off['reached']}/{off['seeds']} without units)")
+    dmin = min(case_stats(df, *k, "paper")["min_distance"] for k in _P000.cases())
+    out.append(Claim(claim="fuzzy units avoid the other arm", paper="the units move the links away; no collision",
+                     ours=(f"paper variant, reached with vs without units: " + "; ".join(meet) +
+                           f"; with units the link-link distance never fell below {dmin:.3f} (r = 0.1)"),
+                     verdict="holds" if dmin > 0.1 else "partly",
+                     reason="" if dmin > 0.1 else f"a run with the units came within {dmin:.3f} < r"))
+    # Fitness maxima vs the half-angle IK (fig. 4).
+    sc, fs, ik, n, top, cells = fitness_maxima(quick)
+    cu, cd = cells(ik.elbow_up), cells(ik.elbow_down)
+    out.append(Claim(claim="fitness-space maxima are the IK solutions (fig. 4)", paper="two maxima, elbow up and down",
+                     ours=f"two highest maxima {cu:.2f} and {cd:.2f} cells from the half-angle IK ({n} x {n} grid)",
+                     verdict="holds" if max(cu, cd) <= 1.0 else "partly",
+                     reason="" if max(cu, cd) <= 1.0 else "a maximum lies more than one cell from its IK solution"))
+    notes = ("Segment claims judge the paper variant (the paper's structure): holds = reached in >= 90 % of the "
+             "seeds and every route's median within 1.5x of the paper's. Cases where the runs without units "
+             "still reach: " + (", ".join(hold) if hold else "none") + " (there A can pass B on its far side).")
+    return out, notes
