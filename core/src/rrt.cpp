@@ -19,11 +19,31 @@ RRTPropagation rrt_propagation_from_string(const std::string& s, const char* nam
   invalid(name, "must be 'euler' or 'complementarity' (got '" + s + "')");
 }
 
+const char* to_string(RRTInputSet s) { return s == RRTInputSet::one_sign ? "one_sign" : "both_signs"; }
+
+RRTInputSet rrt_input_set_from_string(const std::string& s, const char* name) {
+  if (s == "one_sign") return RRTInputSet::one_sign;
+  if (s == "both_signs") return RRTInputSet::both_signs;
+  invalid(name, "must be 'one_sign' or 'both_signs' (got '" + s + "')");
+}
+
+const char* to_string(RRTStuckRule r) { return r == RRTStuckRule::reject ? "reject" : "truncate"; }
+
+RRTStuckRule rrt_stuck_rule_from_string(const std::string& s, const char* name) {
+  if (s == "reject") return RRTStuckRule::reject;
+  if (s == "truncate") return RRTStuckRule::truncate;
+  invalid(name, "must be 'reject' or 'truncate' (got '" + s + "')");
+}
+
 void RRTOptions::check(int dof, bool sampling) const {
   const Eigen::Index n = 2 * dof;
   require_positive(dt, "dt");
   step.check(dof);
   require_positive(u_max, "u_max");
+  if (input_signs.size() != 0) {
+    require_size(input_signs, dof, "input_signs");
+    require((input_signs.array().abs() == 1.0).all(), "input_signs", "must hold +1 or -1 per coordinate");
+  }
   if (Kp.size() != 0) {
     require_shape(Kp, dof, dof, "Kp");
     require_finite(Kp, "Kp");
@@ -118,6 +138,14 @@ KinoRRT::KinoRRT(const Robot& robot, const VecX& start, const VecX& goal, RRTOpt
     opt_.upper.tail(dof).setConstant(1.0);
   }
   if (opt_.max_iterations == 0) opt_.max_iterations = 20 * opt_.max_nodes;
+  if (opt_.input_signs.size() == 0) {
+    // The paper does not print its signs: by default each coordinate input
+    // points the way the goal lies from the start in that coordinate.
+    signs_.resize(dof);
+    for (int i = 0; i < dof; ++i) signs_[i] = goal_[i] < start_[i] ? -1.0 : 1.0;
+  } else {
+    signs_ = opt_.input_signs;
+  }
 }
 
 std::vector<InputLaw> KinoRRT::input_set() const {
@@ -126,6 +154,7 @@ std::vector<InputLaw> KinoRRT::input_set() const {
   laws.push_back(InputLaw::pd(goal_.head(dof), opt_.Kp, opt_.Kd));
   for (int i = 0; i < dof; ++i) {
     for (double s : {1.0, -1.0}) {
+      if (opt_.input_set == RRTInputSet::one_sign && s != signs_[i]) continue;
       VecX u = VecX::Zero(dof);
       u[i] = s * opt_.u_max;
       laws.push_back(InputLaw::constant(u));
@@ -195,6 +224,9 @@ class Search {
         break;
       }
     }
+    // The paper's rule: a segment that got stuck (or blocked, or needed an
+    // infeasible input) is thrown away whole.
+    if (!reached && opt_.stuck_rule == RRTStuckRule::reject && out.status != StepStatus::ok) return reject();
     if (steps == 0) return reject();
     state_of(out, steps, xe_);
     if (!reached && p_.distance2(xe_.data(), x) <= opt_.move_tol * opt_.move_tol) return reject();
@@ -480,14 +512,21 @@ VecX values(std::initializer_list<double> v) {
 }
 }  // namespace
 
-P004Example p004_example(int number) {
+P004Example p004_example(int number, const std::string& variant) {
   require(number == 1 || number == 2, "number", "must be 1 or 2 (got " + fmt(number) + ")");
+  if (number == 1)
+    require(variant.empty() || variant == "sawtooth", "variant", "example 1 has one variant, 'sawtooth' (got '" + variant + "')");
+  else
+    require(variant.empty() || variant == "passages" || variant == "open", "variant",
+            "example 2 is 'passages' (default) or 'open' (got '" + variant + "')");
   P004Example ex;
   RRTOptions& o = ex.options;
   o.step.h = 0.01;
   o.step.eps = 0.01;
   o.dt = 2.0;
   o.u_max = 2.0;
+  o.input_set = RRTInputSet::one_sign;
+  o.stuck_rule = RRTStuckRule::reject;
   o.goal_tol = 0.05;
   o.goal_vel_tol = 0.1;
   if (number == 1) {
@@ -507,22 +546,27 @@ P004Example p004_example(int number) {
     ex.goal = values({5.0, 0.5, 0.0, 0.0});
     o.Kp = MatX::Identity(2, 2);
     o.Kd = MatX::Identity(2, 2);
+    o.input_signs = values({1.0, -1.0});
     o.lower = values({0.0, 0.0, -2.0, -2.0});
     o.upper = values({5.5, 2.0, 2.0, 2.0});
     ex.duration = 30.0;
   } else {
     std::vector<Circle> cs(3);
-    cs[0].c = Vec2(0.155, 1.412);
-    cs[0].r = 0.197;
-    cs[1].c = Vec2(0.795, 1.112);
-    cs[1].r = 0.259;
-    cs[2].c = Vec2(1.249, 1.225);
-    cs[2].r = 0.181;
+    const bool open = variant == "open";
+    const double xyr[2][9] = {
+        {0.542, 0.54, 0.132, 1.326, 1.225, 0.146, 0.843, 0.905, 0.143},     // passages
+        {0.155, 1.412, 0.197, 0.795, 1.112, 0.259, 1.249, 1.225, 0.181}};  // open
+    for (int k = 0; k < 3; ++k) {
+      cs[k].c = Vec2(xyr[open][3 * k], xyr[open][3 * k + 1]);
+      cs[k].r = xyr[open][3 * k + 2];
+    }
     ex.robot = std::make_shared<TwoLinkDynamics>(cs);
     ex.start = values({0.227, 1.947, 0.0, 0.0});
     ex.goal = values({0.57, 0.17, 0.0, 0.0});
     o.Kp = 3.0 * MatX::Identity(2, 2);
     o.Kd = 4.0 * MatX::Identity(2, 2);
+    // joint 1 turns the way the start's passage opens, joint 2 toward the goal
+    o.input_signs = values({-1.0, -1.0});
     const double pi = 3.14159265358979323846;
     o.lower = values({-pi, -pi, -2.0, -2.0});
     o.upper = values({pi, pi, 2.0, 2.0});

@@ -18,7 +18,12 @@ example1:
   Kp: [1.0, 1.0]                  # paper
   Kd: [1.0, 1.0]                  # paper
   dt: 2.0                         # choice: input duration of the planners
-  u_max: 2.0                      # choice: the coordinate inputs +-u_max e_i
+  u_max: 2.0                      # choice: magnitude of the coordinate inputs
+  # paper: the goal pull plus one maximum input per actuated coordinate;
+  # choice: its signs point from the start toward the goal (+x, -y)
+  input_set: one_sign
+  input_signs: [1.0, -1.0]
+  stuck_rule: reject              # paper: a segment that got stuck is thrown away
   actuator_limit: null            # choice: the paper gives no actuator bounds
   duration: 30.0                  # choice: how long the single PD input runs (figs 2-3)
   goal_tol: 0.05                  # choice: |q - q_goal| of the goal region
@@ -44,7 +49,7 @@ example1:
   upper: [5.5, 2.0, 2.0, 2.0]
 
 example2:
-  title: 2R arm among three circles
+  title: 2R arm among three circles, two narrow passages
   robot: two_link
   # paper: m1 = m2 = 1, l1 = l2 = 1, r1 = r2 = 0.5; choice: uniform rods,
   # inertia about the centre of mass m l^2 / 12
@@ -57,24 +62,39 @@ example2:
   Kd: [4.0, 4.0]                   # paper
   dt: 2.0                          # paper
   u_max: 2.0                       # choice
+  # paper: the goal pull plus one maximum input per joint; choice of the
+  # signs: joint 1 turns the way the start's passage opens (-q1), joint 2
+  # the way the goal lies (-q2); docs/models/p004.md has the reasons and
+  # what the other three sign pairs give
+  input_set: one_sign
+  input_signs: [-1.0, -1.0]
+  stuck_rule: reject               # paper: a segment that got stuck is thrown away
   actuator_limit: null             # choice: none given
   duration: 10.0                   # choice: how long the PD pull alone is tried
   goal_tol: 0.05                   # choice
   goal_vel_tol: 0.1                # choice
-  # choice: three circles (x, y, R), all beyond the reach of link 1, so only
-  # link 2 can touch them. The straight start-goal line in C-space crosses
-  # their C-obstacle, the PD pull alone gets stuck against it, start and
-  # goal sit close to it (clearances 0.096 and 0.051), and the way round
-  # leads through the large free region of the C-space. Start and goal are
-  # not inside two distinct narrow corridors: placements that made both ends
-  # narrow corridors (e.g. circles (0.173, 1.288, 0.222), (0.861, 0.926,
-  # 0.221), (1.461, 0.729, 0.165): C-space widths 0.31 and 0.11 rad at start
-  # and goal) needed 4 levels and left both RRTs near 0 % success on a
-  # 100-node budget, which hides the comparison the paper makes.
+  # choice (the paper describes the scene, not its numbers): three circles
+  # (x, y, R) placed so that the free C-space has two narrow passages joined
+  # by a large free region, with the start at the closed end of one and the
+  # goal at the closed end of the other. The circle nearest the base is
+  # within link 1's reach: its C-obstacle is the wall q1 in [0.62, 0.95] that
+  # closes the goal's passage on the right. docs/models/p004.md shows the
+  # C-space map and the passage widths.
+  variant: passages
   circles:
-    - [0.155, 1.412, 0.197]
-    - [0.795, 1.112, 0.259]
-    - [1.249, 1.225, 0.181]
+    - [0.542, 0.54, 0.132]
+    - [1.326, 1.225, 0.146]
+    - [0.843, 0.905, 0.143]
   # choice: RRT sampling box (joint angles over one turn, rates +-2 rad/s)
   lower: [-3.141592653589793, -3.141592653589793, -2.0, -2.0]
   upper: [3.141592653589793, 3.141592653589793, 2.0, 2.0]
+  # Named variants of the scene: only the keys listed differ.
+  variants:
+    open:
+      title: 2R arm among three circles, open scene
+      # an earlier choice: all three circles beyond link 1's reach; start and
+      # goal sit close to the C-obstacle but not inside narrow passages
+      circles:
+        - [0.155, 1.412, 0.197]
+        - [0.795, 1.112, 0.259]
+        - [1.249, 1.225, 0.181]

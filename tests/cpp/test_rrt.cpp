@@ -103,10 +103,23 @@ TEST(RRT, ExamplesAreThePapers) {
     }
     EXPECT_LT(worst, 0.0);
   }
-  // Example 2: every circle is out of link 1's reach (|c| - R > l1 = 1).
+  // The open variant: every circle is out of link 1's reach (|c| - R > l1 = 1);
+  // the passages scene has one circle within it (its C-obstacle is a wall in q1).
+  const P004Example open = p004_example(2, "open");
+  const auto& arm_open = dynamic_cast<const TwoLinkDynamics&>(*open.robot);
+  for (const Circle& c : arm_open.circles()) EXPECT_GT(c.c.norm() - c.r, 1.0);
   const auto& arm = dynamic_cast<const TwoLinkDynamics&>(*kEx2.robot);
-  for (const Circle& c : arm.circles()) EXPECT_GT(c.c.norm() - c.r, 1.0);
+  int within = 0;
+  for (const Circle& c : arm.circles()) within += c.c.norm() - c.r < 1.0;
+  EXPECT_EQ(within, 1);
+  // The paper's input set and stuck rule are the examples' settings.
+  for (const P004Example* ex : {&kEx1, &kEx2, &open}) {
+    EXPECT_EQ(ex->options.input_set, RRTInputSet::one_sign);
+    EXPECT_EQ(ex->options.stuck_rule, RRTStuckRule::reject);
+  }
   EXPECT_TRUE(starts_with(error_of([] { p004_example(3); }), "number:"));
+  EXPECT_TRUE(starts_with(error_of([] { p004_example(2, "closed"); }), "variant:"));
+  EXPECT_TRUE(starts_with(error_of([] { p004_example(1, "open"); }), "variant:"));
 }
 
 TEST(RRT, MetricAndGoalRegion) {
@@ -125,12 +138,97 @@ TEST(RRT, MetricAndGoalRegion) {
   x = kGoal2;
   x[3] = 0.11;  // too fast
   EXPECT_FALSE(p.in_goal(x.data()));
-  // Input set: PD, then +u1, -u1, +u2, -u2.
+  // The paper's input set: PD, then s1 u_max e1, s2 u_max e2 with the example's signs (-1, -1).
   auto laws = p.input_set();
-  ASSERT_EQ(laws.size(), 5u);
+  ASSERT_EQ(laws.size(), 3u);
   EXPECT_EQ(laws[0].kind, InputLaw::Kind::pd);
+  EXPECT_EQ((laws[1].u - vec({-2.0, 0.0})).norm(), 0.0);
+  EXPECT_EQ((laws[2].u - vec({0.0, -2.0})).norm(), 0.0);
+  // Default signs: toward the goal in each coordinate (goal - start = (+0.343, -1.777)).
+  o.input_signs = VecX();
+  KinoRRT d(robot, kStart2, kGoal2, o);
+  EXPECT_EQ(d.input_signs(), vec({1.0, -1.0}));
+  EXPECT_EQ((d.input_set()[2].u - vec({0.0, -2.0})).norm(), 0.0);
+  // The 5-input option: PD, then +u1, -u1, +u2, -u2.
+  o.input_set = RRTInputSet::both_signs;
+  laws = KinoRRT(robot, kStart2, kGoal2, o).input_set();
+  ASSERT_EQ(laws.size(), 5u);
   EXPECT_EQ((laws[3].u - vec({0.0, 2.0})).norm(), 0.0);
   EXPECT_EQ((laws[2].u - vec({-2.0, 0.0})).norm(), 0.0);
+}
+
+TEST(RRT, StuckRuleOnAHandMadeTrap) {
+  // A point robot at rest in front of two walls (x >= 1 and y >= 1). The
+  // constant inputs +u_max e_x and +u_max e_y push it straight into a wall:
+  // it stops there (the normal velocity is removed, nothing drives it
+  // sideways) and the state stays unchanged, i.e. it is stuck. The PD pull
+  // goes away from the walls, to a goal it reaches in 0.5 s.
+  Obstacles ob;
+  ob.polygons.push_back(make_convex_polygon((MatX(4, 2) << 1, -2, 2, -2, 2, 2, 1, 2).finished()));
+  ob.polygons.push_back(make_convex_polygon((MatX(4, 2) << -2, 1, 0.9, 1, 0.9, 2, -2, 2).finished()));
+  PointRobot robot(ob);
+  const VecX start = vec({0.5, 0.5, 0.0, 0.0}), goal = vec({-3.0, -3.0, 0.0, 0.0});
+  RRTOptions o;
+  o.input_signs = vec({1.0, 1.0});
+  o.max_levels = 1;
+  o.dt = 2.0;
+  // Each pushing input on its own: the propagation ends stuck, having moved.
+  StepOptions so;
+  for (int i = 0; i < 2; ++i) {
+    VecX u = VecX::Zero(2);
+    u[i] = o.u_max;
+    Propagation p = propagate(robot, start.head(2), start.tail(2), InputLaw::constant(u), o.dt, so);
+    EXPECT_EQ(p.status, StepStatus::stuck) << i;
+    EXPECT_TRUE(p.stopped_early) << i;
+    // It stopped at the safety distance eps from the wall (at 1 - eps, up to rounding).
+    EXPECT_NEAR(p.q(p.steps, i), 1.0 - so.eps, 1e-9) << i;
+  }
+  // The paper's rule throws both stuck segments away ...
+  RRTResult r = level_expansion(robot, start, goal, o);
+  EXPECT_EQ(r.n_nodes, 2);
+  EXPECT_EQ(r.rejected, 2);
+  EXPECT_EQ(r.input_index[1], 0);
+  // ... the truncate option keeps them, cut where they stopped.
+  o.stuck_rule = RRTStuckRule::truncate;
+  r = level_expansion(robot, start, goal, o);
+  ASSERT_EQ(r.n_nodes, 4);
+  EXPECT_EQ(r.rejected, 0);
+  EXPECT_NEAR(r.nodes(2, 0), 1.0 - so.eps, 1e-9);
+  EXPECT_NEAR(r.nodes(3, 1), 1.0 - so.eps, 1e-9);
+  EXPECT_LT(r.edge_steps[2], 200);
+}
+
+// Shortest free chord through q over 180 directions, sampled every 1e-3 rad
+// (the chord ends at the first sample in collision): the free width there.
+double free_width(const Robot& robot, const VecX& q) {
+  double best = 1e300;
+  for (int k = 0; k < 180; ++k) {
+    const double th = 3.14159265358979323846 * k / 180.0;
+    const VecX d = vec({std::cos(th), std::sin(th)});
+    double len = 0.0;
+    for (double sgn : {1.0, -1.0}) {
+      double t = 1e-3;
+      while (t < 3.0 && robot.clearance(q + sgn * t * d) >= 0.0) t += 1e-3;
+      len += t;
+    }
+    best = std::min(best, len);
+  }
+  return best;
+}
+
+TEST(RRT, Example2NarrowPassagesAtStartAndGoal) {
+  // The paper's scene: the free C-space is narrow at the start and at the
+  // goal (free width below 0.3 rad, i.e. 17 degrees) and they are joined by
+  // a large free region (width above 1 rad at q = (-1.5, 0.5)).
+  const Robot& robot = *kEx2.robot;
+  const double ws = free_width(robot, kStart2.head(2)), wg = free_width(robot, kGoal2.head(2));
+  std::printf("[ example 2 free width: start %.3f rad, goal %.3f rad ]\n", ws, wg);
+  EXPECT_LT(ws, 0.3);
+  EXPECT_LT(wg, 0.3);
+  EXPECT_GT(std::min(ws, wg), 2.0 * kEx2.options.step.eps);  // passable with the safety distance
+  EXPECT_GT(free_width(robot, vec({-1.5, 0.5})), 1.0);
+  // The open variant has no passage at the start.
+  EXPECT_GT(free_width(*p004_example(2, "open").robot, kStart2.head(2)), 1.0);
 }
 
 TEST(RRT, Example1SinglePDInputReachesGoal) {
@@ -159,29 +257,47 @@ TEST(RRT, Example1SinglePDInputReachesGoal) {
 TEST(RRT, Example2LevelExpansion) {
   const Robot& robot = *kEx2.robot;
   RRTOptions o = example2_options();
-  // The PD pull alone does not get there (stuck against the C-obstacle).
+  // The PD pull alone does not get there (it runs into the C-obstacle).
   Propagation pd = propagate(robot, kStart2.head(2), kStart2.tail(2), InputLaw::pd(kGoal2.head(2), o.Kp, o.Kd), 10.0,
                              o.step);
-  EXPECT_EQ(pd.status, StepStatus::stuck);
   EXPECT_GT((pd.q.row(pd.steps) - kGoal2.head(2).transpose()).norm(), 1.0);
   RRTResult r = level_expansion(robot, kStart2, kGoal2, o);
   // Curved obstacles: the safety distance holds to O(h^2) (here 10 h^2).
   check_solution(robot, r, kStart2, kGoal2, o, o.step.eps - 10.0 * o.step.h * o.step.h);
-  std::printf("[ example 2 level expansion: %d levels, %d nodes (paper: 3 levels, 27 nodes) ]\n", r.levels, r.n_nodes);
-  EXPECT_LE(r.levels, 4);
-  EXPECT_GE(r.levels, 2);  // one PD input is not enough (above)
-  EXPECT_LE(r.n_nodes, 1 + 5 + 25 + 125 + 625);
-  // Full expansion: every non-root node's parent is one level up, and every
-  // level but the last is complete up to rejected inputs (<= 5 children).
+  std::printf("[ example 2 level expansion, paper's input set: %d levels, %d nodes (paper: 3 levels, 27 nodes) ]\n",
+              r.levels, r.n_nodes);
+  // The paper's result: three levels; with 3 inputs a full tree of three
+  // levels has 1 + 3 + 9 + 27 nodes, and the paper's count is 27.
+  EXPECT_EQ(r.levels, 3);
+  EXPECT_LE(r.n_nodes, 27);
   std::vector<int> children(static_cast<size_t>(r.n_nodes), 0);
   for (int i = 1; i < r.n_nodes; ++i) {
     const int p = r.parents[static_cast<size_t>(i)];
     EXPECT_EQ(r.depth[static_cast<size_t>(i)], r.depth[static_cast<size_t>(p)] + 1);
     ++children[static_cast<size_t>(p)];
-    EXPECT_LE(r.input_index[static_cast<size_t>(i)], 4);
+    EXPECT_LE(r.input_index[static_cast<size_t>(i)], 2);
   }
-  for (int c : children) EXPECT_LE(c, 5);
+  for (int c : children) EXPECT_LE(c, 3);
   EXPECT_EQ(r.propagations, r.n_nodes - 1 + r.rejected);
+  // Every input at the root, re-run by hand: it is a child exactly when its
+  // propagation covered the whole duration (the paper's stuck rule).
+  KinoRRT planner(robot, kStart2, kGoal2, o);
+  const auto laws = planner.input_set();
+  int kept = 0;
+  for (size_t k = 0; k < laws.size(); ++k) {
+    Propagation p = propagate(robot, kStart2.head(2), kStart2.tail(2), laws[k], o.dt, o.step);
+    bool child = false;
+    for (int i = 1; i < r.n_nodes; ++i)
+      child |= r.parents[static_cast<size_t>(i)] == 0 && r.input_index[static_cast<size_t>(i)] == static_cast<int>(k);
+    EXPECT_EQ(child, p.status == StepStatus::ok) << "input " << k << " " << to_string(p.status);
+    kept += child;
+  }
+  EXPECT_EQ(children[0], kept);
+  // The 5-input set with the old truncating rule builds a bigger tree.
+  o.input_set = RRTInputSet::both_signs;
+  o.stuck_rule = RRTStuckRule::truncate;
+  RRTResult big = level_expansion(robot, kStart2, kGoal2, o);
+  EXPECT_GT(big.n_nodes, r.n_nodes);
 }
 
 TEST(RRT, StoredSegmentsAreCollisionFreeWhenResimulated) {
@@ -209,27 +325,38 @@ TEST(RRT, StoredSegmentsAreCollisionFreeWhenResimulated) {
   }
 }
 
-TEST(RRT, SuccessRatesComplementarityAtLeastBasic) {
-  // 100 seeds per input duration, node budget 100: the complementarity RRT
-  // succeeds at least as often as the basic one (paper: the basic RRT found
-  // nothing with dt = 0.1 s).
-  const Robot& robot = *kEx2.robot;
-  for (double dt : {0.1, 0.5, 2.0}) {
-    int success[2] = {0, 0};
-    for (int k = 0; k < 2; ++k) {
-      for (int seed = 0; seed < 100; ++seed) {
-        RRTOptions o = example2_options();
-        o.propagation = k == 0 ? RRTPropagation::euler : RRTPropagation::complementarity;
-        o.dt = dt;
-        o.max_nodes = 100;
-        o.seed = static_cast<std::uint64_t>(seed);
-        success[k] += KinoRRT(robot, kStart2, kGoal2, o).plan().status == PlanStatus::reached;
-      }
-    }
-    std::printf("[ example 2, dt = %.1f s, 100 seeds, 100 nodes: basic RRT %d%%, complementarity RRT %d%% ]\n", dt,
-                success[0], success[1]);
-    EXPECT_GE(success[1], success[0]) << "dt " << dt;
+int successes(RRTPropagation prop, double dt, int budget, int seeds) {
+  int ok = 0;
+  for (int seed = 0; seed < seeds; ++seed) {
+    RRTOptions o = example2_options();
+    o.propagation = prop;
+    o.dt = dt;
+    o.max_nodes = budget;
+    o.seed = static_cast<std::uint64_t>(seed);
+    ok += KinoRRT(*kEx2.robot, kStart2, kGoal2, o).plan().status == PlanStatus::reached;
   }
+  return ok;
+}
+
+TEST(RRT, SuccessRatesAtEqualNodesAndEqualTime) {
+  // Example 2 (narrow passages). With 100 nodes of 2 s the complementarity
+  // RRT succeeds far more often than the basic one (its segments slide along
+  // the C-obstacle instead of being thrown away). With 100 nodes of 0.1 s
+  // neither gets anywhere (the paper's "no solution"), but with the same
+  // simulated time (2000 nodes of 0.1 s) the basic RRT solves most runs:
+  // its failure at 0.1 s is the budget's.
+  const int basic2 = successes(RRTPropagation::euler, 2.0, 100, 100);
+  const int compl2 = successes(RRTPropagation::complementarity, 2.0, 100, 100);
+  const int basic01 = successes(RRTPropagation::euler, 0.1, 100, 100);
+  const int compl01 = successes(RRTPropagation::complementarity, 0.1, 100, 100);
+  const int basic01t = successes(RRTPropagation::euler, 0.1, 2000, 30);
+  std::printf("[ example 2: dt 2 s x 100 nodes: basic %d/100, complementarity %d/100; dt 0.1 s x 100 nodes: basic "
+              "%d/100, complementarity %d/100; dt 0.1 s x 2000 nodes: basic %d/30 ]\n",
+              basic2, compl2, basic01, compl01, basic01t);
+  EXPECT_GE(compl2, basic2 + 30);
+  EXPECT_LE(basic01, 5);
+  EXPECT_LE(compl01, 5);
+  EXPECT_GE(basic01t, 20);
 }
 
 TEST(RRT, ActuatorBoundsHoldOnEveryStoredStep) {
@@ -293,14 +420,14 @@ TEST(RRT, BudgetAndStatuses) {
   r = level_expansion(robot, kStart2, kGoal2, o);
   EXPECT_EQ(r.status, PlanStatus::max_iterations);
   EXPECT_EQ(r.levels, 1);
-  EXPECT_LE(r.n_nodes, 6);
+  EXPECT_LE(r.n_nodes, 4);
   // Every input rejected (a segment must move further than any can): no path.
   o.move_tol = 100.0;
   o.max_levels = 3;
   r = level_expansion(robot, kStart2, kGoal2, o);
   EXPECT_EQ(r.status, PlanStatus::no_path);
   EXPECT_EQ(r.n_nodes, 1);
-  EXPECT_EQ(r.rejected, 5);
+  EXPECT_EQ(r.rejected, 3);
   // Start already in the goal region.
   r = KinoRRT(robot, kGoal2, kGoal2, example2_options()).plan();
   EXPECT_EQ(r.status, PlanStatus::reached);
@@ -337,7 +464,11 @@ TEST(RRT, Validation) {
   EXPECT_TRUE(starts_with(with([](RRTOptions& p) { p.weights = vec({1.0, 1.0}); }), "weights:"));
   EXPECT_TRUE(starts_with(with([](RRTOptions& p) { p.lower[1] = 5.0; }), "lower:"));
   EXPECT_TRUE(starts_with(with([](RRTOptions& p) { p.upper = vec({1.0}); }), "upper:"));
+  EXPECT_TRUE(starts_with(with([](RRTOptions& p) { p.input_signs = vec({1.0, 0.0}); }), "input_signs:"));
+  EXPECT_TRUE(starts_with(with([](RRTOptions& p) { p.input_signs = vec({1.0}); }), "input_signs:"));
   EXPECT_TRUE(starts_with(error_of([] { rrt_propagation_from_string("rk4"); }), "propagation:"));
+  EXPECT_TRUE(starts_with(error_of([] { rrt_input_set_from_string("all"); }), "input_set:"));
+  EXPECT_TRUE(starts_with(error_of([] { rrt_stuck_rule_from_string("keep"); }), "stuck_rule:"));
   EXPECT_TRUE(starts_with(error_of([&] { resimulate_edge(robot, KinoRRT(robot, kStart2, kGoal2, o).plan(), 0, kGoal2, o); }), "i:"));
   EXPECT_EQ(rrt_propagation_from_string("euler"), RRTPropagation::euler);
 }

@@ -6,18 +6,24 @@ function r = ml_kino_rrt(robot, start, goal, varargin)
 %                   'goal_tol', 0.05, 'goal_vel_tol', 0.1, 'max_nodes', 1000, ...
 %                   'max_iterations', 0, 'seed', 0, 'lower', lo, 'upper', hi, ...
 %                   'weights', w, 'goal_bias', 0.05, 'random_input', true, ...
-%                   'actuator_limit', lim)
+%                   'actuator_limit', lim, 'input_set', 'one_sign', ...
+%                   'input_signs', [1 -1], 'stuck_rule', 'reject')
 %
 %   Builds the planner of Python's ml.KinoRRT and runs its plan() at once.
 %   robot is a robot struct (from ml_point_robot, ml_two_link_dynamics
 %   or ml_p004_example); start and goal are states [q v]. 'propagation' is
 %   'complementarity' (default: every segment collision-free, stored input
 %   P_app + W p) or 'euler' (the basic planner: segments that collide are
-%   thrown away). The input set is the PD pull to the goal, +-u_max along
-%   each coordinate and one random input. The result struct has fields
+%   thrown away). The input set is the PD pull to the goal, the maximum
+%   input u_max along each coordinate and one random input: 'input_set'
+%   'one_sign' (the paper's set, default) gives each coordinate one input of
+%   sign 'input_signs' (default: the sign of goal - start in it),
+%   'both_signs' gives +-u_max. 'stuck_rule' 'reject' (default) throws away a
+%   segment that got stuck, blocked or infeasible; 'truncate' keeps it up to
+%   where it stopped if it moved. The result struct has fields
 %     status          'reached' or 'max_iterations'
 %     nodes           n x 2dof tree states (row 1 = start); parents (0 = root),
-%                     depth, input_index (0 = PD, 1..2dof = +-u_max, 2dof+1 = random),
+%                     depth, input_index (0 = PD, then the coordinate inputs, last = random),
 %                     edge_u, edge_duration, edge_steps, segments (cell)
 %     path, path_t    dense solution states every h and their times
 %     inputs          struct applied / contact / final (impulses per step)

@@ -4,18 +4,21 @@ function r = ml_level_expansion(robot, start, goal, varargin)
 %   r = ml_level_expansion(robot, start, goal, 'dt', 2, 'h', 0.01, 'eps', 0.01, ...
 %                          'u_max', 2, 'Kp', 1, 'Kd', 1, 'goal_tol', 0.05, ...
 %                          'goal_vel_tol', 0.1, 'max_levels', 6, 'max_nodes', 5000, ...
-%                          'propagation', 'complementarity', 'actuator_limit', lim)
+%                          'propagation', 'complementarity', 'actuator_limit', lim, ...
+%                          'input_set', 'one_sign', 'input_signs', [1 -1], 'stuck_rule', 'reject')
 %
 %   From the start, applies every input of the set (the PD pull to the goal
-%   and +-u_max along each coordinate) for dt seconds to every node of the
-%   last level, until a segment enters the goal region. An input that leaves
-%   the robot stuck where it was is rejected. status is 'reached',
+%   and the coordinate inputs, as in ml_kino_rrt) for dt seconds to every
+%   node of the last level, until a segment enters the goal region. With
+%   'stuck_rule' 'reject' (default) an input whose propagation gets stuck
+%   (state unchanged over two steps), blocked or infeasible is rejected. status is 'reached',
 %   'max_iterations' (level or node budget spent) or 'no_path'; levels is
 %   the depth of the goal node. Other fields as in ml_kino_rrt.
 %
 %   Example:
 %     ex = ml_p004_example(2);
-%     r = ml_level_expansion(ex.robot, ex.start, ex.goal, 'Kp', ex.Kp, 'Kd', ex.Kd);
+%     r = ml_level_expansion(ex.robot, ex.start, ex.goal, 'Kp', ex.Kp, 'Kd', ex.Kd, ...
+%                            'input_signs', ex.input_signs);
 %     printf('%s in %d levels, %d nodes\n', r.status, r.levels, r.n_nodes);
   r = motionlab_mex('level_expansion', robot, start, goal, varargin{:});
 end

@@ -1,11 +1,12 @@
-function ex = ml_p004_example(n)
+function ex = ml_p004_example(n, variant)
 % ML_P004_EXAMPLE  The two simulation examples of paper 004.
 %   ex = ml_p004_example(1)   % point robot in the sawtooth passage
-%   ex = ml_p004_example(2)   % 2R arm among three circles
+%   ex = ml_p004_example(2)   % 2R arm among three circles, two narrow passages
+%   ex = ml_p004_example(2, 'open')   % the earlier scene without the passages
 %
 %   Returns a struct with fields robot (the struct of ml_point_robot /
 %   ml_two_link_dynamics), start, goal (states [q v]), h, eps, Kp, Kd, dt,
-%   u_max, goal_tol, goal_vel_tol, lower, upper (the RRT sampling box) and
+%   u_max, input_set, input_signs, stuck_rule, goal_tol, goal_vel_tol, lower, upper (the RRT sampling box) and
 %   duration (how long the single PD input is run). The numbers are those
 %   of data/p004/examples.yaml (Python: ml.scenarios.p004.example(n)).
 %
@@ -13,5 +14,9 @@ function ex = ml_p004_example(n)
 %     ex = ml_p004_example(1);
 %     r = ml_level_expansion(ex.robot, ex.start, ex.goal, 'dt', ex.duration, 'max_levels', 1);
 %     plot(r.path(:, 1), r.path(:, 2));   % the PD pull slides along the teeth
-  ex = motionlab_mex('p004_example', n);
+  if nargin < 2
+    ex = motionlab_mex('p004_example', n);
+  else
+    ex = motionlab_mex('p004_example', n, variant);
+  end
 end

@@ -67,6 +67,9 @@ MatX gain_opt(const Options& opts, const char* name, int dof) {
 RRTOptions rrt_options(const Options& opts, int dof, bool rrt) {
   RRTOptions o;
   if (const mxArray* p = opts.get("propagation")) o.propagation = rrt_propagation_from_string(arg_string(p, "propagation"));
+  if (const mxArray* p = opts.get("input_set")) o.input_set = rrt_input_set_from_string(arg_string(p, "input_set"));
+  if (const mxArray* p = opts.get("input_signs")) o.input_signs = arg_vector(p, "input_signs", dof);
+  if (const mxArray* p = opts.get("stuck_rule")) o.stuck_rule = rrt_stuck_rule_from_string(arg_string(p, "stuck_rule"));
   o.dt = opts.scalar("dt", o.dt);
   o.step.h = opts.scalar("h", o.step.h);
   o.step.eps = opts.scalar("eps", o.step.eps);
@@ -136,9 +139,10 @@ mxArray* result_struct(const RRTResult& r) {
 
 const char* kRRTOptions[] = {"propagation", "dt", "h", "eps", "u_max", "Kp", "Kd", "goal_tol", "goal_vel_tol",
                              "max_nodes", "actuator_limit", "max_iterations", "seed", "lower", "upper",
-                             "weights", "goal_bias", "random_input"};
+                             "weights", "goal_bias", "random_input", "input_set", "input_signs", "stuck_rule"};
 const char* kLevelOptions[] = {"propagation", "dt", "h", "eps", "u_max", "Kp", "Kd", "goal_tol", "goal_vel_tol",
-                               "max_nodes", "actuator_limit", "max_levels"};
+                               "max_nodes", "actuator_limit", "max_levels", "input_set", "input_signs",
+                               "stuck_rule"};
 
 // ml_kino_rrt(robot, start, goal, name, value, ...) -> result struct
 void cmd_kino_rrt(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
@@ -163,12 +167,13 @@ void cmd_level_expansion(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) 
   plhs[0] = result_struct(level_expansion(*robot, s, g, rrt_options(opts, robot->dof(), false)));
 }
 
-// ml_p004_example(n) -> struct of the example's robot, states and parameters
+// ml_p004_example(n [, variant]) -> struct of the example's robot, states and parameters
 void cmd_p004_example(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
-  need_args(nrhs, 1, 1, "p004_example");
+  need_args(nrhs, 1, 2, "p004_example");
   const double n = arg_scalar(prhs[0], "n");
   if (n != 1.0 && n != 2.0) invalid("n", "must be 1 or 2 (got " + fmt(n) + ")");
-  const P004Example ex = p004_example(static_cast<int>(n));
+  const std::string variant = nrhs > 1 ? arg_string(prhs[1], "variant") : std::string();
+  const P004Example ex = p004_example(static_cast<int>(n), variant);
   const RRTOptions& o = ex.options;
   plhs[0] = make_struct({{"robot", robot_struct(*ex.robot)},
                          {"start", to_mx(MatX(ex.start.transpose()))},
@@ -179,6 +184,9 @@ void cmd_p004_example(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
                          {"Kd", to_mx(o.Kd)},
                          {"dt", to_mx(o.dt)},
                          {"u_max", to_mx(o.u_max)},
+                         {"input_set", to_mx(std::string(to_string(o.input_set)))},
+                         {"input_signs", to_mx(MatX(o.input_signs.transpose()))},
+                         {"stuck_rule", to_mx(std::string(to_string(o.stuck_rule)))},
                          {"goal_tol", to_mx(o.goal_tol)},
                          {"goal_vel_tol", to_mx(o.goal_vel_tol)},
                          {"lower", to_mx(MatX(o.lower.transpose()))},

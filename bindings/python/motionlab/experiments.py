@@ -532,7 +532,7 @@ def p000_fugatp_case(dof: str = "7dof", kind: str = "static", case: str = "I", s
             "seconds": t, "s_per_segment": t / max(int(r.segments), 1), "status": r.status.name}
 
 
-def _p004_check(example=2, variant="complementarity", dt=2.0, budget=100, **options):
+def _p004_check(example=2, variant="complementarity", dt=2.0, budget=100, scene=None, **options):
     if example not in (1, 2) or isinstance(example, bool):
         raise ValueError(f"example: must be 1 or 2 (got {example!r})")
     if variant not in ("euler", "complementarity"):
@@ -541,14 +541,21 @@ def _p004_check(example=2, variant="complementarity", dt=2.0, budget=100, **opti
         raise ValueError(f"dt: must be a positive finite duration (got {dt!r})")
     if isinstance(budget, bool) or not isinstance(budget, numbers.Integral) or budget < 1:
         raise ValueError(f"budget: must be a positive number of tree nodes (got {budget!r})")
+    from . import scenarios
+
+    if scene is not None and scene not in scenarios.p004.VARIANTS[example]:
+        raise ValueError(f"scene: example {example} has the scenes {list(scenarios.p004.VARIANTS[example])} "
+                         f"(got {scene!r})")
 
 
 def p004_rrt(example: int = 2, variant: str = "complementarity", dt: float = 2.0, budget: int = 100,
-             seed: int = 0, **options) -> dict:
+             seed: int = 0, scene: Optional[str] = None, **options) -> dict:
     """Paper 004, one run: a kinodynamic RRT (``KinoRRT``) on example 1 or 2
     with ``variant`` ``"euler"`` (the basic RRT) or ``"complementarity"``,
     input duration ``dt`` (s) and a budget of ``budget`` tree nodes;
-    ``options`` go to ``KinoRRT``.
+    ``scene`` names a variant of the example (``scenarios.p004.VARIANTS``;
+    None = the default, for example 2 the narrow passages); ``options`` go
+    to ``KinoRRT`` (e.g. ``input_set="both_signs"``).
 
     Outputs: ``success``, ``nodes``, ``iterations``, ``propagations``,
     ``rejected`` and ``status``.
@@ -560,8 +567,8 @@ def p004_rrt(example: int = 2, variant: str = "complementarity", dt: float = 2.0
     """
     from . import _core, scenarios
 
-    _p004_check(example, variant, dt, budget)
-    e = scenarios.p004.example(example)
+    _p004_check(example, variant, dt, budget, scene)
+    e = scenarios.p004.example(example, scene)
     rrt = _core.KinoRRT(e["robot"], e["start"], e["goal"], propagation=variant, seed=seed, max_nodes=int(budget),
                         **scenarios.p004.rrt_options(e, dt=float(dt), **options))
     r = rrt.plan()

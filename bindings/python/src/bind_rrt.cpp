@@ -47,10 +47,14 @@ std::shared_ptr<Robot> robot_arg(py::handle obj) {
 // The options shared by KinoRRT and level_expansion.
 RRTOptions common_options(const Robot& r, const std::string& propagation, py::handle dt, py::handle h,
                           py::handle eps, py::handle u_max, py::handle Kp, py::handle Kd, py::handle goal_tol,
-                          py::handle goal_vel_tol, py::handle max_nodes, py::handle actuator_limit) {
+                          py::handle goal_vel_tol, py::handle max_nodes, py::handle actuator_limit,
+                          const std::string& input_set, py::handle input_signs, const std::string& stuck_rule) {
   const int dof = r.dof();
   RRTOptions o;
   o.propagation = rrt_propagation_from_string(propagation);
+  o.input_set = rrt_input_set_from_string(input_set);
+  if (!input_signs.is_none()) o.input_signs = to_vector(input_signs, "input_signs", dof);
+  o.stuck_rule = rrt_stuck_rule_from_string(stuck_rule);
   o.dt = to_scalar(dt, "dt");
   o.step.h = to_scalar(h, "h");
   o.step.eps = to_scalar(eps, "eps");
@@ -118,8 +122,10 @@ Result of ``KinoRRT.plan`` and ``level_expansion``.
 sample or level budget spent) or ``no_path`` (level expansion: a level
 produced no new node). The tree: ``nodes`` (n, 2 dof) states (q, v) with
 the root (start) in row 0, ``parents`` (-1 for the root), ``depth``,
-``input_index`` (0 = PD pull to the goal, 1..2 dof = +u_max / -u_max on each
-coordinate in turn, 2 dof + 1 = the random input; -1 for the root),
+``input_index`` (0 = PD pull to the goal; then the coordinate inputs:
+``input_set="one_sign"`` 1..dof = s_i u_max on coordinate i,
+``"both_signs"`` 1..2 dof = +u_max / -u_max on each coordinate in turn; the
+last index = the random input; -1 for the root),
 ``edge_u`` (the constant input of each edge; NaN for the PD input),
 ``edge_steps`` / ``edge_duration`` (segments can end early: stuck, blocked,
 infeasible, or cut where they enter the goal region) and ``segments`` (the
@@ -176,16 +182,22 @@ node in the weighted metric sum w_i (x_i - y_i)^2 (``weights``; default 1
 for q, 0.25 for v), applies every input of the set for ``dt`` seconds and
 keeps the one whose end state is nearest the sample. The input set: the PD
 pull to the goal (gains ``Kp``, ``Kd``: number, diagonal or matrix; default
-identity), +-``u_max`` along each coordinate, and (``random_input``) one
-random input in [-u_max, u_max]^dof.
+identity), the maximum input ``u_max`` along each coordinate and
+(``random_input``) one random input in [-u_max, u_max]^dof. With
+``input_set="one_sign"`` (the paper's set, default) each coordinate gets one
+input, of sign ``input_signs`` (dof values +1 / -1; default: the sign of
+q_goal - q_start in that coordinate); ``"both_signs"`` uses +-u_max on
+every coordinate.
 
 ``propagation="euler"`` is the basic planner: plain Euler steps, a segment
 that reaches a collision is thrown away. ``"complementarity"`` propagates
 with the complementarity time stepping (step ``h``, safety distance
 ``eps``), so every segment is collision-free and the stored input is
-P_app + W p. Segments that stop early (stuck, blocked, outside
-``actuator_limit``) are kept up to where they stopped if they moved. The goal
-region: |q - q_goal| <= goal_tol and |v - v_goal| <= goal_vel_tol.
+P_app + W p. A segment that gets stuck (state unchanged over two steps),
+blocked or outside ``actuator_limit`` is rejected with
+``stuck_rule="reject"`` (the paper's rule, default); ``"truncate"`` keeps it
+up to where it stopped if it moved. The goal region: |q - q_goal| <=
+goal_tol and |v - v_goal| <= goal_vel_tol.
 Budgets: ``max_nodes`` (tree size) and ``max_iterations`` (samples; 0 =
 20 max_nodes). Same seed, same result.
 
@@ -200,12 +212,13 @@ Budgets: ``max_nodes`` (tree size) and ``max_iterations`` (samples; 0 =
                        py::handle dt, py::handle h, py::handle eps, py::handle u_max, py::handle Kp, py::handle Kd,
                        py::handle goal_tol, py::handle goal_vel_tol, py::handle max_nodes, py::handle max_iterations,
                        py::handle seed, py::handle lower, py::handle upper, py::handle weights,
-                       py::handle goal_bias, bool random_input, py::handle actuator_limit) {
+                       py::handle goal_bias, bool random_input, py::handle actuator_limit,
+                       const std::string& input_set, py::handle input_signs, const std::string& stuck_rule) {
              auto r = robot_arg(robot);
              const int n = 2 * r->dof();
              const VecX s = to_vector(start, "start", n), g = to_vector(goal, "goal", n);
              RRTOptions o = common_options(*r, propagation, dt, h, eps, u_max, Kp, Kd, goal_tol, goal_vel_tol,
-                                           max_nodes, actuator_limit);
+                                           max_nodes, actuator_limit, input_set, input_signs, stuck_rule);
              o.max_iterations = to_int(max_iterations, "max_iterations");
              o.seed = to_seed(seed);
              o.lower = opt_vector(lower, "lower", n);
@@ -224,7 +237,8 @@ Budgets: ``max_nodes`` (tree size) and ``max_iterations`` (samples; 0 =
            py::arg("goal_vel_tol") = kRRTGoalVelTol, py::arg("max_nodes") = 1000, py::arg("max_iterations") = 0,
            py::arg("seed") = 0, py::arg("lower") = py::none(), py::arg("upper") = py::none(),
            py::arg("weights") = py::none(), py::arg("goal_bias") = 0.05, py::arg("random_input") = true,
-           py::arg("actuator_limit") = py::none())
+           py::arg("actuator_limit") = py::none(), py::arg("input_set") = "one_sign",
+           py::arg("input_signs") = py::none(), py::arg("stuck_rule") = "reject")
       .def(
           "plan",
           [](const PyKinoRRT& p) {
@@ -247,6 +261,14 @@ returns an ``RRTResult``.
                              [](const PyKinoRRT& p) { return std::string(to_string(p.planner->options().propagation)); },
                              "'euler' or 'complementarity'.")
       .def_property_readonly("dt", [](const PyKinoRRT& p) { return p.planner->options().dt; }, "Input duration.")
+      .def_property_readonly("input_set",
+                             [](const PyKinoRRT& p) { return std::string(to_string(p.planner->options().input_set)); },
+                             "'one_sign' or 'both_signs'.")
+      .def_property_readonly("input_signs", [](const PyKinoRRT& p) { return to_numpy(p.planner->input_signs()); },
+                             "Signs of the one_sign coordinate inputs (resolved).")
+      .def_property_readonly("stuck_rule",
+                             [](const PyKinoRRT& p) { return std::string(to_string(p.planner->options().stuck_rule)); },
+                             "'reject' or 'truncate'.")
       .def_property_readonly("lower", [](const PyKinoRRT& p) { return to_numpy(p.planner->options().lower); },
                              "Sampling box, lower corner.")
       .def_property_readonly("upper", [](const PyKinoRRT& p) { return to_numpy(p.planner->options().upper); },
@@ -264,12 +286,13 @@ returns an ``RRTResult``.
       "level_expansion",
       [](py::handle robot, py::handle start, py::handle goal, py::handle dt, py::handle h, py::handle eps,
          py::handle u_max, py::handle Kp, py::handle Kd, py::handle goal_tol, py::handle goal_vel_tol,
-         py::handle max_levels, py::handle max_nodes, const std::string& propagation, py::handle actuator_limit) {
+         py::handle max_levels, py::handle max_nodes, const std::string& propagation, py::handle actuator_limit,
+         const std::string& input_set, py::handle input_signs, const std::string& stuck_rule) {
         auto r = robot_arg(robot);
         const int n = 2 * r->dof();
         const VecX s = to_vector(start, "start", n), g = to_vector(goal, "goal", n);
         RRTOptions o = common_options(*r, propagation, dt, h, eps, u_max, Kp, Kd, goal_tol, goal_vel_tol,
-                                      max_nodes, actuator_limit);
+                                      max_nodes, actuator_limit, input_set, input_signs, stuck_rule);
         o.max_levels = to_int(max_levels, "max_levels");
         {
           // Validate (start / goal in collision, options) before releasing the GIL.
@@ -281,14 +304,16 @@ returns an ``RRTResult``.
       py::arg("eps") = 0.01, py::arg("u_max") = 2.0, py::arg("Kp") = py::none(), py::arg("Kd") = py::none(),
       py::arg("goal_tol") = kRRTGoalTol, py::arg("goal_vel_tol") = kRRTGoalVelTol, py::arg("max_levels") = 6,
       py::arg("max_nodes") = 5000, py::arg("propagation") = "complementarity", py::arg("actuator_limit") = py::none(),
+      py::arg("input_set") = "one_sign", py::arg("input_signs") = py::none(), py::arg("stuck_rule") = "reject",
       R"doc(
 Level expansion (the "very basic RDT" of paper example 2): from the start,
-apply every input of the set (the PD pull to the goal and +-``u_max`` along
-each coordinate; no random input) for ``dt`` seconds to every node of the
-last level, until a segment enters the goal region. An input that leaves
-the robot stuck where it was (state unchanged over two steps) is rejected.
-Arguments as for ``KinoRRT``; ``max_levels`` and ``max_nodes`` bound the
-search. Returns an ``RRTResult`` whose ``levels`` is the depth of the goal
+apply every input of the set (the PD pull to the goal and the coordinate
+inputs of ``input_set`` / ``input_signs``; no random input) for ``dt``
+seconds to every node of the last level, until a segment enters the goal
+region. With ``stuck_rule="reject"`` (default) an input whose propagation
+gets stuck (state unchanged over two steps), blocked or infeasible is
+rejected. Arguments as for ``KinoRRT``; ``max_levels`` and ``max_nodes``
+bound the search. Returns an ``RRTResult`` whose ``levels`` is the depth of the goal
 node (or the levels expanded when the goal was not reached).
 
 >>> import motionlab as ml

@@ -11,20 +11,29 @@
 // the edges from the root to the goal node: propagation is deterministic, so
 // the dense states and per-step inputs are exactly those of the search.
 //
-// Input set (paper eq. 8-9), in this order:
+// Input set (paper eq. 8-9; docs/models/p004.md), in this order:
 //   0            the PD pull toward the goal, P_app = -h (Kp (q - q_goal) + Kd v)
-//   1 .. 2 dof   the constant inputs +u_max e_i, -u_max e_i for each coordinate i
-//   2 dof + 1    (RRT only, when random_input) one constant input drawn
+//   one_sign (the paper's set, default):
+//   1 .. dof     one constant input s_i u_max e_i per coordinate, with the
+//                signs s_i = input_signs (default: the sign of the start-to-
+//                goal step q_goal - q_start in that coordinate, + where 0)
+//   both_signs (an option, not the paper's):
+//   1 .. 2 dof   +u_max e_i, -u_max e_i for each coordinate i in turn
+//   last         (RRT only, when random_input) one constant input drawn
 //                uniformly from [-u_max, u_max]^dof per extension
 //
 // Accepting a propagated segment (both propagations):
 //   - Euler: rejected when it reaches a collision (the basic planner);
-//   - a segment that stops early (stuck, blocked, infeasible input) is kept,
-//     truncated where it stopped, if its end state moved away from the node
-//     (weighted state distance > move_tol); otherwise the input is rejected
-//     (this is the paper's "stuck for two steps" rule: the stepper stops once
-//     the state is unchanged over two steps);
-//   - a segment that enters the goal region is cut at its first state inside.
+//   - a segment that enters the goal region is cut at its first state
+//     inside and kept;
+//   - a segment that stops early or ends stuck (stuck for two steps,
+//     blocked, infeasible input):
+//       stuck_rule reject (the paper's rule, default): rejected, nothing of
+//         it is kept;
+//       stuck_rule truncate (an option): kept, truncated where it stopped,
+//         if its end state moved away from the node (weighted state
+//         distance > move_tol);
+//   - any kept segment must move further than move_tol from its node.
 // Goal region: |q - q_goal| <= goal_tol and |v - v_goal| <= goal_vel_tol
 // (Euclidean norms).
 #pragma once
@@ -47,6 +56,19 @@ const char* to_string(RRTPropagation p);
 // "euler" | "complementarity"; anything else is an error naming `name`.
 RRTPropagation rrt_propagation_from_string(const std::string& s, const char* name = "propagation");
 
+// The fixed inputs besides the PD pull: one signed maximum input per
+// coordinate (the paper's set) or both signs per coordinate.
+enum class RRTInputSet { one_sign, both_signs };
+const char* to_string(RRTInputSet s);
+// "one_sign" | "both_signs"; anything else is an error naming `name`.
+RRTInputSet rrt_input_set_from_string(const std::string& s, const char* name = "input_set");
+
+// What happens to a segment that got stuck, blocked or infeasible.
+enum class RRTStuckRule { reject, truncate };
+const char* to_string(RRTStuckRule r);
+// "reject" | "truncate"; anything else is an error naming `name`.
+RRTStuckRule rrt_stuck_rule_from_string(const std::string& s, const char* name = "stuck_rule");
+
 // Defaults of the goal region and of the state metric (documented values).
 constexpr double kRRTGoalTol = 0.05;     // position tolerance |q - q_goal|
 constexpr double kRRTGoalVelTol = 0.1;   // velocity tolerance |v - v_goal|
@@ -58,6 +80,11 @@ struct RRTOptions {
   double dt = 2.0;      // Delta t: duration of one input, s
   StepOptions step;     // h, eps, actuator bounds, LCP method of the time stepping
   double u_max = 2.0;   // magnitude of the coordinate inputs (eq. 9)
+  RRTInputSet input_set = RRTInputSet::one_sign;
+  // one_sign: the sign (+1 or -1) of each coordinate input, dof values;
+  // empty = the sign of q_goal - q_start per coordinate (+1 where equal).
+  VecX input_signs;
+  RRTStuckRule stuck_rule = RRTStuckRule::reject;
   MatX Kp, Kd;          // PD gains (dof x dof); empty = identity
   double goal_tol = kRRTGoalTol;
   double goal_vel_tol = kRRTGoalVelTol;
@@ -92,7 +119,7 @@ struct RRTResult {
   RRTPropagation propagation = RRTPropagation::complementarity;
   // Tree: row i of nodes is the state of node i (root = 0); the edge into
   // node i starts at parents[i] (-1 for the root) and applied input
-  // inputs_index[i] (see the input set above; -1 for the root), a constant
+  // input_index[i] (see the input set above; -1 for the root), a constant
   // force/torque edge_u.row(i) (the PD input stores NaN), for edge_steps[i]
   // steps of h (edge_duration[i] seconds). depth[i] = level of node i.
   MatX nodes;
@@ -134,6 +161,8 @@ class KinoRRT {
   const RRTOptions& options() const { return opt_; }
   // The fixed part of the input set (PD + the coordinate inputs) as laws.
   std::vector<InputLaw> input_set() const;
+  // The signs of the one_sign coordinate inputs (resolved; dof values).
+  const VecX& input_signs() const { return signs_; }
   // Weighted squared state distance.
   double distance2(const double* x, const double* y) const;
   bool in_goal(const double* x) const;
@@ -145,12 +174,12 @@ class KinoRRT {
   const Robot& robot_;
   VecX start_, goal_;
   RRTOptions opt_;
-  VecX w_;
+  VecX w_, signs_;
 };
 
-// Level expansion (paper example 2). Options: dt, step, u_max, Kp, Kd, goal
-// tolerances, weights (move_tol test), max_levels, max_nodes, propagation
-// (complementarity by default). Status: reached | max_iterations (level or
+// Level expansion (paper example 2). Options: dt, step, u_max, Kp, Kd,
+// input_set, input_signs, stuck_rule, goal tolerances, weights (move_tol
+// test), max_levels, max_nodes, propagation (complementarity by default). Status: reached | max_iterations (level or
 // node budget spent) | no_path (a level produced no new node).
 RRTResult level_expansion(const Robot& robot, const VecX& start, const VecX& goal, RRTOptions options = RRTOptions());
 
@@ -161,14 +190,18 @@ Propagation resimulate_edge(const Robot& robot, const RRTResult& tree, int i, co
 
 // The paper's two examples with our choices (the same numbers as
 // data/p004/examples.yaml, which the Python scenarios read): 1 = point robot
-// in the sawtooth passage, 2 = 2R arm among three circles. options holds h,
-// eps, Kp, Kd, dt, u_max, the goal tolerances and the sampling box.
+// in the sawtooth passage, 2 = 2R arm among three circles. Example 2 has two
+// variants: "passages" (the default, "" too: the paper's scene, two narrow
+// C-space passages with start and goal at their ends, joined by a large free
+// region) and "open" (an earlier scene without the passages). options holds
+// h, eps, Kp, Kd, dt, u_max, the input set and its signs, the stuck rule,
+// the goal tolerances and the sampling box.
 struct P004Example {
   std::shared_ptr<Robot> robot;
   VecX start, goal;
   RRTOptions options;
   double duration = 0.0;  // example 1: how long the single PD input runs (figs 2-3)
 };
-P004Example p004_example(int number);
+P004Example p004_example(int number, const std::string& variant = "");
 
 }  // namespace motionlab

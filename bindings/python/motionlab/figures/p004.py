@@ -1,5 +1,6 @@
-"""Paper 004 (complementarity-based kinodynamic planning): figures 2, 3, 5-10
-and the text results of section V as a table.
+"""Paper 004 (complementarity-based kinodynamic planning): figures 2, 3, 5-10,
+the level-expansion results of section V (table 1), the RRT success rates at
+equal node budget and at equal simulated time (table 2) and the claims table.
 
 Every function takes ``quick`` (smaller images, grids and seed counts, for
 the tests) and returns a figure (plus notes) or a :class:`Table`.
@@ -16,7 +17,7 @@ import numpy as np
 
 from .. import _core as core
 from .. import scenarios
-from . import Table, item
+from . import Claim, Table, claims, item, shared
 
 P004 = scenarios.p004
 
@@ -43,7 +44,7 @@ def _example2_run():
 
 
 @functools.lru_cache(maxsize=None)
-def cspace_grid(n: int = 181):
+def cspace_grid(n: int = 181, scene: str = "passages"):
     """Clearance of the example-2 arm on an n x n grid over [-pi, pi]^2:
     (q1s, q2s, C) with C[i, j] the clearance at (q1s[j], q2s[i]).
 
@@ -51,7 +52,7 @@ def cspace_grid(n: int = 181):
     >>> C.shape, bool(C[2, 2] > 0)     # q = (0, 0): the stretched arm misses the circles
     ((5, 5), True)
     """
-    ex = P004.example(2)
+    ex = P004.example(2, scene)
     robot = ex["robot"]
     qs = np.linspace(-np.pi, np.pi, n)
     C = np.empty((n, n))
@@ -161,12 +162,15 @@ def fig05_arm_cspace_path(quick=False):
                   xlabel="q1 [rad]", ylabel="q2 [rad]", equal_aspect=True, grid=True)
     _draw_cspace(ax, ex, r, 91 if quick else 301)
     ax.legend(loc="upper right")  # the empty corner of this C-space
-    notes = (f"Obstacle circles (x, y, R) = {ex['circles'].tolist()} are our choice: all lie beyond link 1's "
-             "reach, the straight S-G line in C-space crosses their C-obstacle and the PD pull alone gets stuck "
-             f"against it. Level expansion found the path in {r.levels} levels with {r.n_nodes} tree nodes "
-             f"(paper: {P004.PAPER_LEVELS} levels, {P004.PAPER_NODES} nodes); the squares are the tree nodes "
-             "on the path. Unlike the paper's scene, start and goal are close to the C-obstacle but not inside "
-             "two distinct narrow corridors (see data/p004/examples.yaml for why).")
+    wS, wG = free_width(ex["start"][:2]), free_width(ex["goal"][:2])
+    notes = (f"Obstacle circles (x, y, R) = {ex['circles'].tolist()} are our choice, placed so that the free "
+             f"C-space has two narrow passages joined by the large free region on the left: the start sits at the "
+             f"closed end of one (free width {wS:.3f} rad), the goal at the closed end of the other ({wG:.3f} rad). "
+             "The circle nearest the base is within link 1's reach; its C-obstacle is the vertical wall. "
+             f"Level expansion with the paper's input set (the goal pull and one maximum torque per joint, signs "
+             f"{ex['input_signs'].astype(int).tolist()}) and the paper's stuck rule found the path in {r.levels} "
+             f"levels with {r.n_nodes} tree nodes (paper: {P004.PAPER_LEVELS} levels, {P004.PAPER_NODES} nodes); "
+             "the squares are the tree nodes on the path.")
     return fig, notes
 
 
@@ -277,54 +281,224 @@ def fig10_arm_snapshots_last(quick=False):
     return _snapshots(quick, 1)
 
 
-# ------------------------------------------------------------------ table
-def success_rates(dts=(0.1, 0.5, 2.0), seeds=100, max_nodes=100, example=2):
-    """Success counts of the basic (Euler) and the complementarity RRT on an
-    example: {(propagation, dt): reached out of ``seeds``}.
+# ------------------------------------------------------------------ tables
+def free_width(q, scene="passages", step=1e-3, directions=180, reach=3.0):
+    """Free width of the example-2 C-space at configuration ``q``: the
+    shortest free chord through ``q`` over ``directions`` directions (rad),
+    sampled every ``step`` rad (a free chord ends at the first sample with
+    clearance below 0).
 
-    >>> r = success_rates(dts=(2.0,), seeds=2, max_nodes=30)
-    >>> sorted(r)
-    [('complementarity', 2.0), ('euler', 2.0)]
+    >>> bool(free_width((0.227, 1.947)) < 0.3)     # the start's narrow passage
+    True
     """
-    ex = P004.example(example)
+    robot = P004.example(2, scene)["robot"]
+    q = np.asarray(q, float)
+    ts = np.arange(step, reach, step)
+    best = np.inf
+    for th in np.linspace(0.0, np.pi, directions, endpoint=False):
+        d = np.array([np.cos(th), np.sin(th)])
+        length = 0.0
+        for sgn in (1.0, -1.0):
+            hit = next((t for t in ts if robot.clearance(q + sgn * t * d) < 0.0), reach)
+            length += hit
+        best = min(best, length)
+    return best
+
+
+SIGN_PAIRS = ((1, -1), (1, 1), (-1, -1), (-1, 1))
+
+
+def level_expansion_variants(scene="passages"):
+    """Level expansion on example 2 (``scene``) for every sign pair of the
+    paper's 3-input set and for the 5-input set under both stuck rules:
+    {label: RRTResult}.
+
+    >>> r = level_expansion_variants()
+    >>> r["one_sign (-1, -1), reject"].status.name
+    'reached'
+    """
+    ex = P004.example(2, scene)
     out = {}
-    for prop in ("euler", "complementarity"):
-        for dt in dts:
-            ok = 0
-            for seed in range(seeds):
-                rrt = core.KinoRRT(ex["robot"], ex["start"], ex["goal"], propagation=prop, seed=seed,
-                                   max_nodes=max_nodes, **P004.rrt_options(ex, dt=dt))
-                ok += rrt.plan().status == core.PlanStatus.reached
-            out[(prop, dt)] = ok
+    for sg in SIGN_PAIRS:
+        out[f"one_sign {sg}, reject"] = core.level_expansion(
+            ex["robot"], ex["start"], ex["goal"], **P004.planner_options(ex, input_signs=sg))
+    for rule in ("reject", "truncate"):
+        out[f"both_signs, {rule}"] = core.level_expansion(
+            ex["robot"], ex["start"], ex["goal"], **P004.planner_options(ex, input_set="both_signs",
+                                                                            stuck_rule=rule))
     return out
 
 
 @item("p004", "table", 1, "text_results",
-      "Example 2 was solved by level expansion in three iterations with 27 tree nodes; the basic RRT "
-      "found no solution with dt = 0.1 s, for example 2 and for example 1 (there with a random input, the "
-      "goal force and the coordinate inputs).")
+      "Example 2 was solved by level expansion in three iterations with 27 tree nodes, with an input set of "
+      "one input along each independently actuated coordinate and one directly towards the goal; an input that "
+      "leaves the robot stuck is rejected after two time steps.")
 def table01_text_results(quick=False):
-    ex, r = _example2_run()
-    seeds, budget = (5, 60) if quick else (100, 100)
-    rows = [["level expansion, example 2: levels", r.levels, P004.PAPER_LEVELS],
-            ["level expansion, example 2: tree nodes", r.n_nodes, P004.PAPER_NODES]]
-    for n in (1, 2):
-        rates = success_rates(seeds=seeds, max_nodes=budget, example=n)
-        for prop, name in (("euler", "basic RRT (Euler)"), ("complementarity", "complementarity RRT")):
-            for dt in (0.1, 0.5, 2.0):
-                paper = "no solution" if (prop == "euler" and dt == 0.1) else "-"
-                rows.append([f"example {n}, {name}, dt = {dt:g} s: success %", 100.0 * rates[(prop, dt)] / seeds,
-                             paper])
+    ex = P004.example(2)
+    runs = shared(("p004", "level_expansion"), lambda: {s: level_expansion_variants(s) for s in ("passages", "open")})
+    default = f"one_sign {tuple(int(v) for v in ex['input_signs'])}, reject"
+    rows = []
+    for scene in ("passages", "open"):
+        for label, r in runs[scene].items():
+            tag = " (our default)" if (scene == "passages" and label == default) else ""
+            rows.append([scene, label + tag, r.status.name, r.levels, r.n_nodes, r.rejected])
     paper = {"columns": ["quantity", "paper"],
              "rows": [["levels", P004.PAPER_LEVELS], ["tree nodes", P004.PAPER_NODES],
-                      ["basic RRT, dt = 0.1 s (examples 1 and 2)", "no solution"]]}
-    notes = (f"Success over {seeds} seeds with a budget of {budget} tree nodes per run (and at most 20 samples "
-             "per node)"
-             + (" (quick mode: few seeds, the full run uses 100)" if quick else "")
-             + ". Our scenes are our own placements of the paper's obstacles, so the counts are not expected to "
-               "match the paper's 27; our level expansion counts every node added until the goal region "
-               f"(|q - q_g| <= {ex['goal_tol']}, |v| <= {ex['goal_vel_tol']}) is entered. With dt = 0.1 s "
-               "neither planner gets far on this budget (each node moves the robot only 0.1 s); at longer "
-               "durations the complementarity RRT succeeds far more often, since its segments slide along the "
-               "obstacles instead of being thrown away.")
-    return Table(["result", "ours", "paper"], rows, paper, notes)
+                      ["inputs per node", "3 (goal pull + one per joint)"]]}
+    wS, wG = free_width(ex["start"][:2]), free_width(ex["goal"][:2])
+    notes = ("Level expansion on example 2 for each input set and stuck rule: 'one_sign (s1, s2)' is the paper's set "
+             "(the goal pull plus the maximum torque s_i u_max on joint i), 'both_signs' the 5-input set (+- u_max "
+             "per joint); 'reject' is the paper's stuck rule (a stuck, blocked or infeasible segment is thrown away), "
+             "'truncate' keeps the stuck segment up to where it stopped. Nodes include the root; the search stops "
+             "at the first node in the goal region "
+             f"(|q - q_g| <= {ex['goal_tol']}, |v| <= {ex['goal_vel_tol']}). Scene 'passages' is our default: free "
+             f"width {wS:.3f} rad at the start and {wG:.3f} rad at the goal; 'open' is the earlier scene without "
+             "the passages. Our default signs are (-1, -1): the start's passage opens toward -q1, and the goal lies "
+             "toward -q2.")
+    return Table(["scene", "input set, stuck rule", "status", "levels", "tree nodes", "rejected inputs"], rows,
+                 paper, notes)
+
+
+DTS = (0.1, 0.5, 2.0)
+PLANNERS = (("euler", "basic RRT"), ("complementarity", "complementarity RRT"))
+REFERENCE_DT = 2.0  # the equal-time budgets are scaled from this duration
+
+
+def _sweep_sizes(quick):
+    """(seeds, node budget at the reference duration)."""
+    return (4, 20) if quick else (100, 100)
+
+
+def _budgets(base):
+    """{(dt, kind): node budget}: equal nodes = base; equal time = base * 2 s / dt."""
+    out = {}
+    for dt in DTS:
+        out[(dt, "equal nodes")] = base
+        out[(dt, "equal time")] = int(round(base * REFERENCE_DT / dt))
+    return out
+
+
+def rrt_sweep(quick=False):
+    """Successes of the basic and the complementarity RRT on both examples,
+    for every input duration of ``DTS`` at an equal node budget and at an
+    equal simulated time (node budget scaled by 2 s / dt), through
+    ``motionlab.experiments``: a DataFrame with one row per run.
+
+    >>> df = rrt_sweep(quick=True)
+    >>> sorted(df["variant"].unique())
+    ['complementarity', 'euler']
+    """
+    from .. import experiments as ex
+
+    seeds, base = _sweep_sizes(quick)
+    budgets = sorted(set(_budgets(base).items()), key=lambda kv: (kv[0][0], kv[1]))
+    points = []
+    for n in (1, 2):
+        for prop, _ in PLANNERS:
+            for (dt, _kind), b in budgets:
+                p = {"example": n, "variant": prop, "dt": dt, "budget": b}
+                if p not in points:  # at dt = 2 s the two budgets coincide: run it once
+                    points.append(p)
+    return ex.run(ex.p004_rrt, ex.Grid(points), seeds=seeds, n_workers=ex.default_workers(), progress=False,
+                  raise_errors=True)
+
+
+def _rates(quick):
+    """{(example, planner, dt, kind): (successes, seeds, budget)} from the shared sweep."""
+    df = shared(("p004", "rrt", quick), lambda: rrt_sweep(quick))
+    seeds, base = _sweep_sizes(quick)
+    out = {}
+    for (dt, kind), b in _budgets(base).items():
+        for n in (1, 2):
+            for prop, _ in PLANNERS:
+                sel = df[(df.example == n) & (df.variant == prop) & (df.dt == dt) & (df.budget == b)]
+                out[(n, prop, dt, kind)] = (int(sel.success.sum()), len(sel), b)
+    return out
+
+
+@item("p004", "table", 2, "rrt_success",
+      "The basic RRT found no solution with dt = 0.1 s, for example 2 and for example 1 (there with a random "
+      "input, the goal force and the coordinate inputs); with complementarity the result depends less on dt.")
+def table02_rrt_success(quick=False):
+    rates = _rates(quick)
+    seeds, base = _sweep_sizes(quick)
+    rows = []
+    for n in (1, 2):
+        for kind in ("equal nodes", "equal time"):
+            for prop, name in PLANNERS:
+                for dt in DTS:
+                    k, m, b = rates[(n, prop, dt, kind)]
+                    rows.append([n, P004.example(n)["variant"], name, dt, kind, b, b * dt, m, k, k / m])
+    paper = {"columns": ["claim", "paper"],
+             "rows": [["basic RRT, dt = 0.1 s, example 1", "no solution"],
+                      ["basic RRT, dt = 0.1 s, example 2", "no solution"]]}
+    notes = (f"Success over {seeds} seeds per row"
+             + (" (quick mode: few seeds and small budgets; the full run uses 100 seeds)" if quick else "")
+             + f". 'equal nodes': every dt gets {base} tree nodes; 'equal time': the node budget is {base} x "
+               f"{REFERENCE_DT:g} s / dt, so every tree can hold the same simulated time ({base * REFERENCE_DT:g} s "
+               "of input). At dt = 2 s the two budgets are one run. At most 20 samples per node. Input set: the "
+               "goal pull, one maximum input per coordinate (the scenario's signs) and one random input.")
+    return Table(["example", "scene", "planner", "dt [s]", "budget kind", "max nodes", "max nodes x dt [s]",
+                  "seeds", "successes", "success fraction"], rows, paper, notes)
+
+
+def _verdict(ok, partly=False):
+    return "holds" if ok else ("partly" if partly else "does not hold")
+
+
+@claims("p004")
+def claims_p004(quick=False):
+    """The paper's claims beside ours, from the same runs as the figures and tables."""
+    ex1, r1 = _example1_run()
+    ex2, r2 = _example2_run()
+    rates = _rates(quick)
+    seeds, base = _sweep_sizes(quick)
+    out = []
+    psi = min(ex1["robot"].clearance(q) for q in r1.path[:, :2])
+    out.append(Claim("example 1: one force toward the goal reaches it through the sawtooth passage",
+                     "reached", f"{r1.status.name} after {r1.path_t[-1]:.2f} s, smallest clearance {psi:.4f} m",
+                     _verdict(r1.status.name == "reached"),
+                     "" if r1.status.name == "reached" else "the PD pull did not reach the goal region"))
+    out.append(Claim("example 2: level expansion solves it in three levels", str(P004.PAPER_LEVELS),
+                     f"{r2.levels} ({r2.status.name})", _verdict(r2.status.name == "reached" and r2.levels == 3),
+                     "" if (r2.status.name == "reached" and r2.levels == 3)
+                     else f"our scene needs {r2.levels} levels with the paper's input set"))
+    ok_nodes = r2.status.name == "reached" and r2.n_nodes <= P004.PAPER_NODES
+    out.append(Claim("example 2: level expansion uses 27 tree nodes", str(P004.PAPER_NODES), f"{r2.n_nodes}",
+                     "partly" if ok_nodes else "does not hold",
+                     (f"our tree is smaller ({r2.n_nodes} nodes, root included): the search stops at the first goal "
+                      "node, and our circles are our own placement, so the count depends on the scene and the signs"
+                      if ok_nodes else f"{r2.n_nodes} nodes with the paper's input set on our scene")))
+    for n in (1, 2):
+        for kind in ("equal nodes", "equal time"):
+            kb, m, b = rates[(n, "euler", 0.1, kind)]
+            kc, _, _ = rates[(n, "complementarity", 0.1, kind)]
+            holds = kb == 0
+            better = kc > kb
+            reason = ""
+            if not holds:
+                reason = (f"the basic RRT solved {kb} of {m} runs with {b} nodes of 0.1 s"
+                          + (f"; the complementarity RRT solved {kc}" if better else
+                             f", the complementarity RRT {kc}: at this budget dt = 0.1 s is not a failure"))
+            elif not better:
+                reason = (f"the complementarity RRT fails too ({kc} of {m}): with {b} nodes of 0.1 s neither "
+                          "planner gets far, so the failure is the budget's, not the basic RRT's")
+            out.append(Claim(f"example {n}: the basic RRT finds no solution with dt = 0.1 s ({kind}, {b} nodes)",
+                             "no solution", f"basic {kb}/{m}, complementarity {kc}/{m}",
+                             "holds" if (holds and better) else ("partly" if holds else "does not hold"), reason))
+    for n in (1, 2):
+        spread = {}
+        for prop, _ in PLANNERS:
+            fr = [rates[(n, prop, dt, "equal time")][0] / rates[(n, prop, dt, "equal time")][1] for dt in DTS]
+            spread[prop] = (min(fr), max(fr))
+        sb, sc = spread["euler"], spread["complementarity"]
+        less = (sc[1] - sc[0]) < (sb[1] - sb[0])
+        txt = (f"success over dt in {{0.1, 0.5, 2}} s at equal time: basic {sb[0]:.2f}-{sb[1]:.2f}, "
+               f"complementarity {sc[0]:.2f}-{sc[1]:.2f}")
+        out.append(Claim(f"example {n}: with complementarity the planner is less sensitive to dt",
+                         "less sensitive (stated, no numbers)", txt, _verdict(less and sc[0] >= sb[0]),
+                         "" if (less and sc[0] >= sb[0]) else
+                         "the complementarity RRT's success varies over dt as much as the basic RRT's, or is lower"))
+    notes = (f"RRT rows: {seeds} seeds per setting, node budget {base} at dt = 2 s ('equal nodes' keeps it for every "
+             f"dt, 'equal time' scales it by 2 s / dt); the numbers are those of table 2.")
+    return out, notes

@@ -2,11 +2,15 @@
 
 The paper's two simulation examples, read from ``data/p004/examples.yaml``:
 ``example(1)`` is the point robot in a sawtooth passage, ``example(2)`` the
-gravity-free 2R arm among three circles. Each returns a dict with the robot
+gravity-free 2R arm among three circles, whose free C-space has two narrow
+passages joined by a large free region (``example(2, "open")``: an earlier
+scene without the passages). Each returns a dict with the robot
 (``ml.PointRobot`` / ``ml.TwoLinkDynamics``), the start and goal states
 ``(q, v)``, the time step ``h``, safety distance ``eps``, PD gains ``Kp`` and
 ``Kd`` (2 x 2), the input duration ``dt``, ``u_max`` (the coordinate inputs),
-``actuator_limit`` (None: the paper gives none), the goal region
+the input set (``input_set``, ``input_signs``: the paper's goal pull plus
+one maximum input per coordinate) and ``stuck_rule`` (``"reject"``, the
+paper's), ``actuator_limit`` (None: the paper gives none), the goal region
 (``goal_tol``, ``goal_vel_tol``), the RRT sampling box ``lower``/``upper``,
 ``duration`` (how long the single PD input is run) and the geometry for
 drawing (``polygons``, ``circles``). The obstacle placements are our choice
@@ -43,21 +47,35 @@ def load() -> dict:
     return load_yaml(FILE)
 
 
-def example(n: int) -> dict:
-    """Example ``n`` (1 = point robot, sawtooth passage; 2 = 2R arm, three circles).
+#: The named variants of each example (the first is the default).
+VARIANTS = {1: ("sawtooth",), 2: ("passages", "open")}
+
+
+def example(n: int, variant: str | None = None) -> dict:
+    """Example ``n`` (1 = point robot, sawtooth passage; 2 = 2R arm, three
+    circles); ``variant`` one of ``VARIANTS[n]`` (None = the first).
 
     >>> import motionlab as ml
     >>> ex = ml.scenarios.p004.example(2)
-    >>> ex["robot"].dof, ex["dt"], ex["goal"].tolist()
-    (2, 2.0, [0.57, 0.17, 0.0, 0.0])
+    >>> ex["robot"].dof, ex["dt"], ex["goal"].tolist(), ex["variant"]
+    (2, 2.0, [0.57, 0.17, 0.0, 0.0], 'passages')
+    >>> ml.scenarios.p004.example(2, "open")["circles"].shape
+    (3, 3)
     """
     from .. import _core
 
     if isinstance(n, bool) or not isinstance(n, int) or n not in (1, 2):
         raise ValueError(f"n: must be 1 or 2 (got {n!r})")
+    if variant is None:
+        variant = VARIANTS[n][0]
+    if not isinstance(variant, str) or variant not in VARIANTS[n]:
+        raise ValueError(f"variant: example {n} has the variants {list(VARIANTS[n])} (got {variant!r})")
     sc = load()[f"example{n}"]
+    if variant != VARIANTS[n][0]:
+        sc.update(sc["variants"][variant])
     out = {
         "number": n,
+        "variant": variant,
         "title": sc["title"],
         "start": np.asarray(sc["start"], float),
         "goal": np.asarray(sc["goal"], float),
@@ -67,6 +85,9 @@ def example(n: int) -> dict:
         "Kd": np.diag(np.asarray(sc["Kd"], float)),
         "dt": float(sc["dt"]),
         "u_max": float(sc["u_max"]),
+        "input_set": str(sc["input_set"]),
+        "input_signs": np.asarray(sc["input_signs"], float),
+        "stuck_rule": str(sc["stuck_rule"]),
         "actuator_limit": sc["actuator_limit"],
         "goal_tol": float(sc["goal_tol"]),
         "goal_vel_tol": float(sc["goal_vel_tol"]),
@@ -92,13 +113,17 @@ def example(n: int) -> dict:
 
 
 def _check_example(ex):
-    keys = ("dt", "h", "eps", "u_max", "Kp", "Kd", "goal_tol", "goal_vel_tol", "actuator_limit", "lower", "upper")
+    keys = ("dt", "h", "eps", "u_max", "Kp", "Kd", "goal_tol", "goal_vel_tol", "actuator_limit", "lower", "upper",
+            "input_set", "input_signs", "stuck_rule")
     if not isinstance(ex, dict) or any(k not in ex for k in keys):
         raise ValueError("ex: expected an example dict from example(n)")
 
 
 def planner_options(ex: dict, **overrides) -> dict:
-    """Keyword arguments of ``ml.KinoRRT`` / ``ml.level_expansion`` for an example.
+    """Keyword arguments of ``ml.KinoRRT`` / ``ml.level_expansion`` for an
+    example: its time stepping, gains, input duration, input set and signs,
+    stuck rule and goal region; ``overrides`` replace any of them (e.g.
+    ``input_set="both_signs", stuck_rule="truncate"`` for the earlier rules).
 
     >>> import motionlab as ml
     >>> opts = ml.scenarios.p004.planner_options(ml.scenarios.p004.example(2), dt=0.5)
@@ -107,7 +132,7 @@ def planner_options(ex: dict, **overrides) -> dict:
     """
     _check_example(ex)
     opts = {k: ex[k] for k in ("dt", "h", "eps", "u_max", "Kp", "Kd", "goal_tol", "goal_vel_tol",
-                               "actuator_limit")}
+                               "actuator_limit", "input_set", "input_signs", "stuck_rule")}
     opts.update(overrides)
     return opts
 
