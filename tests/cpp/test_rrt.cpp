@@ -438,9 +438,9 @@ TEST(RRT, BudgetAndStatuses) {
 TEST(RRT, Validation) {
   const Robot& robot = *kEx2.robot;
   const RRTOptions o = example2_options();
-  // Start in collision: link 2 through the middle circle.
+  // Start in collision: link 1 through the circle within its reach.
   VecX bad = kStart2;
-  bad.head(2) << 0.83, 0.3;
+  bad.head(2) << 0.78, 0.3;
   ASSERT_LT(robot.clearance(bad.head(2)), 0.0);
   EXPECT_TRUE(starts_with(error_of([&] { KinoRRT(robot, bad, kGoal2, o); }), "start:"));
   EXPECT_TRUE(starts_with(error_of([&] { level_expansion(robot, kStart2, bad, o); }), "goal:"));

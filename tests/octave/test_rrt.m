@@ -30,10 +30,18 @@ assert(max(max(abs(dq - e1.h * r.path(2:end, 3:4)))) < 1e-12);
 assert(max(max(abs(r.inputs.final - r.inputs.applied - r.inputs.contact))) < 1e-15);
 assert(size(r.inputs.applied, 1) == size(r.path, 1) - 1);
 
-% Example 2: level expansion in a few levels; tree structure.
-r2 = ml_level_expansion(e2.robot, e2.start, e2.goal, 'Kp', e2.Kp, 'Kd', e2.Kd, 'dt', e2.dt);
+% Example 2: the paper's input set (goal pull + one torque per joint) and
+% stuck rule; three levels, at most 27 nodes; tree structure.
+assert(strcmp(e2.input_set, 'one_sign') && strcmp(e2.stuck_rule, 'reject') && isequal(e2.input_signs, [-1 -1]));
+r2 = ml_level_expansion(e2.robot, e2.start, e2.goal, 'Kp', e2.Kp, 'Kd', e2.Kd, 'dt', e2.dt, ...
+                        'input_signs', e2.input_signs);
 assert(strcmp(r2.status, 'reached'));
-assert(r2.levels >= 2 && r2.levels <= 4);
+assert(r2.levels == 3 && r2.n_nodes <= 27 && max(r2.input_index) <= 2);
+r5 = ml_level_expansion(e2.robot, e2.start, e2.goal, 'Kp', e2.Kp, 'Kd', e2.Kd, 'input_set', 'both_signs', ...
+                        'stuck_rule', 'truncate');
+assert(r5.n_nodes > r2.n_nodes);
+eo = ml_p004_example(2, 'open');
+assert(isequal(eo.robot.circles, [0.155 1.412 0.197; 0.795 1.112 0.259; 1.249 1.225 0.181]));
 assert(r2.parents(1) == 0 && all(r2.parents(2:end) >= 1));
 assert(all(r2.depth(2:end) == r2.depth(r2.parents(2:end)) + 1));
 assert(isequal(r2.path(r2.path_node_rows, :), r2.nodes(r2.path_nodes, :)));
@@ -53,7 +61,11 @@ m = ml_kino_rrt(e2.robot, e2.start, e2.goal, 'max_nodes', 3, 'dt', 0.1);
 assert(strcmp(m.status, 'max_iterations') && m.n_nodes == 3 && m.goal_node == 0 && isempty(m.path));
 
 % Bad input -> motionlab:invalidArgument naming the argument.
-ml_assert_error(@() ml_kino_rrt(e2.robot, [0.83 0.3 0 0], e2.goal), id, 'start');
+ml_assert_error(@() ml_kino_rrt(e2.robot, [0.78 0.3 0 0], e2.goal), id, 'start');
+ml_assert_error(@() ml_kino_rrt(e2.robot, e2.start, e2.goal, 'input_set', 'all'), id, 'input_set');
+ml_assert_error(@() ml_kino_rrt(e2.robot, e2.start, e2.goal, 'input_signs', [1 0]), id, 'input_signs');
+ml_assert_error(@() ml_level_expansion(e2.robot, e2.start, e2.goal, 'stuck_rule', 'keep'), id, 'stuck_rule');
+ml_assert_error(@() ml_p004_example(2, 'closed'), id, 'variant');
 ml_assert_error(@() ml_kino_rrt(e2.robot, [NaN 0 0 0], e2.goal), id, 'start');
 ml_assert_error(@() ml_kino_rrt(e2.robot, e2.start(1:3), e2.goal), id, 'start');
 ml_assert_error(@() ml_kino_rrt(e2.robot, e2.start, e2.goal, 'dt', 0), id, 'dt');

@@ -9,6 +9,7 @@ EXPECTED = [
     "p004_fig02_point_robot_path.png", "p004_fig03_point_robot_velocity.png", "p004_fig05_arm_cspace_path.png",
     "p004_fig06_arm_joint_rates.png", "p004_fig07_joint1_inputs.png", "p004_fig08_joint2_inputs.png",
     "p004_fig09_arm_snapshots_first.png", "p004_fig10_arm_snapshots_last.png", "p004_table01_text_results.csv",
+    "p004_table02_rrt_success.csv", "p004_claims.csv",
 ]
 
 
@@ -34,15 +35,49 @@ def test_text_results_table_beside_the_paper():
     t = p004.table01_text_results(quick=True)
     ex = ml.scenarios.p004.example(2)
     r = ml.level_expansion(ex["robot"], ex["start"], ex["goal"], **ml.scenarios.p004.planner_options(ex))
-    assert t.rows[0][1:] == [r.levels, 3] and t.rows[1][1:] == [r.n_nodes, 27]
-    assert t.paper["rows"][2][1] == "no solution"
-    rates = {row[0]: row[1] for row in t.rows[2:]}
-    assert len(rates) == 12 and all(0 <= v <= 100 for v in rates.values())
-    # the complementarity RRT at dt = 2 s is at least as good as the basic one, on both examples
+    ours = [row for row in t.rows if row[1].endswith("(our default)")]
+    assert len(ours) == 1 and ours[0][0] == "passages" and ours[0][3:5] == [r.levels, r.n_nodes]
+    assert ours[0][1].startswith("one_sign (-1, -1), reject")
+    # every input set on both scenes, numbers as numbers
+    assert len(t.rows) == 2 * 6 and all(isinstance(row[4], int) for row in t.rows)
+    assert t.paper["rows"][:2] == [["levels", 3], ["tree nodes", 27]]
+
+
+def test_rrt_table_from_the_experiments_sweep():
+    t = p004.table02_rrt_success(quick=True)
+    cols = t.columns
+    assert cols[3] == "dt [s]" and cols[-2:] == ["successes", "success fraction"]
+    assert len(t.rows) == 2 * 2 * 2 * 3   # examples x budget kinds x planners x dt
+    seeds, base = p004._sweep_sizes(True)
+    df = p004.rrt_sweep(quick=True)
+    assert set(df["seed"]) == set(range(seeds))
+    for row in t.rows:
+        n, _, planner, dt, kind, budget, _, m, k, frac = row
+        assert budget == (base if kind == "equal nodes" else round(base * 2.0 / dt))
+        prop = "euler" if planner == "basic RRT" else "complementarity"
+        sel = df[(df.example == n) & (df.variant == prop) & (df.dt == dt) & (df.budget == budget)]
+        assert (m, k) == (len(sel), int(sel.success.sum())) and frac == k / m
+    # at dt = 2 s the two budget kinds are one run
+    same = [r for r in t.rows if r[3] == 2.0]
+    assert all(r[5] == base for r in same)
+
+
+def test_claims_read_the_same_sweep():
+    import motionlab.figures as mf
+
+    mf._SHARED.clear()
+    t = p004.table02_rrt_success(quick=True)
+    claims, notes = p004.claims_p004(quick=True)
+    verdicts = {c.verdict for c in claims}
+    assert verdicts <= {"holds", "partly", "does not hold"} and len(claims) >= 7
+    row = {(r[0], r[2], r[3], r[4]): r for r in t.rows}
     for n in (1, 2):
-        assert (rates[f"example {n}, complementarity RRT, dt = 2 s: success %"]
-                >= rates[f"example {n}, basic RRT (Euler), dt = 2 s: success %"])
-    assert "quick mode" in t.notes
+        for kind in ("equal nodes", "equal time"):
+            c = next(c for c in claims if c.claim.startswith(f"example {n}: the basic RRT") and kind in c.claim)
+            b, cm = row[(n, "basic RRT", 0.1, kind)], row[(n, "complementarity RRT", 0.1, kind)]
+            assert c.ours == f"basic {b[8]}/{b[7]}, complementarity {cm[8]}/{cm[7]}"
+    lev = next(c for c in claims if "three levels" in c.claim)
+    assert lev.verdict == "holds"
 
 
 def test_cspace_grid_matches_clearance_and_marks_start_goal_free():

@@ -406,12 +406,15 @@ _RRT_ARGS = dict(robot=_DYN_ROBOT, start=vec(4, -1, 1), goal=vec(4, -1, 1), dt=p
                  eps=pos(1e-3, 0.05), u_max=pos(0.1, 3), Kp=maybe(PSD2), Kd=maybe(PSD2), goal_tol=pos(0.01, 0.5))
 add("KinoRRT", target=f(ml.KinoRRT),
     args=dict(_RRT_ARGS, propagation=choice("complementarity", "euler"), max_nodes=ints(1, 6), max_iterations=ints(0, 8),
-              seed=SEED, lower=maybe(vec(4, -3, -1.5)), upper=maybe(vec(4, 1.5, 3)), goal_bias=pos(0, 1)))
+              seed=SEED, lower=maybe(vec(4, -3, -1.5)), upper=maybe(vec(4, 1.5, 3)), goal_bias=pos(0, 1),
+              input_set=choice("one_sign", "both_signs", "zz"), input_signs=maybe(choice((1, -1), (-1, -1), (1, 0))),
+              stuck_rule=choice("reject", "truncate", "zz")))
 add("KinoRRT.plan", target=m("plan"),
     make=lambda: ml.KinoRRT(point_robot(), (0, 0, 0, 0), (3, 0, 0, 0), dt=0.5, max_nodes=6, seed=1), args={},
     nonfinite=("*",))
 add("level_expansion", target=f(ml.level_expansion),
-    args=dict(_RRT_ARGS, max_levels=ints(0, 2), max_nodes=ints(1, 6), propagation=choice("complementarity", "euler")),
+    args=dict(_RRT_ARGS, max_levels=ints(0, 2), max_nodes=ints(1, 6), propagation=choice("complementarity", "euler"),
+              input_set=choice("one_sign", "both_signs"), stuck_rule=choice("reject", "truncate")),
     nonfinite=("*",), weight=0.5)
 # ---- renderer
 add("render.Figure", target=f(mr.Figure), args=dict(width=ints(1, 64), height=ints(1, 64), background=COLOR,
@@ -500,7 +503,8 @@ add("scenarios.p003.render", target=f(scenarios.p003.render),
     args=dict(desc=st.just(scenarios.p003.description("two_walls")), exclude_ids=st.lists(ints(0, 8), max_size=3)),
     names=("resolution", "size", "origin", "shapes", "fill", "width", "path", "state"), weight=0.5)
 add("scenarios.p004.load", target=f(scenarios.p004.load), args={})
-add("scenarios.p004.example", target=f(scenarios.p004.example), args=dict(n=choice(1, 2, 3, 0, True)))
+add("scenarios.p004.example", target=f(scenarios.p004.example),
+    args=dict(n=choice(1, 2, 3, 0, True), variant=maybe(choice("passages", "open", "sawtooth", "zz"))))
 _EX = choice(scenarios.p004.example(1), scenarios.p004.example(2))
 add("scenarios.p004.planner_options", target=f(scenarios.p004.planner_options), args=dict(ex=_EX, dt=pos(0.1, 2)))
 add("scenarios.p004.rrt_options", target=f(scenarios.p004.rrt_options), args=dict(ex=_EX, dt=pos(0.1, 2)))

@@ -60,14 +60,37 @@ def test_example2_level_expansion(ex2):
     r = ml.level_expansion(ex2["robot"], ex2["start"], ex2["goal"], **P004.planner_options(ex2))
     _check_solution(ex2["robot"], r, ex2["start"], ex2["goal"], ex2["goal_tol"], ex2["goal_vel_tol"], ex2["h"],
                     ex2["eps"] - 10 * ex2["h"] ** 2)
-    assert 2 <= r.levels <= 4
+    # the paper's result with the paper's 3-input set: three levels, at most 27 nodes
+    assert r.levels == 3 and r.n_nodes <= P004.PAPER_NODES
     print(f"example 2 level expansion: {r.levels} levels, {r.n_nodes} nodes "
           f"(paper: {P004.PAPER_LEVELS} levels, {P004.PAPER_NODES} nodes)")
     depth = np.asarray(r.depth)
     parents = np.asarray(r.parents)
     assert parents[0] == -1 and (depth[1:] == depth[parents[1:]] + 1).all()
-    assert np.bincount(parents[1:]).max() <= 5
+    assert np.bincount(parents[1:]).max() <= 3 and max(r.input_index) <= 2
     assert r.propagations == r.n_nodes - 1 + r.rejected
+    # the 5-input set is an option: inputs 0..4
+    big = ml.level_expansion(ex2["robot"], ex2["start"], ex2["goal"],
+                             **P004.planner_options(ex2, input_set="both_signs", stuck_rule="truncate"))
+    assert big.n_nodes > r.n_nodes and np.bincount(np.asarray(big.parents[1:])).max() <= 5
+
+
+def test_input_set_and_stuck_rule_options(ex2):
+    kw = P004.rrt_options(ex2)
+    rrt = ml.KinoRRT(ex2["robot"], ex2["start"], ex2["goal"], **kw)
+    assert rrt.input_set == "one_sign" and rrt.stuck_rule == "reject"
+    assert rrt.input_signs.tolist() == ex2["input_signs"].tolist() == [-1.0, -1.0]
+    # default signs (none given): toward the goal in each coordinate
+    kw.pop("input_signs")
+    assert ml.KinoRRT(ex2["robot"], ex2["start"], ex2["goal"], **kw).input_signs.tolist() == [1.0, -1.0]
+    # the one_sign edges carry their signed maximum input
+    r = ml.level_expansion(ex2["robot"], ex2["start"], ex2["goal"], max_levels=1, **P004.planner_options(ex2))
+    for i in range(1, r.n_nodes):
+        k = r.input_index[i]
+        if k > 0:
+            expect = np.zeros(2)
+            expect[k - 1] = ex2["input_signs"][k - 1] * ex2["u_max"]
+            assert r.edge_u[i].tolist() == expect.tolist()
 
 
 @pytest.mark.parametrize("propagation", ["euler", "complementarity"])
@@ -92,7 +115,7 @@ def test_rrt_segments_resimulate(ex2, propagation):
         np.testing.assert_allclose(np.hstack([p.q, p.v]), seg, rtol=0, atol=1e-12)
         assert min(robot.clearance(q) for q in p.q) >= floor
     # the random input stays within [-u_max, u_max]
-    rand = [i for i in range(1, r.n_nodes) if r.input_index[i] == 5]
+    rand = [i for i in range(1, r.n_nodes) if r.input_index[i] == 3]   # after the goal pull and 2 coordinate inputs
     if rand:
         assert np.abs(r.edge_u[rand]).max() <= ex2["u_max"]
 
@@ -152,9 +175,9 @@ def test_statuses_and_repr(ex2):
 def test_validation(ex2):
     robot, s, g = ex2["robot"], ex2["start"], ex2["goal"]
     with pytest.raises(ValueError, match="^start"):
-        ml.KinoRRT(robot, [0.83, 0.3, 0, 0], g)       # link 2 through the middle circle
+        ml.KinoRRT(robot, [0.78, 0.3, 0, 0], g)       # link 1 through the circle within its reach
     with pytest.raises(ValueError, match="^goal"):
-        ml.level_expansion(robot, s, [0.83, 0.3, 0, 0])
+        ml.level_expansion(robot, s, [0.78, 0.3, 0, 0])
     with pytest.raises(ValueError, match="^start"):
         ml.KinoRRT(robot, [np.nan, 0, 0, 0], g)
     with pytest.raises(ValueError, match="^start"):
@@ -163,7 +186,9 @@ def test_validation(ex2):
                      ({"Kp": np.eye(3)}, "Kp"), ({"goal_tol": 0}, "goal_tol"), ({"max_nodes": 0}, "max_nodes"),
                      ({"seed": -1}, "seed"), ({"propagation": "rk4"}, "propagation"),
                      ({"lower": [0, 0, 0]}, "lower"), ({"goal_bias": 2.0}, "goal_bias"),
-                     ({"actuator_limit": -1.0}, "actuator_limit"), ({"max_nodes": 1.5}, "max_nodes")]:
+                     ({"actuator_limit": -1.0}, "actuator_limit"), ({"max_nodes": 1.5}, "max_nodes"),
+                     ({"input_set": "all"}, "input_set"), ({"stuck_rule": "keep"}, "stuck_rule"),
+                     ({"input_signs": [1, 0]}, "input_signs"), ({"input_signs": [1]}, "input_signs")]:
         with pytest.raises(ValueError, match="^" + name):
             ml.KinoRRT(robot, s, g, **kw)
     with pytest.raises(ValueError, match="^max_levels"):

@@ -31,7 +31,11 @@ def test_same_numbers_as_the_core_builder():
              [[2.6, 0.0], [3.6, 0.0], [3.1, 1.3]], [[3.4, 2.0], [3.9, 0.6], [4.4, 2.0]]]
     assert [t.tolist() for t in e1["teeth"]] == teeth
     assert len(e1["walls"]) == 4 and e1["domain"] == [0.0, 5.5, 0.0, 2.0]
-    assert e2["circles"].tolist() == [[0.155, 1.412, 0.197], [0.795, 1.112, 0.259], [1.249, 1.225, 0.181]]
+    assert e2["circles"].tolist() == [[0.542, 0.54, 0.132], [1.326, 1.225, 0.146], [0.843, 0.905, 0.143]]
+    assert P004.example(2, "open")["circles"].tolist() == [[0.155, 1.412, 0.197], [0.795, 1.112, 0.259],
+                                                            [1.249, 1.225, 0.181]]
+    assert e1["input_signs"].tolist() == [1, -1] and e2["input_signs"].tolist() == [-1, -1]
+    assert {e1["input_set"], e2["input_set"], e1["stuck_rule"], e2["stuck_rule"]} == {"one_sign", "reject"}
     assert e1["lower"].tolist() == [0, 0, -2, -2] and e1["upper"].tolist() == [5.5, 2, 2, 2]
 
 
@@ -56,10 +60,26 @@ def test_example1_not_star_shaped_teeth_overlap():
     assert min(floor_tips) > max(ceiling_tips)            # zig-zag: no straight corridor
 
 
-def test_example2_circles_only_touch_link2():
-    ex = P004.example(2)
+def test_example2_open_circles_only_touch_link2():
+    ex = P004.example(2, "open")
     c = ex["circles"]
     assert (np.hypot(c[:, 0], c[:, 1]) - c[:, 2] > ex["params"]["l1"]).all()
+
+
+def test_example2_passages_by_cspace_sampling():
+    # free width at start and goal below 0.3 rad; the open variant has none at the start
+    from motionlab.figures import p004
+
+    ex = P004.example(2)
+    for q in (ex["start"][:2], ex["goal"][:2]):
+        assert 2 * ex["eps"] < p004.free_width(q, step=2e-3, directions=60) < 0.3
+    assert p004.free_width(ex["start"][:2], scene="open", step=1e-2, directions=30) > 1.0
+    # one circle within link 1's reach: its C-obstacle is a wall in q1 (the same for every q2)
+    c = ex["circles"]
+    inside = np.hypot(c[:, 0], c[:, 1]) - c[:, 2] < ex["params"]["l1"]
+    assert inside.sum() == 1
+    ang = np.arctan2(c[inside, 1], c[inside, 0])[0]
+    assert all(ex["robot"].clearance((ang, q2)) < 0 for q2 in np.linspace(-np.pi, np.pi, 13))
 
 
 def test_bad_example_number():
@@ -67,6 +87,10 @@ def test_bad_example_number():
         P004.example(3)
     with pytest.raises(ValueError, match="^n"):
         P004.example(True)
+    with pytest.raises(ValueError, match="^variant"):
+        P004.example(2, "closed")
+    with pytest.raises(ValueError, match="^variant"):
+        P004.example(1, "open")
 
 
 @pytest.mark.parametrize(
