@@ -318,9 +318,10 @@ node (or the levels expanded when the goal was not reached).
 
 >>> import motionlab as ml
 >>> ex = ml.scenarios.p004.example(2)
->>> r = ml.level_expansion(ex["robot"], ex["start"], ex["goal"], dt=ex["dt"], Kp=ex["Kp"], Kd=ex["Kd"])
->>> r.status.name, r.levels
-('reached', 3)
+>>> r = ml.level_expansion(ex["robot"], ex["start"], ex["goal"], dt=ex["dt"], Kp=ex["Kp"], Kd=ex["Kd"],
+...                        input_signs=ex["input_signs"])
+>>> r.status.name, r.levels, r.n_nodes <= 27
+('reached', 3, True)
 )doc");
 }
 

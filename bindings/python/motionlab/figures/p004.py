@@ -161,7 +161,7 @@ def fig05_arm_cspace_path(quick=False):
                   title="Example 2: C-space and the level-expansion path",
                   xlabel="q1 [rad]", ylabel="q2 [rad]", equal_aspect=True, grid=True)
     _draw_cspace(ax, ex, r, 91 if quick else 301)
-    ax.legend(loc="upper right")  # the empty corner of this C-space
+    ax.legend(loc="lower left")  # the empty corner of this C-space
     wS, wG = free_width(ex["start"][:2]), free_width(ex["goal"][:2])
     notes = (f"Obstacle circles (x, y, R) = {ex['circles'].tolist()} are our choice, placed so that the free "
              f"C-space has two narrow passages joined by the large free region on the left: the start sits at the "
@@ -487,18 +487,25 @@ def claims_p004(quick=False):
                              "no solution", f"basic {kb}/{m}, complementarity {kc}/{m}",
                              "holds" if (holds and better) else ("partly" if holds else "does not hold"), reason))
     for n in (1, 2):
-        spread = {}
-        for prop, _ in PLANNERS:
-            fr = [rates[(n, prop, dt, "equal time")][0] / rates[(n, prop, dt, "equal time")][1] for dt in DTS]
-            spread[prop] = (min(fr), max(fr))
-        sb, sc = spread["euler"], spread["complementarity"]
-        less = (sc[1] - sc[0]) < (sb[1] - sb[0])
-        txt = (f"success over dt in {{0.1, 0.5, 2}} s at equal time: basic {sb[0]:.2f}-{sb[1]:.2f}, "
-               f"complementarity {sc[0]:.2f}-{sc[1]:.2f}")
-        out.append(Claim(f"example {n}: with complementarity the planner is less sensitive to dt",
-                         "less sensitive (stated, no numbers)", txt, _verdict(less and sc[0] >= sb[0]),
-                         "" if (less and sc[0] >= sb[0]) else
-                         "the complementarity RRT's success varies over dt as much as the basic RRT's, or is lower"))
+        fr = {prop: [rates[(n, prop, dt, "equal time")][0] / rates[(n, prop, dt, "equal time")][1] for dt in DTS]
+              for prop, _ in PLANNERS}
+        fb, fc = fr["euler"], fr["complementarity"]
+        never_worse = all(c >= b for b, c in zip(fb, fc))
+        worst_better = min(fc) > min(fb)
+        txt = ("success at equal time, dt = " + ", ".join(f"{dt:g}" for dt in DTS) + " s: basic "
+               + ", ".join(f"{v:.2f}" for v in fb) + "; complementarity " + ", ".join(f"{v:.2f}" for v in fc))
+        if never_worse and worst_better:
+            verdict, reason = "holds", ""
+        elif never_worse:
+            verdict = "partly"
+            reason = (f"the complementarity RRT is never worse, but both have the same worst case "
+                      f"({min(fc):.2f} at dt = {DTS[int(np.argmin(fc))]:g} s)")
+        else:
+            worse = [f"{dt:g}" for dt, b, c in zip(DTS, fb, fc) if c < b]
+            verdict = "does not hold"
+            reason = f"the complementarity RRT succeeds less often than the basic RRT at dt = {', '.join(worse)} s"
+        out.append(Claim(f"example {n}: with complementarity the result depends less on dt",
+                         "less sensitive to dt (stated, no numbers)", txt, verdict, reason))
     notes = (f"RRT rows: {seeds} seeds per setting, node budget {base} at dt = 2 s ('equal nodes' keeps it for every "
              f"dt, 'equal time' scales it by 2 s / dt); the numbers are those of table 2.")
     return out, notes
