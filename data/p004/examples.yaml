@@ -77,7 +77,7 @@ example2:
   # (x, y, R) placed so that the free C-space has two narrow passages joined
   # by a large free region, with the start at the closed end of one and the
   # goal at the closed end of the other. The circle nearest the base is
-  # within link 1's reach: its C-obstacle is the wall q1 in [0.62, 0.95] that
+  # within link 1's reach: its C-obstacle is the wall q1 in [0.61, 0.96] that
   # closes the goal's passage on the right. docs/models/p004.md shows the
   # C-space map and the passage widths.
   variant: passages
