@@ -1,5 +1,5 @@
-// A* on the 8-connected grid; see astar.hpp for the graph, the corner rule
-// and the tie-breaking.
+// A* on the 8-connected grid; see astar.hpp for the graph, the two move
+// costs, the corner rule and the tie-breaking.
 #include "motionlab/astar.hpp"
 
 #include <cmath>
@@ -34,10 +34,45 @@ void check_endpoint(const GridMap& m, int r, int c, const char* name) {
 
 }  // namespace
 
-AStarResult astar_cells(const GridMap& m, int sr, int sc, int gr, int gc) {
+AStarVariant parse_astar_variant(const std::string& name) {
+  if (name == "length") return AStarVariant::length;
+  if (name == "costmap") return AStarVariant::costmap;
+  invalid("variant", "unknown A* variant '" + name + "' (use 'costmap' or 'length')");
+}
+
+const char* to_string(AStarVariant v) { return v == AStarVariant::costmap ? "costmap" : "length"; }
+
+void validate(const AStarOptions& o) {
+  require_finite(o.r_o, "r_o");
+  require_nonnegative(o.r_o, "r_o");
+  require_finite(o.gamma, "gamma");
+  require_nonnegative(o.gamma, "gamma");
+  require(o.variant == AStarVariant::length || o.variant == AStarVariant::costmap, "variant", "unknown A* variant");
+}
+
+AStarResult astar_cells(const GridMap& m, int sr, int sc, int gr, int gc, const AStarOptions& opt) {
+  validate(opt);
+  if (opt.variant == AStarVariant::costmap) return astar_cells(m, m.clearance(), sr, sc, gr, gc, opt);
+  return astar_cells(m, MatX(), sr, sc, gr, gc, opt);
+}
+
+AStarResult astar_cells(const GridMap& m, const MatX& clearance, int sr, int sc, int gr, int gc,
+                        const AStarOptions& opt) {
+  validate(opt);
   check_endpoint(m, sr, sc, "start");
   check_endpoint(m, gr, gc, "goal");
   const int W = m.width(), H = m.height();
+  const bool costmap = opt.variant == AStarVariant::costmap;
+  if (costmap && (clearance.rows() != H || clearance.cols() != W))
+    invalid("clearance", "expected " + fmt(H) + " x " + fmt(W) + " (the map's cells), got " + fmt(clearance.rows()) +
+                             " x " + fmt(clearance.cols()));
+  // g is kept in cells (a straight move = 1) so that the length variant's
+  // sums are exact as before; the clearance penalty (metres) is converted.
+  const double pen_scale = costmap ? opt.gamma / m.resolution() : 0.0;
+  auto penalty = [&](int r, int c) {  // max(0, r_o - d) in metres
+    const double d = clearance(r, c);
+    return d < opt.r_o ? opt.r_o - d : 0.0;
+  };
   const Eigen::Index N = m.cells();
   if (N > std::numeric_limits<std::int32_t>::max()) invalid("map", "too many cells for A*");
   constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -78,7 +113,7 @@ AStarResult astar_cells(const GridMap& m, int sr, int sc, int gr, int gc) {
       if (k >= 4 && !(free_cell(r, c2) && free_cell(r2, c))) continue;  // no corner cutting
       const std::int32_t j = static_cast<std::int32_t>(r2) * W + c2;
       if (closed[j]) continue;
-      const double g2 = n.g + (k >= 4 ? kDiag : 1.0);
+      const double g2 = n.g + (k >= 4 ? kDiag : 1.0) + (costmap ? pen_scale * penalty(r2, c2) : 0.0);
       if (g2 < g[j]) {
         g[j] = g2;
         parent[j] = n.index;
@@ -97,19 +132,28 @@ AStarResult astar_cells(const GridMap& m, int sr, int sc, int gr, int gc) {
   res.cells.resize(k, 2);
   res.path.resize(k, 2);
   std::int32_t i = goal;
+  double moves = 0.0;  // length in cells
   for (int row = k - 1; row >= 0; --row) {
     res.cells(row, 0) = i / W;
     res.cells(row, 1) = i % W;
     res.path.row(row) = m.to_world(i / W, i % W).transpose();
+    if (row > 0) {
+      const std::int32_t p = parent[i];
+      moves += (p / W != i / W && p % W != i % W) ? kDiag : 1.0;
+      if (costmap) res.clearance += penalty(i / W, i % W);
+    }
     i = parent[i];
   }
-  // g counts moves of 1 and sqrt(2) cells: the metric length of `path`.
-  res.length = g[goal] * m.resolution();
+  res.length = moves * m.resolution();
+  // g counts the moves (cells) plus the converted penalty: the metric objective.
+  res.cost = costmap ? g[goal] * m.resolution() : res.length;
   res.status = PlanStatus::reached;
   return res;
 }
 
-AStarResult astar(const GridMap& map, const Vec2& start, const Vec2& goal, double inflate) {
+AStarResult astar(const GridMap& map, const Vec2& start, const Vec2& goal, double inflate,
+                  const AStarOptions& opt) {
+  validate(opt);
   require_finite(start, "start");
   require_finite(goal, "goal");
   require_nonnegative(inflate, "inflate");
@@ -118,8 +162,9 @@ AStarResult astar(const GridMap& map, const Vec2& start, const Vec2& goal, doubl
   map.to_cell(goal, gr, gc);
   if (!map.in_bounds(sr, sc)) invalid("start", "lies outside the map");
   if (!map.in_bounds(gr, gc)) invalid("goal", "lies outside the map");
-  if (inflate > 0.0) return astar_cells(map.inflate(inflate), sr, sc, gr, gc);
-  return astar_cells(map, sr, sc, gr, gc);
+  const MatX clearance = opt.variant == AStarVariant::costmap ? map.clearance() : MatX();
+  if (inflate > 0.0) return astar_cells(map.inflate(inflate), clearance, sr, sc, gr, gc, opt);
+  return astar_cells(map, clearance, sr, sc, gr, gc, opt);
 }
 
 }  // namespace motionlab

@@ -32,6 +32,35 @@ void check_costs(const Eigen::Ref<const VecX>& c) {
 
 }  // namespace
 
+CuckooImmigration parse_cuckoo_immigration(const std::string& name) {
+  if (name == "eq3") return CuckooImmigration::eq3;
+  if (name == "direct") return CuckooImmigration::direct;
+  invalid("immigration", "unknown form '" + name + "' (use 'eq3' or 'direct')");
+}
+
+const char* to_string(CuckooImmigration m) { return m == CuckooImmigration::eq3 ? "eq3" : "direct"; }
+
+namespace {
+inline double immigrate_kernel(double x, double best, double lo, double hi, double mc, double u, bool eq3) {
+  // eq. 3's factor: the distance to the nearer face of the box.
+  const double face = eq3 ? std::min(std::abs(x - hi), std::abs(x - lo)) : 1.0;
+  return x + mc * u * face * (best - x);
+}
+}  // namespace
+
+double cuckoo_immigrate(double x, double best, double lower, double upper, double mc, double u,
+                        CuckooImmigration form) {
+  require_finite(x, "x");
+  require_finite(best, "best");
+  require_finite(lower, "lower");
+  require_finite(upper, "upper");
+  require(lower <= upper, "lower", "must not exceed upper");
+  require_finite(mc, "mc");
+  require_nonnegative(mc, "mc");
+  require(u >= 0.0 && u <= 1.0, "u", "must lie in [0, 1] (got " + fmt(u) + ")");
+  return immigrate_kernel(x, best, lower, upper, mc, u, form == CuckooImmigration::eq3);
+}
+
 double emcoa_motion_coefficient(double U, double b, bool inside_fences, double cap) {
   require_finite(U, "U");
   require(U >= 0.0 && U <= 1.0, "U", "must lie in [0, 1] (got " + fmt(U) + ")");
@@ -66,6 +95,8 @@ void validate(const CuckooOptions& o) {
           "must be non-negative (got " + fmt(o.max_iterations) + ")");
   require_nonnegative(o.variance_tol, "variance_tol");
   require(!std::isnan(o.target_cost), "target_cost", "must not be NaN");
+  require(o.immigration == CuckooImmigration::eq3 || o.immigration == CuckooImmigration::direct, "immigration",
+          "unknown form");
 }
 
 CuckooOptimizer::CuckooOptimizer(const VecX& lower, const VecX& upper, CuckooVariant variant,
@@ -180,6 +211,7 @@ const CuckooResult& CuckooOptimizer::run(const Objective& cost, std::uint64_t se
   const int Nmax = prepared_max_;
   const double mc_fixed = fixed_motion_coefficient();
   const bool mutate = variant_ != CuckooVariant::coa && opt_.sigma > 0.0;
+  const bool eq3 = opt_.immigration == CuckooImmigration::eq3;
   rnd::NormalPairs normal;
   CuckooResult& R = result_;
   R.status = CuckooStatus::max_iterations;
@@ -310,7 +342,8 @@ const CuckooResult& CuckooOptimizer::run(const Objective& cost, std::uint64_t se
           mc = mc_kernel(rnd::uniform01(rng_), opt_.b, inside, opt_.mc_cap);
         }
         mc_sum += mc;
-        x = std::clamp(x + mc * rnd::uniform01(rng_) * (H_(i, 0) - x), lower_[i], upper_[i]);
+        x = std::clamp(immigrate_kernel(x, H_(i, 0), lower_[i], upper_[i], mc, rnd::uniform01(rng_), eq3), lower_[i],
+                       upper_[i]);
         if (mutate) x = std::clamp(x + opt_.sigma * normal(rng_), lower_[i], upper_[i]);
       }
     }

@@ -294,12 +294,12 @@ namespace {
 enum class Method { astar, ga, coa, mcoa, emcoa };
 
 Method parse_method(const std::string& m) {
-  if (m == "astar") return Method::astar;
+  if (m == "astar" || m == "astar_length") return Method::astar;
   if (m == "ga") return Method::ga;
   if (m == "coa") return Method::coa;
   if (m == "mcoa") return Method::mcoa;
   if (m == "emcoa") return Method::emcoa;
-  invalid("planner", "unknown method '" + m + "' (use 'astar', 'ga', 'coa', 'mcoa' or 'emcoa')");
+  invalid("planner", "unknown method '" + m + "' (use 'astar', 'astar_length', 'ga', 'coa', 'mcoa' or 'emcoa')");
 }
 
 void validate(const GlobalPlannerSettings& s) {
@@ -312,6 +312,7 @@ void validate(const GlobalPlannerSettings& s) {
   require(s.ga_crossover_prob >= 0 && s.ga_crossover_prob <= 1, "ga_crossover_prob", "must be in [0, 1]");
   require(s.cuckoo_population >= 2, "cuckoo_population", "must be at least 2 (got " + fmt(s.cuckoo_population) + ")");
   require(s.cuckoo_max_iterations >= 0, "cuckoo_max_iterations", "must be non-negative");
+  parse_astar_variant(s.astar_variant);
 }
 
 // `inflated` is `map` inflated by robot_radius (the caller has it already
@@ -326,7 +327,16 @@ GlobalPlan plan_on(const GridMap& map, const GridMap& inflated, const Vec2& star
     return out;
   }
   if (method == Method::astar) {
-    const AStarResult a = astar(inflated, start, goal, 0.0);
+    AStarOptions ao;
+    ao.variant = parse_astar_variant(s.astar_variant);
+    ao.r_o = s.safety_radius;
+    ao.gamma = s.gamma;
+    int sr, sc, gr, gc;
+    inflated.to_cell(start, sr, sc);
+    inflated.to_cell(goal, gr, gc);
+    // The clearance of the robot's map (not of the inflated one), as in the via-point cost.
+    const AStarResult a = astar_cells(inflated, ao.variant == AStarVariant::costmap ? map.clearance() : MatX(), sr, sc,
+                                      gr, gc, ao);
     out.status = a.status;
     if (a.status == PlanStatus::reached) {
       // The cell path with the exact start and goal in place of their cell centres.
@@ -335,7 +345,7 @@ GlobalPlan plan_on(const GridMap& map, const GridMap& inflated, const Vec2& star
       out.path.row(out.path.rows() - 1) = goal.transpose();
       if (inflated.polyline_collides(out.path)) out.path = a.path;  // keep the cell centres then
       for (Eigen::Index i = 1; i < out.path.rows(); ++i) out.length += (out.path.row(i) - out.path.row(i - 1)).norm();
-      out.cost = out.length;
+      out.cost = polyline_cost(map, out.path, s.safety_radius, s.gamma, s.collision_cost, robot_radius).cost;
     }
     out.evaluations = a.expanded;
     out.cpu_time = thread_cpu_seconds() - c0;
@@ -386,22 +396,26 @@ GlobalPlan plan_on(const GridMap& map, const GridMap& inflated, const Vec2& star
 GlobalPlan plan_global(const GridMap& map, const Vec2& start, const Vec2& goal, const std::string& method,
                        std::uint64_t seed, double robot_radius, const GlobalPlannerSettings& settings) {
   const Method m = parse_method(method);
+  GlobalPlannerSettings s = settings;
+  if (method == "astar_length") s.astar_variant = "length";  // the textbook A* by name
   require(map.width() > 0 && map.height() > 0, "map", "is empty");
   require_finite(start, "start");
   require_finite(goal, "goal");
   require_nonnegative(robot_radius, "robot_radius");
-  validate(settings);
+  validate(s);
   const GridMap inflated = map.inflate(robot_radius);
   require(!inflated.is_occupied(start), "start", "lies in an obstacle of the map inflated by robot_radius");
   require(!inflated.is_occupied(goal), "goal", "lies in an obstacle of the map inflated by robot_radius");
-  return plan_on(map, inflated, start, goal, m, seed, robot_radius, settings);
+  return plan_on(map, inflated, start, goal, m, seed, robot_radius, s);
 }
 
 GlobalPlanner make_global_planner(const std::string& method, const GlobalPlannerSettings& settings) {
   const Method m = parse_method(method);
-  validate(settings);
-  return [m, settings](const PlanRequest& rq, MatX& path) {
-    const GlobalPlan p = plan_on(rq.known, rq.inflated, rq.start, rq.goal, m, rq.seed, rq.robot_radius, settings);
+  GlobalPlannerSettings s = settings;
+  if (method == "astar_length") s.astar_variant = "length";
+  validate(s);
+  return [m, s](const PlanRequest& rq, MatX& path) {
+    const GlobalPlan p = plan_on(rq.known, rq.inflated, rq.start, rq.goal, m, rq.seed, rq.robot_radius, s);
     if (p.status != PlanStatus::reached) return false;
     path = p.path;
     return true;

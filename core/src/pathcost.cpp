@@ -149,4 +149,18 @@ VecX ViaPointCost::upper() const {
   return v;
 }
 
+PathCostTerms polyline_cost(const GridMap& map, const Eigen::Ref<const MatX>& P, double r_o, double gamma,
+                            double c_coll, double inflate) {
+  require(P.cols() == 2, "P", "must have 2 columns (got " + fmt(P.cols()) + ")");
+  require(P.rows() >= 2, "P", "needs at least 2 rows, start and goal (got " + fmt(P.rows()) + ")");
+  require_finite(P, "P");
+  const Eigen::Index k = P.rows() - 2;
+  require(k <= 10000, "P", "has too many vertices (at most 10002)");
+  const ViaPointCost c(map, P.row(0).transpose(), P.row(P.rows() - 1).transpose(), static_cast<int>(k), r_o, gamma,
+                       c_coll, inflate);
+  VecX x(2 * k);
+  for (Eigen::Index i = 0; i < k; ++i) x.segment<2>(2 * i) = P.row(i + 1).transpose();
+  return c.terms(x);
+}
+
 }  // namespace motionlab

@@ -23,8 +23,9 @@ namespace {
 
 
 // Textbook Dijkstra over (row, col) with a heap of (distance, index)
-// pairs; costs in cells, +inf when unreachable.
-double dijkstra(const GridMap& m, int sr, int sc, int gr, int gc) {
+// pairs; costs in cells, +inf when unreachable. `enter` (cells, optional)
+// is added for every cell a move enters.
+double dijkstra(const GridMap& m, int sr, int sc, int gr, int gc, const std::vector<double>* enter = nullptr) {
   const int W = m.width(), H = m.height();
   std::vector<double> d(static_cast<size_t>(W) * H, INFINITY);
   using Item = std::pair<double, int>;
@@ -42,8 +43,8 @@ double dijkstra(const GridMap& m, int sr, int sc, int gr, int gc) {
         const int r2 = r + a, c2 = c + b;
         if (m.blocked(r2, c2)) continue;
         if (a != 0 && b != 0 && (m.blocked(r + a, c) || m.blocked(r, c + b))) continue;
-        const double w = (a != 0 && b != 0) ? std::sqrt(2.0) : 1.0;
         const int v = r2 * W + c2;
+        const double w = ((a != 0 && b != 0) ? std::sqrt(2.0) : 1.0) + (enter ? (*enter)[v] : 0.0);
         if (du + w < d[v]) {
           d[v] = du + w;
           q.push({d[v], v});
@@ -61,7 +62,103 @@ GridMap random_map(std::mt19937_64& rng, int w, int h, double p) {
   return GridMap(b, 0.1, Vec2(2.0, -1.0));
 }
 
+// Brute-force clearance: distance (m) from a cell centre to the nearest
+// blocked cell centre (+inf without one); independent of GridMap::clearance.
+double brute_clearance(const GridMap& m, int r, int c) {
+  double best = INFINITY;
+  for (int i = 0; i < m.height(); ++i)
+    for (int j = 0; j < m.width(); ++j)
+      if (m.blocked(i, j)) best = std::min(best, std::hypot(double(i - r), double(j - c)) * m.resolution());
+  return best;
+}
+
 }  // namespace
+
+TEST(AStar, CostmapVariantEqualsDijkstraOnTheSameCellCost) {
+  std::mt19937_64 rng(77);
+  int reached = 0, longer = 0;
+  for (int trial = 0; trial < 80; ++trial) {
+    std::uniform_int_distribution<int> dim(3, 30);
+    const int w = dim(rng), h = dim(rng);
+    GridMap m = random_map(rng, w, h, 0.05 + 0.25 * (trial % 4) / 3.0);
+    std::uniform_int_distribution<int> ur(0, h - 1), uc(0, w - 1);
+    const int sr = ur(rng), sc = uc(rng), gr = ur(rng), gc = uc(rng);
+    m.set_state(sr, sc, CellState::free);
+    m.set_state(gr, gc, CellState::free);
+    AStarOptions o;
+    o.variant = AStarVariant::costmap;
+    o.r_o = 0.05 + 0.05 * (trial % 5);  // 0.05 .. 0.25 m on a 0.1 m grid
+    o.gamma = trial % 3 == 0 ? 3.0 : 1.0;
+    std::vector<double> enter(static_cast<size_t>(w) * h, 0.0);  // in cells
+    for (int r = 0; r < h; ++r)
+      for (int c = 0; c < w; ++c)
+        enter[r * w + c] = o.gamma * std::max(0.0, o.r_o - brute_clearance(m, r, c)) / m.resolution();
+    const double ref = dijkstra(m, sr, sc, gr, gc, &enter);
+    const AStarResult a = astar(m, m.to_world(sr, sc), m.to_world(gr, gc), 0.0, o);
+    if (std::isinf(ref)) {
+      EXPECT_EQ(a.status, PlanStatus::no_path) << trial;
+      continue;
+    }
+    ++reached;
+    ASSERT_EQ(a.status, PlanStatus::reached) << trial;
+    EXPECT_NEAR(a.cost, ref * m.resolution(), 1e-9) << trial;
+    // cost = length + gamma * clearance, each recomputed from the cells.
+    double len = 0, pen = 0;
+    for (Eigen::Index i = 1; i < a.cells.rows(); ++i) {
+      len += (a.path.row(i) - a.path.row(i - 1)).norm();
+      pen += std::max(0.0, o.r_o - brute_clearance(m, a.cells(i, 0), a.cells(i, 1)));
+    }
+    EXPECT_NEAR(a.length, len, 1e-9) << trial;
+    EXPECT_NEAR(a.clearance, pen, 1e-9) << trial;
+    EXPECT_NEAR(a.cost, len + o.gamma * pen, 1e-9) << trial;
+    // The length variant is never longer, and never cheaper on the costmap objective.
+    const AStarResult l = astar(m, m.to_world(sr, sc), m.to_world(gr, gc));
+    ASSERT_EQ(l.status, PlanStatus::reached);
+    EXPECT_LE(l.length, a.length + 1e-9) << trial;
+    double lpen = 0;
+    for (Eigen::Index i = 1; i < l.cells.rows(); ++i)
+      lpen += std::max(0.0, o.r_o - brute_clearance(m, l.cells(i, 0), l.cells(i, 1)));
+    EXPECT_GE(l.length + o.gamma * lpen, a.cost - 1e-9) << trial;
+    longer += a.length > l.length + 1e-9;
+  }
+  EXPECT_GE(reached, 40);
+  EXPECT_GE(longer, 5);  // the clearance term does change the route
+}
+
+TEST(AStar, CostmapUsesTheRawMapClearanceWhenInflating) {
+  // A wall along column 0; the costmap A* on the map inflated by 0.1 m
+  // keeps r_o = 0.6 m from the RAW wall where it can (5 m wide corridor).
+  BoolArray b = BoolArray::Zero(40, 50);
+  b.col(0).setConstant(true);
+  const GridMap m(b, 0.1);
+  AStarOptions o;
+  o.variant = AStarVariant::costmap;
+  const AStarResult a = astar(m, m.to_world(2, 2), m.to_world(37, 2), 0.1, o);
+  ASSERT_EQ(a.status, PlanStatus::reached);
+  double max_col = 0;
+  for (Eigen::Index i = 0; i < a.cells.rows(); ++i) max_col = std::max<double>(max_col, a.cells(i, 1));
+  // Column 6 has clearance 0.6 m: the middle of the path gets there.
+  EXPECT_GE(max_col, 5);
+  const AStarResult l = astar(m, m.to_world(2, 2), m.to_world(37, 2), 0.1);
+  EXPECT_NEAR(l.length, 3.5, 1e-9);
+  EXPECT_GT(a.length, l.length);
+  EXPECT_EQ(l.clearance, 0.0);
+  EXPECT_EQ(l.cost, l.length);
+}
+
+TEST(AStar, VariantAndParameterValidation) {
+  EXPECT_EQ(parse_astar_variant("costmap"), AStarVariant::costmap);
+  EXPECT_EQ(parse_astar_variant("length"), AStarVariant::length);
+  EXPECT_TRUE(starts_with(error_of([] { parse_astar_variant("dijkstra"); }), "variant"));
+  const GridMap m(10, 10, 0.1);
+  AStarOptions o;
+  o.variant = AStarVariant::costmap;
+  o.r_o = -0.1;
+  EXPECT_TRUE(starts_with(error_of([&] { astar(m, Vec2(0.05, 0.05), Vec2(0.95, 0.95), 0.0, o); }), "r_o"));
+  o.r_o = 0.6;
+  o.gamma = std::nan("");
+  EXPECT_TRUE(starts_with(error_of([&] { astar(m, Vec2(0.05, 0.05), Vec2(0.95, 0.95), 0.0, o); }), "gamma"));
+}
 
 TEST(AStar, OptimalCostEqualsDijkstraOnRandomMaps) {
   std::mt19937_64 rng(2026);

@@ -288,3 +288,38 @@ TEST(Cuckoo, Validation) {
   CuckooOptimizer t(box(2, -1), box(2, 1), v, tiny);
   EXPECT_TRUE(std::isfinite(t.run(Sphere(2), 3).best_cost));
 }
+
+// ---- eq. 3 immigration ----
+TEST(Cuckoo, Eq3ImmigrationHandExample) {
+  // Box [0, 10], mc = 0.8, u = 0.5, so mc * u = 0.4.
+  // x = 4, best = 1: the nearer face is 4 away -> 4 + 0.4 * 4 * (1 - 4) = -0.8.
+  EXPECT_NEAR(cuckoo_immigrate(4, 1, 0, 10, 0.8, 0.5, CuckooImmigration::eq3), -0.8, 1e-12);
+  EXPECT_NEAR(cuckoo_immigrate(4, 1, 0, 10, 0.8, 0.5, CuckooImmigration::direct), 2.8, 1e-12);
+  // x = 8.5, best = 9.5: the nearer face (10) is 1.5 away -> 8.5 + 0.4 * 1.5 * 1 = 9.1.
+  EXPECT_NEAR(cuckoo_immigrate(8.5, 9.5, 0, 10, 0.8, 0.5, CuckooImmigration::eq3), 9.1, 1e-12);
+  // On a face the factor is 0: the habitat stays put.
+  EXPECT_EQ(cuckoo_immigrate(10, 3, 0, 10, 2.0, 1.0, CuckooImmigration::eq3), 10.0);
+  // A box of unit width halves the step at its middle (factor 0.5).
+  EXPECT_NEAR(cuckoo_immigrate(0.5, 1.0, 0, 1, 1.0, 1.0, CuckooImmigration::eq3), 0.75, 1e-12);
+  EXPECT_EQ(parse_cuckoo_immigration("eq3"), CuckooImmigration::eq3);
+  EXPECT_EQ(parse_cuckoo_immigration("direct"), CuckooImmigration::direct);
+  EXPECT_TRUE(starts_with(error_of([] { parse_cuckoo_immigration("paper"); }), "immigration"));
+  EXPECT_TRUE(starts_with(error_of([] { cuckoo_immigrate(0, 0, 0, 1, 0.5, 1.5, CuckooImmigration::eq3); }), "u"));
+}
+
+TEST(Cuckoo, ImmigrationFormsDifferAndBothStayInBounds) {
+  // The same seed with the two forms: different runs, both inside the box.
+  const VecX lo = box(4, -1.0), hi = box(4, 3.0);
+  for (CuckooVariant v : kVariants) {
+    CuckooOptions o;
+    o.max_iterations = 20;
+    o.immigration = CuckooImmigration::eq3;
+    CountingBox f3(lo, hi), fd(lo, hi);
+    const CuckooResult a = cuckoo_optimize(f3, lo, hi, v, o);
+    o.immigration = CuckooImmigration::direct;
+    const CuckooResult b = cuckoo_optimize(fd, lo, hi, v, o);
+    EXPECT_EQ(f3.outside, 0);
+    EXPECT_EQ(fd.outside, 0);
+    EXPECT_NE(a.best_cost, b.best_cost);
+  }
+}

@@ -209,3 +209,21 @@ TEST(PathCost, Validation) {
   EXPECT_TRUE(starts_with(error_of([&] { c.evaluate(MatX::Zero(3, 2), out); }), "X"));
   EXPECT_TRUE(starts_with(error_of([&] { c.evaluate(MatX::Zero(4, 3), out); }), "cost"));
 }
+
+TEST(PathCost, PolylineCostIsTheViaPointCostOfItsVertices) {
+  // The tiny map of the hand example: the same polyline scored both ways.
+  GridMap m(10, 4, 1.0);
+  m.set_state(3, 3, CellState::occupied);
+  MatX P(3, 2);
+  P << 0.5, 0.5, 3.5, 0.5, 6.5, 0.5;
+  const PathCostTerms t = polyline_cost(m, P, 3.5, 2.0, 1000.0, 0.0);
+  const double pen = (3.5 - 3.0) + 2 * (3.5 - std::sqrt(10.0));
+  EXPECT_EQ(t.samples, 7);
+  EXPECT_NEAR(t.cost, 6.0 + 2.0 * pen, 1e-12);
+  // A two-vertex polyline is k = 0; a longer one is its own via points.
+  MatX Q(2, 2);
+  Q << 0.5, 0.5, 6.5, 0.5;
+  EXPECT_NEAR(polyline_cost(m, Q, 3.5, 2.0, 1000.0, 0.0).cost, t.cost, 1e-12);  // same samples
+  EXPECT_TRUE(starts_with(error_of([&] { polyline_cost(m, MatX(1, 2)); }), "P"));
+  EXPECT_TRUE(starts_with(error_of([&] { polyline_cost(m, MatX(3, 3)); }), "P"));
+}

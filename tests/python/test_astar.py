@@ -1,6 +1,8 @@
 """A* from Python: optimal cost equals a Dijkstra written here (same
-8-connectivity, no corner cutting), paths are collision-free on the inflated
-map by dense sampling, no_path, and start/goal validation."""
+8-connectivity, no corner cutting) for both variants (the costmap one with
+the same per-cell clearance cost, clearance by brute force), paths are
+collision-free on the inflated map by dense sampling, no_path, and
+start/goal/variant/r_o validation."""
 import heapq
 import math
 
@@ -10,7 +12,8 @@ import pytest
 import motionlab as ml
 
 
-def dijkstra(occ, s, g):
+def dijkstra(occ, s, g, enter=None):
+    """Cost in cells; ``enter`` (h, w) is added for every cell a move enters."""
     h, w = occ.shape
     dist = np.full((h, w), np.inf)
     dist[s] = 0.0
@@ -26,11 +29,72 @@ def dijkstra(occ, s, g):
                     continue
                 if a and b and (occ[r + a, c] or occ[r, c + b]):
                     continue
-                nd = d + (math.sqrt(2) if a and b else 1.0)
+                nd = d + (math.sqrt(2) if a and b else 1.0) + (enter[r2, c2] if enter is not None else 0.0)
                 if nd < dist[r2, c2]:
                     dist[r2, c2] = nd
                     heapq.heappush(q, (nd, (r2, c2)))
     return dist[g]
+
+
+def brute_clearance(occ, res):
+    """Distance (m) from every cell centre to the nearest blocked cell centre."""
+    h, w = occ.shape
+    rr, cc = np.nonzero(occ)
+    R, C = np.mgrid[0:h, 0:w]
+    if not len(rr):
+        return np.full((h, w), np.inf)
+    d = np.hypot(R[..., None] - rr, C[..., None] - cc).min(axis=-1)
+    return d * res
+
+
+def test_costmap_variant_equals_dijkstra_with_the_same_cell_cost():
+    rng = np.random.default_rng(11)
+    reached = differs = 0
+    for trial in range(40):
+        h, w = rng.integers(4, 22, 2)
+        occ = rng.random((h, w)) < [0.05, 0.15, 0.3][trial % 3]
+        s = tuple(int(v) for v in rng.integers(0, (h, w)))
+        g = tuple(int(v) for v in rng.integers(0, (h, w)))
+        occ[s] = occ[g] = False
+        res, r_o, gamma = 0.1, [0.15, 0.3, 0.45][trial % 3], [1.0, 2.5][trial % 2]
+        m = ml.GridMap(occ, res)
+        enter = gamma * np.maximum(0.0, r_o - brute_clearance(occ, res)) / res
+        ref = dijkstra(occ, s, g, enter)
+        at = lambda rc: ((rc[1] + 0.5) * res, (rc[0] + 0.5) * res)  # noqa: E731
+        a = ml.astar(m, at(s), at(g), variant="costmap", r_o=r_o, gamma=gamma)
+        if math.isinf(ref):
+            assert a.status == ml.PlanStatus.no_path
+            continue
+        reached += 1
+        assert a.status == ml.PlanStatus.reached
+        assert a.cost == pytest.approx(ref * res, abs=1e-9)
+        # cost = length + gamma * clearance, recomputed from the returned cells
+        cl = brute_clearance(occ, res)
+        pen = sum(max(0.0, r_o - cl[r, c]) for r, c in a.cells[1:])
+        assert a.clearance == pytest.approx(pen, abs=1e-9)
+        assert a.cost == pytest.approx(a.length + gamma * pen, abs=1e-9)
+        t = ml.astar(m, at(s), at(g))  # textbook: never longer
+        assert t.length <= a.length + 1e-9
+        differs += a.length > t.length + 1e-9
+    assert reached >= 20 and differs >= 3
+
+
+def test_costmap_keeps_off_a_wall_and_variants_are_named():
+    occ = np.zeros((40, 50), bool)
+    occ[:, 0] = True
+    m = ml.GridMap(occ, 0.1)
+    a = ml.astar(m, (0.25, 0.25), (0.25, 3.75), inflate=0.1)
+    c = ml.astar(m, (0.25, 0.25), (0.25, 3.75), inflate=0.1, variant="costmap", r_o=0.6)
+    assert a.length == pytest.approx(3.5) and a.cost == a.length and a.clearance == 0.0
+    assert c.length > a.length and c.cells[:, 1].max() >= 5
+    with pytest.raises(ValueError, match="^variant"):
+        ml.astar(m, (0.25, 0.25), (0.25, 3.75), variant="dijkstra")
+    with pytest.raises(ValueError, match="^variant"):
+        ml.astar(m, (0.25, 0.25), (0.25, 3.75), variant=3)
+    with pytest.raises(ValueError, match="^r_o"):
+        ml.astar(m, (0.25, 0.25), (0.25, 3.75), variant="costmap", r_o=-0.1)
+    with pytest.raises(ValueError, match="^gamma"):
+        ml.astar(m, (0.25, 0.25), (0.25, 3.75), variant="costmap", gamma=-1)
 
 
 def test_cost_equals_dijkstra_on_random_maps():

@@ -137,3 +137,20 @@ def test_validation():
 def test_allocation_bounds_are_argument_errors(kw, arg):
     with pytest.raises(ValueError, match=f"^{arg}:"):
         ml.MCOA([0], [1], **kw)
+
+
+def test_eq3_immigration_hand_example():
+    # box [0, 10], mc * u = 0.4: x = 4 is 4 from the nearer face -> 4 + 0.4 * 4 * (1 - 4)
+    assert ml.cuckoo_immigrate(4, 1, 0, 10, 0.8, 0.5) == pytest.approx(-0.8)
+    assert ml.cuckoo_immigrate(4, 1, 0, 10, 0.8, 0.5, "direct") == pytest.approx(2.8)
+    assert ml.cuckoo_immigrate(8.5, 9.5, 0, 10, 0.8, 0.5, immigration="eq3") == pytest.approx(9.1)
+    assert ml.cuckoo_immigrate(10, 3, 0, 10, 2.0, 1.0) == 10.0  # on a face: no move
+    with pytest.raises(ValueError, match="^immigration"):
+        ml.cuckoo_immigrate(1, 2, 0, 3, 0.5, 0.5, "paper")
+    with pytest.raises(ValueError, match="^u"):
+        ml.cuckoo_immigrate(1, 2, 0, 3, 0.5, 1.5)
+    for cls in (ml.COA, ml.MCOA, ml.EMCOA):
+        assert cls([0], [1]).options["immigration"] == "eq3"
+        assert cls([0], [1], immigration="direct").options["immigration"] == "direct"
+        with pytest.raises(ValueError, match="^immigration"):
+            cls([0], [1], immigration="sideways")

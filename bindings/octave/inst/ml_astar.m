@@ -2,18 +2,30 @@ function r = ml_astar(m, start, goal, varargin)
 % ML_ASTAR  8-connected A* on an occupancy grid map.
 %   r = ml_astar(m, start, goal)
 %   r = ml_astar(m, start, goal, 'inflate', 0.2)
+%   r = ml_astar(m, start, goal, 'inflate', 0.2, 'variant', 'costmap', 'r_o', 0.6, 'gamma', 1)
 %
 %   start, goal  1x2 world points; their cells must be free (on the map
 %                inflated by 'inflate' metres when given).
 %   Moves cost 1 or sqrt(2) cells; a diagonal move needs both cells beside
 %   it free (no corner cutting); Euclidean heuristic; binary heap; ties go
 %   to the larger cost-so-far, then the smaller cell index.
+%   'variant'  'length' (default, the textbook A*: moves cost their length)
+%              or 'costmap' (the paper's global planner: each move also pays
+%              gamma * max(0, r_o - d), d the clearance of the entered cell on
+%              m before inflation, the clearance term of ml_via_point_cost).
+%   'r_o'      safety radius in metres (default 0.6, >= 0); 'gamma' its
+%              weight (default 1, >= 0). Unknown variants and negative
+%              values are motionlab:invalidArgument errors naming the option.
 %   Returns a struct: status ('reached' or 'no_path'), path (k x 2 cell
-%   centres), cells (k x 2, 1-based [row col]), length (metres), expanded.
+%   centres), cells (k x 2, 1-based [row col]), length (metres), clearance
+%   (sum of max(0, r_o - d) over the entered cells), cost (length +
+%   gamma * clearance), expanded.
 %
 %   Example:
 %     m = ml_grid_map(false(5), 1);
 %     r = ml_astar(m, [0.5 0.5], [4.5 2.5]);
 %     r.length   % 2*sqrt(2) + 2
+%     c = ml_astar(m, [0.5 0.5], [4.5 2.5], 'variant', 'costmap');
+%     c.cost >= c.length   % the clearance term is never negative
   r = motionlab_mex('astar', m, start, goal, varargin{:});
 end

@@ -8,23 +8,30 @@ using namespace motionlab_mex;
 
 namespace {
 
-// r = ml_astar(m, start, goal, 'inflate', radius)
+// r = ml_astar(m, start, goal, 'inflate', radius, 'variant', 'costmap', 'r_o', 0.6, 'gamma', 1)
 // r.status ('reached' | 'no_path'), r.path (k x 2), r.cells (k x 2, 1-based
-// [row col]), r.length (metres), r.expanded.
+// [row col]), r.length (metres), r.clearance, r.cost, r.expanded.
 void cmd_astar(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 3) need_args(nrhs, 3, 3, "astar");
   Options opts(nrhs, prhs, 3);
-  opts.check_known({"inflate"});
+  opts.check_known({"inflate", "variant", "r_o", "gamma"});
   const GridMap m = map_from_struct(prhs[0], "m");
   const Vec2 start = arg_vector(prhs[1], "start", 2);
   const Vec2 goal = arg_vector(prhs[2], "goal", 2);
-  const AStarResult r = astar(m, start, goal, opts.scalar("inflate", 0.0));
+  AStarOptions o;
+  if (const mxArray* v = opts.get("variant")) o.variant = parse_astar_variant(arg_string(v, "variant"));
+  o.r_o = opts.scalar("r_o", o.r_o);
+  o.gamma = opts.scalar("gamma", o.gamma);
+  validate(o);
+  const AStarResult r = astar(m, start, goal, opts.scalar("inflate", 0.0), o);
   MatX cells = r.cells.cast<double>();
   cells.array() += 1.0;
   plhs[0] = make_struct({{"status", to_mx(std::string(to_string(r.status)))},
                          {"path", to_mx(r.path)},
                          {"cells", to_mx(cells)},
                          {"length", to_mx(r.length)},
+                         {"clearance", to_mx(r.clearance)},
+                         {"cost", to_mx(r.cost)},
                          {"expanded", to_mx(static_cast<double>(r.expanded))}});
 }
 

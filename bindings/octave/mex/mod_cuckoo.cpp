@@ -99,7 +99,7 @@ void run_cuckoo(CuckooVariant variant, const char* cmd, int nlhs, mxArray* plhs[
   CuckooOptions o;
   std::vector<std::string> known = {"population", "max_eggs", "min_eggs", "alpha", "max_population",
                                     "clusters", "kmeans_iterations", "max_iterations",
-                                    "variance_tol", "target_cost", "seed"};
+                                    "variance_tol", "target_cost", "seed", "immigration"};
   o.population = int_option(opts, "population", o.population);
   o.max_eggs = int_option(opts, "max_eggs", o.max_eggs);
   o.min_eggs = int_option(opts, "min_eggs", o.min_eggs);
@@ -111,6 +111,7 @@ void run_cuckoo(CuckooVariant variant, const char* cmd, int nlhs, mxArray* plhs[
   o.variance_tol = opts.scalar("variance_tol", o.variance_tol);
   if (const mxArray* t = opts.get("target_cost")) o.target_cost = arg_scalar(t, "target_cost", false);
   o.seed = seed_option(opts, o.seed);
+  if (const mxArray* v = opts.get("immigration")) o.immigration = parse_cuckoo_immigration(arg_string(v, "immigration"));
   if (variant != CuckooVariant::coa) {
     o.sigma = opts.scalar("sigma", o.sigma);
     known.push_back("sigma");

@@ -499,9 +499,13 @@ class CuckooResult:
 
 # options (all variants): population=14, max_eggs=6, min_eggs=3, alpha=5.0,
 # max_population=2*population, clusters=3, kmeans_iterations=10,
-# max_iterations=100, variance_tol=1e-12, target_cost=-inf, seed=0;
+# max_iterations=100, variance_tol=1e-12, target_cost=-inf, seed=0,
+# immigration="eq3" (or "direct");
 # COA: motion_coefficient=2.0; MCOA: motion_coefficient=0.8, sigma=0.09;
 # EMCOA: sigma=0.09, b=1.0, mc_cap=10.0
+def cuckoo_immigrate(x: float, best: float, lower: float, upper: float, mc: float, u: float,
+                     immigration: str = "eq3") -> float: ...
+
 class COA:
     def __init__(self, lower: ArrayLike, upper: Union[float, ArrayLike], **options: Any) -> None: ...
     def run(self, cost: Cost, seed: Optional[int] = None, vectorized: bool = True) -> CuckooResult: ...
@@ -644,9 +648,14 @@ class AStarResult:
     @property
     def length(self) -> float: ...            # metres
     @property
+    def clearance(self) -> float: ...         # sum of max(0, r_o - d) over entered cells (costmap)
+    @property
+    def cost(self) -> float: ...              # length + gamma * clearance
+    @property
     def expanded(self) -> int: ...
 
-def astar(map: GridMap, start: ArrayLike, goal: ArrayLike, inflate: float = 0.0) -> AStarResult: ...
+def astar(map: GridMap, start: ArrayLike, goal: ArrayLike, inflate: float = 0.0, *, variant: str = "length",
+          r_o: float = 0.6, gamma: float = 1.0) -> AStarResult: ...
 
 # ---- via-point path cost (pathcost.hpp) ---------------------------------------
 class PathCostTerms:
@@ -660,6 +669,9 @@ class PathCostTerms:
     def samples(self) -> int: ...
     @property
     def cost(self) -> float: ...
+
+def polyline_cost(map: GridMap, path: ArrayLike, *, r_o: float = 0.6, gamma: float = 1.0,
+                  c_coll: float = 1000.0, inflate: float = 0.2) -> PathCostTerms: ...
 
 class ViaPointCost(Objective):
     def __init__(self, map: GridMap, start: ArrayLike, goal: ArrayLike, k: int = 6,

@@ -439,15 +439,15 @@ def _p003_algorithm(algorithm) -> str:
 def _p003_check(scenario="u_shape", algorithm="emcoa", **settings):
     from . import p003, scenarios
 
-    if scenario not in scenarios.p003.names():
-        raise ValueError(f"scenario: unknown paper-003 map {scenario!r} (one of {scenarios.p003.names()})")
+    if scenario not in p003.env_names():
+        raise ValueError(f"scenario: unknown paper-003 map {scenario!r} (one of {p003.env_names()})")
     a = _p003_algorithm(algorithm)
     if not settings:
         return
-    if scenario == "u_shape_unknown":
+    if scenario.startswith("u_shape_unknown"):
         raise ValueError(f"{next(iter(settings))}: the settings of the planner inside navigate (scenario "
-                         "'u_shape_unknown') are the paper's and cannot be changed")
-    if a == "astar":
+                         f"{scenario!r}) are the paper's and cannot be changed")
+    if a in ("astar", "astar_length"):
         raise ValueError(f"{next(iter(settings))}: A* has no optimiser settings (sweep them for GA/COA/MCOA/"
                          "EMCOA only: add a separate ex.grid(algorithm='astar'))")
     for k, v in settings.items():
@@ -461,18 +461,20 @@ def _p003_check(scenario="u_shape", algorithm="emcoa", **settings):
 
 def p003_global_plan(scenario: str = "u_shape", algorithm: str = "emcoa", seed: int = 0, **settings) -> dict:
     """Paper 003, one run: plan from start to goal on a map with ``algorithm``
-    (``"ga"``, ``"coa"``, ``"mcoa"``, ``"emcoa"`` or ``"astar"``/``"A*"``)
-    and drive the plan with the holonomic base (``p003.run_once``).
-    ``scenario`` is a map of ``scenarios.p003.names()``; ``"u_shape_unknown"``
-    is scenario E, driven with LiDAR and replanning. ``settings`` go to the
-    optimiser (``b``, ``population``, ``max_iterations``, ``generations`` ...).
+    (``"ga"``, ``"coa"``, ``"mcoa"``, ``"emcoa"``, ``"astar"``/``"A*"`` - the
+    costmap A* - or ``"astar_length"``, the textbook A*) and drive the plan
+    with the holonomic base (``p003.run_once``). ``scenario`` is one of
+    ``p003.env_names()``: a map of ``scenarios.p003.names()``, or
+    ``"u_shape_unknown/A"`` .. ``"/E"`` (``"u_shape_unknown"`` = E), driven
+    with LiDAR and replanning. ``settings`` go to the optimiser (``b``,
+    ``population``, ``max_iterations``, ``generations``, ``immigration`` ...).
 
     Outputs: ``success`` (collision-free and, when driven, reached),
-    ``time`` (traversed, s) and ``length`` (m) (NaN unless success),
-    ``cost`` (via-point cost; A*: the length), ``evaluations`` (cost
-    evaluations; A*: expanded nodes), ``cpu_time`` (s per global plan),
-    ``replans``, ``collided`` and ``status``. The last two of cost/
-    evaluations are NaN for ``u_shape_unknown``.
+    ``time`` (traversed, s), ``length`` (m) and ``cost`` (``p003.path_cost``
+    of the plan, or of the executed trajectory on the true map) (NaN unless
+    success), ``evaluations`` (cost evaluations; A*: expanded nodes; NaN
+    when driven by navigate), ``cpu_time`` (s per global plan),
+    ``replans``, ``collided`` and ``status``.
 
     >>> import motionlab.experiments as ex
     >>> r = ex.p003_global_plan("u_shape", "A*")

@@ -3,11 +3,14 @@ traversal of a plan by the holonomic base, and the 30-seed comparison of
 spec 03 section 4 (tables 3 and 4).
 
 ``plan_global(env, method, seed)`` plans once on an environment's known map
-with ``"astar"``, ``"ga"``, ``"coa"``, ``"mcoa"`` or ``"emcoa"`` and returns a
-:class:`GlobalPlanResult`. ``compare(...)`` runs every method over many seeds
-on ``u_shape`` (known map: plan, then drive the plan) and ``u_shape_unknown``
-(scenario E: drive with LiDAR and replanning) and writes one CSV row per
-run; ``summarize`` turns the rows into success rate, mean +- sd and best.
+with ``"astar"`` (the costmap A*, the paper's global planner),
+``"astar_length"`` (the textbook A*), ``"ga"``, ``"coa"``, ``"mcoa"`` or
+``"emcoa"`` and returns a :class:`GlobalPlanResult`. Every path is scored by
+one function, :func:`path_cost` (the via-point cost of docs/models/p003.md).
+``compare(...)`` runs every method over many seeds on a known map (plan,
+then drive the plan) or on ``u_shape_unknown`` / ``u_shape_unknown/A`` ..
+``/E`` (drive with LiDAR and replanning) and writes one CSV row per run;
+``summarize`` turns the rows into success rate, mean +- sd and best.
 
 >>> import motionlab as ml
 >>> from motionlab import p003
@@ -34,7 +37,9 @@ import numpy as np
 from . import _core as core
 from . import scenarios
 
-METHODS = ("astar", "ga", "coa", "mcoa", "emcoa")
+METHODS = ("astar", "astar_length", "ga", "coa", "mcoa", "emcoa")
+#: The maps of scenarios.p003.names() and the five scenarios of the unknown map.
+UNKNOWN = tuple(f"u_shape_unknown/{x}" for x in "ABCDE")
 
 # The paper's settings (spec 03 section 2; the same numbers as the native
 # adapter behind navigate(planner="...")): k = 6 via points, r_o = 0.6 m,
@@ -49,10 +54,12 @@ SETTINGS = {
     "gamma": 1.0,
     "collision_cost": 1000.0,
     "robot_radius": 0.2,
+    # A*: the costmap variant (the paper's ROS global planner), see path_cost.
+    "astar_variant": "costmap",
     "ga": {"population": 600, "generations": 15, "crossover_prob": 0.95, "crossover": "blend",
            "selection": "tournament"},
     "cuckoo": {"population": 14, "max_eggs": 6, "min_eggs": 3, "alpha": 5.0, "sigma": 0.09, "b": 1.0,
-               "max_iterations": 100},
+               "max_iterations": 100, "immigration": "eq3"},
 }
 
 # Paper tables 3 and 4 (traversed time s, path length m; best of 30 runs).
@@ -65,7 +72,7 @@ PAPER_CPU = {"emcoa": 2.5, "ga": 2.4, "astar": 6.0}  # s per global plan on a 1.
 class GlobalPlanResult:
     """One global plan: ``status`` ("reached" when the path is collision-free
     on the inflated map, else "no_path"), ``path`` (k, 2), ``length`` (m),
-    ``cost`` (via-point cost; A*: the length), ``evaluations`` (A*: expanded
+    ``cost`` (``path_cost`` of the path, every method), ``evaluations`` (A*: expanded
     nodes), ``cpu_time`` (s, this thread), ``history`` (best cost per
     iteration; empty for A*), ``collision_free`` (checked on the inflated map
     by exact grid traversal)."""
@@ -134,10 +141,41 @@ def optimizer(method: str, lower, upper, **overrides):
     return cls(lower, upper, **{**opts, **overrides})
 
 
+def path_cost(map, path, decimate: bool = False):
+    """The via-point cost terms (``PathCostTerms``) of a polyline on ``map``
+    with the paper's settings: the one function every table scores paths
+    with, whichever planner made them. ``decimate`` first drops vertices
+    closer than one map cell to the previous kept one (an executed
+    trajectory sampled every control step), so the clearance term samples
+    about one point per cell as it does for a planned path.
+
+    >>> from motionlab import p003, scenarios
+    >>> e = scenarios.p003.env("u_shape")
+    >>> t = p003.path_cost(e.map, [e.start, [0.0, -1.0], e.goal])
+    >>> t.cost > t.length, t.samples > 10
+    (True, True)
+    """
+    P = np.asarray(path, dtype=float)
+    if P.ndim != 2 or P.shape[1] != 2 or len(P) < 2:
+        raise ValueError(f"path: expected an (m, 2) polyline with m >= 2, got shape {P.shape}")
+    if decimate:
+        keep = [0]
+        for i in range(1, len(P) - 1):
+            if np.linalg.norm(P[i] - P[keep[-1]]) >= map.resolution:
+                keep.append(i)
+        keep.append(len(P) - 1)
+        P = P[keep]
+    s = SETTINGS
+    return core.polyline_cost(map, P, r_o=s["safety_radius"], gamma=s["gamma"], c_coll=s["collision_cost"],
+                              inflate=s["robot_radius"])
+
+
 def plan_global(env, method: str = "emcoa", seed: int = 0, **overrides) -> GlobalPlanResult:
     """Plans once on ``env`` (a name or a ``scenarios.p003.Environment``; its
     known ``map``) from its start to its goal. ``overrides`` go to the
-    optimiser (e.g. ``max_iterations=20``, ``population=50``).
+    optimiser (e.g. ``max_iterations=20``, ``population=50``,
+    ``immigration="direct"``). ``cost`` is :func:`path_cost` of the path for
+    every method.
 
     >>> from motionlab import p003
     >>> r = p003.plan_global("two_walls", "emcoa", seed=1, max_iterations=10)
@@ -149,8 +187,12 @@ def plan_global(env, method: str = "emcoa", seed: int = 0, **overrides) -> Globa
     rr = SETTINGS["robot_radius"]
     inflated = e.map.inflate(rr)
     t0 = time.thread_time()
-    if method == "astar":
-        a = core.astar(inflated, e.start, e.goal)
+    if method in ("astar", "astar_length"):
+        if overrides:
+            raise ValueError(f"{next(iter(overrides))}: A* has no optimiser settings")
+        variant = SETTINGS["astar_variant"] if method == "astar" else "length"
+        a = core.astar(e.map, e.start, e.goal, inflate=rr, variant=variant, r_o=SETTINGS["safety_radius"],
+                       gamma=SETTINGS["gamma"])
         cpu = time.thread_time() - t0
         ok = a.status == core.PlanStatus.reached
         path = np.asarray(a.path) if ok else np.zeros((0, 2))
@@ -161,7 +203,8 @@ def plan_global(env, method: str = "emcoa", seed: int = 0, **overrides) -> Globa
                 path = np.asarray(a.path)
         length = float(np.linalg.norm(np.diff(path, axis=0), axis=1).sum()) if ok else math.inf
         free = bool(ok and not inflated.polyline_collides(path))
-        return GlobalPlanResult(method, seed, "reached" if free else "no_path", path, length, length,
+        cost = path_cost(e.map, path).cost if ok else math.inf
+        return GlobalPlanResult(method, seed, "reached" if free else "no_path", path, length, cost,
                                 int(a.expanded), cpu, np.zeros(0), free)
     cost = via_point_cost(e)
     opt = optimizer(method, cost.lower, cost.upper, **overrides)
@@ -170,12 +213,24 @@ def plan_global(env, method: str = "emcoa", seed: int = 0, **overrides) -> Globa
     path = cost.path(r.best)
     free = bool(cost.terms(r.best).collisions == 0 and not inflated.polyline_collides(path))
     return GlobalPlanResult(method, seed, "reached" if free else "no_path", path, float(cost.length(r.best)),
-                            float(r.best_cost), int(r.evaluations), cpu, np.asarray(r.history), free)
+                            float(path_cost(e.map, path).cost), int(r.evaluations), cpu, np.asarray(r.history),
+                            free)
 
 
 # ---------------------------------------------------------------- comparison
-CSV_COLUMNS = ["env", "method", "seed", "success", "status", "time", "length", "cpu_time", "replans",
+CSV_COLUMNS = ["env", "method", "seed", "success", "status", "time", "length", "cost", "cpu_time", "replans",
                "collided"]
+
+
+def env_names() -> list:
+    """What ``run_once`` and ``compare`` accept: the shipped maps and the
+    scenarios ``u_shape_unknown/A`` .. ``/E`` (``u_shape_unknown`` alone is E).
+
+    >>> from motionlab import p003
+    >>> p003.env_names()[-1]
+    'u_shape_unknown/E'
+    """
+    return scenarios.p003.names() + list(UNKNOWN)
 
 
 def run_once(env_name: str, method: str, seed: int, **overrides) -> dict:
@@ -183,32 +238,36 @@ def run_once(env_name: str, method: str, seed: int, **overrides) -> dict:
 
     A map of ``scenarios.p003.names()`` (``u_shape``, ``two_walls``,
     ``zigzag``): plan on the known map (``overrides`` go to the optimiser),
-    then drive the plan (``follow_path``). ``u_shape_unknown``: scenario E
-    (every unmapped object present), driven by ``navigate`` with LiDAR and
+    then drive the plan (``follow_path``). ``u_shape_unknown/A`` .. ``/E``
+    (``u_shape_unknown`` = E): driven by ``navigate`` with LiDAR and
     replanning with the paper's settings; success = reached without
-    touching the true map. Besides ``CSV_COLUMNS`` the row holds ``cost``
-    and ``evaluations`` of the plan (NaN for ``u_shape_unknown``).
+    touching the true map. ``cost`` is ``path_cost`` of the plan on the
+    known map, or of the executed trajectory on the scenario's true map;
+    ``replans`` counts the planner calls after the first. Besides
+    ``CSV_COLUMNS`` the row holds ``evaluations`` (NaN when driven by
+    navigate).
 
     >>> from motionlab import p003
     >>> row = p003.run_once("u_shape", "astar", 0)
-    >>> row["success"], row["time"] > row["length"] / 0.3
-    (True, True)
+    >>> row["success"], row["time"] > row["length"] / 0.3, row["cost"] >= row["length"]
+    (True, True, True)
     """
     if not isinstance(env_name, str):
-        raise ValueError(f"env_name: expected 'u_shape' or 'u_shape_unknown', got {env_name!r}")
+        raise ValueError(f"env_name: expected one of {env_names()}, got {env_name!r}")
     _method(method, METHODS)
     rr = SETTINGS["robot_radius"]
-    if env_name == "u_shape_unknown":
+    if env_name == "u_shape_unknown" or env_name in UNKNOWN:
         if overrides:
             raise ValueError(f"{next(iter(overrides))}: navigate plans with the paper's settings; they cannot be "
-                             "changed for 'u_shape_unknown'")
-        sc = scenarios.p003.scenario("E")
+                             f"changed for {env_name!r}")
+        sc = scenarios.p003.scenario(env_name[-1] if "/" in env_name else "E")
         n = core.navigate(sc.world, sc.map, sc.start, sc.goal, planner=method, seed=seed, robot_radius=rr)
         ok = n.status == core.PlanStatus.reached and not n.collided
+        cost = path_cost(sc.world, n.trajectory[:, 1:3], decimate=True).cost if ok else math.nan
         return {"env": env_name, "method": method, "seed": seed, "success": ok, "status": n.status.name,
-                "time": n.time if ok else math.nan, "length": n.length if ok else math.nan,
+                "time": n.time if ok else math.nan, "length": n.length if ok else math.nan, "cost": cost,
                 "cpu_time": n.planning_time / max(1, len(n.log)), "replans": n.replans, "collided": n.collided,
-                "cost": math.nan, "evaluations": math.nan}
+                "evaluations": math.nan}
     if env_name in scenarios.p003.names():
         p = plan_global(env_name, method, seed, **overrides)
         row = {"env": env_name, "method": method, "seed": seed, "success": p.collision_free, "status": p.status,
@@ -218,9 +277,9 @@ def run_once(env_name: str, method: str, seed: int, **overrides) -> dict:
             f = core.follow_path(p.path)
             row.update(time=f.time, length=f.length)
         else:
-            row.update(time=math.nan, length=math.nan)
+            row.update(time=math.nan, length=math.nan, cost=math.nan)
         return row
-    raise ValueError(f"env_name: expected one of {scenarios.p003.names()}, got {env_name!r}")
+    raise ValueError(f"env_name: expected one of {env_names()}, got {env_name!r}")
 
 
 def compare(envs: Sequence[str] = ("u_shape", "u_shape_unknown"),
@@ -250,8 +309,8 @@ def compare(envs: Sequence[str] = ("u_shape", "u_shape_unknown"),
         if m not in METHODS:
             raise ValueError(f"methods: unknown planner {m!r} (one of {METHODS})")
     for e in envs:
-        if e not in scenarios.p003.names():
-            raise ValueError(f"envs: unknown map {e!r} (one of {scenarios.p003.names()})")
+        if e not in env_names():
+            raise ValueError(f"envs: unknown map {e!r} (one of {env_names()})")
     if isinstance(seeds, bool) or not isinstance(seeds, (int, np.integer)) or int(seeds) < 1:
         raise ValueError(f"seeds: must be an integer of at least 1 (got {seeds!r})")
     if not isinstance(progress, (bool, np.bool_)):
@@ -262,7 +321,7 @@ def compare(envs: Sequence[str] = ("u_shape", "u_shape_unknown"),
     df = ex.run(ex.p003_global_plan, g, seeds=int(seeds), n_workers=n_workers, client=client, progress=bool(progress),
                 raise_errors=True, desc="p003 compare")
     df = df.rename(columns={"scenario": "env", "algorithm": "method"})
-    rows = [{k: r[k] for k in CSV_COLUMNS} for r in df.to_dict("records")]
+    rows = [{k: r[k] for k in CSV_COLUMNS + ["evaluations"]} for r in df.to_dict("records")]
     if out is not None:
         write_csv(rows, out)
     return rows

@@ -67,7 +67,11 @@ CuckooOptions cuckoo_options(const py::kwargs& kw, CuckooVariant variant) {
     else if (k == "variance_tol") o.variance_tol = opt_double(v, k);
     else if (k == "target_cost") o.target_cost = opt_double(v, k);
     else if (k == "seed") o.seed = to_seed(v, k);
-    else throw py::value_error(k + ": unknown " + std::string(to_string(variant)) + " option");
+    else if (k == "immigration") {
+      if (!py::isinstance<py::str>(v))
+        throw py::value_error("immigration: expected 'eq3' or 'direct', got " + std::string(py::repr(v)));
+      o.immigration = parse_cuckoo_immigration(v.cast<std::string>());
+    } else throw py::value_error(k + ": unknown " + std::string(to_string(variant)) + " option");
   }
   return o;
 }
@@ -93,6 +97,7 @@ py::dict options_dict(const CuckooOptimizer& c) {
   d["variance_tol"] = o.variance_tol;
   d["target_cost"] = o.target_cost;
   d["seed"] = o.seed;
+  d["immigration"] = to_string(o.immigration);
   return d;
 }
 
@@ -227,13 +232,15 @@ share of the normalised costs, laid within the egg-laying radius; mothers
 and eggs compete and the best ``max_population`` survive; k-means groups
 them; every cuckoo but the best flies a random fraction
 ``motion_coefficient * U(0,1)`` (default 2, so it may overshoot) of the way
-to the best, per coordinate. No mutation step (that is MCOA).
+to the best, per coordinate, scaled by eq. 3's distance to the nearer face
+of the box (``immigration="eq3"``, default) or not (``"direct"``). No
+mutation step (that is MCOA).
 
 Options (defaults, table 2 of the paper): ``population=14``,
 ``max_eggs=6``, ``min_eggs=3``, ``alpha=5``, ``motion_coefficient=2``,
 ``max_population=2*population``, ``clusters=3``, ``kmeans_iterations=10``,
 ``max_iterations=100``, ``variance_tol=1e-12``, ``target_cost=-inf``,
-``seed=0``.
+``seed=0``, ``immigration="eq3"``.
 
 >>> import motionlab as ml
 >>> r = ml.COA([-5] * 3, [5] * 3).run(ml.Sphere(3), seed=2)
@@ -276,6 +283,28 @@ fences, ``min(|1 - U/b|**(-b-1), cap)`` outside. ``U`` in [0, 1].
 >>> import motionlab as ml
 >>> ml.emcoa_motion_coefficient(0.5, 1.0, True), ml.emcoa_motion_coefficient(0.5, 1.0, False)
 (0.5, 4.0)
+)doc");
+  m.def(
+      "cuckoo_immigrate",
+      [](py::handle x, py::handle best, py::handle lower, py::handle upper, py::handle mc, py::handle u,
+         py::handle form) {
+        if (!py::isinstance<py::str>(form))
+          throw py::value_error("immigration: expected 'eq3' or 'direct', got " + std::string(py::repr(form)));
+        return cuckoo_immigrate(to_scalar(x, "x"), to_scalar(best, "best"), to_scalar(lower, "lower"),
+                                to_scalar(upper, "upper"), to_scalar(mc, "mc"), to_scalar(u, "u"),
+                                parse_cuckoo_immigration(form.cast<std::string>()));
+      },
+      py::arg("x"), py::arg("best"), py::arg("lower"), py::arg("upper"), py::arg("mc"), py::arg("u"),
+      py::arg("immigration") = "eq3", R"doc(
+One coordinate's immigration step of the cuckoo optimisers, before the
+clip to the box, with the motion coefficient ``mc`` and the uniform draw
+``u`` given: ``immigration="eq3"`` (the paper's eq. 3)
+``x + mc * u * min(|x - upper|, |x - lower|) * (best - x)``, ``"direct"``
+``x + mc * u * (best - x)``.
+
+>>> import motionlab as ml
+>>> round(ml.cuckoo_immigrate(4, 1, 0, 10, 0.8, 0.5), 6), round(ml.cuckoo_immigrate(4, 1, 0, 10, 0.8, 0.5, "direct"), 6)
+(-0.8, 2.8)
 )doc");
 }
 

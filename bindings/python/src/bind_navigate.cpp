@@ -122,7 +122,8 @@ at the end, a ``GridMap``).
         } else if (PyCallable_Check(planner.ptr())) {
           p = python_planner(planner);
         } else {
-          throw py::value_error("planner: expected 'astar', 'ga', 'coa', 'mcoa', 'emcoa' or a callable");
+          throw py::value_error(
+              "planner: expected 'astar', 'astar_length', 'ga', 'coa', 'mcoa', 'emcoa' or a callable");
         }
         return without_gil([&] { return navigate(world, known, s, g, p, o); });
       },
@@ -138,8 +139,9 @@ crosses a newly seen obstacle (on the map inflated by ``robot_radius``),
 replans from where it is. Every move is checked against the true map with
 the body radius ``body_radius``.
 
-``planner`` is ``"astar"``, ``"ga"``, ``"coa"``, ``"mcoa"``, ``"emcoa"``
-(native, paper settings; seeds ``seed``, ``seed + 1``, ... for successive
+``planner`` is ``"astar"`` (the costmap A*: moves also pay the clearance
+term of the via-point cost), ``"astar_length"`` (the textbook A*),
+``"ga"``, ``"coa"``, ``"mcoa"``, ``"emcoa"`` (native, paper settings; seeds ``seed``, ``seed + 1``, ... for successive
 calls) or a Python callable ``(map, start, goal) -> (k, 2) path or None``
 that receives the known map already inflated by ``robot_radius``.
 ``lidar`` is a ``Lidar`` (default: the paper's scanner, noise-free); its

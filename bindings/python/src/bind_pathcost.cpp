@@ -192,4 +192,30 @@ True
   }
 }
 
+static void init_polyline_cost(py::module_& m) {
+  m.def(
+      "polyline_cost",
+      [](const GridMap& map, py::handle path, py::handle r_o, py::handle gamma, py::handle c_coll,
+         py::handle inflate) {
+        const MatX P = to_matrix(path, "path", -1, 2);
+        const double ro = to_scalar(r_o, "r_o"), ga = to_scalar(gamma, "gamma"), cc = to_scalar(c_coll, "c_coll"),
+                     inf = to_scalar(inflate, "inflate");
+        if (P.rows() < 2) throw py::value_error("path: needs at least 2 rows (start and goal)");
+        return without_gil([&] { return polyline_cost(map, P, ro, ga, cc, inf); });
+      },
+      py::arg("map"), py::arg("path"), py::kw_only(), py::arg("r_o") = 0.6, py::arg("gamma") = 1.0,
+      py::arg("c_coll") = 1000.0, py::arg("inflate") = 0.2, R"doc(
+The via-point cost terms (``PathCostTerms``) of any polyline ``path``
+(m, 2), rows from start to goal: the ``ViaPointCost`` with k = m - 2 via
+points. One function scores every planner's path, A* cell paths included,
+on the same objective.
+
+>>> import motionlab as ml, numpy as np
+>>> m = ml.GridMap(np.zeros((4, 4), bool), 1.0)
+>>> ml.polyline_cost(m, [[0.5, 0.5], [3.5, 0.5], [3.5, 3.5]], r_o=0).cost
+6.0
+)doc");
+}
+
 MOTIONLAB_BIND(82, init_pathcost)
+MOTIONLAB_BIND(83, init_polyline_cost)

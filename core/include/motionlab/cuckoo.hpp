@@ -13,9 +13,15 @@
 //     of Lloyd iterations, in box-normalised coordinates) groups the
 //     survivors; the best group has the lowest mean cost. x_best is the best
 //     survivor overall.
-//  6. immigration of every survivor except x_best, per coordinate:
-//        x <- x + MC * U(0,1) * (x_best - x)            then clipped,
-//     with MC by variant (below); the U(0,1) is a fresh draw per coordinate.
+//  6. immigration of every survivor except x_best, per coordinate, in one
+//     of two forms (CuckooOptions::immigration):
+//       eq3     x <- x + MC * U(0,1) * min(|x - upper|, |x - lower|) * (x_best - x)
+//               (the paper's eq. 3: the factor shrinks the step near the
+//               box's faces; in the variables' units, so it also scales it)
+//       direct  x <- x + MC * U(0,1) * (x_best - x)
+//               (Rajabioun's form, without the factor)
+//     then clipped, with MC by variant (below); the U(0,1) is a fresh draw
+//     per coordinate. docs/models/p003.md gives the measured effect of each.
 //  7. mutation x <- x + sigma N(0,1) per coordinate, clipped (MCOA, EMCOA).
 //  8. evaluate the moved habitats; stop after max_iterations, when the
 //     population variance is below variance_tol, or at target_cost.
@@ -43,6 +49,7 @@
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "motionlab/evolution.hpp"
@@ -52,6 +59,12 @@ namespace motionlab {
 enum class CuckooVariant { coa, mcoa, emcoa };
 // Why a run stopped.
 enum class CuckooStatus { max_iterations, converged, target_reached };
+// Form of the immigration step 6 (see above).
+enum class CuckooImmigration { eq3, direct };
+
+// "eq3" / "direct"; anything else is std::invalid_argument naming `immigration`.
+CuckooImmigration parse_cuckoo_immigration(const std::string& name);
+const char* to_string(CuckooImmigration m);
 
 struct CuckooOptions {
   int population = 14;     // N_pop, initial habitats
@@ -71,6 +84,7 @@ struct CuckooOptions {
   double variance_tol = 1e-12;
   double target_cost = -std::numeric_limits<double>::infinity();
   std::uint64_t seed = 0;
+  CuckooImmigration immigration = CuckooImmigration::eq3;
 };
 
 // Throws std::invalid_argument naming the offending field.
@@ -94,6 +108,14 @@ struct CuckooResult {
 // min(|1 - U/b|^(-b-1), cap) outside. U in [0, 1], b > 0, cap > 0.
 // b = 1, U = 0.5: 0.5 inside, 4 outside.
 double emcoa_motion_coefficient(double U, double b, bool inside_fences, double cap = 10.0);
+
+// One coordinate's immigration (step 6) before clipping, with the motion
+// coefficient mc and the uniform draw u given: eq3
+// x + mc u min(|x - upper|, |x - lower|) (best - x), direct x + mc u (best - x).
+// Box [0, 10], mc = 0.8, u = 0.5: x = 4, best = 1 gives eq3 -0.8 (factor
+// 4: in metres the step can overshoot, then the clip acts), direct 2.8.
+double cuckoo_immigrate(double x, double best, double lower, double upper, double mc, double u,
+                        CuckooImmigration form);
 
 // Reusable optimiser: buffers are kept between runs of the same sizes, so
 // the iteration loop allocates nothing.

@@ -108,7 +108,9 @@ NavigationResult navigate(const GridMap& world_map, const GridMap& known_map, co
 // One entry point for the paper's four planners on a known map, so that
 // navigate(), the benchmarks and the comparison runner use the same
 // settings:
-//   astar            8-connected A* on the map inflated by robot_radius;
+//   astar            8-connected A* on the map inflated by robot_radius,
+//                    by default the costmap variant (each move also pays
+//                    gamma * max(0, safety_radius - d), astar.hpp);
 //   ga, coa, mcoa,   the via-point path (spec 03 section 2, k via points)
 //   emcoa            optimised with the GA / cuckoo variant; the path counts
 //                    as found only when it is collision-free on the inflated
@@ -118,6 +120,9 @@ struct GlobalPlannerSettings {
   double safety_radius = 0.6;    // r_o of the clearance penalty (m)
   double gamma = 1.0;            // clearance penalty weight
   double collision_cost = 1000;  // C_coll per colliding sample
+  // A*: "costmap" (the paper's global planner on its inflated costmap,
+  // the default) or "length" (the textbook A*).
+  std::string astar_variant = "costmap";
   // GA (paper section 2.1.2 / fig. 8: population 600, crossover 0.95);
   // generations chosen so that the GA spends about the evaluations of an
   // EMCOA run (~9000), our choice: the paper gives no generation count.
@@ -133,13 +138,14 @@ struct GlobalPlan {
   PlanStatus status = PlanStatus::no_path;  // reached (a collision-free path) or no_path
   MatX path;                 // k x 2 from start to goal (the best found, even when it collides)
   double length = 0.0;       // m
-  double cost = 0.0;         // via-point cost (A*: the length)
+  double cost = 0.0;         // via-point cost of `path` (polyline_cost, for every method)
   std::int64_t evaluations = 0;  // cost evaluations (A*: expanded nodes)
   double cpu_time = 0.0;     // s, this thread
   std::vector<double> history;  // best cost per iteration / generation (empty for A*)
 };
 
-// method: "astar", "ga", "coa", "mcoa" or "emcoa". `map` is the robot's map
+// method: "astar" (settings.astar_variant, costmap by default),
+// "astar_length" (the textbook A*), "ga", "coa", "mcoa" or "emcoa". `map` is the robot's map
 // (not inflated); it is inflated by robot_radius here.
 GlobalPlan plan_global(const GridMap& map, const Vec2& start, const Vec2& goal, const std::string& method,
                        std::uint64_t seed = 0, double robot_radius = 0.2,

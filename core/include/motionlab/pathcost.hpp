@@ -89,4 +89,11 @@ class ViaPointCost : public Objective {
   Vec2 origin_;
 };
 
+// The same cost terms for any polyline P (m x 2, m >= 2, rows start ...
+// goal): the via-point cost with k = m - 2 via points. The one place the
+// tables score every planner's path (A* cell paths included) on one
+// objective. Throws naming `P` for fewer than 2 rows or non-finite entries.
+PathCostTerms polyline_cost(const GridMap& map, const Eigen::Ref<const MatX>& P, double r_o = 0.6,
+                            double gamma = 1.0, double c_coll = 1000.0, double inflate = 0.2);
+
 }  // namespace motionlab

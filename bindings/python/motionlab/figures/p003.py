@@ -1,13 +1,17 @@
-"""Paper 003 (EMCOA, GA and A* for a holonomic mobile robot): figures 6-9 and
-tables 3-4, on our maps (spec 03 section 1), which have the features the
-paper describes but are not the paper's rooms.
+"""Paper 003 (EMCOA, GA and A* for a holonomic mobile robot): figures 6-9,
+tables 3-4, the immigration study (table 5, ours) and the claims table, on
+our maps (docs/models/p003.md), which have the features the paper
+describes but are not the paper's rooms.
 
 Every function takes ``quick`` (fewer seeds and smaller images, for the
-tests) and returns a figure with notes or a :class:`Table`.
+tests) and returns a figure with notes or a :class:`Table`. The tables, the
+figures and the claims read the same sweeps through ``figures.shared``, so
+each number of the report comes from one run. Every path is scored by one
+function, ``p003.path_cost`` (eq. 7 on the map the path was driven on).
 
 >>> from motionlab.figures import p003 as f
 >>> [n for n in dir(f) if n.startswith(("fig", "table"))]
-['fig06_emcoa_vs_mcoa', 'fig07_emcoa_vs_ga_zigzag', 'fig08_three_planners', 'fig09_replanning', 'table03_known_map', 'table04_unknown_map']
+['fig06_emcoa_vs_mcoa', 'fig07_emcoa_vs_ga_zigzag', 'fig08_three_planners', 'fig09_replanning', 'table03_known_map', 'table04_unknown_map', 'table05_immigration']
 """
 from __future__ import annotations
 
@@ -17,7 +21,8 @@ import numpy as np
 
 from .. import _core as core
 from .. import scenarios
-from . import Table, item
+from . import Claim, Table, claims, item, shared
+
 
 def _runner():
     # Imported on use: ``python -m motionlab.p003`` must not find the module
@@ -27,8 +32,17 @@ def _runner():
     return p003
 
 
-COLORS = {"emcoa": "C3", "mcoa": "C0", "ga": "C2", "coa": "C4", "astar": "C1"}
-NAMES = {"emcoa": "EMCOA", "mcoa": "MCOA", "ga": "GA", "coa": "COA", "astar": "A*"}
+COLORS = {"emcoa": "C3", "mcoa": "C0", "ga": "C2", "coa": "C4", "astar": "C1", "astar_length": "C5"}
+NAMES = {"emcoa": "EMCOA", "mcoa": "MCOA", "ga": "GA", "coa": "COA", "astar": "A*",
+         "astar_length": "A* (length)"}
+#: The planners of tables 3 and 4, in row order: the paper's three, MCOA, the textbook A*.
+TABLE_METHODS = ("emcoa", "mcoa", "ga", "astar", "astar_length")
+#: GA of fig. 7: the paper's population 50; 180 generations spend about EMCOA's evaluations.
+GA_FIG7 = {"population": 50, "generations": 180}
+
+
+def _seeds(quick):
+    return list(range(3 if quick else 30))
 
 
 def _size(quick):
@@ -74,38 +88,69 @@ def _ends(ax, env):
     ax.markers(np.asarray([env.goal]), color="C1", size=15, shape="*", label="goal")
 
 
-def _best_of(env, method, seeds, **overrides):
-    """The best plan over seeds: collision-free first, then the lowest cost."""
-    plans = [_runner().plan_global(env, method, s, **overrides) for s in seeds]
-    return min(plans, key=lambda p: (not p.collision_free, p.cost)), plans
+# ----------------------------------------------------------- shared sweeps
+def _key(overrides):
+    return tuple(sorted((overrides or {}).items()))
 
 
-def _describe(p, plans):
-    ok = sum(q.collision_free for q in plans)
-    state = "collision-free" if p.collision_free else "COLLIDES (no feasible plan found)"
-    return (f"{NAMES[p.method]}: best of {len(plans)} seeds (seed {p.seed}) {state}, length {p.length:.2f} m, "
-            f"cost {p.cost:.2f}, {p.evaluations} evaluations, {1000 * p.cpu_time:.1f} ms CPU; "
-            f"collision-free in {ok}/{len(plans)} seeds.")
+def plans(env_name, method, quick, **overrides):
+    """The global plans of ``method`` on a known map for the figure run's
+    seeds (30, quick: 3), computed once per run (``figures.shared``); A* is
+    deterministic and planned once.
+
+    >>> from motionlab.figures import p003 as f
+    >>> [p.seed for p in f.plans("two_walls", "astar", quick=True)]
+    [0]
+    """
+    seeds = [0] if method in ("astar", "astar_length") else _seeds(quick)
+    return shared(("p003", "plans", env_name, method, _key(overrides), quick),
+                  lambda: [_runner().plan_global(env_name, method, s, **overrides) for s in seeds])
 
 
-def _paths_figure(env_name, methods, title, quick, overrides=None):
+def representative(ps):
+    """(median, failing): the successful plan of median cost (lower median)
+    and, when some seed failed, the failing plan of median cost (None when
+    every seed succeeded). Without a success the median is over all plans.
+
+    >>> from motionlab.figures import p003 as f
+    >>> m, bad = f.representative(f.plans("two_walls", "astar", quick=True))
+    >>> m.seed, bad is None
+    (0, True)
+    """
+    ok = sorted((p for p in ps if p.collision_free), key=lambda p: (p.cost, p.seed))
+    bad = sorted((p for p in ps if not p.collision_free), key=lambda p: (p.cost, p.seed))
+    med = ok[(len(ok) - 1) // 2] if ok else bad[(len(bad) - 1) // 2]
+    fail = bad[(len(bad) - 1) // 2] if (bad and ok) else None
+    return med, fail
+
+
+def _paths_figure(env_name, methods, title, quick, overrides=None, show_failure=()):
     from .. import render
 
     env = scenarios.p003.env(env_name)
-    seeds = range(3 if quick else 30)
     w, h = _size(quick)
     fig = render.Figure(width=w, height=h)
     ax = _axes(fig, env, title)
     _draw_map(ax, env)
     notes = []
     for m in methods:
-        p, plans = _best_of(env, m, seeds if m != "astar" else [0], **(overrides or {}).get(m, {}))
-        style = "solid" if p.collision_free else "dashed"
-        ax.line(p.path, color=COLORS[m], width=3.0, style=style,
-                label=f"{NAMES[m]} {p.length:.2f} m" + ("" if p.collision_free else " (collides)"))
-        if m != "astar":
-            ax.markers(p.path[1:-1], color=COLORS[m], size=7, shape="o")
-        notes.append(_describe(p, plans))
+        ps = plans(env_name, m, quick, **(overrides or {}).get(m, {}))
+        med, fail = representative(ps)
+        ok = sum(p.collision_free for p in ps)
+        n = len(ps)
+        tag = "median-cost seed" if med.collision_free else "no seed succeeded; median cost"
+        ax.line(med.path, color=COLORS[m], width=3.0, style="solid" if med.collision_free else "dashed",
+                label=f"{NAMES[m]} {ok}/{n} ok; seed {med.seed}: {med.length:.2f} m, cost {med.cost:.2f}")
+        if m not in ("astar", "astar_length"):
+            ax.markers(med.path[1:-1], color=COLORS[m], size=7, shape="o")
+        notes.append(f"{NAMES[m]}: collision-free in {ok}/{n} seeds; shown: the {tag} (seed {med.seed}), "
+                     f"length {med.length:.2f} m, eq. 7 cost {med.cost:.2f}, {med.evaluations} evaluations, "
+                     f"{1000 * med.cpu_time:.1f} ms CPU.")
+        if fail is not None and m in show_failure:
+            ax.line(fail.path, color=COLORS[m], width=2.0, style="dashed",
+                    label=f"{NAMES[m]} failing seed {fail.seed}: cost {fail.cost:.0f}")
+            notes.append(f"{NAMES[m]} failing seed {fail.seed} (median cost among the {n - ok} failures, "
+                         f"{fail.cost:.1f}): dashed, its best path still collides.")
     _ends(ax, env)
     ax.legend(loc="best")
     return fig, " ".join(notes)
@@ -116,10 +161,13 @@ def _paths_figure(env_name, methods, title, quick, overrides=None):
       "EMCOA passes smoothly through two non-aligned gaps (path 1); MCOA with its fixed motion coefficient "
       "0.8 gets stuck in a local minimum (path 2) and stops.")
 def fig06_emcoa_vs_mcoa(quick=False):
-    fig, notes = _paths_figure("two_walls", ["emcoa", "mcoa"], "two_walls: EMCOA vs MCOA (best of the seeds)",
-                               quick)
-    return fig, ("Map two_walls (ours). Dark: obstacles; light grey: the 0.2 m inflation. Solid: collision-free on "
-                 "the inflated map; dashed: the best path found still collides. " + notes)
+    n = len(_seeds(quick))
+    fig, notes = _paths_figure("two_walls", ["emcoa", "mcoa"], f"two_walls: EMCOA vs MCOA (median-cost seed of {n})",
+                               quick, show_failure=("mcoa", "emcoa"))
+    return fig, ("Map two_walls (ours). Dark: obstacles; light grey: the 0.2 m inflation. Each planner's "
+                 f"representative run is its median-cost seed among the successful ones of {n} seeds (solid); "
+                 "dashed: a failing seed (median cost among the failures) where one exists. The legend gives "
+                 "each planner's success count. " + notes)
 
 
 # --------------------------------------------------------------------- fig 7
@@ -127,10 +175,12 @@ def fig06_emcoa_vs_mcoa(quick=False):
       "Zig-zag corridor with a concave pocket: EMCOA guides the robot to the goal leaving the local "
       "minimum behind; the GA (population 50) is trapped.")
 def fig07_emcoa_vs_ga_zigzag(quick=False):
-    fig, notes = _paths_figure("zigzag", ["emcoa", "ga"], "zigzag: EMCOA vs GA (population 50)", quick,
-                               overrides={"ga": {"population": 50, "generations": 180}})
+    n = len(_seeds(quick))
+    fig, notes = _paths_figure("zigzag", ["emcoa", "ga"], f"zigzag: EMCOA vs GA (pop. 50), median-cost seed of {n}",
+                               quick, overrides={"ga": GA_FIG7}, show_failure=("ga", "emcoa"))
     return fig, ("Map zigzag (ours); GA with population 50 as in the paper's fig. 7 and 180 generations "
-                 "(about EMCOA's evaluation budget). " + notes)
+                 "(about EMCOA's evaluation budget). Solid: the median-cost successful seed; dashed: a failing "
+                 "seed (median cost among the failures) where one exists. " + notes)
 
 
 def turning_points(env, robot_radius=0.2):
@@ -160,32 +210,35 @@ def turning_points(env, robot_radius=0.2):
       "u_shape room (walls W1-W5, six objects, door frame, U-shaped obstacle near the goal): EMCOA's path is "
       "the shortest (6.68 m), A* 8.13 m, GA 10.48 m.")
 def fig08_three_planners(quick=False):
-    fig, notes = _paths_figure("u_shape", ["emcoa", "ga", "astar"], "u_shape: EMCOA, GA (population 600) and A*",
-                               quick)
+    n = len(_seeds(quick))
+    fig, notes = _paths_figure("u_shape", ["emcoa", "ga", "astar", "astar_length"],
+                               f"u_shape: EMCOA, GA (pop. 600), A* (median-cost seed of {n})", quick,
+                               show_failure=("ga",))
     k = _runner().SETTINGS["via_points"]
-    return fig, (f"Map u_shape (ours). The string-pulled A* path needs {turning_points('u_shape')} turning "
-                 f"points, the via-point planners have k = {k}. " + notes)
+    return fig, (f"Map u_shape (ours). A*: the costmap variant (each move also pays the eq. 7 clearance term, "
+                 f"r_o = 0.6 m, as the paper's ROS costmap did) and the textbook length-only A*; both are "
+                 f"deterministic. The string-pulled A* path needs {turning_points('u_shape')} turning points, the "
+                 f"via-point planners have k = {k}. " + notes)
+
+
+# ------------------------------------------------------------- unknown map
+def unknown_rows(quick):
+    """Rows of the navigate sweep on scenarios A-E (``p003.compare``), once per run."""
+    from .. import experiments as ex
+
+    def run():
+        return _runner().compare(envs=list(_runner().UNKNOWN), methods=list(TABLE_METHODS),
+                                 seeds=len(_seeds(quick)), progress=False, n_workers=ex.default_workers())
+
+    return shared(("p003", "unknown", quick), run)
+
+
+def _median_seed(rows):
+    ok = sorted((r for r in rows if r["success"]), key=lambda r: (r["cost"], r["seed"]))
+    return ok[(len(ok) - 1) // 2]["seed"] if ok else None
 
 
 # --------------------------------------------------------------------- fig 9
-def _scenario_runs(quick):
-    """Per scenario the navigate run with EMCOA when it reaches the goal for
-    some seed, else with A*."""
-    runs = {}
-    for letter in scenarios.p003.SCENARIOS:
-        sc = scenarios.p003.scenario(letter)
-        chosen = None
-        for seed in range(2 if quick else 5):
-            r = core.navigate(sc.world, sc.map, sc.start, sc.goal, planner="emcoa", seed=seed)
-            if r.status == core.PlanStatus.reached and not r.collided:
-                chosen = ("emcoa", seed, r)
-                break
-        if chosen is None:
-            chosen = ("astar", 0, core.navigate(sc.world, sc.map, sc.start, sc.goal, planner="astar"))
-        runs[letter] = (sc,) + chosen
-    return runs
-
-
 @item("p003", "fig", 9, "replanning",
       "Partially unknown u_shape room: the robot follows the global plan and replans when the LiDAR sees an "
       "unmapped object; scenarios A-E (none, {2}, {2,4}, {2,4,5}, {2,4,5,6} present) give the yellow, green, "
@@ -193,82 +246,308 @@ def _scenario_runs(quick):
 def fig09_replanning(quick=False):
     from .. import render
 
-    runs = _scenario_runs(quick)
-    sc_e = runs["E"][0]
+    rows = unknown_rows(quick)
+    sc_e = scenarios.p003.scenario("E")
     w, h = _size(quick)
     fig = render.Figure(width=w, height=h)
-    ax = _axes(fig, sc_e, "u_shape_unknown: executed paths of scenarios A-E")
+    ax = _axes(fig, sc_e, "u_shape_unknown: EMCOA, executed paths of scenarios A-E")
     _draw_map(ax, sc_e, world=sc_e.world)
     colors = {"A": "y", "B": "g", "C": "b", "D": "m", "E": "r"}
     notes = []
-    for letter, (sc, method, seed, r) in runs.items():
+    for letter in scenarios.p003.SCENARIOS:
+        rs = [r for r in rows if r["env"] == f"u_shape_unknown/{letter}" and r["method"] == "emcoa"]
+        ok = sum(bool(r["success"]) for r in rs)
+        seed = _median_seed(rs)
+        sc = scenarios.p003.scenario(letter)
+        if seed is None:
+            notes.append(f"{letter}: EMCOA reached the goal in none of {len(rs)} seeds; nothing drawn.")
+            continue
+        r = core.navigate(sc.world, sc.map, sc.start, sc.goal, planner="emcoa", seed=seed,
+                          robot_radius=_runner().SETTINGS["robot_radius"])
         ax.line(r.trajectory[:, 1:3], color=colors[letter], width=2.5,
-                label=f"{letter}: {NAMES[method]}, {r.time:.1f} s, {r.length:.2f} m, {r.replans} replans")
+                label=f"{letter}: {ok}/{len(rs)} ok; seed {seed}: {r.length:.2f} m, {r.replans} replans")
         pts = np.array([ev.pose[:2] for ev in r.log[1:]]) if r.replans else np.zeros((0, 2))
         if len(pts):
-            ax.markers(pts, color=colors[letter], size=10, shape="s")
-        notes.append(f"{letter} (unmapped present {sc.present}): {NAMES[method]} seed {seed}, "
-                     f"{r.status.name}, collided={r.collided}, {r.time:.2f} s, {r.length:.2f} m, "
-                     f"{r.replans} replans at t = {[round(ev.time, 1) for ev in r.log[1:]]} s.")
+            ax.markers(pts, color=colors[letter], size=11, shape="s")
+        notes.append(f"{letter} (unmapped present {sc.present}): EMCOA reached in {ok}/{len(rs)} seeds; shown "
+                     f"the median-cost seed {seed}: {r.time:.2f} s, {r.length:.2f} m, {r.replans} replans at "
+                     f"t = {[round(ev.time, 1) for ev in r.log[1:]]} s.")
     _ends(ax, sc_e)
     ax.legend(loc="best")
-    used = {m for (_, m, _, _) in runs.values()}
-    head = ("Mid grey: the unmapped objects 2, 4, 5, 6 (drawn for scenario E; each scenario's world holds only its "
-            "own). Squares: where the robot replanned. ")
-    if "astar" in used:
-        head += ("EMCOA found no collision-free initial plan on our u_shape map for the seeds tried, so A* "
-                 "is the global planner where EMCOA failed (see table 4). ")
+    head = ("Mid grey: the unmapped objects 2, 4, 5, 6 (all drawn; each scenario's world holds only its own). "
+            "Squares: where the robot replanned. Each scenario shows EMCOA's median-cost successful seed. ")
     return fig, head + " ".join(notes)
 
 
 # --------------------------------------------------------------------- tables
-def _table(env_name, quick, paper_rows, paper_cols):
-    from .. import experiments as ex
+COLUMNS = ["algorithm", "success [of runs]", "success rate", "replans mean", "time mean [s]", "time sd [s]",
+           "time best [s]", "length mean [m]", "length sd [m]", "length best [m]", "cost mean", "cost sd",
+           "cost best", "cpu mean [ms]"]
 
-    seeds = 3 if quick else 30
-    # compare() runs the seeds through motionlab.experiments; MOTIONLAB_WORKERS
-    # (the figure command's --workers) puts them in a process pool.
-    rows = _runner().compare(envs=[env_name], methods=["emcoa", "mcoa", "ga", "astar"], seeds=seeds, progress=False,
-                             n_workers=ex.default_workers())
-    out = []
-    summ = _runner().summarize(rows)
-    for s in summ:
-        out.append([NAMES[s["method"]], f"{100 * s['success_rate']:.0f} %",
-                    s["time_mean"], s["time_sd"], s["time_best"], s["length_mean"], s["length_sd"],
-                    s["length_best"], 1000 * s["cpu_time_mean"], 1000 * s["cpu_time_sd"]])
-    ok = [s for s in summ if s["success_rate"] > 0]
-    order_len = " < ".join(NAMES[s["method"]] for s in sorted(ok, key=lambda s: s["length_best"]))
-    order_time = " < ".join(NAMES[s["method"]] for s in sorted(ok, key=lambda s: s["time_best"]))
-    failed = [NAMES[s["method"]] for s in summ if s["success_rate"] == 0]
-    notes = (f"Ours over {seeds} seeds{' (quick mode: reduced from 30)' if quick else ''}; time and length over "
-             f"the successful runs, CPU time per global plan on this machine. Best traversed time: "
-             f"{order_time or 'none succeeded'}; best path length: {order_len or 'none succeeded'}."
-             + (f" Never successful: {', '.join(failed)}." if failed else ""))
-    cols = ["algorithm", "success", "time mean [s]", "time sd", "time best", "length mean [m]", "length sd",
-            "length best", "cpu mean [ms]", "cpu sd"]
-    return Table(cols, out, paper={"columns": paper_cols, "rows": paper_rows}, notes=notes)
+
+def _stats(vals):
+    v = np.asarray([x for x in vals], float)
+    if not len(v):
+        return math.nan, math.nan, math.nan
+    return float(v.mean()), float(v.std(ddof=1)) if len(v) > 1 else 0.0, float(v.min())
+
+
+def summary_row(label, rows):
+    """One table row from run rows (dicts with success, time, length, cost,
+    replans, cpu_time): time, length and cost over the successful runs.
+
+    >>> from motionlab.figures import p003 as f
+    >>> r = f.summary_row("X", [{"success": True, "time": 2.0, "length": 1.0, "cost": 3.0, "replans": 1,
+    ...                          "cpu_time": 0.01}, {"success": False, "time": float("nan"),
+    ...                          "length": float("nan"), "cost": float("nan"), "replans": 0, "cpu_time": 0.03}])
+    >>> r[:4], r[10], r[-1]
+    (['X', 1, 0.5, 0.5], 3.0, 20.0)
+    """
+    ok = [r for r in rows if r["success"]]
+    out = [label, len(ok), len(ok) / len(rows) if rows else math.nan,
+           float(np.mean([r["replans"] for r in rows])) if rows else math.nan]
+    for q in ("time", "length", "cost"):
+        out += list(_stats(r[q] for r in ok))
+    out.append(1000 * float(np.mean([r["cpu_time"] for r in rows])) if rows else math.nan)
+    return out
+
+
+def known_rows(env_name, quick):
+    """Table-3 style rows (one per run) of every table planner on a known map:
+    the shared plans, each driven by ``follow_path`` when collision-free."""
+
+    def run():
+        out = []
+        for m in TABLE_METHODS:
+            for p in plans(env_name, m, quick):
+                row = {"env": env_name, "method": m, "seed": p.seed, "success": p.collision_free,
+                       "cost": p.cost if p.collision_free else math.nan, "replans": 0, "cpu_time": p.cpu_time,
+                       "time": math.nan, "length": math.nan, "path": p.path}
+                if p.collision_free:
+                    f = core.follow_path(p.path)
+                    row.update(time=f.time, length=f.length)
+                out.append(row)
+        return out
+
+    return shared(("p003", "known_rows", env_name, quick), run)
 
 
 @item("p003", "table", 3, "known_map",
       "Known u_shape room, best of 30 runs: EMCOA 21.46 s / 6.68 m, GA 32.67 s / 10.48 m, A* 24.81 s / 8.13 m.")
 def table03_known_map(quick=False):
+    rows = known_rows("u_shape", quick)
+    out = [summary_row(NAMES[m], [r for r in rows if r["method"] == m]) for m in TABLE_METHODS]
     paper = [[NAMES[m], t, L] for m, (t, L) in _runner().PAPER_TABLE3.items()]
-    t = _table("u_shape", quick, paper, ["algorithm", "traversed time [s]", "path length [m]"])
-    t.notes += (" Paper ordering: EMCOA < A* < GA in both time and length; paper CPU per plan on a 1.66 GHz "
-                "Atom: EMCOA 2.5 s, GA 2.4 s, A* 6 s. Our maps differ from the paper's rooms: on our u_shape "
-                "the door lies near the straight start-goal line, so the routes are shorter than the paper's; "
-                f"the string-pulled A* path has {turning_points('u_shape')} turning points against k = "
-                f"{_runner().SETTINGS['via_points']} via points. Failed runs keep a path through the U or W1, "
-                "a local minimum of the via-point cost.")
-    return t
+    n = len(_seeds(quick))
+    notes = (f"Ours over {n} seeds{' (quick mode: reduced from 30)' if quick else ''} (A*: deterministic, one "
+             "plan); time, length and cost over the successful runs; cost = eq. 7 of the path on the map "
+             "(p003.path_cost, the same function for every planner); CPU per global plan on this machine. "
+             "A* is the costmap variant (moves pay the clearance term, r_o = 0.6 m, the paper's costmap "
+             "inflation radius); A* (length) is the textbook variant. Paper: best of 30 runs, CPU per plan on a "
+             "1.66 GHz Atom: EMCOA 2.5 s, GA 2.4 s, A* 6 s. Our map is not the paper's room.")
+    return Table(COLUMNS, out, paper={"columns": ["algorithm", "traversed time [s]", "path length [m]"],
+                                      "rows": paper}, notes=notes)
 
 
 @item("p003", "table", 4, "unknown_map",
       "Partially unknown u_shape room: EMCOA 23.46 s / 7.31 m; GA fails (> 45 s, no path); A* 30.82 s / 8.39 m.")
 def table04_unknown_map(quick=False):
+    rows = unknown_rows(quick)
+    out = []
+    for letter in scenarios.p003.SCENARIOS:
+        for m in TABLE_METHODS:
+            rs = [r for r in rows if r["env"] == f"u_shape_unknown/{letter}" and r["method"] == m]
+            out.append([letter] + summary_row(NAMES[m], rs))
     paper = [["EMCOA", 23.46, 7.31], ["GA", "> 45 (failed)", "N/A"], ["A*", 30.82, 8.39]]
-    t = _table("u_shape_unknown", quick, paper, ["algorithm", "traversed time [s]", "path length [m]"])
-    t.notes += (" Scenario E (objects 2, 4, 5, 6 unmapped and present), driven with LiDAR and replanning; a run "
-                "succeeds when it reaches the goal without touching the true map. Paper ordering: "
-                "EMCOA < A*, GA failed. The paper printed A*'s length as 839; we read 8.39 m.")
-    return t
+    n = len(_seeds(quick))
+    notes = (f"Scenarios A-E (A: no unmapped object present; B: {{2}}; C: {{2, 4}}; D: {{2, 4, 5}}; E: all), "
+             f"driven by navigate with LiDAR and replanning, {n} seeds{' (quick mode: reduced from 30)' if quick else ''}"
+             "; success = the goal reached without touching the true map; replans = planner calls after the "
+             "first (mean over all runs); cost = eq. 7 of the executed trajectory on the scenario's true map "
+             "(decimated to one vertex per cell). The paper's table 4 is its scenario E (printed A* length 839, "
+             "read 8.39 m).")
+    return Table(["scenario"] + COLUMNS, out, paper={"columns": ["algorithm", "traversed time [s]",
+                                                                "path length [m]"], "rows": paper}, notes=notes)
+
+
+# ---------------------------------------------------------- immigration study
+IMMIGRATION_ENVS = ("u_shape", "zigzag", "two_walls")
+
+
+def immigration_rows(quick):
+    """Per (map, planner, form): the plans with ``immigration="eq3"`` and
+    ``"direct"``; the form of ``p003.SETTINGS`` reuses the figures' plans."""
+    default = _runner().SETTINGS["cuckoo"]["immigration"]
+    out = []
+    for env_name in IMMIGRATION_ENVS:
+        for m in ("emcoa", "mcoa"):
+            for form in ("eq3", "direct"):
+                ps = plans(env_name, m, quick) if form == default else plans(env_name, m, quick, immigration=form)
+                out.append((env_name, m, form, ps))
+    return out
+
+
+@item("p003", "table", 5, "immigration",
+      "(ours) Eq. 3 of the paper scales the immigration step by min(|x - v_h|, |x - v_l|); measured against "
+      "the form without that factor.")
+def table05_immigration(quick=False):
+    out = []
+    for env_name, m, form, ps in immigration_rows(quick):
+        ok = [p for p in ps if p.collision_free]
+        c = sorted(p.cost for p in ok)
+        out.append([env_name, NAMES[m], form, len(ok), len(ps), float(np.median(c)) if c else math.nan,
+                    min(c) if c else math.nan])
+    default = _runner().SETTINGS["cuckoo"]["immigration"]
+    notes = (f"Known maps, {len(_seeds(quick))} seeds per row; cost = eq. 7 over the successful plans. eq3: the "
+             "paper's eq. 3 with its factor (the distance to the nearer face of the box, in metres); direct: "
+             f"without it. The tables and figures use '{default}'.")
+    return Table(["map", "algorithm", "immigration", "successes", "runs", "cost median", "cost best"], out,
+                 notes=notes)
+
+
+# --------------------------------------------------------------------- claims
+def _row(rows, method, env=None):
+    rs = [r for r in rows if r["method"] == method and (env is None or r["env"] == env)]
+    return summary_row(NAMES[method], rs)
+
+
+def route_crossings(seeds=range(1000, 1010)):
+    """For scenarios B-E: the share of seeds whose known-map EMCOA plan (and
+    the one A* plan) crosses that scenario's true world inflated by the robot
+    radius - whether the unmapped objects stand in the way. Seeds 1000+ are
+    used by no test and no figure.
+
+    >>> from motionlab.figures import p003 as f
+    >>> c = f.route_crossings(seeds=[1000])
+    >>> sorted(c), c["E"]["astar"] in (0.0, 1.0)
+    (['B', 'C', 'D', 'E'], True)
+    """
+    p3 = _runner()
+    e = scenarios.p003.env("u_shape_unknown")
+    em = [p3.plan_global(e, "emcoa", s) for s in seeds]
+    a = p3.plan_global(e, "astar")
+    rr = p3.SETTINGS["robot_radius"]
+    out = {}
+    for letter in "BCDE":
+        w = scenarios.p003.scenario(letter).world.inflate(rr)
+        out[letter] = {"emcoa": float(np.mean([w.polyline_collides(p.path) for p in em])),
+                       "astar": float(w.polyline_collides(a.path)), "seeds": len(em)}
+    return out
+
+
+@claims("p003")
+def claims_p003(quick=False):
+    """The comparisons of paper 003's text and tables, ours beside them."""
+    k3 = known_rows("u_shape", quick)
+    unk = unknown_rows(quick)
+    E = [r for r in unk if r["env"] == "u_shape_unknown/E"]
+    col = {c: i for i, c in enumerate(COLUMNS)}
+
+    def v(row, name):
+        return row[col[name]]
+
+    em, ga, a, al, mc = (_row(k3, m) for m in ("emcoa", "ga", "astar", "astar_length", "mcoa"))
+    eE, gE, aE = (_row(E, m) for m in ("emcoa", "ga", "astar"))
+    n = len(_seeds(quick))
+    out = []
+    gap = v(em, "cost best") - v(a, "cost best")
+    out.append(Claim("u_shape known map: EMCOA's path is shorter than A*'s (table 3, best of 30)",
+                     "6.68 m vs 8.13 m",
+                     f"{v(em, 'length best'):.2f} m vs {v(a, 'length best'):.2f} m (costmap A*); textbook A* "
+                     f"{v(al, 'length best'):.2f} m",
+                     "holds" if v(em, "length best") < v(a, "length best") else "does not hold",
+                     "" if v(em, "length best") < v(a, "length best") else
+                     "both minimise the same eq. 7 cost; A* is optimal on the grid, so its path is longer "
+                     "only where the cost favours clearance."))
+    out.append(Claim("u_shape known map: EMCOA's path costs less than A*'s on the same objective (implied)",
+                     "EMCOA better", f"eq. 7 cost best {v(em, 'cost best'):.2f} vs {v(a, 'cost best'):.2f} "
+                     f"(gap {gap:+.2f})",
+                     "holds" if gap < 0 else "does not hold",
+                     "" if gap < 0 else
+                     f"the costmap A* is optimal on the same per-cell cost, so a 6-via-point path can beat it only "
+                     f"through grid discretisation; measured gap {gap:+.2f}."))
+    out.append(Claim("u_shape known map: EMCOA's traversal is faster than A*'s (table 3)", "21.46 s vs 24.81 s",
+                     f"{v(em, 'time best'):.2f} s vs {v(a, 'time best'):.2f} s",
+                     "holds" if v(em, "time best") < v(a, "time best") else "does not hold",
+                     "" if v(em, "time best") < v(a, "time best") else
+                     "A*'s staircase path is longer and turns more often than EMCOA's, not less."))
+    ok_ga = v(ga, "success [of runs]")
+    ga_worse = math.isnan(v(ga, "length best")) or v(ga, "length best") > v(em, "length best")
+    out.append(Claim("u_shape known map: the GA's path is the longest (table 3)", "10.48 m (EMCOA 6.68 m)",
+                     f"GA {v(ga, 'length best'):.2f} m ({ok_ga}/{n} ok) vs EMCOA {v(em, 'length best'):.2f} m",
+                     "holds" if ga_worse else "does not hold",
+                     "" if ga_worse else "with 600 individuals the GA finds as short a path as EMCOA here."))
+    out.append(Claim("MCOA gets stuck where EMCOA passes (fig. 6, two_walls)", "MCOA stuck",
+                     _fig_counts("two_walls", ("emcoa", "mcoa"), quick),
+                     *_fail_verdict("two_walls", "emcoa", "mcoa", quick)))
+    out.append(Claim("GA (population 50) is trapped in the zig-zag pocket where EMCOA arrives (fig. 7)", "GA trapped",
+                     _fig_counts("zigzag", ("emcoa", "ga"), quick, {"ga": GA_FIG7}),
+                     *_fail_verdict("zigzag", "emcoa", "ga", quick, GA_FIG7)))
+    # unknown map (scenario E = the paper's table 4)
+    out.append(Claim("unknown map (E): EMCOA reaches the goal", "23.46 s / 7.31 m",
+                     f"{v(eE, 'success [of runs]')}/{n} ok; best {v(eE, 'time best'):.2f} s / "
+                     f"{v(eE, 'length best'):.2f} m, replans {v(eE, 'replans mean'):.1f}",
+                     "holds" if v(eE, "success rate") >= 0.5 else "partly",
+                     "" if v(eE, "success rate") >= 0.5 else "EMCOA fails in most seeds on our map."))
+    out.append(Claim("unknown map (E): the GA fails (no path in 45 s)", "failed",
+                     f"{v(gE, 'success [of runs]')}/{n} ok",
+                     "holds" if v(gE, "success rate") <= 0.2 else
+                     ("partly" if v(gE, "success rate") < 0.8 else "does not hold"),
+                     "" if v(gE, "success rate") <= 0.2 else
+                     f"the GA (600 x 15) reaches the goal in {v(gE, 'success [of runs]')} of {n} seeds on our map."))
+    shorter = v(eE, "length best") < v(aE, "length best")
+    out.append(Claim("unknown map (E): EMCOA shorter than A* (table 4)", "7.31 m vs 8.39 m",
+                     f"{v(eE, 'length best'):.2f} m vs {v(aE, 'length best'):.2f} m",
+                     "holds" if shorter else "does not hold",
+                     "" if shorter else "the costmap A* replans optimally on the same cost; its route is shorter."))
+    k_e, k_k = v(eE, "length best"), v(em, "length best")
+    out.append(Claim("unknown map costs EMCOA a longer path than the known map (table 4 vs 3)", "7.31 m > 6.68 m",
+                     f"{k_e:.2f} m > {k_k:.2f} m", "holds" if k_e > k_k else "does not hold",
+                     "" if k_e > k_k else "the unmapped objects do not lengthen the best EMCOA route on our map."))
+    # the scenarios differ and the objects are in the way
+    lens = {x: _row([r for r in unk if r["env"] == f"u_shape_unknown/{x}"], "emcoa") for x in "ABCDE"}
+    reps = ", ".join(f"{x} {v(lens[x], 'replans mean'):.1f}" for x in "ABCDE")
+    more = all(v(lens[x], "replans mean") >= v(lens["A"], "replans mean") for x in "BCDE") and \
+        v(lens["E"], "replans mean") > 0.5
+    out.append(Claim("the robot replans when the LiDAR sees unmapped objects (fig. 9, A-E)", "replans in B-E",
+                     f"EMCOA mean replans {reps}", "holds" if more else "partly",
+                     "" if more else "some scenarios rarely trigger a replan on our map."))
+    cr = shared(("p003", "crossings", quick), lambda: route_crossings(range(1000, 1003 if quick else 1030)))
+    many = sum(cr[x]["emcoa"] > 0.5 and cr[x]["astar"] > 0.5 for x in "BCDE")
+    out.append(Claim("(ours) the known-map routes cross the unmapped objects, seeds 1000+ unused elsewhere",
+                     "objects 2, 4, 5, 6 in the way",
+                     "; ".join(f"{x}: EMCOA {100 * cr[x]['emcoa']:.0f} %, A* {'yes' if cr[x]['astar'] else 'no'}"
+                               for x in "BCDE"),
+                     "holds" if many >= 3 else "partly",
+                     "" if many >= 3 else f"only {many} of B-E block both routes in most seeds."))
+    out.append(Claim("CPU time per global plan: EMCOA 2.5 s, GA 2.4 s, A* 6 s (A* slowest)", "A* slowest",
+                     f"EMCOA {v(em, 'cpu mean [ms]'):.0f} ms, GA {v(ga, 'cpu mean [ms]'):.0f} ms, A* "
+                     f"{v(a, 'cpu mean [ms]'):.0f} ms",
+                     "holds" if v(a, "cpu mean [ms]") > max(v(em, "cpu mean [ms]"), v(ga, "cpu mean [ms]"))
+                     else "does not hold",
+                     "" if v(a, "cpu mean [ms]") > max(v(em, "cpu mean [ms]"), v(ga, "cpu mean [ms]")) else
+                     "our A* is native code on a 0.05 m grid of ~16 000 cells; it plans in milliseconds."))
+    return out, ("Every 'ours' is read from this run's sweeps (the tables' plans and navigate runs); best = the "
+                 "smallest over the successful seeds, as the paper's tables report.")
+
+
+def _fig_counts(env_name, methods, quick, overrides=None):
+    parts = []
+    for m in methods:
+        ps = plans(env_name, m, quick, **(overrides or {}).get(m, {}))
+        parts.append(f"{NAMES[m]} {sum(p.collision_free for p in ps)}/{len(ps)} collision-free")
+    return ", ".join(parts)
+
+
+def _fail_verdict(env_name, good, bad, quick, bad_overrides=None):
+    g = plans(env_name, good, quick)
+    b = plans(env_name, bad, quick, **(bad_overrides or {}))
+    sg = np.mean([p.collision_free for p in g])
+    sb = np.mean([p.collision_free for p in b])
+    if sb <= 0.2 and sg >= 0.8:
+        return "holds", ""
+    if sb < sg:
+        return "partly", (f"{NAMES[bad]} fails more often ({100 * (1 - sb):.0f} % of seeds) than {NAMES[good]} "
+                          f"({100 * (1 - sg):.0f} %), but not always.")
+    return "does not hold", (f"{NAMES[bad]} succeeds in {100 * sb:.0f} % of seeds, {NAMES[good]} in "
+                             f"{100 * sg:.0f} %.")
