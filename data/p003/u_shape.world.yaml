@@ -4,23 +4,21 @@
 # start, just above the goal. See zigzag.world.yaml for the format; `id`
 # marks the numbered objects (u_shape_unknown leaves 2, 4, 5, 6 unmapped).
 #
-# The door (1.4 m wide) sits close to the straight start-goal line; the
-# corridors beside the U are about 1.1 m (left) and 1.0 m (right) wide; W4
-# runs down to the south border, so below W1 the goal is reached through
-# the left corridor, the right corridor or around W5, and the area west of
-# W4 is a dead-end pocket.
+# The door (1.4 m wide) sits close to the straight start-goal line and the
+# corridors beside the U are about 1.1 m (left) and 1.0 m (right) wide.
 #
-# The unmapped objects of u_shape_unknown (2, 4, 5, 6) stand on the routes,
-# so that each scenario of the unknown map makes the robot replan and
-# drive a different path (docs/models/p003.md gives the measured effect):
-#   2  a box on the way from the start to the door (every known-map route
-#      crosses it after inflation: scenarios B-E all replan there);
-#   4  a diamond that closes the left corridor, the known-map route
-#      (scenario C onward the robot must take the right corridor);
-#   5  a disc that narrows the right corridor to about 0.55 m against the U;
-#   6  a pentagon on the last leg from the right corridor to the goal.
-# With every object mapped (u_shape, table 3) the string-pulled A* route
-# has five turning points, within the k = 6 via points.
+# The objects left unmapped in u_shape_unknown (2, 4, 5, 6) stand on the
+# route the planners take on that known map, so that each scenario makes
+# the robot replan and drive a different path (docs/models/p003.md gives
+# the measured effect):
+#   2  a box beside the start, on the way to the door: every known-map
+#      route crosses it after inflation, so scenarios B-E all replan there;
+#   4  a small diamond on the left corridor's west side: narrows it to
+#      ~0.7 m (C bends round it);
+#   5  a disc on the leg from the left corridor to the goal (D detours);
+#   6  a pentagon below that leg, closing the detour under 5 (E).
+# With every object mapped (u_shape, table 3) the cheapest route takes the
+# right corridor; its string-pulled A* path has four turning points.
 name: u_shape
 resolution: 0.05
 origin: [-1.5, -4.5]
@@ -39,16 +37,16 @@ shapes:
   - {name: door_post_right, rect: [2.1, -0.95, 2.25, -0.5]}   # door opening x in [0.7, 2.1]
   - {name: W2, rect: [2.25, -0.8, 4.5, -0.65]}
   - {name: W3, rect: [2.2, 0.3, 2.35, 2.0]}
-  - {name: W4, rect: [-0.05, -4.4, 0.1, -1.6]}
+  - {name: W4, rect: [-0.05, -2.9, 0.1, -1.6]}
   - {name: W5, rect: [3.6, -3.6, 3.75, -1.6]}
   - name: U
     polygon: [[1.2, -1.6], [1.35, -1.6], [1.35, -2.4], [2.45, -2.4], [2.45, -1.6],
               [2.6, -1.6], [2.6, -2.55], [1.2, -2.55]]
   - {name: object_1, id: 1, circle: [-0.8, 0.8, 0.25]}
-  - {name: object_2, id: 2, rect: [0.6, -0.35, 1.2, -0.1]}
+  - {name: object_2, id: 2, rect: [0.45, -0.15, 0.75, 0.15]}
   - {name: object_3, id: 3, polygon: [[2.6, 0.2], [3.4, 0.2], [3.0, 0.9]]}
-  - {name: object_4, id: 4, polygon: [[0.65, -1.75], [0.9, -2.0], [0.65, -2.25], [0.4, -2.0]]}
-  - {name: object_5, id: 5, circle: [3.38, -2.2, 0.22]}
+  - {name: object_4, id: 4, polygon: [[0.38, -1.98], [0.5, -2.1], [0.38, -2.22], [0.26, -2.1]]}
+  - {name: object_5, id: 5, circle: [1.1, -3.0, 0.1]}
   - name: object_6
     id: 6
-    polygon: [[2.3, -2.95], [2.52, -3.11], [2.44, -3.37], [2.16, -3.37], [2.08, -3.11]]
+    polygon: [[1.35, -3.5], [1.52, -3.62], [1.46, -3.82], [1.24, -3.82], [1.18, -3.62]]

@@ -42,3 +42,27 @@ ml_assert_error(@() ml_astar(b, [0.5 0.5], [9 9]), id, 'goal');
 ml_assert_error(@() ml_astar(b, [NaN 0.5], [0.5 1.5]), id, 'start');
 ml_assert_error(@() ml_astar(b, [0.5 0.5], [0.5 1.5], 'inflate', -1), id, 'inflate');
 ml_assert_error(@() ml_astar(b, [0.5 0.5], [0.5 1.5], 'radius', 1), id, 'radius');
+
+% The costmap variant: a wall along the first column; each entered cell also
+% pays max(0, r_o - d). Hand check on a 1-cell-wide strip: every cell of
+% the column next to the wall has d = 1 (cell units, resolution 1), so with
+% r_o = 3 a straight run of 4 moves pays 4 * (3 - 1) on top of its length.
+occ = false(5, 2); occ(:, 1) = true;
+s = ml_grid_map(occ, 1);
+c = ml_astar(s, [1.5 0.5], [1.5 4.5], 'variant', 'costmap', 'r_o', 3);
+assert(strcmp(c.status, 'reached'));
+assert(abs(c.length - 4) < 1e-12 && abs(c.clearance - 8) < 1e-12 && abs(c.cost - 12) < 1e-12);
+c = ml_astar(s, [1.5 0.5], [1.5 4.5], 'variant', 'costmap', 'r_o', 3, 'gamma', 0.5);
+assert(abs(c.cost - 8) < 1e-12);
+t = ml_astar(s, [1.5 0.5], [1.5 4.5]);
+assert(t.clearance == 0 && t.cost == t.length);
+% On the shipped map the costmap path is longer than the textbook one and
+% cheaper on its own objective.
+rc = ml_astar(u, [0 0], [1.67 -3.24], 'inflate', 0.2, 'variant', 'costmap');
+rl = ml_astar(u, [0 0], [1.67 -3.24], 'inflate', 0.2, 'variant', 'length');
+assert(rc.length >= rl.length - 1e-12 && rc.cost <= rl.length + 0.6 * size(rl.cells, 1));
+ml_assert_error(@() ml_astar(b, [0.5 0.5], [0.5 1.5], 'variant', 'dijkstra'), id, 'variant');
+ml_assert_error(@() ml_astar(b, [0.5 0.5], [0.5 1.5], 'variant', 3), id, 'variant');
+ml_assert_error(@() ml_astar(b, [0.5 0.5], [0.5 1.5], 'variant', 'costmap', 'r_o', -0.1), id, 'r_o');
+ml_assert_error(@() ml_astar(b, [0.5 0.5], [0.5 1.5], 'r_o', -0.1), id, 'r_o');
+ml_assert_error(@() ml_astar(b, [0.5 0.5], [0.5 1.5], 'gamma', -1), id, 'gamma');

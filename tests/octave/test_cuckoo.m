@@ -91,3 +91,12 @@ ml_assert_error(@() ml_ga('sphere', [0 0], [1 1], 'elites', 30), id, 'elites');
 ml_assert_error(@() ml_ga('sphere', [0 0], [1 1], 'popsize', 3), id, 'popsize');
 % an error inside the handle comes back with its own message
 ml_assert_error(@() ml_emcoa(@(X) error('my cost failed'), [0 0], [1 1]), 'motionlab:runtimeError', 'my cost failed');
+
+% immigration: the direct form (default) and eq. 3 give different runs from
+% one seed; both stay within the bounds; a bad form names the option.
+a = ml_emcoa('sphere', -2 * ones(1, 4), 3 * ones(1, 4), 'seed', 4, 'max_iterations', 20);
+d = ml_emcoa('sphere', -2 * ones(1, 4), 3 * ones(1, 4), 'seed', 4, 'max_iterations', 20, 'immigration', 'direct');
+e = ml_emcoa('sphere', -2 * ones(1, 4), 3 * ones(1, 4), 'seed', 4, 'max_iterations', 20, 'immigration', 'eq3');
+assert(isequal(a.history, d.history) && ~isequal(a.history, e.history));
+assert(all(d.best >= -2 & d.best <= 3) && all(a.best >= -2 & a.best <= 3));
+ml_assert_error(@() ml_mcoa('sphere', [0 0], [1 1], 'immigration', 'paper'), id, 'immigration');

@@ -150,7 +150,7 @@ def test_eq3_immigration_hand_example():
     with pytest.raises(ValueError, match="^u"):
         ml.cuckoo_immigrate(1, 2, 0, 3, 0.5, 1.5)
     for cls in (ml.COA, ml.MCOA, ml.EMCOA):
-        assert cls([0], [1]).options["immigration"] == "eq3"
-        assert cls([0], [1], immigration="direct").options["immigration"] == "direct"
+        assert cls([0], [1]).options["immigration"] == "direct"
+        assert cls([0], [1], immigration="eq3").options["immigration"] == "eq3"
         with pytest.raises(ValueError, match="^immigration"):
             cls([0], [1], immigration="sideways")

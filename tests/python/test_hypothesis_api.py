@@ -311,6 +311,9 @@ for _cls in ("Sphere", "Rastrigin", "Rosenbrock", "Ackley"):
     add(_cls, target=f(getattr(ml, _cls)), args=dict(dim=ints(1, 5)))
 add("Objective.__call__", target=lambda o: o, make=lambda: ml.Rosenbrock(2),
     args=dict(X=st.one_of(vec(2, -3, 3), mat(st.integers(0, 4), 2, -3, 3))), positional=("X",))
+add("cuckoo_immigrate", target=f(ml.cuckoo_immigrate),
+    args=dict(x=num(-2, 2), best=num(-2, 2), lower=num(-3, -2), upper=num(2, 3), mc=pos(0, 3), u=pos(0, 1),
+              immigration=choice("eq3", "direct", "zz")))
 add("emcoa_motion_coefficient", target=f(ml.emcoa_motion_coefficient),
     args=dict(U=pos(0, 1), b=pos(0.1, 3), inside=st.booleans(), cap=pos(1, 10)))
 # ---- grid maps, A*, mobile base (paper 003)
@@ -340,8 +343,12 @@ add("GridMap.add_obstacle", target=m("add_obstacle"), make=gridmap,
               cells=maybe(mat(st.integers(0, 3), 2, 0, 19).map(lambda a: np.asarray(a, int))),
               state=choice("occupied", "free", "unknown")))
 add("astar", target=f(ml.astar),
-    args=dict(map=st.just(gridmap()), start=point(0.0, 2.0), goal=point(0.0, 2.0), inflate=pos(0, 0.3)),
-    nonfinite=("length",))
+    args=dict(map=st.just(gridmap()), start=point(0.0, 2.0), goal=point(0.0, 2.0), inflate=pos(0, 0.3),
+              variant=choice("length", "costmap", "zz"), r_o=pos(0, 0.8), gamma=pos(0, 2)),
+    nonfinite=("length", "cost"))
+add("polyline_cost", target=f(ml.polyline_cost),
+    args=dict(map=st.just(gridmap()), path=mat(st.integers(1, 5), 2, -0.2, 2.2), r_o=pos(0, 0.5),
+              gamma=pos(0, 2), c_coll=pos(0, 1e3), inflate=pos(0, 0.2)))
 add("ViaPointCost", target=f(ml.ViaPointCost),
     args=dict(map=st.just(gridmap()), start=point(0, 0.9), goal=point(1.1, 2.0), k=ints(1, 4), r_o=pos(0, 0.5),
               gamma=pos(0.1, 2), c_coll=pos(1, 1e3), inflate=pos(0, 0.2)))
@@ -524,6 +531,9 @@ add("p003.compare", target=f(p003.compare),
 _ROW = st.fixed_dictionaries({"env": choice("e"), "method": choice("m", "n"), "seed": ints(0, 3), "success": st.booleans(),
                               "status": choice("reached"), "time": pos(0, 10), "length": pos(0, 10),
                               "cpu_time": pos(0, 1), "replans": ints(0, 2), "collided": st.booleans()})
+add("p003.path_cost", target=f(p003.path_cost),
+    args=dict(map=st.just(gridmap()), path=mat(st.integers(1, 5), 2, -0.2, 2.2), decimate=st.booleans()))
+add("p003.env_names", target=f(p003.env_names), args={})
 add("p003.summarize", target=f(p003.summarize), args=dict(rows=st.lists(_ROW, min_size=1, max_size=4)),
     nonfinite=("*",))
 add("p003.write_csv", target=f(p003.write_csv), args=dict(rows=st.lists(_ROW, max_size=3),

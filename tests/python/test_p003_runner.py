@@ -165,3 +165,38 @@ def test_compare_progress_must_be_a_bool():
     # found by fuzzing: an empty array raised numpy's truth-value error
     with pytest.raises(ValueError, match="^progress"):
         p003.compare(envs=["u_shape"], methods=["astar"], seeds=1, progress=np.zeros(0))
+
+
+def test_astar_variants_and_the_one_path_cost():
+    # The costmap A* (p003 default) trades length for clearance: longer than
+    # the textbook A*, cheaper on eq. 7; both scored by p003.path_cost, which
+    # is the via-point cost of the path's vertices.
+    e = ml.scenarios.p003.env("u_shape")
+    c = p003.plan_global(e, "astar")
+    t = p003.plan_global(e, "astar_length")
+    assert c.collision_free and t.collision_free
+    assert c.length > t.length and c.cost < t.cost
+    for p in (c, t):
+        k = len(p.path) - 2
+        v = ml.ViaPointCost(e.map, p.path[0], p.path[-1], k=k, r_o=0.6, gamma=1.0, c_coll=1000.0, inflate=0.2)
+        assert p.cost == pytest.approx(v.cost(p.path[1:-1].ravel()), rel=1e-12)
+    # navigate's native adapter plans the same two paths
+    for name, p in (("astar", c), ("astar_length", t)):
+        n = ml.navigate(e.map, e.map, e.start, e.goal, planner=name)
+        np.testing.assert_allclose(n.log[0].path, p.path, atol=1e-12)
+    # a via-point plan's cost is the optimiser's best cost
+    r = p003.plan_global("two_walls", "emcoa", seed=3, max_iterations=10)
+    assert r.cost == pytest.approx(r.history[-1], rel=1e-12)
+    with pytest.raises(ValueError, match="^path"):
+        p003.path_cost(e.map, [[0.0, 0.0]])
+
+
+def test_unknown_map_scenarios_run_and_replan():
+    # Scenario B: object 2 stands on the known-map route, so the robot replans.
+    rows = [p003.run_once("u_shape_unknown/B", "astar", 0), p003.run_once("u_shape_unknown/A", "astar", 0)]
+    b, a = rows
+    assert b["success"] and a["success"]
+    assert b["replans"] >= 1 and a["replans"] == 0
+    assert b["cost"] >= b["length"] and b["length"] > a["length"]
+    with pytest.raises(ValueError, match="^env_name"):
+        p003.run_once("u_shape_unknown/F", "astar", 0)

@@ -77,13 +77,15 @@ def _string_pulled(grid, pts):
     return np.array(out)
 
 
-@pytest.mark.parametrize("name,route", [
-    # Through the door and the corridor left of the U: four via points.
-    ("u_shape", [[0.0, 0.0], [1.0, 0.05], [1.4, -0.75], [0.65, -1.7], [0.65, -2.75], [1.67, -3.24]]),
+@pytest.mark.parametrize("name,route,margin", [
+    # Over object 2, through the door, down the corridor right of the U and
+    # back to the goal: six via points.
+    ("u_shape", [[0.0, 0.0], [0.2, 0.5], [1.0, 0.45], [1.75, -1.25], [3.1, -1.35], [3.1, -2.9], [2.45, -3.35],
+                 [1.67, -3.24]], 0.3),
     # Down the wide corridor, then the narrow corridor's centre line: four via points.
-    ("zigzag", None),
+    ("zigzag", None, 0.3),
 ])
-def test_a_path_with_six_via_points_fits_with_margin(name, route):
+def test_a_path_with_six_via_points_fits_with_margin(name, route, margin):
     # The via-point planners use k = 6 (spec 03 section 2): the maps must leave
     # room for such a path, with clearance well above the 0.2 m robot radius.
     e = p003.env(name)
@@ -94,7 +96,7 @@ def test_a_path_with_six_via_points_fits_with_margin(name, route):
     assert len(route) - 2 <= 6
     assert route[0].tolist() == e.start.tolist() and route[-1].tolist() == e.goal.tolist()
     assert not e.map.inflate(e.inflate).polyline_collides(route)
-    assert _min_clearance(e.map, route) >= 0.3 - 1e-9
+    assert _min_clearance(e.map, route) >= margin - 1e-9
 
 
 @pytest.mark.parametrize("name", ["zigzag", "two_walls", "u_shape"])
@@ -104,7 +106,8 @@ def test_string_pulled_astar_path_needs_few_turns(name):
     a = ml.astar(inf, e.start, e.goal)
     pulled = _string_pulled(inf, np.asarray(a.path))
     assert not inf.polyline_collides(pulled)
-    assert len(pulled) - 2 <= 5
+    # at most k = 6 turns (u_shape's greedy pull around objects 2, 5, 6 needs all six)
+    assert len(pulled) - 2 <= (6 if name == "u_shape" else 5)
 
 
 def test_u_shape_unknown_maps_and_scenarios():
@@ -123,6 +126,15 @@ def test_u_shape_unknown_maps_and_scenarios():
     assert sets == {"A": [], "B": [2], "C": [2, 4], "D": [2, 4, 5], "E": [2, 4, 5, 6]}
     assert (p003.scenario("E").world.occupied == k.world.occupied).all()
     assert (p003.scenario("A").world.occupied == k.map.occupied).all()
+    # The unmapped objects stand on the known-map route: the costmap A* plan on
+    # the known map crosses every scenario B-E world (inflated by the robot radius).
+    a = ml.astar(k.map, k.start, k.goal, inflate=k.inflate, variant="costmap")
+    for letter in "BCDE":
+        assert p003.scenario(letter).world.inflate(k.inflate).polyline_collides(np.asarray(a.path)), letter
+    # ... and each scenario's best route (full knowledge) differs from the previous one.
+    lengths = [ml.astar(p003.scenario(x).world, k.start, k.goal, inflate=k.inflate, variant="costmap").cost
+               for x in "ABCDE"]
+    assert all(b > a + 0.05 for a, b in zip(lengths, lengths[1:])), lengths
     # Each unmapped object adds cells.
     counts = [p003.scenario(x).world.occupied.sum() for x in p003.SCENARIOS]
     assert all(b > a for a, b in zip(counts, counts[1:]))

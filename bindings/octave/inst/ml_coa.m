@@ -12,8 +12,8 @@ function r = ml_coa(cost, lower, upper, varargin)
 %   MC*U(0,1) of the way to the best), 'max_population' 2*population,
 %   'clusters' 3, 'kmeans_iterations' 10, 'max_iterations' 100,
 %   'variance_tol' 1e-12, 'target_cost' -Inf, 'seed' 0, 'immigration'
-%   'eq3' (the paper's eq. 3: the step is also scaled by the distance to
-%   the nearer face of the box) or 'direct' (without that factor). No
+%   'direct' (default) or 'eq3' (the paper's eq. 3: the step is also
+%   scaled by the distance to the nearer face of the box). No
 %   mutation step (see ml_mcoa).
 %   Result struct: best (dim x 1), best_cost, evaluations, iterations,
 %   history (best cost so far, iterations+1 x 1), mc_history, status

@@ -500,7 +500,7 @@ class CuckooResult:
 # options (all variants): population=14, max_eggs=6, min_eggs=3, alpha=5.0,
 # max_population=2*population, clusters=3, kmeans_iterations=10,
 # max_iterations=100, variance_tol=1e-12, target_cost=-inf, seed=0,
-# immigration="eq3" (or "direct");
+# immigration="direct" (or "eq3", the paper's eq. 3);
 # COA: motion_coefficient=2.0; MCOA: motion_coefficient=0.8, sigma=0.09;
 # EMCOA: sigma=0.09, b=1.0, mc_cap=10.0
 def cuckoo_immigrate(x: float, best: float, lower: float, upper: float, mc: float, u: float,

@@ -59,7 +59,7 @@ SETTINGS = {
     "ga": {"population": 600, "generations": 15, "crossover_prob": 0.95, "crossover": "blend",
            "selection": "tournament"},
     "cuckoo": {"population": 14, "max_eggs": 6, "min_eggs": 3, "alpha": 5.0, "sigma": 0.09, "b": 1.0,
-               "max_iterations": 100, "immigration": "eq3"},
+               "max_iterations": 100, "immigration": "direct"},
 }
 
 # Paper tables 3 and 4 (traversed time s, path length m; best of 30 runs).

@@ -233,14 +233,15 @@ and eggs compete and the best ``max_population`` survive; k-means groups
 them; every cuckoo but the best flies a random fraction
 ``motion_coefficient * U(0,1)`` (default 2, so it may overshoot) of the way
 to the best, per coordinate, scaled by eq. 3's distance to the nearer face
-of the box (``immigration="eq3"``, default) or not (``"direct"``). No
+of the box (``immigration="eq3"``, the paper's form) or not (``"direct"``,
+the default: measured better on the paper-003 maps). No
 mutation step (that is MCOA).
 
 Options (defaults, table 2 of the paper): ``population=14``,
 ``max_eggs=6``, ``min_eggs=3``, ``alpha=5``, ``motion_coefficient=2``,
 ``max_population=2*population``, ``clusters=3``, ``kmeans_iterations=10``,
 ``max_iterations=100``, ``variance_tol=1e-12``, ``target_cost=-inf``,
-``seed=0``, ``immigration="eq3"``.
+``seed=0``, ``immigration="direct"``.
 
 >>> import motionlab as ml
 >>> r = ml.COA([-5] * 3, [5] * 3).run(ml.Sphere(3), seed=2)

@@ -84,7 +84,8 @@ struct CuckooOptions {
   double variance_tol = 1e-12;
   double target_cost = -std::numeric_limits<double>::infinity();
   std::uint64_t seed = 0;
-  CuckooImmigration immigration = CuckooImmigration::eq3;
+  // direct by default: eq3 measured worse on the paper-003 maps (docs/models/p003.md).
+  CuckooImmigration immigration = CuckooImmigration::direct;
 };
 
 // Throws std::invalid_argument naming the offending field.
