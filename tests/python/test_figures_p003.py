@@ -30,12 +30,13 @@ def eq7(grid, P, r_o=0.6, gamma=1.0, c_coll=1000.0, inflate=0.2):
     pts = []
     for a, b in zip(P[:-1], P[1:]):
         n = max(1, math.ceil(np.linalg.norm(b - a) / res))
-        pts += [a + (j / n) * (b - a) for j in range(n)]
+        # the step fractions as j * (1 / n): samples on a cell border land in the same cell as in the core
+        pts += [a + (j * (1.0 / n)) * (b - a) for j in range(n)]
     pts.append(P[-1])
     length = float(np.linalg.norm(np.diff(P, axis=0), axis=1).sum())
     pen, coll = 0.0, 0
     for x, y in pts:
-        c, r = math.floor((x - ox) / res), math.floor((y - oy) / res)
+        c, r = math.floor((x - ox) * (1.0 / res)), math.floor((y - oy) * (1.0 / res))
         if not (0 <= r < h and 0 <= c < w):
             pen, coll = pen + r_o, coll + 1
             continue

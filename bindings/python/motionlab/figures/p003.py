@@ -441,10 +441,8 @@ def claims_p003(quick=False):
     k3 = known_rows("u_shape", quick)
     unk = unknown_rows(quick)
     E = [r for r in unk if r["env"] == "u_shape_unknown/E"]
-    col = {c: i for i, c in enumerate(COLUMNS)}
-
-    def v(row, name):
-        return row[col[name]]
+    def v(row, name):  # a column by its name without the unit
+        return row[next(i for i, c in enumerate(COLUMNS) if c == name or c.startswith(name + " ["))]
 
     em, ga, a, al, mc = (_row(k3, m) for m in ("emcoa", "ga", "astar", "astar_length", "mcoa"))
     eE, gE, aE = (_row(E, m) for m in ("emcoa", "ga", "astar"))
