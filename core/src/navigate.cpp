@@ -221,11 +221,15 @@ NavigationResult navigate(const GridMap& world_map, const GridMap& known_map, co
       const LidarScan s = lidar.scan(world_map, Vec3(pos.x(), pos.y(), heading));
       int added = 0;
       for (Eigen::Index i = 0; i < s.points.rows(); ++i) {
-        // The cell the (possibly noisy) return point falls in, nudged along the beam.
-        int row, col;
-        const Vec2 q = s.points.row(i).transpose();
-        const Vec2 u = (q - pos).normalized();
-        res.known.to_cell(q + 1e-6 * u, row, col);
+        // Noise-free: the cell the beam stopped in (the return point itself can
+        // round into the free neighbour where a beam grazes a cell corner).
+        // Noisy: the cell the return point falls in, nudged along the beam.
+        int row = static_cast<int>(s.cells(i, 0)), col = static_cast<int>(s.cells(i, 1));
+        if (lidar.noise_sigma() > 0.0) {
+          const Vec2 q = s.points.row(i).transpose();
+          const Vec2 u = (q - pos).normalized();
+          res.known.to_cell(q + 1e-6 * u, row, col);
+        }
         if (!res.known.in_bounds(row, col) || res.known.state(row, col) == CellState::occupied) continue;
         res.known.set_state(row, col, CellState::occupied);
         inc.mark(row, col);

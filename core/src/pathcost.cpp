@@ -151,11 +151,14 @@ VecX ViaPointCost::upper() const {
 
 PathCostTerms polyline_cost(const GridMap& map, const Eigen::Ref<const MatX>& P, double r_o, double gamma,
                             double c_coll, double inflate) {
-  require(P.cols() == 2, "P", "must have 2 columns (got " + fmt(P.cols()) + ")");
-  require(P.rows() >= 2, "P", "needs at least 2 rows, start and goal (got " + fmt(P.rows()) + ")");
-  require_finite(P, "P");
+  require(P.cols() == 2, "path", "must have 2 columns (got " + fmt(P.cols()) + ")");
+  require(P.rows() >= 2, "path", "needs at least 2 rows, start and goal (got " + fmt(P.rows()) + ")");
+  require_finite(P, "path");
   const Eigen::Index k = P.rows() - 2;
-  require(k <= 10000, "P", "has too many vertices (at most 10002)");
+  require(k <= 10000, "path", "has too many vertices (at most 10002)");
+  require(map.width() > 0 && map.height() > 0, "map", "must not be empty");
+  require(inside_box(map, P.row(0).transpose()), "path", "starts outside the map");
+  require(inside_box(map, P.row(P.rows() - 1).transpose()), "path", "ends outside the map");
   const ViaPointCost c(map, P.row(0).transpose(), P.row(P.rows() - 1).transpose(), static_cast<int>(k), r_o, gamma,
                        c_coll, inflate);
   VecX x(2 * k);

@@ -224,6 +224,9 @@ TEST(PathCost, PolylineCostIsTheViaPointCostOfItsVertices) {
   MatX Q(2, 2);
   Q << 0.5, 0.5, 6.5, 0.5;
   EXPECT_NEAR(polyline_cost(m, Q, 3.5, 2.0, 1000.0, 0.0).cost, t.cost, 1e-12);  // same samples
-  EXPECT_TRUE(starts_with(error_of([&] { polyline_cost(m, MatX(1, 2)); }), "P"));
-  EXPECT_TRUE(starts_with(error_of([&] { polyline_cost(m, MatX(3, 3)); }), "P"));
+  EXPECT_TRUE(starts_with(error_of([&] { polyline_cost(m, MatX(1, 2)); }), "path"));
+  EXPECT_TRUE(starts_with(error_of([&] { polyline_cost(m, MatX(3, 3)); }), "path"));
+  MatX out(2, 2);
+  out << -1.0, 0.5, 3.5, 0.5;
+  EXPECT_TRUE(starts_with(error_of([&] { polyline_cost(m, out); }), "path"));
 }

@@ -470,9 +470,9 @@ def p003_global_plan(scenario: str = "u_shape", algorithm: str = "emcoa", seed: 
     ``population``, ``max_iterations``, ``generations``, ``immigration`` ...).
 
     Outputs: ``success`` (collision-free and, when driven, reached),
-    ``time`` (traversed, s), ``length`` (m) and ``cost`` (``p003.path_cost``
-    of the plan, or of the executed trajectory on the true map) (NaN unless
-    success), ``evaluations`` (cost evaluations; A*: expanded nodes; NaN
+    ``time`` (traversed, s) and ``length`` (m) (NaN unless success),
+    ``cost`` (``p003.path_cost`` of the plan, or of the executed trajectory
+    on the true map, NaN when that run failed), ``evaluations`` (cost evaluations; A*: expanded nodes; NaN
     when driven by navigate), ``cpu_time`` (s per global plan),
     ``replans``, ``collided`` and ``status``.
 

@@ -242,7 +242,9 @@ def run_once(env_name: str, method: str, seed: int, **overrides) -> dict:
     (``u_shape_unknown`` = E): driven by ``navigate`` with LiDAR and
     replanning with the paper's settings; success = reached without
     touching the true map. ``cost`` is ``path_cost`` of the plan on the
-    known map, or of the executed trajectory on the scenario's true map;
+    known map (also for a failed plan, whose cost then carries the collision
+    term), or of the executed trajectory on the scenario's true map (NaN
+    unless it succeeded);
     ``replans`` counts the planner calls after the first. Besides
     ``CSV_COLUMNS`` the row holds ``evaluations`` (NaN when driven by
     navigate).
@@ -277,7 +279,7 @@ def run_once(env_name: str, method: str, seed: int, **overrides) -> dict:
             f = core.follow_path(p.path)
             row.update(time=f.time, length=f.length)
         else:
-            row.update(time=math.nan, length=math.nan, cost=math.nan)
+            row.update(time=math.nan, length=math.nan)
         return row
     raise ValueError(f"env_name: expected one of {env_names()}, got {env_name!r}")
 
@@ -321,7 +323,7 @@ def compare(envs: Sequence[str] = ("u_shape", "u_shape_unknown"),
     df = ex.run(ex.p003_global_plan, g, seeds=int(seeds), n_workers=n_workers, client=client, progress=bool(progress),
                 raise_errors=True, desc="p003 compare")
     df = df.rename(columns={"scenario": "env", "algorithm": "method"})
-    rows = [{k: r[k] for k in CSV_COLUMNS + ["evaluations"]} for r in df.to_dict("records")]
+    rows = [{k: r[k] for k in CSV_COLUMNS} for r in df.to_dict("records")]
     if out is not None:
         write_csv(rows, out)
     return rows

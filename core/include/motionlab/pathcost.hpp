@@ -92,7 +92,8 @@ class ViaPointCost : public Objective {
 // The same cost terms for any polyline P (m x 2, m >= 2, rows start ...
 // goal): the via-point cost with k = m - 2 via points. The one place the
 // tables score every planner's path (A* cell paths included) on one
-// objective. Throws naming `P` for fewer than 2 rows or non-finite entries.
+// objective. Throws naming `path` for fewer than 2 rows, non-finite entries
+// or a first/last vertex outside the map.
 PathCostTerms polyline_cost(const GridMap& map, const Eigen::Ref<const MatX>& P, double r_o = 0.6,
                             double gamma = 1.0, double c_coll = 1000.0, double inflate = 0.2);
 

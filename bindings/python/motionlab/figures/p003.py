@@ -343,7 +343,8 @@ def table03_known_map(quick=False):
              "plan); time, length and cost over the successful runs; cost = eq. 7 of the path on the map "
              "(p003.path_cost, the same function for every planner); CPU per global plan on this machine. "
              "A* is the costmap variant (moves pay the clearance term, r_o = 0.6 m, the paper's costmap "
-             "inflation radius); A* (length) is the textbook variant. Paper: best of 30 runs, CPU per plan on a "
+             "inflation radius); A* (length) is the textbook variant. Cuckoo immigration: the direct form "
+             "(see table 5 for eq. 3). Paper: best of 30 runs, CPU per plan on a "
              "1.66 GHz Atom: EMCOA 2.5 s, GA 2.4 s, A* 6 s. Our map is not the paper's room.")
     return Table(COLUMNS, out, paper={"columns": ["algorithm", "traversed time [s]", "path length [m]"],
                                       "rows": paper}, notes=notes)
@@ -364,8 +365,9 @@ def table04_unknown_map(quick=False):
              f"driven by navigate with LiDAR and replanning, {n} seeds{' (quick mode: reduced from 30)' if quick else ''}"
              "; success = the goal reached without touching the true map; replans = planner calls after the "
              "first (mean over all runs); cost = eq. 7 of the executed trajectory on the scenario's true map "
-             "(decimated to one vertex per cell). The paper's table 4 is its scenario E (printed A* length 839, "
-             "read 8.39 m).")
+             "(decimated to one vertex per cell); success needs the body (0.15 m) clear of the world, while eq. 7 "
+             "counts samples inside the 0.2 m inflation as collisions (1000 each), so a grazing success can cost "
+             "over 1000. The paper's table 4 is its scenario E (printed A* length 839, read 8.39 m).")
     return Table(["scenario"] + COLUMNS, out, paper={"columns": ["algorithm", "traversed time [s]",
                                                                 "path length [m]"], "rows": paper}, notes=notes)
 
