@@ -155,7 +155,14 @@ def path_cost(map, path, decimate: bool = False):
     >>> t.cost > t.length, t.samples > 10
     (True, True)
     """
-    P = np.asarray(path, dtype=float)
+    if not isinstance(decimate, (bool, np.bool_)):
+        raise ValueError(f"decimate: expected True or False, got {decimate!r}")
+    if not isinstance(map, core.GridMap):
+        raise ValueError(f"map: expected a GridMap, got {type(map).__name__}")
+    try:
+        P = np.asarray(path, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"path: expected an (m, 2) array of numbers, got {path!r}") from None
     if P.ndim != 2 or P.shape[1] != 2 or len(P) < 2:
         raise ValueError(f"path: expected an (m, 2) polyline with m >= 2, got shape {P.shape}")
     if decimate:
