@@ -147,7 +147,7 @@ def _kino_rrt(propagation):
 
 def _plan_global(method):
     def run(seed):
-        over = {"astar": {}, "ga": {"generations": 6}}.get(method, {"max_iterations": 6})
+        over = {"astar": {}, "astar_length": {}, "ga": {"generations": 6}}.get(method, {"max_iterations": 6})
         return p003.plan_global("two_walls", method, seed, **over)
     return run
 
@@ -243,7 +243,7 @@ def test_same_seed_same_bits_across_processes(two_processes, case):
 
 
 # A* takes a seed only to share plan_global's signature: the seed must not matter.
-SEED_IGNORED = {"p003.plan_global(astar)"}
+SEED_IGNORED = {"p003.plan_global(astar)", "p003.plan_global(astar_length)"}
 
 
 @pytest.mark.parametrize("case", list(CASES))

@@ -195,8 +195,7 @@ def plan_global(env, method: str = "emcoa", seed: int = 0, **overrides) -> Globa
     inflated = e.map.inflate(rr)
     t0 = time.thread_time()
     if method in ("astar", "astar_length"):
-        if overrides:
-            raise ValueError(f"{next(iter(overrides))}: A* has no optimiser settings")
+        # optimiser overrides do not apply to A* (a sweep may pass them to every method)
         variant = SETTINGS["astar_variant"] if method == "astar" else "length"
         a = core.astar(e.map, e.start, e.goal, inflate=rr, variant=variant, r_o=SETTINGS["safety_radius"],
                        gamma=SETTINGS["gamma"])
