@@ -4,13 +4,21 @@
 # start, just above the goal. See zigzag.world.yaml for the format; `id`
 # marks the numbered objects (u_shape_unknown leaves 2, 4, 5, 6 unmapped).
 #
-# Redesigned so that a via-point path with k = 6 points exists with room to
-# spare: the door (1.4 m wide) sits close to the straight start-goal line,
-# the corridors beside the U are about 1.1 m (left) and 1.0 m (right) wide,
-# and object 2 (on the way to the door) and object 5 (beside the last leg)
-# bend the known-map route a little, so that leaving them unmapped makes
-# the robot replan. Pushing the door away from the straight line makes the
-# paths longer but turns W1 into a trap the optimisers rarely leave.
+# The door (1.4 m wide) sits close to the straight start-goal line and the
+# corridors beside the U are about 1.1 m (left) and 1.0 m (right) wide.
+#
+# The objects left unmapped in u_shape_unknown (2, 4, 5, 6) stand on the
+# route the planners take on that known map, so that each scenario makes
+# the robot replan and drive a different path (docs/models/p003.md gives
+# the measured effect):
+#   2  a box beside the start, on the way to the door: every known-map
+#      route crosses it after inflation, so scenarios B-E all replan there;
+#   4  a small diamond on the left corridor's west side: narrows it to
+#      ~0.7 m (C bends round it);
+#   5  a disc on the leg from the left corridor to the goal (D detours);
+#   6  a pentagon below that leg, closing the detour under 5 (E).
+# With every object mapped (u_shape, table 3) the cheapest route takes the
+# right corridor; its string-pulled A* path has four turning points.
 name: u_shape
 resolution: 0.05
 origin: [-1.5, -4.5]
@@ -35,10 +43,10 @@ shapes:
     polygon: [[1.2, -1.6], [1.35, -1.6], [1.35, -2.4], [2.45, -2.4], [2.45, -1.6],
               [2.6, -1.6], [2.6, -2.55], [1.2, -2.55]]
   - {name: object_1, id: 1, circle: [-0.8, 0.8, 0.25]}
-  - {name: object_2, id: 2, rect: [0.5, -0.45, 0.8, -0.25]}
+  - {name: object_2, id: 2, rect: [0.45, -0.15, 0.75, 0.15]}
   - {name: object_3, id: 3, polygon: [[2.6, 0.2], [3.4, 0.2], [3.0, 0.9]]}
-  - {name: object_4, id: 4, polygon: [[2.7, -0.95], [2.9, -1.15], [2.7, -1.35], [2.5, -1.15]]}
-  - {name: object_5, id: 5, circle: [2.3, -3.25, 0.12]}
+  - {name: object_4, id: 4, polygon: [[0.38, -1.98], [0.5, -2.1], [0.38, -2.22], [0.26, -2.1]]}
+  - {name: object_5, id: 5, circle: [1.1, -3.0, 0.1]}
   - name: object_6
     id: 6
-    polygon: [[0.0, -3.3], [0.238, -3.473], [0.147, -3.752], [-0.147, -3.752], [-0.238, -3.473]]
+    polygon: [[1.35, -3.5], [1.52, -3.62], [1.46, -3.82], [1.24, -3.82], [1.18, -3.62]]
