@@ -5,11 +5,30 @@ project(motionlab VERSION 0.1.0 LANGUAGES CXX)
 # gateway, the offscreen renderer and the C++ tests. Each part can be
 # switched off; every source file is picked up by its folder, so adding a
 # module never means editing this file.
-option(MOTIONLAB_PYTHON   "Build the pybind11 module motionlab._core" ON)
-option(MOTIONLAB_OCTAVE   "Build the Octave MEX gateway (when Octave is found)" ON)
+#
+# Added to another project with add_subdirectory(), only the C++ libraries
+# (motionlab::core, motionlab::render) are built by default: the bindings,
+# tests and benchmarks default to ON for the top-level project only, so an
+# embedding build neither needs pybind11, Octave or GoogleTest nor compiles
+# what it does not use. (PROJECT_IS_TOP_LEVEL needs CMake 3.21.)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(MOTIONLAB_TOP_LEVEL ON)
+else()
+  set(MOTIONLAB_TOP_LEVEL OFF)
+endif()
+option(MOTIONLAB_PYTHON   "Build the pybind11 module motionlab._core" ${MOTIONLAB_TOP_LEVEL})
+option(MOTIONLAB_OCTAVE   "Build the Octave MEX gateway (when Octave is found)" ${MOTIONLAB_TOP_LEVEL})
 option(MOTIONLAB_RENDERER "Build the offscreen OpenGL renderer" ON)
-option(MOTIONLAB_TESTS    "Build the C++ tests and register Octave tests with ctest" ON)
-option(MOTIONLAB_INPLACE  "Copy the built Python extension next to the package sources" ON)
+option(MOTIONLAB_TESTS    "Build the C++ tests and register Octave tests with ctest" ${MOTIONLAB_TOP_LEVEL})
+option(MOTIONLAB_INPLACE  "Copy the built Python extension next to the package sources" ${MOTIONLAB_TOP_LEVEL})
+# The wheel (scikit-build-core sets SKBUILD) holds the Python package only.
+if(SKBUILD)
+  set(MOTIONLAB_INSTALL_DEFAULT OFF)
+else()
+  set(MOTIONLAB_INSTALL_DEFAULT ${MOTIONLAB_TOP_LEVEL})
+endif()
+option(MOTIONLAB_INSTALL  "Install the headers, libraries and CMake package (find_package(motionlab))"
+       ${MOTIONLAB_INSTALL_DEFAULT})
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -18,13 +37,17 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
 
+include(GNUInstallDirs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED)
 
 # ---- core -----------------------------------------------------------------
 file(GLOB MOTIONLAB_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/src/*.cpp)
 add_library(motionlab_core STATIC ${MOTIONLAB_CORE_SOURCES})
-target_include_directories(motionlab_core PUBLIC ${PROJECT_SOURCE_DIR}/core/include)
+add_library(motionlab::core ALIAS motionlab_core)
+set_target_properties(motionlab_core PROPERTIES EXPORT_NAME core)
+target_include_directories(motionlab_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/core/include>
+                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(motionlab_core PUBLIC Eigen3::Eigen NLopt::nlopt)
 target_compile_options(motionlab_core PRIVATE -Wall -Wextra)
 
@@ -39,7 +62,10 @@ if(MOTIONLAB_RENDERER)
   find_package(PNG REQUIRED)
   find_package(Freetype)
   add_library(motionlab_render STATIC ${MOTIONLAB_RENDER_SOURCES})
-  target_include_directories(motionlab_render PUBLIC ${PROJECT_SOURCE_DIR}/core/include
+  add_library(motionlab::render ALIAS motionlab_render)
+  set_target_properties(motionlab_render PROPERTIES EXPORT_NAME render)
+  target_include_directories(motionlab_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/core/include>
+                                                     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                                               PRIVATE ${PROJECT_SOURCE_DIR}/core/render)
   target_link_libraries(motionlab_render PUBLIC motionlab_core PRIVATE PNG::PNG ${CMAKE_DL_LIBS})
   if(Freetype_FOUND)
@@ -134,7 +160,7 @@ if(MOTIONLAB_TESTS)
 endif()
 
 # ---- benchmarks (printed, never asserted) ----------------------------------
-option(MOTIONLAB_BENCH "Build the C++ benchmarks in bench/" ON)
+option(MOTIONLAB_BENCH "Build the C++ benchmarks in bench/" ${MOTIONLAB_TOP_LEVEL})
 if(MOTIONLAB_BENCH)
   file(GLOB MOTIONLAB_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/bench_*.cpp)
   foreach(src ${MOTIONLAB_BENCH_SOURCES})
@@ -143,6 +169,43 @@ if(MOTIONLAB_BENCH)
     target_link_libraries(${name} PRIVATE motionlab_core)
     set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
   endforeach()
+endif()
+
+# ---- install: headers, libraries, CMake package --------------------------------
+# `cmake --install build --prefix P` puts the public headers in P/include, the
+# static libraries in P/lib and motionlabConfig.cmake in P/lib/cmake/motionlab,
+# so another project says find_package(motionlab) and links motionlab::core
+# (and motionlab::render when the renderer was built). tests/cmake_consumer is
+# such a project, built by tools/check_cmake_package.sh.
+if(MOTIONLAB_INSTALL)
+  include(CMakePackageConfigHelpers)
+  set(MOTIONLAB_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/motionlab)
+  set(MOTIONLAB_INSTALL_TARGETS motionlab_core)
+  if(MOTIONLAB_RENDERER)
+    list(APPEND MOTIONLAB_INSTALL_TARGETS motionlab_render)
+  endif()
+  install(TARGETS ${MOTIONLAB_INSTALL_TARGETS} EXPORT motionlabTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  set(MOTIONLAB_HEADER_FILTER)
+  if(NOT MOTIONLAB_RENDERER)
+    set(MOTIONLAB_HEADER_FILTER PATTERN render.hpp EXCLUDE)
+  endif()
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/include/motionlab DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+          ${MOTIONLAB_HEADER_FILTER})
+  install(EXPORT motionlabTargets NAMESPACE motionlab:: DESTINATION ${MOTIONLAB_CMAKE_DIR})
+  # The Config file finds what the static libraries were linked against.
+  set(MOTIONLAB_WITH_FREETYPE OFF)
+  if(MOTIONLAB_RENDERER AND Freetype_FOUND)
+    set(MOTIONLAB_WITH_FREETYPE ON)
+  endif()
+  configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/motionlabConfig.cmake.in
+    ${CMAKE_BINARY_DIR}/motionlabConfig.cmake INSTALL_DESTINATION ${MOTIONLAB_CMAKE_DIR})
+  # 0.x: a new minor version may change the API.
+  write_basic_package_version_file(${CMAKE_BINARY_DIR}/motionlabConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+  install(FILES ${CMAKE_BINARY_DIR}/motionlabConfig.cmake ${CMAKE_BINARY_DIR}/motionlabConfigVersion.cmake
+          DESTINATION ${MOTIONLAB_CMAKE_DIR})
 endif()
 
 # ---- sanitizers and fuzzing (tools/sanitize.sh, tools/fuzz.sh) --------------

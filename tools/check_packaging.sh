@@ -1,19 +1,34 @@
 #!/usr/bin/env bash
 # Checks that `pip install .` builds and installs a working package (wheel
-# built by scikit-build-core from the same CMakeLists), outside the checkout.
+# built by scikit-build-core from the same CMakeLists), outside the checkout:
+# in a clean virtual environment that gets only the wheel and its declared
+# dependencies, it runs the README's Python and sweep examples, the figure
+# command of one paper (--quick) and lesson 04's sweep cell. A module the
+# package imports but does not declare fails here.
+#   bash tools/check_packaging.sh
+# MOTIONLAB_PYTHON: the interpreter that builds the wheel (default .venv's).
+# MOTIONLAB_PACKAGING_PAPER: the paper whose figures are drawn (default p000).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+PY="${MOTIONLAB_PYTHON:-$here/.venv/bin/python}"
+paper="${MOTIONLAB_PACKAGING_PAPER:-p000}"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
+say() { printf '[packaging] %s\n' "$*"; }
+t0=$SECONDS
 # The wheel is built by .venv's pip with build isolation off (its build
 # requirements are already there), then installed with its runtime
 # dependencies into a clean virtual environment.
-"$here/.venv/bin/python" -m pip wheel -q --no-build-isolation --no-deps \
+"$PY" -m pip wheel -q --no-build-isolation --no-deps \
   -Cbuild-dir="$here/build/wheel" -w "$tmp/wheels" "$here"
 python3 -m venv "$tmp/venv"
 "$tmp/venv/bin/python" -m pip install -q "$tmp"/wheels/motionlab-*.whl
-cd "$tmp"
-"$tmp/venv/bin/python" - <<'PY'
+say "wheel built and installed with its dependencies ($((SECONDS - t0)) s)"
+mkdir "$tmp/run"
+cd "$tmp/run"
+export MPLBACKEND=Agg
+VPY="$tmp/venv/bin/python"
+"$VPY" - <<'PY'
 import numpy as np
 import motionlab as ml
 assert "site-packages" in ml.__file__, ml.__file__
@@ -21,5 +36,55 @@ arm = ml.PlanarArm([1.0, 1.0])
 assert np.allclose(arm.fk([0.0, 0.0])[-1], [2.0, 0.0])
 sc = ml.scenarios.p001.load()
 assert sc["field"]["goal"] == [100.0, 100.0]
+from pathlib import Path
+pkg = Path(ml.__file__).parent
+assert (pkg / "py.typed").exists() and (pkg / "_core.pyi").exists(), "stubs or py.typed not in the wheel"
 print("[packaging] installed motionlab", ml.__version__, "works from", ml.__file__)
 PY
+
+# The README's examples, as written (the same blocks tests/python/test_readme.py runs).
+t=$SECONDS
+"$VPY" - "$here/README.md" <<'PY'
+import re, subprocess, sys
+readme = open(sys.argv[1], encoding="utf-8").read()
+blocks = re.findall(r"```python\n(.*?)```", readme, flags=re.S)
+first, sweep = blocks[0], next(b for b in blocks if "motionlab.experiments" in b)
+for name, code in [("Python", first), ("sweep", sweep)]:
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, f"README {name} example failed:\n{r.stderr}"
+    assert r.stdout.strip(), f"README {name} example printed nothing"
+print("[packaging] README Python example:", " | ".join(subprocess.run(
+    [sys.executable, "-c", first], capture_output=True, text=True).stdout.splitlines()[:2]))
+PY
+say "README Python and sweep examples ran ($((SECONDS - t)) s)"
+
+t=$SECONDS
+"$VPY" -m motionlab.figures --out "$tmp/run/figures" --paper "$paper" --quick --no-progress >"$tmp/figures.log" \
+  || { cat "$tmp/figures.log"; say "FAILED: python -m motionlab.figures --paper $paper --quick"; exit 1; }
+n_png=$(find "$tmp/run/figures" -name '*.png' | wc -l)
+[ "$n_png" -gt 0 ] && [ -s "$tmp/run/figures/report.md" ] \
+  || { cat "$tmp/figures.log"; say "FAILED: the figure command wrote no figures or report"; exit 1; }
+say "figure command for $paper (--quick): $n_png PNG files and the report ($((SECONDS - t)) s)"
+
+# A lesson cell's worth of calls: lesson 04's sweep cell as stored, after a
+# stand-in for the lesson's set-up cell (no Jupyter here: show() writes a file).
+t=$SECONDS
+"$VPY" - "$here/lessons/04_mobile_evolutionary.ipynb" <<'PY'
+import json, sys
+import matplotlib.figure
+import numpy as np
+import motionlab as ml
+nb = json.load(open(sys.argv[1], encoding="utf-8"))
+cell = next("".join(c["source"]) for c in nb["cells"]
+            if c["cell_type"] == "code" and "import motionlab.experiments" in "".join(c["source"]))
+shown = []
+def show(fig):
+    path = f"lesson_fig{len(shown)}.png"
+    fig.savefig(path) if isinstance(fig, matplotlib.figure.Figure) else fig.save_png(path)
+    shown.append(path)
+scope = dict(np=np, matplotlib=matplotlib, ml=ml, QUICK=True, show=show)
+exec(compile(cell, "lesson 04, sweep cell", "exec"), scope)
+assert shown and len(scope["df"]) > 0, "the lesson cell drew nothing"
+print(f"[packaging] lesson 04 sweep cell: {len(scope['df'])} runs, {len(shown)} figure")
+PY
+say "lesson 04 sweep cell ran ($((SECONDS - t)) s); total $((SECONDS - t0)) s"

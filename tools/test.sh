@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # Runs every test of motionlab: C++ (GoogleTest) and Octave through ctest,
-# the same C++ tests again under AddressSanitizer + UndefinedBehaviorSanitizer
-# with short libFuzzer runs of the loaders (tools/sanitize.sh, build-asan/),
-# then Python (pytest, including every lesson notebook, the figure scripts at
-# reduced size and a bounded Hypothesis profile), then a packaging check
-# (`pip install .` into a throwaway virtual environment). Installs and builds
-# whatever is missing first.
+# the CMake package (install build/ into a scratch prefix and build a tiny
+# consumer project with find_package(motionlab)), the same C++ tests again
+# under AddressSanitizer + UndefinedBehaviorSanitizer with short libFuzzer
+# runs of the loaders (tools/sanitize.sh, build-asan/), then Python (pytest,
+# including every lesson notebook, the figure scripts at reduced size, a
+# bounded Hypothesis profile and mypy's stubtest of the type stubs), then a
+# packaging check (`pip install .` into a throwaway virtual environment that
+# then runs the README examples, a sweep, a figure and a lesson cell).
+# Installs and builds whatever is missing first.
 #   bash tools/test.sh
 # MOTIONLAB_SKIP_SANITIZE=1 / MOTIONLAB_SKIP_PACKAGING=1 skip those steps
 # while iterating; CI runs everything.
@@ -18,6 +21,9 @@ status=0
 
 echo "[test] ctest (C++ and Octave)"
 ctest --test-dir build --output-on-failure -j"$(nproc)" || status=1
+
+echo "[test] CMake package: install build/ into a scratch prefix, build and run tests/cmake_consumer"
+bash tools/check_cmake_package.sh || status=1
 
 if [ "${MOTIONLAB_SKIP_SANITIZE:-0}" != 1 ]; then
   echo "[test] sanitizers: ASan + UBSan C++ tests and loader fuzzing (build-asan/)"
