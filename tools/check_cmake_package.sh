@@ -3,7 +3,8 @@
 # motionlabConfig.cmake from the existing build (build/, or $MOTIONLAB_BUILD_DIR)
 # into a throwaway prefix, then configures, builds and runs
 # tests/cmake_consumer, a separate project that finds it with
-# find_package(motionlab REQUIRED) and links motionlab::core (+ ::render).
+# find_package(motionlab REQUIRED) and links motionlab::core (+ ::render);
+# then configures the same project with add_subdirectory() of the sources.
 # Nothing of motionlab is compiled again: only the consumer's one file.
 #   bash tools/check_cmake_package.sh
 set -euo pipefail
@@ -31,3 +32,9 @@ cmake -S "$here/tests/cmake_consumer" -B "$tmp/consumer" "${gen[@]}" -DCMAKE_BUI
 cmake --build "$tmp/consumer" >"$tmp/build.log" 2>&1 || { cat "$tmp/build.log"; say "FAILED: build"; exit 1; }
 (cd "$tmp/consumer" && ./consumer) || { say "FAILED: the consumer's checks"; exit 1; }
 say "find_package(motionlab) consumer built and ran"
+# The other way in: add_subdirectory() of the sources must define only the
+# two libraries (the consumer's CMakeLists fails otherwise). Configured only;
+# building it would compile the core again.
+cmake -S "$here/tests/cmake_consumer" -B "$tmp/subdir" "${gen[@]}" -DMOTIONLAB_SOURCE_DIR="$here" \
+  >"$tmp/subdir.log" 2>&1 || { cat "$tmp/subdir.log"; say "FAILED: add_subdirectory(motionlab)"; exit 1; }
+say "add_subdirectory(motionlab) defines only motionlab::core and motionlab::render"

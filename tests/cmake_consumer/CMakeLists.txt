@@ -7,7 +7,20 @@ project(motionlab_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(motionlab 0.1 REQUIRED)
+# MOTIONLAB_SOURCE_DIR set: the other way in, add_subdirectory() of the
+# source tree, which must then bring only the libraries (no bindings, tests
+# or benchmarks: those default to ON for the top-level project only).
+if(MOTIONLAB_SOURCE_DIR)
+  add_subdirectory(${MOTIONLAB_SOURCE_DIR} motionlab)
+  get_property(made DIRECTORY ${MOTIONLAB_SOURCE_DIR} PROPERTY BUILDSYSTEM_TARGETS)
+  list(REMOVE_ITEM made motionlab_core motionlab_render)
+  if(made)
+    message(FATAL_ERROR "add_subdirectory(motionlab) made more than the libraries: ${made}")
+  endif()
+  set(motionlab_render_FOUND ${MOTIONLAB_RENDERER})
+else()
+  find_package(motionlab 0.1 REQUIRED)
+endif()
 
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE motionlab::core)

@@ -57,15 +57,15 @@ int main() {
 
 #ifdef CONSUMER_WITH_RENDER
   // The renderer's PNG codec (libpng): an image survives encode and decode.
-  ml::Image img;
+  ml::render::Image img;
   img.width = 3;
   img.height = 2;
   for (int i = 0; i < 18; ++i) img.pixels.push_back(static_cast<std::uint8_t>(14 * i));
   const std::string path = "consumer.png";
-  ml::write_png(img, path);
-  ml::Image back = ml::read_png(path);
+  ml::render::write_png(img, path);
+  ml::render::Image back = ml::render::read_png(path);
   expect(back.width == 3 && back.height == 2 && back.pixels == img.pixels, "render: PNG round trip");
-  std::printf("render backends here: %zu\n", ml::available_backends().size());
+  std::printf("render backends here: %zu\n", ml::render::available_backends().size());
 #endif
 
   if (failures) {
