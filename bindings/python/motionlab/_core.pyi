@@ -10,8 +10,19 @@ from numpy.typing import ArrayLike, NDArray
 __version__: str
 
 # ---- kinematics ------------------------------------------------------------
-ArrayLike = npt.ArrayLike
 FloatArray = npt.NDArray[np.float64]
+
+class _Pybind11Enum:
+    # What every py::enum_ has: it is not an enum.Enum; each member is an
+    # instance of its class, with a name and an int value.
+    __members__: Dict[str, Any]
+    def __init__(self, value: int) -> None: ...
+    def __index__(self) -> int: ...
+    def __int__(self) -> int: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def value(self) -> int: ...
 
 class PlanarArm:
     def __init__(self, lengths: ArrayLike, base: ArrayLike = (0.0, 0.0),
@@ -34,7 +45,7 @@ class PlanarArm:
     def jacobian(self, q: ArrayLike) -> FloatArray: ...      # (2, n)
     def segments(self, q: ArrayLike) -> FloatArray: ...      # (n, 2, 2)
 
-class IKStatus:
+class IKStatus(_Pybind11Enum):
     converged: IKStatus
     max_iterations: IKStatus
     unreachable: IKStatus
@@ -76,18 +87,18 @@ def ik_halfangle(L1: float, L2: float, targets: ArrayLike, base: ArrayLike = (0.
 _ArrayLike = npt.ArrayLike
 _Scalars = Union[float, npt.ArrayLike]
 
-class NloptStatus(enum.Enum):
-    success = ...
-    stopval_reached = ...
-    ftol_reached = ...
-    xtol_reached = ...
-    maxeval_reached = ...
-    maxtime_reached = ...
-    failure = ...
-    invalid_args = ...
-    out_of_memory = ...
-    roundoff_limited = ...
-    forced_stop = ...
+class NloptStatus(_Pybind11Enum):
+    success: NloptStatus
+    stopval_reached: NloptStatus
+    ftol_reached: NloptStatus
+    xtol_reached: NloptStatus
+    maxeval_reached: NloptStatus
+    maxtime_reached: NloptStatus
+    failure: NloptStatus
+    invalid_args: NloptStatus
+    out_of_memory: NloptStatus
+    roundoff_limited: NloptStatus
+    forced_stop: NloptStatus
     @property
     def name(self) -> str: ...
     @property
@@ -161,18 +172,16 @@ def time_optimal_spline(Q_nodes: _ArrayLike, v_max: _Scalars, a_max: _Scalars, j
                         max_evaluations: int = 3000) -> TimeOptimalResult: ...
 
 # ---- field -----------------------------------------------------------------
-ArrayLike = npt.ArrayLike
-NDArray = npt.NDArray[np.float64]
 
-class PlanStatus(enum.Enum):
-    reached = 0
-    local_minimum = 1
-    oscillation = 2
-    max_iterations = 3
-    no_path = 4
-    collision = 5
-    blocked = 6
-    infeasible = 7
+class PlanStatus(_Pybind11Enum):
+    reached: PlanStatus
+    local_minimum: PlanStatus
+    oscillation: PlanStatus
+    max_iterations: PlanStatus
+    no_path: PlanStatus
+    collision: PlanStatus
+    blocked: PlanStatus
+    infeasible: PlanStatus
 
 class PotentialField:
     def __init__(
@@ -235,10 +244,10 @@ def plan_gradient(
 ) -> GradientPath: ...
 
 # ---- pipeline -------------------------------------------------------------
-class PipelineStatus(enum.Enum):
-    ok = 0
-    path_failed = 1
-    unreachable = 2
+class PipelineStatus(_Pybind11Enum):
+    ok: PipelineStatus
+    path_failed: PipelineStatus
+    unreachable: PipelineStatus
 
 class ArmTrajectory:
     @property
@@ -280,18 +289,28 @@ class Segment:
     def distance(self, points: ArrayLike) -> NDArray[np.float64]: ...
 
 class PointSegmentDistance:
-    distance: float
-    closest: NDArray[np.float64]
-    t: float
-    direction: NDArray[np.float64]
+    @property
+    def distance(self) -> float: ...
+    @property
+    def closest(self) -> NDArray[np.float64]: ...
+    @property
+    def t(self) -> float: ...
+    @property
+    def direction(self) -> NDArray[np.float64]: ...
 
 class SegmentSegmentDistance:
-    distance: float
-    p: NDArray[np.float64]
-    q: NDArray[np.float64]
-    s: float
-    t: float
-    direction: NDArray[np.float64]
+    @property
+    def distance(self) -> float: ...
+    @property
+    def p(self) -> NDArray[np.float64]: ...
+    @property
+    def q(self) -> NDArray[np.float64]: ...
+    @property
+    def s(self) -> float: ...
+    @property
+    def t(self) -> float: ...
+    @property
+    def direction(self) -> NDArray[np.float64]: ...
 
 def point_segment_distance(p: ArrayLike, a: ArrayLike, b: ArrayLike) -> PointSegmentDistance: ...
 def segment_segment_distance(p0: ArrayLike, p1: ArrayLike, q0: ArrayLike, q1: ArrayLike) -> SegmentSegmentDistance: ...
@@ -424,7 +443,7 @@ class Ackley(Objective):
     @property
     def bound(self) -> float: ...
 
-class GAStatus:
+class GAStatus(_Pybind11Enum):
     max_generations: GAStatus
     target_reached: GAStatus
     @property
@@ -472,7 +491,7 @@ class GA:
     def options(self) -> Dict[str, Any]: ...
 
 # ---- cuckoo ----------------------------------------------------------------
-class CuckooStatus:
+class CuckooStatus(_Pybind11Enum):
     max_iterations: CuckooStatus
     converged: CuckooStatus
     target_reached: CuckooStatus
@@ -632,6 +651,8 @@ class GridMap:
                      cells: Optional[ArrayLike] = None,
                      state: str = "occupied") -> int: ...
     def copy(self) -> GridMap: ...
+    def __copy__(self) -> GridMap: ...
+    def __deepcopy__(self, memo: Dict[int, Any]) -> GridMap: ...
 
 # ---- A* on grid maps (astar.hpp) ---------------------------------------------
 class AStarResult:
@@ -767,9 +788,9 @@ class Lidar:
 # ---- navigate ------------------------------------------------------------------
 # Type stubs of the replanning loop in motionlab._core (bind_navigate.cpp).
 
-class ReplanReason(enum.Enum):
-    initial = 0
-    blocked = 1
+class ReplanReason(_Pybind11Enum):
+    initial: ReplanReason
+    blocked: ReplanReason
 
 class ReplanEvent:
     @property
@@ -816,7 +837,7 @@ def navigate(world_map: "GridMap", known_map: "GridMap", start: ArrayLike, goal:
              lidar: Optional["Lidar"] = None) -> NavigationResult: ...
 
 # ---- lcp -------------------------------------------------------------------
-class LCPStatus:
+class LCPStatus(_Pybind11Enum):
     solved: LCPStatus
     ray_termination: LCPStatus
     max_iterations: LCPStatus
@@ -914,7 +935,7 @@ class TwoLinkDynamics(Robot):
     def tip(self, q: ArrayLike) -> FloatArray: ...
 
 # ---- timestep --------------------------------------------------------------
-class StepStatus:
+class StepStatus(_Pybind11Enum):
     ok: StepStatus
     blocked: StepStatus
     stuck: StepStatus

@@ -6,6 +6,12 @@ from numpy.typing import ArrayLike, NDArray
 ColorLike = Union[str, Tuple[float, float, float], Tuple[float, float, float, float], Sequence[float]]
 RGBA = Tuple[float, float, float, float]
 
+__all__ = ["Figure", "Axes", "Axes3D", "backends", "colormaps", "colormap", "to_rgba", "named_colors",
+           "COLORS", "COLORMAPS", "CYCLE"]
+COLORMAPS: Tuple[str, ...]
+COLORS: dict[str, RGBA]
+CYCLE: Tuple[RGBA, ...]
+
 def backends() -> list[str]: ...
 def to_rgba(color: ColorLike) -> RGBA: ...
 def named_colors() -> dict[str, RGBA]: ...
