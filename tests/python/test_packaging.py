@@ -11,6 +11,8 @@ from pathlib import Path
 
 import pytest
 
+if sys.version_info < (3, 10):  # sys.stdlib_module_names, importlib.metadata.packages_distributions
+    pytest.skip("needs Python 3.10", allow_module_level=True)
 ROOT = Path(__file__).resolve().parents[2]
 tomllib = pytest.importorskip("tomllib" if sys.version_info >= (3, 11) else "tomli")
 PROJECT = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))
