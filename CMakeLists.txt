@@ -200,11 +200,11 @@ if(MOTIONLAB_INSTALL)
     set(MOTIONLAB_WITH_FREETYPE ON)
   endif()
   configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/motionlabConfig.cmake.in
-    ${CMAKE_BINARY_DIR}/motionlabConfig.cmake INSTALL_DESTINATION ${MOTIONLAB_CMAKE_DIR})
+    ${PROJECT_BINARY_DIR}/motionlabConfig.cmake INSTALL_DESTINATION ${MOTIONLAB_CMAKE_DIR})
   # 0.x: a new minor version may change the API.
-  write_basic_package_version_file(${CMAKE_BINARY_DIR}/motionlabConfigVersion.cmake
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/motionlabConfigVersion.cmake
     COMPATIBILITY SameMinorVersion)
-  install(FILES ${CMAKE_BINARY_DIR}/motionlabConfig.cmake ${CMAKE_BINARY_DIR}/motionlabConfigVersion.cmake
+  install(FILES ${PROJECT_BINARY_DIR}/motionlabConfig.cmake ${PROJECT_BINARY_DIR}/motionlabConfigVersion.cmake
           DESTINATION ${MOTIONLAB_CMAKE_DIR})
 endif()
 
