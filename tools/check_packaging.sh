@@ -39,6 +39,8 @@ assert sc["field"]["goal"] == [100.0, 100.0]
 from pathlib import Path
 pkg = Path(ml.__file__).parent
 assert (pkg / "py.typed").exists() and (pkg / "_core.pyi").exists(), "stubs or py.typed not in the wheel"
+from importlib.metadata import distribution
+assert any(f.name == "LICENSE" for f in distribution("motionlab").files), "LICENSE not in the wheel"
 print("[packaging] installed motionlab", ml.__version__, "works from", ml.__file__)
 PY
 
@@ -53,8 +55,7 @@ for name, code in [("Python", first), ("sweep", sweep)]:
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, f"README {name} example failed:\n{r.stderr}"
     assert r.stdout.strip(), f"README {name} example printed nothing"
-print("[packaging] README Python example:", " | ".join(subprocess.run(
-    [sys.executable, "-c", first], capture_output=True, text=True).stdout.splitlines()[:2]))
+    print(f"[packaging] README {name} example:", " | ".join(r.stdout.splitlines()[:3]))
 PY
 say "README Python and sweep examples ran ($((SECONDS - t)) s)"
 
