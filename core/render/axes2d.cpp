@@ -177,29 +177,7 @@ void Axes2DData::draw(Scene& sc) const {
               Anchor::center, VAnchor::bottom, true);
   draw_title(sc, opt.title, x0 + 0.5 * w, y0 - 12);
 
-  if (colorbar) {
-    const double bx = std::round(x0 + w + 18), bw = 18, by = std::round(y0), bh = std::round(h);
-    const int n = 256;
-    for (int k = 0; k < n; ++k) {
-      const double t0 = double(k) / n, t1 = double(k + 1) / n;
-      const Color c = colormap_color(colorbar->cmap, (k + 0.5) / n);
-      sc.quad({bx, by + bh * (1 - t1), 0}, {bx + bw, by + bh * (1 - t1), 0},
-              {bx + bw, by + bh * (1 - t0), 0}, {bx, by + bh * (1 - t0), 0}, c);
-    }
-    stroke(sc, {{bx + 0.5, by + 0.5, 0}, {bx + bw - 0.5, by + 0.5, 0}, {bx + bw - 0.5, by + bh - 0.5, 0},
-                {bx + 0.5, by + bh - 0.5, 0}, {bx + 0.5, by + 0.5, 0}},
-           1.0, kInk);
-    double cstep = 1;
-    const auto ct = nice_ticks(colorbar->vmin, colorbar->vmax, std::clamp(int(bh / 70), 3, 10), &cstep);
-    double max_w = 0;
-    for (double v : ct) {
-      const double Y = snap(by + bh * (1 - (v - colorbar->vmin) / (colorbar->vmax - colorbar->vmin)));
-      max_w = std::max(max_w, side_tick(sc, format_tick(v, cstep, umin), bx + bw, Y, 1));
-    }
-    if (!colorbar->label.empty())
-      draw_text(sc, colorbar->label, bx + bw + kTickLength + 4 + max_w + 10, by + 0.5 * bh,
-                kLabelFont, kInk, Anchor::center, VAnchor::top, true);
-  }
+  if (colorbar) draw_colorbar(sc, *colorbar, std::round(x0 + w + 18), std::round(y0), std::round(h));
   draw_legend(sc, x0, y0, w, h);
 }
 
@@ -401,7 +379,7 @@ void Axes2D::colorbar(Colormap cmap, double vmin, double vmax, const std::string
   require_finite(vmin, "vmin");
   require_finite(vmax, "vmax");
   require(vmax > vmin, "vmax", "must be greater than vmin");
-  d_->colorbar = Axes2DData::Colorbar{cmap, vmin, vmax, label};
+  d_->colorbar = detail::Colorbar{cmap, vmin, vmax, label};
 }
 
 void Axes2D::legend(LegendLoc loc) { d_->legend = loc; }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "axes_common.hpp"
+#include "gl_renderer.hpp"
 
 namespace motionlab {
 namespace render {
@@ -30,7 +31,9 @@ std::vector<P3> projected(const Axes3DData& d, const MatX& P, double bias) {
 
 }  // namespace
 
-void Axes3DData::setup(int fig_w, int fig_h) {
+void Axes3DData::setup(int fw, int fh) {
+  fig_w = fw;
+  fig_h = fh;
   x0 = std::round(opt.left * fig_w);
   w = std::round(opt.width * fig_w);
   y0 = std::round((1.0 - opt.bottom - opt.height) * fig_h);
@@ -61,9 +64,12 @@ void Axes3DData::setup(int fig_w, int fig_h) {
   }
   const double margin_x = std::min(110.0, 0.16 * w), margin_top = opt.title.empty() ? 30.0 : 55.0;
   const double margin_bottom = std::min(90.0, 0.14 * h);
-  const double aw = std::max(10.0, w - 2 * margin_x), ah = std::max(10.0, h - margin_top - margin_bottom);
+  const double wb = std::max(10.0, w - reserve_right);  // the box's share of the rectangle
+  const double aw = std::max(10.0, wb - 2 * std::min(110.0, 0.16 * wb)),
+               ah = std::max(10.0, h - margin_top - margin_bottom);
+  (void)margin_x;
   scale = std::min(aw / std::max(1e-9, hi_x - lo_x), ah / std::max(1e-9, hi_y - lo_y));
-  cx = x0 + w / 2.0 - scale * 0.5 * (lo_x + hi_x);
+  cx = x0 + wb / 2.0 - scale * 0.5 * (lo_x + hi_x);
   cy = y0 + margin_top + ah / 2.0 - scale * 0.5 * (lo_y + hi_y);
 }
 
@@ -214,6 +220,10 @@ void Axes3DData::draw(Scene& sc) const {
     }
   }
   draw_title(sc, opt.title, x0 + 0.5 * w, y0 + 30);
+  if (colorbar) {
+    const double bh = std::round(0.7 * h);
+    draw_colorbar(sc, *colorbar, std::round(x0 + w - reserve_right + 18), std::round(y0 + 0.5 * (h - bh)), bh);
+  }
   draw_legend(sc, x0, y0, w, h);
 }
 
@@ -340,10 +350,13 @@ void Axes3D::line(const MatX& P, Color color, double width, const std::string& l
   detail::require_points(P, 3, 2, "P");
   require_positive(width, "width");
   make_color(color.r, color.g, color.b, color.a, "color");
-  // In front of a surface's wireframe too.
-  std::vector<P3> pts = detail::projected(*d_, P, 2 * kLineBias);
-  d_->add_footprint(pts, true);
-  d_->items.push_back([pts = std::move(pts), color, width](Scene& sc) { detail::stroke(sc, pts, width, color); });
+  // In front of a surface's wireframe too. Projected when drawn, so a colour
+  // bar added later (which refits the box) moves it along.
+  d_->add_footprint(detail::projected(*d_, P, 2 * kLineBias), true);
+  const Axes3DData* d = d_.get();
+  d_->items.push_back([d, P, color, width](Scene& sc) {
+    detail::stroke(sc, detail::projected(*d, P, 2 * kLineBias), width, color);
+  });
   d_->add_entry(detail::LegendEntry::for_line(label, color, width));
 }
 
@@ -352,10 +365,10 @@ void Axes3D::markers(const MatX& P, Color color, double size, MarkerShape shape,
   detail::require_points(P, 3, 1, "P");
   require_positive(size, "size");
   make_color(color.r, color.g, color.b, color.a, "color");
-  std::vector<P3> pts = detail::projected(*d_, P, 3 * kLineBias);
-  d_->add_footprint(pts, false);
-  d_->items.push_back([pts = std::move(pts), color, size, shape](Scene& sc) {
-    for (const P3& p : pts) detail::marker(sc, p, size, shape, color);
+  d_->add_footprint(detail::projected(*d_, P, 3 * kLineBias), false);
+  const Axes3DData* d = d_.get();
+  d_->items.push_back([d, P, color, size, shape](Scene& sc) {
+    for (const P3& p : detail::projected(*d, P, 3 * kLineBias)) detail::marker(sc, p, size, shape, color);
   });
   d_->add_entry(detail::LegendEntry::for_marker(label, color, size, shape));
 }
@@ -435,6 +448,25 @@ void Axes3D::voxels(const VecX& xs, const VecX& ys, const VecX& zs,
       for (int q : {0, 1, 2, 0, 2, 3}) sc.emit(f.v[q]);
     }
   });
+}
+
+void Axes3D::colorbar(Colormap cmap, double vmin, double vmax, const std::string& label) {
+  require_finite(vmin, "vmin");
+  require_finite(vmax, "vmax");
+  require(vmax > vmin, "vmax", "must be greater than vmin");
+  detail::Axes3DData& d = *d_;
+  d.colorbar = detail::Colorbar{cmap, vmin, vmax, label};
+  // The bar takes its room from the right of the rectangle; the box is
+  // refitted into the rest, and what was already placed follows the same
+  // screen-space map (the projection is cx + scale * view).
+  const double old_scale = d.scale, old_cx = d.cx, old_cy = d.cy;
+  Scene measure;
+  measure.font = &detail::thread_font(Font::env_spec());
+  d.reserve_right = detail::colorbar_width(measure, *d.colorbar, d.h * 0.7);
+  d.setup(d.fig_w, d.fig_h);
+  const double k = d.scale / old_scale;
+  for (auto& f : d.footprints)
+    for (P3& q : f.pts) q = {d.cx + k * (q.x - old_cx), d.cy + k * (q.y - old_cy), q.z};
 }
 
 void Axes3D::legend(LegendLoc loc) { d_->legend = loc; }

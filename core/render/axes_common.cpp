@@ -239,6 +239,48 @@ void draw_legend(Scene& sc, const std::vector<LegendEntry>& entries, const Box& 
   }
 }
 
+namespace {
+constexpr double kBarWidth = 18.0;
+std::vector<double> bar_ticks(const Colorbar& cb, double bh, double* step) {
+  return nice_ticks(cb.vmin, cb.vmax, std::clamp(int(bh / 70), 3, 10), step);
+}
+}  // namespace
+
+double colorbar_width(Scene& sc, const Colorbar& cb, double bar_height) {
+  const bool umin = sc.font->uses_freetype();
+  double step = 1, max_w = 0;
+  for (double v : bar_ticks(cb, bar_height, &step))
+    max_w = std::max(max_w, text_width(sc, format_tick(v, step, umin), kTickFont));
+  const double label = cb.label.empty() ? 0.0 : 10 + 1.25 * kLabelFont;
+  return 18 + kBarWidth + kTickLength + 4 + max_w + label + 6;
+}
+
+void draw_colorbar(Scene& sc, const Colorbar& cb, double bx, double by, double bh) {
+  const bool umin = sc.font->uses_freetype();
+  const double bw = kBarWidth;
+  const int n = 256;
+  for (int k = 0; k < n; ++k) {
+    const double t0 = double(k) / n, t1 = double(k + 1) / n;
+    const Color c = colormap_color(cb.cmap, (k + 0.5) / n);
+    sc.quad({bx, by + bh * (1 - t1), 0}, {bx + bw, by + bh * (1 - t1), 0}, {bx + bw, by + bh * (1 - t0), 0},
+            {bx, by + bh * (1 - t0), 0}, c);
+  }
+  stroke(sc, {{bx + 0.5, by + 0.5, 0}, {bx + bw - 0.5, by + 0.5, 0}, {bx + bw - 0.5, by + bh - 0.5, 0},
+              {bx + 0.5, by + bh - 0.5, 0}, {bx + 0.5, by + 0.5, 0}},
+         1.0, kInk);
+  double step = 1, max_w = 0;
+  for (double v : bar_ticks(cb, bh, &step)) {
+    const double Y = std::floor(by + bh * (1 - (v - cb.vmin) / (cb.vmax - cb.vmin))) + 0.5;
+    const std::string s = format_tick(v, step, umin);
+    stroke(sc, {{bx + bw, Y, 0}, {bx + bw + kTickLength, Y, 0}}, 1.0, kInk);
+    draw_text(sc, s, bx + bw + kTickLength + 4, Y, kTickFont, kInk, Anchor::left, VAnchor::center);
+    max_w = std::max(max_w, text_width(sc, s, kTickFont));
+  }
+  if (!cb.label.empty())
+    draw_text(sc, cb.label, bx + bw + kTickLength + 4 + max_w + 10, by + 0.5 * bh, kLabelFont, kInk,
+              Anchor::center, VAnchor::top, true);
+}
+
 }  // namespace detail
 }  // namespace render
 }  // namespace motionlab

@@ -87,7 +87,19 @@ size_t covered(const std::vector<Footprint>& footprints, const Box& box);
 // ---- axes data -----------------------------------------------------------------
 // What both kinds of axes hold: drawing commands recorded now and run at
 // render time, and the legend.
+struct Colorbar {
+  Colormap cmap;
+  double vmin, vmax;
+  std::string label;
+};
+// Horizontal room a colour bar takes right of its axes: gap, bar, ticks,
+// numbers and label (pixels, measured with sc's font).
+double colorbar_width(Scene& sc, const Colorbar& cb, double bar_height);
+// Draws a vertical colour bar whose left edge is at bx, from by to by + bh.
+void draw_colorbar(Scene& sc, const Colorbar& cb, double bx, double by, double bh);
+
 struct AxesCommon {
+  std::optional<Colorbar> colorbar;
   std::vector<std::function<void(Scene&)>> items;
   std::vector<LegendEntry> legend_entries;
   std::optional<LegendLoc> legend;
@@ -125,13 +137,6 @@ struct Axes2DData : AxesCommon {
   };
   // Tick values for the current rectangle and limits.
   Ticks ticks() const;
-  struct Colorbar {
-    Colormap cmap;
-    double vmin, vmax;
-    std::string label;
-  };
-  std::optional<Colorbar> colorbar;
-
   P3 px(double x, double y) const {
     return {x0 + (x - xmin) / (xmax - xmin) * w, y0 + h - (y - ymin) / (ymax - ymin) * h, 0.0};
   }
@@ -147,6 +152,9 @@ struct Axes3DData : AxesCommon {
   double aspect[3] = {1.0, 1.0, 0.75};  // box side lengths (matplotlib's 4:4:3)
   double scale = 1, cx = 0, cy = 0, dist = 3.5;
 
+  int fig_w = 1, fig_h = 1;
+  // Pixels kept free right of the box (for a colour bar).
+  double reserve_right = 0.0;
   void setup(int fig_w, int fig_h);
   // Data -> box coordinates in [-aspect/2, aspect/2].
   void to_box(double x, double y, double z, double b[3]) const;

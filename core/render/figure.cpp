@@ -2,6 +2,7 @@
 // here: each render borrows the calling thread's (see gl_renderer.hpp).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "axes_common.hpp"
 #include "gl_renderer.hpp"
@@ -29,6 +30,8 @@ struct FigureImpl {
     Anchor anchor;
   };
   std::vector<Text> texts;
+
+  void build(Scene& sc, Font& font, std::vector<VecOp>* ops);
 };
 
 }  // namespace detail
@@ -119,27 +122,63 @@ void Figure::text(double x_px, double y_px, const std::string& s, double size, C
   impl_->texts.push_back({x_px, y_px, size, s, color, anchor});
 }
 
-Image Figure::render() {
-  detail::GLRenderer& gl = detail::thread_renderer(impl_->backend);
-  Font& font = detail::thread_font(impl_->font_spec);
-  detail::Scene& sc = impl_->scene;
+namespace detail {
+// Draws every axes and text of the figure into `sc` (GL triangles, and the
+// vector ops when sc.ops is set): the one figure description both backends use.
+void FigureImpl::build(Scene& sc, Font& font, std::vector<VecOp>* ops) {
   sc.clear();
-  sc.width = impl_->width;
-  sc.height = impl_->height;
+  sc.ops = ops;
+  sc.width = width;
+  sc.height = height;
   sc.font = &font;
-  for (const auto& slot : impl_->axes) {
+  for (const auto& slot : axes) {
     if (slot.a2) slot.a2->d_->draw(sc);
     if (slot.a3) slot.a3->d_->draw(sc);
   }
   sc.flat();
-  for (const auto& t : impl_->texts)
-    detail::draw_text(sc, t.s, t.x, t.y, t.size, t.color, t.anchor, detail::VAnchor::center);
+  for (const auto& t : texts)
+    draw_text(sc, t.s, t.x, t.y, t.size, t.color, t.anchor, VAnchor::center);
+  sc.ops = nullptr;
+}
+}  // namespace detail
+
+std::string Figure::svg() {
+  Font& font = detail::thread_font(impl_->font_spec);
+  detail::Scene sc;
+  std::vector<detail::VecOp> ops;
+  impl_->build(sc, font, &ops);
+  // DejaVu Sans is the raster font; a viewer without it falls back to a sans.
+  return detail::write_svg(ops, impl_->width, impl_->height, impl_->background,
+                           font.uses_freetype() ? "DejaVu Sans, sans-serif" : "monospace");
+}
+
+void Figure::save_svg(const std::string& path) {
+  const std::string doc = svg();
+  std::FILE* fh = std::fopen(path.c_str(), "wb");
+  if (!fh) invalid("path", "cannot open '" + path + "' for writing");
+  const size_t n = std::fwrite(doc.data(), 1, doc.size(), fh);
+  const bool ok = std::fclose(fh) == 0 && n == doc.size();
+  if (!ok) invalid("path", "writing '" + path + "' failed");
+}
+
+Image Figure::render(double scale) {
+  require_finite(scale, "scale");
+  require(scale >= 0.05 && scale <= 16.0, "scale", "must be between 0.05 and 16");
+  detail::GLRenderer& gl = detail::thread_renderer(impl_->backend);
+  const double big = std::max(impl_->width, impl_->height) * scale;
+  if (big > gl.max_size())
+    invalid("scale", "gives " + std::to_string(std::lround(big)) + " pixels, above the GL limit of " +
+                         std::to_string(gl.max_size()));
+  Font& font = detail::thread_font(impl_->font_spec);
+  detail::Scene& sc = impl_->scene;
+  sc.text_scale = scale;
+  impl_->build(sc, font, nullptr);
   Image out;
-  gl.draw(sc, font, impl_->width, impl_->height, impl_->samples, impl_->background, out);
+  gl.draw(sc, font, impl_->width, impl_->height, impl_->samples, impl_->background, out, scale);
   return out;
 }
 
-void Figure::save_png(const std::string& path) { write_png(render(), path); }
+void Figure::save_png(const std::string& path, double scale) { write_png(render(scale), path); }
 
 }  // namespace render
 }  // namespace motionlab

@@ -91,9 +91,40 @@ void stroke_solid(Scene& sc, std::vector<P3> p, double hw, const Color& col, boo
 
 }  // namespace
 
+namespace {
+// Records a polyline or polygon outline/fill as one vector path.
+void record_path(Scene& sc, const std::vector<P3>& pts, bool closed, std::optional<Color> fill,
+                 std::optional<Color> stroke, double width, LineStyle style, bool square_caps) {
+  if (!sc.recording() || pts.size() < 2) return;
+  VecOp& op = sc.record(VecOp::Kind::path);
+  op.pts = pts;
+  op.closed = closed;
+  op.fill = fill;
+  op.stroke = stroke;
+  op.width = width;
+  op.style = style;
+  op.square_caps = square_caps;
+  double z = 0.0;
+  for (const P3& q : pts) z += q.z;
+  op.z = z / static_cast<double>(pts.size());
+}
+
+bool is_closed(const std::vector<P3>& p) {
+  return p.size() > 3 && std::abs(p.front().x - p.back().x) < 1e-2 &&
+         std::abs(p.front().y - p.back().y) < 1e-2;
+}
+}  // namespace
+
 void stroke(Scene& sc, const std::vector<P3>& raw, double width, const Color& color0,
             LineStyle style) {
   if (!(width > 0.0) || color0.a <= 0.0) return;
+  if (sc.recording()) {
+    std::vector<P3> pts = clean(raw);
+    const bool closed = is_closed(pts);
+    if (closed) pts.pop_back();
+    record_path(sc, pts, closed, std::nullopt, color0, width, style, true);
+  }
+  NoRecord inner(sc);
   Color color = color0;
   // Hairlines: keep one pixel of geometry (so MSAA can cover it) and fade
   // instead, which reads as a thinner line.
@@ -236,6 +267,8 @@ void fill_polygon(Scene& sc, const std::vector<P3>& raw, const Color& color) {
       std::abs(pts.front().y - pts.back().y) < 1e-2)
     pts.pop_back();
   if (pts.size() < 3) return;
+  record_path(sc, pts, true, color, std::nullopt, 0.0, LineStyle::solid, false);
+  NoRecord inner(sc);
   const std::vector<int> t = ear_clip(pts);
   for (size_t k = 0; k + 2 < t.size(); k += 3) sc.tri(pts[t[k]], pts[t[k + 1]], pts[t[k + 2]], color);
 }
@@ -255,12 +288,49 @@ std::vector<P3> circle_points(const P3& c, double rx, double ry, bool closed) {
 
 void fill_disc(Scene& sc, const P3& c, double radius, const Color& color) {
   const std::vector<P3> pts = circle_points(c, radius, radius, false);
+  record_path(sc, pts, true, color, std::nullopt, 0.0, LineStyle::solid, false);
+  NoRecord inner(sc);
   for (size_t k = 0; k < pts.size(); ++k) sc.tri(c, pts[k], pts[(k + 1) % pts.size()], color);
 }
 
 void marker(Scene& sc, const P3& c, double size, MarkerShape shape, const Color& color) {
   const double r = 0.5 * size;
   const double lw = std::max(1.5, size / 6.0);
+  if (sc.recording()) {
+    // The same outlines as the tessellation below, as paths.
+    const double s = r * 1.15, sx = r * 0.85, ro = r * 1.2, ri = ro * 0.4;
+    auto fillp = [&](std::vector<P3> pts) {
+      record_path(sc, pts, true, color, std::nullopt, 0.0, LineStyle::solid, false);
+    };
+    auto bar = [&](P3 a, P3 b) { record_path(sc, {a, b}, false, std::nullopt, color, lw, LineStyle::solid, true); };
+    switch (shape) {
+      case MarkerShape::circle: fillp(circle_points(c, r, r, false)); break;
+      case MarkerShape::square:
+        fillp({{c.x - r, c.y - r, c.z}, {c.x + r, c.y - r, c.z}, {c.x + r, c.y + r, c.z}, {c.x - r, c.y + r, c.z}});
+        break;
+      case MarkerShape::triangle:
+        fillp({{c.x, c.y - s, c.z}, {c.x - s * 0.866, c.y + s * 0.5, c.z}, {c.x + s * 0.866, c.y + s * 0.5, c.z}});
+        break;
+      case MarkerShape::cross:
+        bar({c.x - sx, c.y - sx, c.z}, {c.x + sx, c.y + sx, c.z});
+        bar({c.x - sx, c.y + sx, c.z}, {c.x + sx, c.y - sx, c.z});
+        break;
+      case MarkerShape::plus:
+        bar({c.x - r, c.y, c.z}, {c.x + r, c.y, c.z});
+        bar({c.x, c.y - r, c.z}, {c.x, c.y + r, c.z});
+        break;
+      case MarkerShape::star: {
+        std::vector<P3> pts;
+        for (int k = 0; k < 10; ++k) {
+          const double a = -kPi / 2 + k * kPi / 5, rr = (k % 2 == 0) ? ro : ri;
+          pts.push_back({c.x + rr * std::cos(a), c.y + rr * std::sin(a), c.z});
+        }
+        fillp(pts);
+        break;
+      }
+    }
+  }
+  NoRecord inner(sc);
   switch (shape) {
     case MarkerShape::circle:
       fill_disc(sc, c, r, color);
@@ -315,6 +385,11 @@ void arrow(Scene& sc, const P3& from, const P3& to, double width, double head_fr
   std::vector<P3> shaft = {from, shaft_end};
   const double w = std::max(width, 1.0);
   const Color c = width < 1.0 ? Color{color.r, color.g, color.b, color.a * width} : color;
+  record_path(sc, shaft, false, std::nullopt, c, w, LineStyle::solid, false);
+  if (head > 0)
+    record_path(sc, {to, offset(base, nrm, half), offset(base, nrm, -half)}, true, color, std::nullopt, 0.0,
+                LineStyle::solid, false);
+  NoRecord inner(sc);
   // Butt ends (no projection) for arrow shafts.
   {
     const P3 a0 = offset(from, nrm, 0.5 * w), a1 = offset(from, nrm, -0.5 * w);
@@ -324,16 +399,99 @@ void arrow(Scene& sc, const P3& from, const P3& to, double width, double head_fr
   if (head > 0) sc.tri(to, offset(base, nrm, half), offset(base, nrm, -half), color);
 }
 
+namespace {
+
+// Glyph quads of one run at pixel size px (drawn at text_scale for sharp
+// scaled renders); returns the advance in figure pixels.
+double run_quads(Scene& sc, const std::string& s, int px, std::vector<Font::Quad>* quads) {
+  const double w = sc.font->layout(s, px, sc.text_scale == 1.0 ? quads : nullptr);
+  if (quads && sc.text_scale != 1.0) {
+    // Placement keeps the figure-pixel advance; the glyphs come from the
+    // larger size, shrunk back into figure pixels.
+    const double k = sc.text_scale;
+    const size_t first = quads->size();
+    sc.font->layout(s, static_cast<int>(std::lround(px * k)), quads);
+    const float inv = static_cast<float>(1.0 / k);
+    for (size_t i = first; i < quads->size(); ++i) {
+      Font::Quad& q = (*quads)[i];
+      q.x0 *= inv, q.y0 *= inv, q.x1 *= inv, q.y1 *= inv;
+    }
+  }
+  return w;
+}
+
+// One run with its pen on the baseline at (ox, oy); vertical runs read upwards.
+void draw_run(Scene& sc, const std::string& s, int px, double ox, double oy, const Color& color, bool vertical,
+              double z) {
+  std::vector<Font::Quad> quads;
+  const double w = run_quads(sc, s, px, &quads);
+  if (sc.recording()) {
+    VecOp& op = sc.record(VecOp::Kind::text);
+    op.text = s;
+    op.size = px;
+    op.advance = w;
+    op.vertical = vertical;
+    op.x = ox;
+    op.y = oy;
+    op.z = z;
+    op.fill = color;
+  }
+  NoRecord inner(sc);
+  const Mode saved = sc.mode;
+  sc.mode = Mode::text;
+  auto vert = [&](double X, double Y, float u, float vv) {
+    sc.emit({float(X), float(Y), float(z), 0, 0, 1, float(color.r), float(color.g), float(color.b),
+             float(color.a), u, vv});
+  };
+  // Glyph (gx, gy) -> screen (ox + gx, oy + gy), or (ox + gy, oy - gx) when vertical.
+  auto P = [&](float gx, float gy, float u, float vv) {
+    if (vertical) vert(ox + gy, oy - gx, u, vv);
+    else vert(ox + gx, oy + gy, u, vv);
+  };
+  for (const auto& q : quads) {
+    P(q.x0, q.y0, q.u0, q.v0);
+    P(q.x1, q.y0, q.u1, q.v0);
+    P(q.x1, q.y1, q.u1, q.v1);
+    P(q.x0, q.y0, q.u0, q.v0);
+    P(q.x1, q.y1, q.u1, q.v1);
+    P(q.x0, q.y1, q.u0, q.v1);
+  }
+  sc.mode = saved;
+}
+
+struct SizedRun {
+  const TextRun* run;
+  int px;
+  double advance;
+};
+
+std::vector<SizedRun> size_runs(Scene& sc, const std::vector<TextRun>& runs, double size) {
+  std::vector<SizedRun> out;
+  out.reserve(runs.size());
+  for (const TextRun& r : runs) {
+    const int px = std::max(1, static_cast<int>(std::lround(size * r.scale)));
+    out.push_back({&r, px, sc.font->layout(r.text, px, nullptr)});
+  }
+  return out;
+}
+
+}  // namespace
+
 double text_width(Scene& sc, const std::string& s, double size) {
-  return sc.font->layout(s, static_cast<int>(std::lround(size)), nullptr);
+  const std::vector<TextRun> runs = mathtext_runs(s);
+  double w = 0.0;
+  for (const SizedRun& r : size_runs(sc, runs, size)) w += r.advance;
+  return w;
 }
 
 double draw_text(Scene& sc, const std::string& s, double x, double y, double size,
                  const Color& color, Anchor h, VAnchor v, bool vertical, double z) {
   if (s.empty() || color.a <= 0.0) return 0.0;
+  const std::vector<TextRun> runs = mathtext_runs(s);
+  const std::vector<SizedRun> sized = size_runs(sc, runs, size);
+  double w = 0.0;
+  for (const SizedRun& r : sized) w += r.advance;
   const int px = static_cast<int>(std::lround(size));
-  std::vector<Font::Quad> quads;
-  const double w = sc.font->layout(s, px, &quads);
   const double cap = sc.font->cap_height(px);
   const double along = h == Anchor::left ? 0.0 : h == Anchor::center ? -0.5 * w : -w;
   // Baseline offset (glyph y grows downwards from the baseline).
@@ -341,36 +499,18 @@ double draw_text(Scene& sc, const std::string& s, double x, double y, double siz
                         : v == VAnchor::top  ? cap
                         : v == VAnchor::bottom ? -0.25 * size
                                                : 0.0;
-  const Mode saved = sc.mode;
-  sc.mode = Mode::text;
-  auto vert = [&](double X, double Y, float u, float vv) {
-    sc.emit({float(X), float(Y), float(z), 0, 0, 1, float(color.r), float(color.g), float(color.b),
-             float(color.a), u, vv});
-  };
-  if (!vertical) {
-    const double ox = std::round(x + along), oy = std::round(y + across);
-    for (const auto& q : quads) {
-      vert(ox + q.x0, oy + q.y0, q.u0, q.v0);
-      vert(ox + q.x1, oy + q.y0, q.u1, q.v0);
-      vert(ox + q.x1, oy + q.y1, q.u1, q.v1);
-      vert(ox + q.x0, oy + q.y0, q.u0, q.v0);
-      vert(ox + q.x1, oy + q.y1, q.u1, q.v1);
-      vert(ox + q.x0, oy + q.y1, q.u0, q.v1);
-    }
-  } else {
-    // Glyph (gx, gy) -> screen (X0 + gy, Y0 - gx): reads bottom to top.
-    const double ox = std::round(x + across), oy = std::round(y - along);
-    auto P = [&](float gx, float gy, float u, float vv) { vert(ox + gy, oy - gx, u, vv); };
-    for (const auto& q : quads) {
-      P(q.x0, q.y0, q.u0, q.v0);
-      P(q.x1, q.y0, q.u1, q.v0);
-      P(q.x1, q.y1, q.u1, q.v1);
-      P(q.x0, q.y0, q.u0, q.v0);
-      P(q.x1, q.y1, q.u1, q.v1);
-      P(q.x0, q.y1, q.u0, q.v1);
-    }
+  // The pen of the first run, rounded to whole pixels so glyphs stay crisp.
+  const double ox = vertical ? std::round(x + across) : std::round(x + along);
+  const double oy = vertical ? std::round(y - along) : std::round(y + across);
+  double pen = 0.0;
+  for (const SizedRun& r : sized) {
+    // Raised runs move against the glyph's y: up on screen, or left for vertical text.
+    const double rise = std::round(r.run->rise * size);
+    const double rx = vertical ? ox - rise : ox + std::round(pen);
+    const double ry = vertical ? oy - std::round(pen) : oy - rise;
+    if (!r.run->text.empty()) draw_run(sc, r.run->text, r.px, rx, ry, color, vertical, z);
+    pen += r.advance;
   }
-  sc.mode = saved;
   return w;
 }
 

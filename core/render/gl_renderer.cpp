@@ -207,9 +207,13 @@ GLRenderer::Target& GLRenderer::target(int w, int h, int s) {
   return targets_.back();
 }
 
-void GLRenderer::draw(const Scene& sc, const Font& font, int width, int height, int samples,
-                      const Color& bg, Image& out) {
+void GLRenderer::draw(const Scene& sc, const Font& font, int fig_width, int fig_height, int samples,
+                      const Color& bg, Image& out, double scale) {
   CurrentContext current(*ctx_);
+  // The scene is in figure pixels; a scale draws it into a larger target
+  // (print resolution) with every length, line width and glyph scaled.
+  const int width = std::max(1, static_cast<int>(std::lround(fig_width * scale)));
+  const int height = std::max(1, static_cast<int>(std::lround(fig_height * scale)));
   const Target& tg = target(width, height, samples);
   g_.BindFramebuffer(gl::FRAMEBUFFER, samples > 1 ? tg.fbo_ms : tg.fbo);
   g_.Viewport(0, 0, width, height);
@@ -225,14 +229,13 @@ void GLRenderer::draw(const Scene& sc, const Font& font, int width, int height, 
   g_.Disable(gl::CULL_FACE);
 
   g_.UseProgram(program_);
-  g_.Uniform2f(u_size_, float(width), float(height));
+  g_.Uniform2f(u_size_, float(fig_width), float(fig_height));
   g_.Uniform1i(u_atlas_, 0);
-  // Light slightly above and left of the viewer (view space, z to the eye):
-  // the three visible faces of an axis-aligned cube get clearly different
-  // brightness at the default camera, and slopes of a surface still read.
-  const double lx = -0.15, ly = 0.4, lz = 0.9, ln = std::sqrt(lx * lx + ly * ly + lz * lz);
-  g_.Uniform3f(u_light_, float(lx / ln), float(ly / ln), float(lz / ln));
-  g_.Uniform1f(u_ambient_, 0.3f);
+  // One light for GL and the vector writer (Scene::light).
+  double lx, ly, lz;
+  Scene::light(lx, ly, lz);
+  g_.Uniform3f(u_light_, float(lx), float(ly), float(lz));
+  g_.Uniform1f(u_ambient_, float(Scene::kAmbient));
   g_.ActiveTexture(gl::TEXTURE0);
   g_.BindTexture(gl::TEXTURE_2D, atlas_);
   if (atlas_font_ != font.id() || atlas_version_ != font.version() || atlas_w_ != font.atlas_width() ||
@@ -262,7 +265,9 @@ void GLRenderer::draw(const Scene& sc, const Font& font, int width, int height, 
     if (b.clip.on) {
       g_.Enable(gl::SCISSOR_TEST);
       // GL scissor boxes start at the bottom left.
-      g_.Scissor(b.clip.x, height - (b.clip.y + b.clip.h), std::max(0, b.clip.w), std::max(0, b.clip.h));
+      const auto px = [scale](int v) { return static_cast<gl::GLint>(std::lround(v * scale)); };
+      g_.Scissor(px(b.clip.x), height - px(b.clip.y + b.clip.h), std::max(0, px(b.clip.w)),
+                 std::max(0, px(b.clip.h)));
     } else {
       g_.Disable(gl::SCISSOR_TEST);
     }

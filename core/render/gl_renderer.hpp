@@ -38,7 +38,7 @@ class GLRenderer {
   // Renders at width x height with `samples` (already clamped to
   // max_samples()) into `out` (RGB8, row 0 at the top).
   void draw(const Scene& scene, const Font& font, int width, int height, int samples,
-            const Color& background, Image& out);
+            const Color& background, Image& out, double scale = 1.0);
 
   // Does not delete the GL objects or the context: for a process that was
   // forked, where the context's driver threads no longer exist.

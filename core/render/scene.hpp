@@ -1,9 +1,15 @@
 // The CPU side of a frame: every primitive is turned into triangles in
 // figure pixel coordinates (x right, y down, origin top left; z is NDC depth,
 // smaller is nearer) and grouped into batches of equal GL state.
+//
+// The same drawing calls can also be recorded as vector operations (paths,
+// text, shaded triangles) for the SVG writer: one figure description, two
+// backends. Recording happens at the outermost primitive only (a marker is
+// one path, not the triangles it is tessellated into).
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +48,24 @@ struct P3 {
   double x, y, z;
 };
 
+// One vector operation, in the same figure pixels as the triangles.
+struct VecOp {
+  enum class Kind { path, text, triangle } kind = Kind::path;
+  std::vector<P3> pts;         // path vertices, or the three corners of a triangle
+  bool closed = false;         // path: closed outline
+  std::optional<Color> fill;   // path / triangle fill (a triangle is already shaded)
+  std::optional<Color> stroke; // path outline
+  double width = 0.0;          // outline width, pixels
+  LineStyle style = LineStyle::solid;
+  bool square_caps = true;     // projecting caps on open solid strokes (the GL look)
+  std::string text;            // text: UTF-8, drawn from (x, y) = start of the baseline
+  double x = 0.0, y = 0.0, size = 0.0, advance = 0.0;
+  bool vertical = false;       // text reads upwards, rotated about (x, y)
+  ClipRect clip;
+  bool depth = false;          // drawn depth-tested in GL: painter-sorted in vector output
+  double z = 0.0;              // mean depth (NDC, smaller is nearer)
+};
+
 struct Scene {
   int width = 0, height = 0;
   Font* font = nullptr;
@@ -53,9 +77,36 @@ struct Scene {
   bool depth_test = false, depth_write = false;
   ClipRect clip;
 
+  // Vector recording: when `ops` is set, outermost primitives are appended
+  // there too. `nest` counts primitives being tessellated inside another.
+  std::vector<VecOp>* ops = nullptr;
+  int nest = 0;
+  // Glyphs are rasterised this many times larger (and placed at figure
+  // pixels), so text stays sharp when the frame is drawn scaled.
+  double text_scale = 1.0;
+  Vertex pending[3];
+  int npending = 0;
+  // Light of the lit mode (view space), shared by the GL shader and the
+  // vector writer's flat shading.
+  static constexpr double kAmbient = 0.3;
+  static void light(double& lx, double& ly, double& lz);
+
+  bool recording() const { return ops != nullptr && nest == 0; }
+  // A vector op stamped with the current clip and depth state.
+  VecOp& record(VecOp::Kind kind) {
+    ops->emplace_back();
+    VecOp& op = ops->back();
+    op.kind = kind;
+    op.clip = clip;
+    op.depth = depth_test;
+    return op;
+  }
+
   void clear() {
     verts.clear();
     batches.clear();
+    npending = 0;
+    nest = 0;
     flat();
   }
   // Flat colour, clipped to `c`, depth tested and written only if `depth`.
@@ -65,6 +116,7 @@ struct Scene {
     clip = c;
   }
   void emit(const Vertex& v) {
+    if (recording() && mode != Mode::text) record_vertex(v);
     if (batches.empty() || batches.back().mode != mode || batches.back().depth_test != depth_test ||
         batches.back().depth_write != depth_write || !(batches.back().clip == clip)) {
       batches.push_back({mode, depth_test, depth_write, clip, verts.size(), 0});
@@ -81,6 +133,16 @@ struct Scene {
     tri(a, b, c, col);
     tri(a, c, d, col);
   }
+  // Triangles emitted directly (surfaces, panes, voxels) become shaded
+  // triangle ops, three vertices at a time.
+  void record_vertex(const Vertex& v);
+};
+
+// Keeps a primitive's inner tessellation out of the vector recording.
+struct NoRecord {
+  Scene& sc;
+  explicit NoRecord(Scene& s) : sc(s) { ++sc.nest; }
+  ~NoRecord() { --sc.nest; }
 };
 
 // ---- geometry (geometry.cpp) -------------------------------------------------
@@ -98,11 +160,31 @@ void arrow(Scene& sc, const P3& from, const P3& to, double width, double head_fr
 std::vector<int> ear_clip(const std::vector<P3>& pts);
 
 enum class VAnchor { center, top, bottom, baseline };
+// A piece of text at one size and baseline: mathtext_runs splits a label
+// into them. `scale` is relative to the label's size and `rise` (in units
+// of that size, up positive) lifts superscripts and lowers subscripts.
+struct TextRun {
+  std::string text;
+  double scale = 1.0, rise = 0.0;
+};
+// Matplotlib's mathtext subset: text between unescaped $...$ (pairs only;
+// an odd count leaves the label as it is) reads \alpha ... \Omega and
+// common symbols (\times, \leq, \infty, \rightarrow, ...), x_i, x^2, x_{ij},
+// x^{-1}, nested, { } grouping and \mathrm{...}; spaces inside math are
+// ignored, as in TeX ("\ " and "\," give one). "\$" is a literal dollar.
+std::vector<TextRun> mathtext_runs(const std::string& s);
 // Draws text; vertical = rotated 90 degrees counter-clockwise (reads upwards).
 // Returns the text advance width in pixels.
 double draw_text(Scene& sc, const std::string& s, double x, double y, double size,
                  const Color& color, Anchor h, VAnchor v, bool vertical = false, double z = 0.0);
 double text_width(Scene& sc, const std::string& s, double size);
+
+// ---- vector output (svg.cpp) ---------------------------------------------------
+// An SVG document of the recorded operations, width x height pixels (one
+// SVG user unit per pixel), on `background`. Depth-tested operations are
+// drawn far to near (painter's order), the others in recording order.
+std::string write_svg(const std::vector<VecOp>& ops, int width, int height, const Color& background,
+                      const std::string& font_family);
 
 }  // namespace detail
 }  // namespace render

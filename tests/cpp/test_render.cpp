@@ -581,3 +581,75 @@ TEST(RenderValidation, RejectsBadArguments) {
   expect_invalid([&] { a3.line(MatX::Zero(3, 2), {}); }, "P");
   expect_invalid([&] { a3.surface(xs, xs, MatX::Zero(3, 2)); }, "Z");
 }
+
+// ---- vector output -------------------------------------------------------------
+namespace {
+int count(const std::string& s, const std::string& what) {
+  int n = 0;
+  for (size_t at = s.find(what); at != std::string::npos; at = s.find(what, at + what.size())) ++n;
+  return n;
+}
+}  // namespace
+
+TEST_P(Backend, SvgHoldsThePrimitivesAndEscapedText) {
+  Figure fig(200, 100, {1, 1, 1, 1}, 4, GetParam());
+  Axes2D& ax = pixel_axes(fig);
+  MatX P(2, 2);
+  P << 20, 29.5, 180, 29.5;
+  ax.line(P, {1, 0, 0, 1}, 3.0, LineStyle::dashed, "red line");
+  MatX Q(3, 2);
+  Q << 10, 10, 40, 10, 25, 40;
+  ax.polygon(Q, Color{0, 0, 1, 0.5}, std::nullopt);
+  ax.markers(Q, {0, 1, 0, 1}, 8.0, MarkerShape::circle);
+  fig.text(100, 10, "a<b & \"c\"", 12.0);
+  const std::string svg = fig.svg();
+  EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
+  EXPECT_NE(svg.find("width=\"200\" height=\"100\""), std::string::npos);
+  // The line: one path with its exact end points (y flipped: 100 - 29.5),
+  // width, colour and dashes.
+  EXPECT_NE(svg.find("d=\"M20 70.5 L180 70.5\""), std::string::npos) << svg;
+  EXPECT_NE(svg.find("stroke=\"#ff0000\" stroke-width=\"3\""), std::string::npos);
+  EXPECT_NE(svg.find("stroke-dasharray"), std::string::npos);
+  // Translucent fill keeps its opacity; three markers are three paths.
+  EXPECT_NE(svg.find("fill=\"#0000ff\" fill-opacity=\"0.5\""), std::string::npos);
+  EXPECT_EQ(count(svg, "fill=\"#00ff00\""), 3);
+  EXPECT_NE(svg.find(">a&lt;b &amp; &quot;c&quot;</text>"), std::string::npos);
+  EXPECT_EQ(svg.find("a<b"), std::string::npos);
+  // Drawing the SVG does not disturb the raster: the line is still at its row.
+  const Image im = fig.render();
+  EXPECT_LT(px(im, 70, 30).g, 100);
+}
+
+TEST_P(Backend, SvgClipsAxesContentToTheAxes) {
+  Figure fig(200, 100, {1, 1, 1, 1}, 4, GetParam());
+  Axes2DOptions o = placed({0.25, 0.25, 0.5, 0.5}, 0, 1, 0, 1);
+  Axes2D& ax = fig.axes(o);
+  MatX P(2, 2);
+  P << -1, 0.5, 2, 0.5;  // runs far outside the axes
+  ax.line(P, {0, 0, 0, 1});
+  const std::string svg = fig.svg();
+  EXPECT_NE(svg.find("<clipPath id=\"clip0\"><rect x=\"50\" y=\"25\" width=\"100\" height=\"50\"/>"),
+            std::string::npos)
+      << svg;
+  EXPECT_NE(svg.find("<g clip-path=\"url(#clip0)\">"), std::string::npos);
+}
+
+TEST_P(Backend, ScaledRenderIsTheSamePictureLarger) {
+  Figure fig(120, 80, {1, 1, 1, 1}, 4, GetParam());
+  Axes2D& ax = pixel_axes(fig);
+  MatX Q(4, 2);
+  Q << 30, 20, 90, 20, 90, 60, 30, 60;
+  ax.polygon(Q, Color{1, 0, 0, 1}, std::nullopt);
+  const Image a = fig.render(), b = fig.render(2.5);
+  ASSERT_EQ(b.width, 300);
+  ASSERT_EQ(b.height, 200);
+  // Inside and outside the square at matching places.
+  EXPECT_TRUE(near(px(a, 40, 60), 255, 0, 0));
+  EXPECT_TRUE(near(px(b, 100, 150), 255, 0, 0));
+  EXPECT_TRUE(near(px(b, 10, 10), 255, 255, 255));
+  // The square's left edge moves from x = 30 to x = 75.
+  EXPECT_TRUE(near(px(b, 100, 73), 255, 255, 255, 2));
+  EXPECT_TRUE(near(px(b, 100, 77), 255, 0, 0, 2));
+  expect_invalid([&] { fig.render(0.0); }, "scale");
+  expect_invalid([&] { fig.render(std::nan("")); }, "scale");
+}

@@ -37,6 +37,28 @@ def test_registry_covers_spec05():
             assert numbers <= got[kind], (paper, kind, sorted(numbers - got[kind]))
 
 
+def _check_vector(png, w, h, first_page):
+    """The SVG beside a PNG parses as XML at the PNG's size and has text; the
+    PDF opens, and (once per run) poppler renders its page at that size."""
+    import xml.etree.ElementTree as ET
+
+    root = ET.parse(png.with_suffix(".svg")).getroot()
+    assert root.tag.endswith("svg"), png
+    ours = not root.get("width", "").endswith("pt")  # matplotlib-drawn figures measure in pt
+    if ours:
+        assert (root.get("width"), root.get("height")) == (str(w), str(h)), png
+        assert any(t.text for t in root.iter("{http://www.w3.org/2000/svg}text")), png
+    pdf = png.with_suffix(".pdf")
+    assert pdf.read_bytes()[:5] == b"%PDF-", pdf
+    if first_page and ours:
+        prefix = png.with_name(png.stem + "_pdfpage")
+        subprocess.run(["pdftoppm", "-r", "96", "-png", "-singlefile", "-f", "1", "-l", "1", str(pdf), str(prefix)],
+                       check=True, timeout=120)
+        pw, ph = _png_size(prefix.with_suffix(".png"))
+        assert abs(pw - w) <= 1 and abs(ph - h) <= 1, (pdf, pw, ph, w, h)
+        prefix.with_suffix(".png").unlink()
+
+
 def _png_size(path):
     with open(path, "rb") as fh:
         head = fh.read(24)
@@ -62,6 +84,7 @@ def test_figure_script_runs_through_each_backend(tmp_path, backend):
         if it.kind == "fig":
             w, h = _png_size(out / it.filename)
             assert w >= 256 and h >= 192, (it.filename, w, h)
+            _check_vector(out / it.filename, w, h, first_page=backend == "egl")
     for name in EXPECTED_P001:
         if name.endswith(".png"):
             w, h = _png_size(out / name)

@@ -426,6 +426,14 @@ add("render.Figure.text", target=m("text"), make=figure, args=dict(x_px=num(0, 4
 add("render.Figure.render", target=m("render"), make=figure, args={})
 add("render.Figure.save_png", target=m("save_png"), make=figure, args=dict(path=choice("/nonexistent/dir/x.png", "")),
     exceptions=(OSError,))
+add("render.Figure.svg", target=m("svg"), make=figure, args={})
+add("render.Figure.save_svg", target=m("save_svg"), make=figure, args=dict(path=choice("/nonexistent/dir/x.svg", "")),
+    exceptions=(OSError,))
+add("render.Figure.save_pdf", target=m("save_pdf"), make=figure, args=dict(path=choice("/nonexistent/dir/x.pdf", "")),
+    exceptions=(OSError, RuntimeError))
+add("render.Figure.save", target=m("save"), make=figure,
+    args=dict(path=choice("/nonexistent/dir/x.png", "/nonexistent/x.svg", "x.jpg", ""),
+              dpi=maybe(num(-10, 400))), exceptions=(OSError, RuntimeError))
 _PLOT = mat(st.integers(0, 5), 2, -1, 2)
 add("render.Axes.to_pixel", target=m("to_pixel"), make=axes, args=dict(x=num(-1, 2), y=num(-1, 2)))
 add("render.Axes.line", target=m("line"), make=axes, args=dict(P=_PLOT, color=COLOR, width=pos(0.1, 4),
@@ -460,6 +468,8 @@ add("render.Axes3D.voxels", target=m("voxels"), make=axes3d,
               occupied=st.lists(st.booleans(), min_size=2 * 3 * 2, max_size=2 * 3 * 2).map(
                   lambda b: np.array(b).reshape(2, 3, 2)), color=COLOR, alpha=pos(0, 1)))
 add("render.Axes3D.legend", target=m("legend"), make=axes3d, args=dict(loc=choice("upper right", "zz")))
+add("render.Axes3D.colorbar", target=m("colorbar"), make=axes3d, args=dict(colormap=choice("viridis", "zz"),
+                                                                            vmin=num(-1, 1), vmax=num(-1, 2)))
 add("render.Axes3D.project", target=m("project"), make=axes3d, args=dict(x=num(-1, 1), y=num(-1, 1), z=num(-1, 1)))
 add("render.to_rgba", target=f(mr.to_rgba), args=dict(color=COLOR))
 add("render.colormap", target=f(mr.colormap), args=dict(name=choice("viridis", "coolwarm", "zz"),

@@ -28,6 +28,7 @@ def test_python_example_runs(tmp_path):
     assert lines[1] == "unreachable"
     assert lines[2].startswith("reached ")
     assert (tmp_path / "path.png").stat().st_size > 1000
+    assert (tmp_path / "path.pdf").read_bytes()[:5] == b"%PDF-"
 
 
 def test_octave_example_runs():

@@ -59,7 +59,7 @@ def _html_table(columns, rows):
     return f"<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
 
 
-def write(results: List, out: Path, quick: bool = False) -> None:
+def write(results: List, out: Path, quick: bool = False, formats=("png",)) -> None:
     """Writes report.md and index.html for the produced items."""
     out = Path(out)
     stamp = datetime.datetime.now().strftime("%Y-%m-%d %H:%M")
@@ -95,6 +95,12 @@ def write(results: List, out: Path, quick: bool = False) -> None:
             if it.kind == "fig":
                 md += [f"![{it.name}]({r.path.name})", ""]
                 hp.append(f"<img src='{html.escape(r.path.name)}' alt='{html.escape(it.name)}'>")
+                vec = [f for f in formats if f != "png"]
+                if vec:
+                    names = [r.path.with_suffix("." + f).name for f in vec]
+                    md += ["Vector: " + ", ".join(f"[{n}]({n})" for n in names), ""]
+                    hp.append("<p>Vector: " + ", ".join(
+                        f"<a href='{html.escape(n)}'>{html.escape(n)}</a>" for n in names) + "</p>")
             else:
                 t = r.table
                 md += ["Ours:", "", _md_table(t.columns, t.rows), ""]

@@ -68,23 +68,28 @@ py::array_t<std::uint8_t> image_to_numpy(const mr::Image& im) {
   return out;
 }
 
-mr::Image render_nogil(mr::Figure& fig) {
+template <class F>
+auto nogil_call(F&& fn) -> decltype(fn()) {
   // Not py::gil_scoped_release: when the interpreter is shutting down,
   // retaking the GIL ends a daemon thread with pthread_exit, whose unwinding
   // through that guard's (noexcept) destructor calls std::terminate. Retaken
   // here in plain code, the unwinding passes on to pybind11, which lets it
   // through, and the thread ends quietly.
   PyThreadState* state = PyEval_SaveThread();
-  mr::Image im;
+  decltype(fn()) result{};
   std::exception_ptr error;
   try {
-    im = fig.render();
+    result = fn();
   } catch (...) {
     error = std::current_exception();
   }
   PyEval_RestoreThread(state);
   if (error) std::rethrow_exception(error);
-  return im;
+  return result;
+}
+
+mr::Image render_nogil(mr::Figure& fig, double scale = 1.0) {
+  return nogil_call([&] { return fig.render(scale); });
 }
 
 }  // namespace
@@ -352,6 +357,19 @@ them sorted back to front.
 >>> c = np.array([0.25, 0.75])
 >>> mr.Figure(64, 64).axes3d().voxels(c, c, c, np.eye(2, dtype=bool)[:, :, None].repeat(2, axis=2))
 )doc")
+      .def("colorbar", [](mr::Axes3D& a, py::handle colormap, double vmin, double vmax, const std::string& label) {
+        a.colorbar(to_cmap(colormap), vmin, vmax, label);
+      }, py::arg("colormap") = "viridis", py::arg("vmin") = 0.0, py::arg("vmax") = 1.0, py::arg("label") = "",
+         R"doc(Vertical colour bar right of the box, with numbered ticks; the box shrinks to make room.
+
+Give the surface's colormap and value range so the bar reads its colours.
+
+>>> import motionlab.render as mr, numpy as np
+>>> ax = mr.Figure(320, 240).axes3d(zlim=(0, 2))
+>>> g = np.linspace(-1, 1, 9)
+>>> ax.surface(g, g, np.add.outer(g ** 2, g ** 2), vmin=0, vmax=2)
+>>> ax.colorbar("viridis", 0, 2, label="$U$")
+)doc")
       .def("legend", [](mr::Axes3D& a, const std::string& loc) { a.legend(mr::parse_legend_loc(loc, "loc")); },
            py::arg("loc") = "upper right",
            R"doc(Legend of the labelled lines and markers; loc as for Axes.legend ('best' avoids drawn points).
@@ -463,23 +481,55 @@ tick numbers, axis labels and title, so the text fits at any figure size
 >>> import motionlab.render as mr
 >>> mr.Figure(200, 100).text(100, 20, "Figure 6", anchor="center")
 )doc")
-      .def("render", [](mr::Figure& f) { return image_to_numpy(render_nogil(f)); },
+      .def("render", [](mr::Figure& f, double scale) { return image_to_numpy(render_nogil(f, scale)); },
+           py::arg("scale") = 1.0,
            R"doc(Draws everything and returns the pixels, numpy uint8 (height, width, 3), row 0 at the top.
+
+scale > 1 draws at print resolution: scale times the pixels in each
+direction, with lines, markers and text scaled alike (the layout stays
+that of the figure's size); 0.05 <= scale <= 16.
 
 >>> import motionlab.render as mr
 >>> mr.Figure(8, 4, background="k").render()[0, 0].tolist()
 [0, 0, 0]
+>>> mr.Figure(8, 4).render(scale=3).shape
+(12, 24, 3)
 )doc")
-      .def("save_png", [](mr::Figure& f, const std::string& path) {
-        const mr::Image im = render_nogil(f);
+      .def("save_png", [](mr::Figure& f, const std::string& path, double scale) {
+        const mr::Image im = render_nogil(f, scale);
         mr::write_png(im, path);
-      }, py::arg("path"), R"doc(Renders and writes a PNG file.
+      }, py::arg("path"), py::arg("scale") = 1.0, R"doc(Renders (at ``scale``, see render) and writes a PNG file.
 
 >>> import motionlab.render as mr, tempfile, os
 >>> path = os.path.join(tempfile.mkdtemp(), "f.png")
 >>> mr.Figure(16, 16).save_png(path)
 >>> open(path, "rb").read(4) == b"\x89PNG"
 True
+)doc")
+      .def("svg", [](mr::Figure& f) {
+        return nogil_call([&] { return f.svg(); });
+      }, R"doc(The figure as an SVG document (str): the same primitives, colours and text as render(), as vector paths.
+
+One SVG unit is one figure pixel; text is real text in DejaVu Sans with
+the raster font's advance, and 3-D meshes are shaded triangles drawn far
+to near.
+
+>>> import motionlab.render as mr
+>>> fig = mr.Figure(200, 100)
+>>> fig.axes(xlim=(0, 1), ylim=(0, 1), title="path").line([[0, 0], [1, 1]], color="C3")
+>>> doc = fig.svg()
+>>> doc.startswith("<?xml") and ">path</text>" in doc
+True
+)doc")
+      .def("save_svg", [](mr::Figure& f, const std::string& path) {
+        nogil_call([&] { f.save_svg(path); return 0; });
+      }, py::arg("path"), R"doc(Writes svg() to a file.
+
+>>> import motionlab.render as mr, tempfile, os
+>>> path = os.path.join(tempfile.mkdtemp(), "f.svg")
+>>> mr.Figure(16, 16).save_svg(path)
+>>> open(path).read(5)
+'<?xml'
 )doc")
       .def("_repr_png_", [](mr::Figure& f) {
         const mr::Image im = render_nogil(f);

@@ -193,6 +193,9 @@ class Axes3D {
   // Only faces between an occupied and a free cell are drawn.
   void voxels(const VecX& xs, const VecX& ys, const VecX& zs,
               const std::vector<std::uint8_t>& occupied, Color color, double alpha = 1.0);
+  // A vertical colour bar right of the box; the box is refitted into the
+  // rest of the rectangle (items already drawn move with it).
+  void colorbar(Colormap cmap, double vmin, double vmax, const std::string& label = "");
   void legend(LegendLoc loc = LegendLoc::upper_right);
 
   // Pixel position and depth (-1 near .. 1 far) of a data point.
@@ -228,8 +231,15 @@ class Figure {
   void text(double x_px, double y_px, const std::string& s, double size = 16.0, Color color = {},
             Anchor anchor = Anchor::left);
 
-  Image render();
-  void save_png(const std::string& path);
+  // scale > 1 draws at print resolution: the image is scale times wider and
+  // taller, with lines, markers and text scaled alike (the layout is that of
+  // the figure's own size). 0.05 <= scale <= 16.
+  Image render(double scale = 1.0);
+  void save_png(const std::string& path, double scale = 1.0);
+  // The same figure as an SVG document (vector paths and text, one user
+  // unit per pixel): what render() draws, primitive for primitive.
+  std::string svg();
+  void save_svg(const std::string& path);
 
  private:
   std::unique_ptr<detail::FigureImpl> impl_;

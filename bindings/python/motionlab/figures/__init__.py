@@ -186,17 +186,44 @@ def _import_papers():
             importlib.import_module(f"{__name__}.{info.name}")
 
 
-def save_figure(fig, path: Path) -> str:
-    """Writes a renderer Figure or a matplotlib Figure to PNG; returns the backend used."""
+#: What the figure command writes for every figure unless told otherwise.
+DEFAULT_FORMATS = ("png", "svg", "pdf")
+
+
+def check_formats(formats) -> tuple:
+    """The figure formats as a tuple, checked (png is always written: the report shows it).
+
+    >>> check_formats("svg,png")
+    ('png', 'svg')
+    """
+    if isinstance(formats, str):
+        formats = [f.strip() for f in formats.split(",") if f.strip()]
+    got = tuple(dict.fromkeys(str(f).lower() for f in formats))
+    bad = [f for f in got if f not in DEFAULT_FORMATS]
+    if bad or not got:
+        raise ValueError(f"formats: expected some of {DEFAULT_FORMATS}, got {list(formats)!r}")
+    return ("png",) + tuple(f for f in DEFAULT_FORMATS[1:] if f in got)
+
+
+def save_figure(fig, path: Path, formats=("png",), dpi=None) -> str:
+    """Writes a renderer Figure or a matplotlib Figure to ``path`` (PNG) and,
+    for each further format, beside it with that suffix; returns the backend
+    that drew the PNG. ``dpi`` sets the PNG resolution (figures are
+    width/100 inches wide, so the default is 100)."""
+    path = Path(path)
+    formats = check_formats(formats)
     if hasattr(fig, "save_png"):
-        fig.save_png(str(path))
+        for fmt in formats:
+            fig.save(str(path.with_suffix("." + fmt)), dpi=dpi if fmt == "png" else None)
         return getattr(fig, "backend", "gl")
-    fig.savefig(path, dpi=fig.dpi)  # a matplotlib.figure.Figure draws with Agg
+    for fmt in formats:  # a matplotlib.figure.Figure: Agg for PNG, its own vector backends
+        fig.savefig(path.with_suffix("." + fmt), dpi=(dpi or fig.dpi) if fmt == "png" else fig.dpi)
     return "matplotlib-agg"
 
 
-def produce(it: Item, out: Path, quick: bool = False) -> Output:
-    """Runs one item and writes its file into ``out``."""
+def produce(it: Item, out: Path, quick: bool = False, formats=("png",), dpi=None) -> Output:
+    """Runs one item and writes its file into ``out`` (figures in every
+    format of ``formats``)."""
     t0 = time.perf_counter()
     res = it.func(quick=quick)
     notes = ""
@@ -206,7 +233,7 @@ def produce(it: Item, out: Path, quick: bool = False) -> Output:
     table = None
     backend = ""
     if it.kind == "fig":
-        backend = save_figure(res, path)
+        backend = save_figure(res, path, formats, dpi)
     else:
         table = res
         res.write_csv(path)
@@ -214,10 +241,14 @@ def produce(it: Item, out: Path, quick: bool = False) -> Output:
     return Output(it, path, time.perf_counter() - t0, notes, table, backend)
 
 
-def run(out="figures/out", quick: bool = False, papers=None, progress: bool = True) -> List[Output]:
-    """Regenerates every registered item into ``out`` and writes the report."""
+def run(out="figures/out", quick: bool = False, papers=None, progress: bool = True,
+        formats=DEFAULT_FORMATS, dpi=None) -> List[Output]:
+    """Regenerates every registered item into ``out`` and writes the report.
+    Figures are written in each of ``formats`` (PNG, SVG, PDF by default);
+    ``dpi`` sets the PNG resolution (100 unless given)."""
     from .. import report
 
+    formats = check_formats(formats)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     _SHARED.clear()
@@ -234,7 +265,7 @@ def run(out="figures/out", quick: bool = False, papers=None, progress: bool = Tr
     for it in bar if bar is not None else todo:
         if bar is not None:
             bar.set_postfix_str(it.name)
-        results.append(produce(it, out, quick=quick))
-    report.write(results, out, quick=quick)
+        results.append(produce(it, out, quick=quick, formats=formats, dpi=dpi))
+    report.write(results, out, quick=quick, formats=formats)
     return results
 _import_papers()  # every paper module registers its items
