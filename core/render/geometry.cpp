@@ -96,6 +96,13 @@ namespace {
 void record_path(Scene& sc, const std::vector<P3>& pts, bool closed, std::optional<Color> fill,
                  std::optional<Color> stroke, double width, LineStyle style, bool square_caps) {
   if (!sc.recording() || pts.size() < 2) return;
+  if (sc.depth_test && !closed && !fill && pts.size() > 2) {
+    // A depth-tested polyline (3-D) is sorted among the surface's triangles
+    // segment by segment, each at its own depth, as the depth buffer would.
+    for (size_t k = 0; k + 1 < pts.size(); ++k)
+      record_path(sc, {pts[k], pts[k + 1]}, false, std::nullopt, stroke, width, style, square_caps);
+    return;
+  }
   VecOp& op = sc.record(VecOp::Kind::path);
   op.pts = pts;
   op.closed = closed;
