@@ -8,7 +8,7 @@ ColorLike = Union[str, Tuple[float, float, float], Tuple[float, float, float, fl
 RGBA = Tuple[float, float, float, float]
 
 __all__ = ["Figure", "Axes", "Axes3D", "backends", "colormaps", "colormap", "to_rgba", "named_colors",
-           "COLORS", "COLORMAPS", "CYCLE"]
+           "svg_to_pdf", "COLORS", "COLORMAPS", "CYCLE", "FORMATS", "FIGURE_DPI"]
 COLORMAPS: Tuple[str, ...]
 COLORS: dict[str, RGBA]
 CYCLE: Tuple[RGBA, ...]
