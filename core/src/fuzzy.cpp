@@ -7,50 +7,129 @@
 #include <atomic>
 #include <cctype>
 #include <cmath>
+#include <iterator>
 
 #include "fuzzy_internal.hpp"
 
 namespace motionlab {
 
-const char* to_string(TermKind k) {
-  switch (k) {
-    case TermKind::triangle: return "triangle";
-    case TermKind::trapezoid: return "trapezoid";
-    case TermKind::left_shoulder: return "left_shoulder";
-    case TermKind::right_shoulder: return "right_shoulder";
-  }
-  return "?";
-}
+namespace {
+const char* const kKindNames[] = {"triangle", "trapezoid", "left_shoulder", "right_shoulder", "rectangle",
+                                  "discrete", "gaussian", "gaussian_product", "bell", "sigmoid",
+                                  "sigmoid_difference", "sigmoid_product", "zshape", "sshape", "pishape",
+                                  "cosine", "spike", "concave", "binary", "constant"};
+const char* const kDefuzzNames[] = {"centre_of_sets", "centroid", "bisector", "mean_of_maximum",
+                                    "smallest_of_maximum", "largest_of_maximum", "weighted_sum"};
+}  // namespace
 
-const char* to_string(Defuzzifier d) {
-  return d == Defuzzifier::centroid ? "centroid" : "centre_of_sets";
-}
+const char* to_string(TermKind k) { return kKindNames[static_cast<int>(k)]; }
+
+const char* to_string(Defuzzifier d) { return kDefuzzNames[static_cast<int>(d)]; }
 
 TermKind term_kind_from_string(const std::string& s, const std::string& arg) {
-  if (s == "triangle") return TermKind::triangle;
-  if (s == "trapezoid") return TermKind::trapezoid;
-  if (s == "left_shoulder") return TermKind::left_shoulder;
-  if (s == "right_shoulder") return TermKind::right_shoulder;
-  invalid(arg, "must be 'triangle', 'trapezoid', 'left_shoulder' or 'right_shoulder' (got '" + s + "')");
+  std::string all;
+  for (int i = 0; i < static_cast<int>(std::size(kKindNames)); ++i) {
+    if (s == kKindNames[i]) return static_cast<TermKind>(i);
+    all += std::string(i ? ", " : "") + "'" + kKindNames[i] + "'";
+  }
+  invalid(arg, "must be one of " + all + " (got '" + s + "')");
 }
 
 Defuzzifier defuzzifier_from_string(const std::string& s, const std::string& arg) {
-  if (s == "centre_of_sets") return Defuzzifier::centre_of_sets;
-  if (s == "centroid") return Defuzzifier::centroid;
-  invalid(arg, "must be 'centre_of_sets' or 'centroid' (got '" + s + "')");
+  std::string all;
+  for (int i = 0; i < static_cast<int>(std::size(kDefuzzNames)); ++i) {
+    if (s == kDefuzzNames[i]) return static_cast<Defuzzifier>(i);
+    all += std::string(i ? ", " : "") + "'" + kDefuzzNames[i] + "'";
+  }
+  invalid(arg, "must be one of " + all + " (got '" + s + "')");
 }
 
 // ---- terms -----------------------------------------------------------------
 
 int FuzzyTerm::num_params() const {
   switch (kind) {
-    case TermKind::triangle: return 3;
-    case TermKind::trapezoid: return 4;
+    case TermKind::triangle:
+    case TermKind::bell: return 3;
+    case TermKind::trapezoid:
+    case TermKind::gaussian_product:
+    case TermKind::sigmoid_difference:
+    case TermKind::sigmoid_product:
+    case TermKind::pishape: return 4;
+    case TermKind::discrete: return -1;
+    case TermKind::constant: return 1;
     default: return 2;
   }
 }
 
+namespace {
+
+double sigmoid_of(double x, double inflection, double slope) { return 1.0 / (1.0 + std::exp(-slope * (x - inflection))); }
+
+double sshape_of(double x, double s, double e) {
+  if (x <= s) return 0.0;
+  if (x <= 0.5 * (s + e)) { const double u = (x - s) / (e - s); return 2.0 * u * u; }
+  if (x < e) { const double u = (x - e) / (e - s); return 1.0 - 2.0 * u * u; }
+  return 1.0;
+}
+
+double zshape_of(double x, double s, double e) {
+  if (x <= s) return 1.0;
+  if (x < 0.5 * (s + e)) { const double u = (x - s) / (e - s); return 1.0 - 2.0 * u * u; }
+  if (x < e) { const double u = (x - e) / (e - s); return 2.0 * u * u; }
+  return 0.0;
+}
+
+double gaussian_of(double x, double m, double sd) { return std::exp(-(x - m) * (x - m) / (2.0 * sd * sd)); }
+
+}  // namespace
+
+// The smooth kinds (fuzzylite's definitions, written from their formulas).
+static double smooth_membership(const FuzzyTerm& t, double x) {
+  const double* p = t.p;
+  switch (t.kind) {
+    case TermKind::rectangle: return (x >= p[0] && x <= p[1]) ? 1.0 : 0.0;
+    case TermKind::discrete: {
+      const auto& v = t.xy;
+      const size_t n = v.size() / 2;
+      if (x <= v[0]) return v[1];
+      if (x >= v[2 * (n - 1)]) return v[2 * n - 1];
+      size_t k = 1;
+      while (v[2 * k] < x) ++k;  // v[2(k-1)] < x <= v[2k]
+      const double x0 = v[2 * k - 2], y0 = v[2 * k - 1], x1 = v[2 * k], y1 = v[2 * k + 1];
+      return x1 == x0 ? y1 : y0 + (y1 - y0) * (x - x0) / (x1 - x0);
+    }
+    case TermKind::gaussian: return gaussian_of(x, p[0], p[1]);
+    case TermKind::gaussian_product:
+      return (x < p[0] ? gaussian_of(x, p[0], p[1]) : 1.0) * (x > p[2] ? gaussian_of(x, p[2], p[3]) : 1.0);
+    case TermKind::bell: return 1.0 / (1.0 + std::pow(std::fabs((x - p[0]) / p[1]), 2.0 * p[2]));
+    case TermKind::sigmoid: return sigmoid_of(x, p[0], p[1]);
+    case TermKind::sigmoid_difference: return std::fabs(sigmoid_of(x, p[0], p[1]) - sigmoid_of(x, p[3], p[2]));
+    case TermKind::sigmoid_product: return sigmoid_of(x, p[0], p[1]) * sigmoid_of(x, p[3], p[2]);
+    case TermKind::zshape: return zshape_of(x, p[0], p[1]);
+    case TermKind::sshape: return sshape_of(x, p[0], p[1]);
+    case TermKind::pishape: return sshape_of(x, p[0], p[1]) * zshape_of(x, p[2], p[3]);
+    case TermKind::cosine:
+      if (x < p[0] - 0.5 * p[1] || x > p[0] + 0.5 * p[1]) return 0.0;
+      return 0.5 * (1.0 + std::cos(2.0 / p[1] * 3.14159265358979323846 * (x - p[0])));
+    case TermKind::spike: return std::exp(-std::fabs(10.0 / p[1] * (x - p[0])));
+    case TermKind::concave:
+      if (p[0] <= p[1] && x < p[1]) return (p[1] - p[0]) / (2.0 * p[1] - p[0] - x);
+      if (p[0] >= p[1] && x > p[1]) return (p[0] - p[1]) / (p[0] - 2.0 * p[1] + x);
+      return 1.0;
+    case TermKind::binary:
+      return ((p[1] > p[0] && x >= p[0]) || (p[1] < p[0] && x <= p[0])) ? 1.0 : 0.0;
+    case TermKind::constant: return p[0];
+    default: return 0.0;
+  }
+}
+
 double FuzzyTerm::membership(double x) const {
+  if (kind > TermKind::right_shoulder) return kind == TermKind::constant ? p[0] : height * smooth_membership(*this, x);
+  if (height != 1.0) {
+    FuzzyTerm u = *this;  // rare: a scaled piecewise-linear term read from FLL
+    u.height = 1.0;
+    return height * u.membership(x);
+  }
   // Branches are ordered so that a vertical side (two equal parameters) never
   // divides by zero: x strictly between two parameters implies they differ.
   switch (kind) {
@@ -80,9 +159,12 @@ double FuzzyTerm::membership(double x) const {
       if (x <= z) return 0.0;
       return (x - z) / (pk - z);
     }
+    default: break;
   }
   return 0.0;
 }
+
+static double t_centre_first(const double* p) { return p[0]; }
 
 double FuzzyTerm::centre() const {
   switch (kind) {
@@ -90,6 +172,25 @@ double FuzzyTerm::centre() const {
     case TermKind::trapezoid: return 0.5 * (p[1] + p[2]);
     case TermKind::left_shoulder: return p[0];
     case TermKind::right_shoulder: return p[1];
+    // The other kinds: the middle of their core (where they reach 1), or
+    // the value of a constant.
+    case TermKind::rectangle: return 0.5 * (p[0] + p[1]);
+    case TermKind::cosine:
+    case TermKind::spike:
+    case TermKind::gaussian:
+    case TermKind::bell: return t_centre_first(p);
+    case TermKind::gaussian_product: return 0.5 * (p[0] + p[2]);
+    case TermKind::pishape:
+    case TermKind::sigmoid_difference:
+    case TermKind::sigmoid_product: return 0.5 * (p[1] + p[2]);
+    case TermKind::constant: return p[0];
+    case TermKind::discrete: {
+      size_t best = 0;
+      for (size_t k = 1; 2 * k < xy.size(); ++k)
+        if (xy[2 * k + 1] > xy[2 * best + 1]) best = k;
+      return xy[2 * best];
+    }
+    default: return p[0];  // monotonic kinds: their inflection or start
   }
   return 0.0;
 }
@@ -164,6 +265,8 @@ void FuzzySystem::add_output(const std::string& name, double lo, double hi, doub
   v.lo = lo;
   v.hi = hi;
   v.default_value = default_value;
+  v.lock_range = false;  // the engine's results stay inside the universe by construction
+  v.defuzzifier = defuzzifier_;
   outputs_.push_back(v);
   resize_buffers();
 }
@@ -215,6 +318,55 @@ void FuzzySystem::add_term(const std::string& variable, const std::string& name,
                               ", " + fmt(t.p[1]) + "); use a trapezoid for a step");
       break;
     }
+    case TermKind::discrete: {
+      if (n < 2 || n % 2 != 0) invalid("params", "discrete takes pairs x1 y1 x2 y2 ..., got " + fmt(n) + " values");
+      for (size_t k = 2; k < n; k += 2)
+        if (!(params[k - 2] <= params[k])) invalid("params", "discrete needs its x values non-decreasing");
+      t.xy = params;
+      break;
+    }
+    default: {
+      const int k = t.num_params();
+      if (n != static_cast<size_t>(k)) {
+        static const char* forms[] = {"", "", "", "", "2 values (start, end)", "", "2 values (mean, sd)",
+                                      "4 values (mean1, sd1, mean2, sd2)", "3 values (centre, width, slope)",
+                                      "2 values (inflection, slope)", "4 values (left, rising, falling, right)",
+                                      "4 values (left, rising, falling, right)", "2 values (start, end)",
+                                      "2 values (start, end)", "4 values (bottom-left, top-left, top-right, bottom-right)",
+                                      "2 values (centre, width)", "2 values (centre, width)", "2 values (inflection, end)",
+                                      "2 values (start, direction)", "1 value"};
+        want(static_cast<size_t>(k), forms[static_cast<int>(kind)]);
+      }
+      std::copy(params.begin(), params.end(), t.p);
+      auto nonzero = [&](double x, const char* what) {
+        if (x == 0.0) invalid("params", std::string(to_string(kind)) + ": " + what + " must not be 0");
+      };
+      switch (kind) {
+        case TermKind::rectangle:
+          if (t.p[0] > t.p[1]) std::swap(t.p[0], t.p[1]);
+          break;
+        case TermKind::gaussian: nonzero(t.p[1], "the standard deviation"); break;
+        case TermKind::gaussian_product:
+          nonzero(t.p[1], "the standard deviations");
+          nonzero(t.p[3], "the standard deviations");
+          break;
+        case TermKind::bell: nonzero(t.p[1], "the width"); break;
+        case TermKind::cosine:
+        case TermKind::spike: nonzero(t.p[1], "the width"); break;
+        case TermKind::zshape:
+        case TermKind::sshape:
+          if (!(t.p[0] < t.p[1])) invalid("params", std::string(to_string(kind)) + " needs start < end");
+          break;
+        case TermKind::pishape:
+          if (!(t.p[0] < t.p[1] && t.p[2] < t.p[3]))
+            invalid("params", "pishape needs bottom-left < top-left and top-right < bottom-right");
+          break;
+        default: break;
+      }
+      v.terms.push_back(t);
+      resize_buffers();
+      return;
+    }
   }
   for (int i = 1; i < t.num_params(); ++i)
     if (!(t.p[i - 1] <= t.p[i])) invalid("params", "must be non-decreasing");
@@ -265,10 +417,51 @@ void FuzzySystem::resize_buffers() {
   for (const auto& r : rules_) {
     size_t depth = 0;
     for (const auto& ins : r.program) {
-      depth += ins.op == FuzzyRule::Op::degree ? 1 : (ins.op == FuzzyRule::Op::not_ ? 0 : -1);
+      using Op = FuzzyRule::Op;
+      depth += (ins.op == Op::degree || ins.op == Op::any || ins.op == Op::out_degree) ? 1
+               : (ins.op == Op::and_ || ins.op == Op::or_)                             ? -1
+                                                                                       : 0;
       max_stack_ = std::max(max_stack_, depth);
     }
   }
+  // Which evaluation applies (see fast_path()).
+  using N = FuzzyNorm;
+  bool fast = true;
+  bool ops_exact = true;  // every block: Minimum implication
+  for (const auto& b : blocks_) {
+    if (b.implication != N::minimum) fast = ops_exact = false;
+    if ((b.conjunction != N::minimum && b.conjunction != N::none) ||
+        (b.disjunction != N::maximum && b.disjunction != N::none))
+      fast = false;
+  }
+  for (const auto& v : inputs_) {
+    if (!v.lock_range) fast = false;
+    for (const auto& t : v.terms) fast = fast && t.piecewise_linear();
+  }
+  exact_.assign(outputs_.size(), 0);
+  act_offset_.assign(outputs_.size(), 0);
+  for (size_t o = 0; o < outputs_.size(); ++o) {
+    const FuzzyVariable& v = outputs_[o];
+    bool pl = true;
+    for (const auto& t : v.terms) pl = pl && t.piecewise_linear();
+    exact_[o] = pl && ops_exact && v.aggregation == N::maximum;
+    if (!pl || v.lock_range || v.lock_previous || v.aggregation != N::maximum || v.defuzzifier != defuzzifier_ ||
+        (v.defuzzifier != Defuzzifier::centroid && v.defuzzifier != Defuzzifier::centre_of_sets))
+      fast = false;
+  }
+  int na = 0;
+  for (size_t o = 0; o < outputs_.size(); ++o) {
+    act_offset_[o] = na;
+    for (const auto& r : rules_)
+      for (const auto& c : r.consequents) na += c.first == static_cast<int>(o);
+  }
+  for (const auto& r : rules_) {
+    for (const auto& ins : r.program)
+      if (ins.op == FuzzyRule::Op::hedge || ins.op == FuzzyRule::Op::any || ins.op == FuzzyRule::Op::out_degree)
+        fast = false;
+    for (const auto& h : r.consequent_hedges) fast = fast && h.empty();
+  }
+  fast_ = fast;
   // A process-wide counter, so that a scratch sized for one system is never
   // taken as sized for another (copies share the id, and the layout).
   static std::atomic<std::uint64_t> next_layout{1};
@@ -292,6 +485,13 @@ void FuzzySystem::prepare(FuzzyScratch& s) const {
   s.seg_a.assign(mt, 0.0);
   s.seg_b.assign(mt, 0.0);
   s.active.assign(2 * mt, 0);
+  std::size_t na = 0;
+  for (const auto& r : rules_) na += r.consequents.size();
+  s.act_term.assign(na, 0);
+  s.act_impl.assign(na, 0);
+  s.act_degree.assign(na, 0.0);
+  s.act_count.assign(outputs_.size(), 0);
+  s.previous.assign(outputs_.size(), std::nan(""));
   s.layout = layout_;
 }
 
@@ -329,11 +529,19 @@ double FuzzySystem::membership(const std::string& variable_name, const std::stri
 
 bool FuzzySystem::evaluate(const double* in, double* out, Defuzzifier d) { return evaluate(in, out, d, last_); }
 
+void FuzzySystem::set_defuzzifier(Defuzzifier d) {
+  defuzzifier_ = d;
+  for (auto& v : outputs_) v.defuzzifier = d;
+  resize_buffers();
+}
+
 bool FuzzySystem::evaluate(const double* in, double* out, Defuzzifier d, FuzzyScratch& sc) const {
   if (sc.layout != layout_) prepare(sc);  // first use with this system (allocates once)
   // Validate every input before any work.
   for (size_t i = 0; i < inputs_.size(); ++i)
     if (!std::isfinite(in[i])) invalid(inputs_[i].name, "must be finite (got " + fmt(in[i]) + ")");
+  if (!fast_ || (d != Defuzzifier::centroid && d != Defuzzifier::centre_of_sets))
+    return evaluate_general(in, out, d == defuzzifier_ ? nullptr : &d, sc);
   for (size_t i = 0; i < inputs_.size(); ++i) {
     const FuzzyVariable& v = inputs_[i];
     const double x = std::min(std::max(in[i], v.lo), v.hi);
@@ -353,6 +561,7 @@ bool FuzzySystem::evaluate(const double* in, double* out, Defuzzifier d, FuzzySc
         case FuzzyRule::Op::not_: st[top] = 1.0 - st[top]; break;
         case FuzzyRule::Op::and_: st[top - 1] = std::min(st[top - 1], st[top]); --top; break;
         case FuzzyRule::Op::or_: st[top - 1] = std::max(st[top - 1], st[top]); --top; break;
+        default: break;  // hedge, any, out_degree: only on the general path (fast_path() is false)
       }
     }
     const double a = rule.weight * st[0];
@@ -406,6 +615,7 @@ int breakpoints(const FuzzyTerm& t, double s, double* out) {
       break;
     case TermKind::left_shoulder: out[k++] = t.p[1] - s * (t.p[1] - t.p[0]); break;
     case TermKind::right_shoulder: out[k++] = t.p[0] + s * (t.p[1] - t.p[0]); break;
+    default: break;  // only piecewise-linear terms reach the exact centroid
   }
   return k;
 }
@@ -494,6 +704,198 @@ double FuzzySystem::centroid(int o, FuzzyScratch& sc) const {
   }
   if (!(area > 0.0)) return centre_of_sets(o, sc);
   return moment / area;
+}
+
+// ---- fuzzylite semantics (see fuzzy.hpp) ---------------------------------------------
+
+namespace fuzzy_detail {
+
+double norm(FuzzyNorm n, double a, double b) {
+  using N = FuzzyNorm;
+  switch (n) {
+    case N::none:
+    case N::minimum: return std::min(a, b);
+    case N::algebraic_product: return a * b;
+    case N::bounded_difference: return std::max(0.0, a + b - 1.0);
+    case N::drastic_product: return std::max(a, b) == 1.0 ? std::min(a, b) : 0.0;
+    case N::einstein_product: return a * b / (2.0 - (a + b - a * b));
+    case N::hamacher_product: return a + b != 0.0 ? a * b / (a + b - a * b) : 0.0;
+    case N::nilpotent_minimum: return a + b > 1.0 ? std::min(a, b) : 0.0;
+    case N::maximum: return std::max(a, b);
+    case N::algebraic_sum: return a + b - a * b;
+    case N::bounded_sum: return std::min(1.0, a + b);
+    case N::drastic_sum: return std::min(a, b) == 0.0 ? std::max(a, b) : 1.0;
+    case N::einstein_sum: return (a + b) / (1.0 + a * b);
+    case N::hamacher_sum: return a * b != 1.0 ? (a + b - 2.0 * a * b) / (1.0 - a * b) : 1.0;
+    case N::nilpotent_maximum: return a + b < 1.0 ? std::max(a, b) : 1.0;
+    case N::normalized_sum: return (a + b) / std::max(1.0, a + b);
+    case N::unbounded_sum: return a + b;
+  }
+  return 0.0;
+}
+
+double hedge(FuzzyHedge h, double x) {
+  switch (h) {
+    case FuzzyHedge::not_: return 1.0 - x;
+    case FuzzyHedge::very: return x * x;
+    case FuzzyHedge::somewhat: return std::sqrt(x);
+    case FuzzyHedge::extremely: return x <= 0.5 ? 2.0 * x * x : 1.0 - 2.0 * (1.0 - x) * (1.0 - x);
+    case FuzzyHedge::seldom: return x <= 0.5 ? std::sqrt(0.5 * x) : 1.0 - std::sqrt(0.5 * (1.0 - x));
+    case FuzzyHedge::any: return 1.0;
+  }
+  return x;
+}
+
+}  // namespace fuzzy_detail
+
+// mu(y) of output o's set: S_k I(degree_k, mu_k(y)).
+double FuzzySystem::aggregated(int o, double y, const FuzzyScratch& sc) const {
+  const FuzzyVariable& v = outputs_[o];
+  const int base = act_offset_[o], n = sc.act_count[o];
+  const FuzzyNorm agg = v.aggregation == FuzzyNorm::none ? FuzzyNorm::maximum : v.aggregation;
+  double mu = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double m = v.terms[sc.act_term[base + k]].membership(y);
+    mu = norm(agg, mu, norm(static_cast<FuzzyNorm>(sc.act_impl[base + k]), sc.act_degree[base + k], m));
+  }
+  return mu;
+}
+
+// The integral defuzzifiers on the midpoints of `resolution` equal cells
+// (fuzzylite's rectangle rule); NaN when the set is empty.
+double FuzzySystem::sampled(int o, Defuzzifier d, const FuzzyScratch& sc) const {
+  const FuzzyVariable& v = outputs_[o];
+  const int n = v.resolution > 0 ? v.resolution : 1000;
+  const double dx = (v.hi - v.lo) / n;
+  const double nan = std::nan("");
+  double sum = 0.0, moment = 0.0, ymax = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double x = v.lo + (i + 0.5) * dx, y = aggregated(o, x, sc);
+    sum += y;
+    moment += x * y;
+    ymax = std::max(ymax, y);
+  }
+  if (!(sum > 0.0)) return nan;
+  if (d == Defuzzifier::centroid) return moment / sum;
+  double cum = 0.0, best = HUGE_VAL, acc = 0.0, lo = HUGE_VAL, hi = -HUGE_VAL;
+  int count = 0;
+  for (int i = 0; i < n; ++i) {
+    const double x = v.lo + (i + 0.5) * dx, y = aggregated(o, x, sc);
+    if (d == Defuzzifier::bisector) {
+      cum += y;
+      const double gap = std::fabs(cum / sum - 0.5);
+      if (gap < best) {
+        best = gap;
+        acc = x;
+        count = 1;
+      } else if (gap == best) {
+        acc += x;
+        ++count;
+      }
+    } else if (y == ymax) {
+      acc += x;
+      ++count;
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+  }
+  if (d == Defuzzifier::smallest_of_maximum) return lo;
+  if (d == Defuzzifier::largest_of_maximum) return hi;
+  return acc / count;  // bisector, mean_of_maximum
+}
+
+bool FuzzySystem::evaluate_general(const double* in, double* out, const Defuzzifier* dz, FuzzyScratch& sc) const {
+  for (size_t i = 0; i < inputs_.size(); ++i) {
+    const FuzzyVariable& v = inputs_[i];
+    const double x = v.lock_range ? std::min(std::max(in[i], v.lo), v.hi) : in[i];
+    double* deg = sc.degree.data() + term_offset_[i];
+    for (size_t t = 0; t < v.terms.size(); ++t) deg[t] = v.terms[t].membership(x);
+  }
+  std::fill(sc.act_count.begin(), sc.act_count.end(), 0);
+  const double* degree = sc.degree.data();
+  double* st = sc.stack.data();
+  using Op = FuzzyRule::Op;
+  for (size_t r = 0; r < rules_.size(); ++r) {
+    const FuzzyRule& rule = rules_[r];
+    const FuzzyRuleBlock& b = blocks_[rule.block];
+    int top = -1;
+    for (const auto& ins : rule.program) {
+      switch (ins.op) {
+        case Op::degree: st[++top] = degree[term_offset_[ins.input] + ins.term]; break;
+        case Op::any: st[++top] = 1.0; break;
+        case Op::out_degree: {
+          // The term's activation so far, grouped with the output's aggregation.
+          const FuzzyVariable& ov = outputs_[ins.input];
+          const FuzzyNorm agg = ov.aggregation == FuzzyNorm::none ? FuzzyNorm::unbounded_sum : ov.aggregation;
+          const int base = act_offset_[ins.input];
+          double w = 0.0;
+          for (int k = 0; k < sc.act_count[ins.input]; ++k)
+            if (sc.act_term[base + k] == ins.term) w = norm(agg, w, sc.act_degree[base + k]);
+          st[++top] = w;
+          break;
+        }
+        case Op::hedge: st[top] = hedge(static_cast<FuzzyHedge>(ins.input), st[top]); break;
+        case Op::not_: st[top] = 1.0 - st[top]; break;
+        case Op::and_: st[top - 1] = norm(b.conjunction, st[top - 1], st[top]); --top; break;
+        case Op::or_: st[top - 1] = norm(b.disjunction, st[top - 1], st[top]); --top; break;
+      }
+    }
+    const double a = rule.weight * st[0];
+    sc.activation[r] = a;
+    for (size_t c = 0; c < rule.consequents.size(); ++c) {
+      const auto [o, t] = rule.consequents[c];
+      double dg = a;
+      if (c < rule.consequent_hedges.size()) {
+        const auto& hs = rule.consequent_hedges[c];
+        for (auto h = hs.rbegin(); h != hs.rend(); ++h) dg = hedge(*h, dg);
+      }
+      const int k = act_offset_[o] + sc.act_count[o]++;
+      sc.act_term[k] = t;
+      sc.act_degree[k] = dg;
+      sc.act_impl[k] = static_cast<int>(b.implication);
+    }
+  }
+  bool any = false;
+  for (size_t o = 0; o < outputs_.size(); ++o) {
+    const FuzzyVariable& v = outputs_[o];
+    const Defuzzifier d = dz ? *dz : v.defuzzifier;
+    const int base = act_offset_[o], n = sc.act_count[o];
+    bool f = false;
+    for (int k = 0; k < n; ++k) f = f || sc.act_degree[base + k] > 0.0;
+    sc.fired[o] = f;
+    any = any || f;
+    // Per-term strengths: the activations grouped with the aggregation
+    // (unbounded sum when none), as fuzzylite's weighted defuzzifiers do.
+    double* strength = sc.strength.data() + out_offset_[o];
+    std::fill(strength, strength + v.terms.size(), 0.0);
+    const FuzzyNorm grp = v.aggregation == FuzzyNorm::none ? FuzzyNorm::unbounded_sum : v.aggregation;
+    for (int k = 0; k < n; ++k) {
+      double& s = strength[sc.act_term[base + k]];
+      s = norm(grp, s, sc.act_degree[base + k]);
+    }
+    double value = std::nan("");
+    if (f) {
+      if (d == Defuzzifier::centre_of_sets || d == Defuzzifier::weighted_sum) {
+        double num = 0.0, den = 0.0;
+        for (size_t t = 0; t < v.terms.size(); ++t) {
+          if (strength[t] == 0.0) continue;
+          num += strength[t] * v.terms[t].centre();
+          den += strength[t];
+        }
+        value = d == Defuzzifier::weighted_sum ? num : num / den;
+      } else if (d == Defuzzifier::centroid && exact_[o]) {
+        value = centroid(static_cast<int>(o), sc);
+      } else {
+        value = sampled(static_cast<int>(o), d, sc);
+      }
+    }
+    if (!std::isfinite(value) && v.lock_previous && std::isfinite(sc.previous[o])) value = sc.previous[o];
+    if (!std::isfinite(value) && !std::isnan(v.default_value)) value = v.default_value;
+    if (v.lock_range && !std::isnan(value)) value = std::min(std::max(value, v.lo), v.hi);
+    sc.previous[o] = value;
+    out[o] = value;
+  }
+  return any;
 }
 
 VecX FuzzySystem::evaluate(const Eigen::Ref<const VecX>& inputs, Defuzzifier d) {

@@ -37,6 +37,13 @@ inline std::string strip_comment_and_trim(const std::string& s) {
   return trim(h == std::string::npos ? s : s.substr(0, h));
 }
 
+// fuzzylite's norms and hedges (fuzzy.cpp).
+double norm(FuzzyNorm n, double a, double b);
+double hedge(FuzzyHedge h, double x);
+const char* hedge_name(FuzzyHedge h);
+// Parses a hedge word; false when `w` is none.
+bool hedge_from_word(const std::string& w, FuzzyHedge& h);
+
 // The rule regenerated in fuzzylite's grammar (see FuzzySystem::to_fll).
 std::string canonical_rule(const FuzzySystem& f, const FuzzyRule& r);
 

@@ -17,6 +17,32 @@ namespace motionlab {
 
 using namespace fuzzy_detail;
 
+namespace fuzzy_detail {
+
+const char* hedge_name(FuzzyHedge h) {
+  switch (h) {
+    case FuzzyHedge::not_: return "not";
+    case FuzzyHedge::very: return "very";
+    case FuzzyHedge::somewhat: return "somewhat";
+    case FuzzyHedge::extremely: return "extremely";
+    case FuzzyHedge::seldom: return "seldom";
+    case FuzzyHedge::any: return "any";
+  }
+  return "?";
+}
+
+bool hedge_from_word(const std::string& w, FuzzyHedge& h) {
+  for (FuzzyHedge x : {FuzzyHedge::not_, FuzzyHedge::very, FuzzyHedge::somewhat, FuzzyHedge::extremely,
+                       FuzzyHedge::seldom, FuzzyHedge::any})
+    if (w == hedge_name(x)) {
+      h = x;
+      return true;
+    }
+  return false;
+}
+
+}  // namespace fuzzy_detail
+
 namespace {
 
 struct Token {
@@ -133,20 +159,44 @@ struct Parser {
     }
     const std::string var = name("an input variable");
     const int i = f.input_index(var);
-    if (i < 0) {
-      if (f.output_index(var) >= 0)
-        throw RuleError("'" + var + "' is an output variable; the part before 'then' uses inputs");
-      throw RuleError("unknown variable '" + var + "'");
-    }
+    const int o = i < 0 ? f.output_index(var) : -1;  // an output: fuzzylite's chained engines
+    if (i < 0 && o < 0) throw RuleError("unknown variable '" + var + "'");
+    const FuzzyVariable& v = i >= 0 ? f.inputs()[i] : f.outputs()[o];
     expect_word("is", "after '" + var + "'");
-    bool negate = false;
-    if (at_word("not")) {
-      ++pos;
-      negate = true;
+    std::vector<FuzzyHedge> hs = hedges(v);
+    if (!hs.empty() && hs.back() == FuzzyHedge::any) {
+      emit(FuzzyRule::Op::any, i >= 0 ? i : o, i >= 0 ? 0 : 1);  // "x is [hedges] any": no term
+      hs.pop_back();
+    } else {
+      const int t = term_of(v, name("a term name"));
+      if (i >= 0)
+        emit(FuzzyRule::Op::degree, i, t);
+      else
+        emit(FuzzyRule::Op::out_degree, o, t);
     }
-    const int t = term_of(f.inputs()[i], name("a term name"));
-    emit(FuzzyRule::Op::degree, i, t);
-    if (negate) emit(FuzzyRule::Op::not_);
+    // Nearest the term first.
+    for (auto h = hs.rbegin(); h != hs.rend(); ++h) {
+      if (*h == FuzzyHedge::not_)
+        emit(FuzzyRule::Op::not_);
+      else
+        emit(FuzzyRule::Op::hedge, static_cast<int>(*h), -1);
+    }
+  }
+  // Hedge words after "is": a word is a hedge when a term (or another hedge)
+  // follows it, or when it is "any" and the variable has no term of that name.
+  std::vector<FuzzyHedge> hedges(const FuzzyVariable& v) {
+    std::vector<FuzzyHedge> hs;
+    FuzzyHedge h;
+    while (peek().kind == Token::word && hedge_from_word(peek().text, h)) {
+      const Token& next = toks[pos + 1];
+      const bool word_follows = next.kind == Token::word && !(next.text == "and" || next.text == "or" ||
+                                                              next.text == "then" || next.text == "with");
+      if (!word_follows && !(h == FuzzyHedge::any && v.term_index("any") < 0)) break;
+      hs.push_back(h);
+      ++pos;
+      if (h == FuzzyHedge::any) break;
+    }
+    return hs;
   }
   void consequent() {
     const std::string var = name("an output variable");
@@ -157,8 +207,14 @@ struct Parser {
       throw RuleError("unknown variable '" + var + "'");
     }
     expect_word("is", "after '" + var + "'");
+    std::vector<FuzzyHedge> hs = hedges(f.outputs()[o]);
+    if (!hs.empty() && hs.back() == FuzzyHedge::any) throw RuleError("'any' needs a term after 'then'");
     const int t = term_of(f.outputs()[o], name("a term name"));
     rule.consequents.push_back({o, t});
+    if (!hs.empty()) {
+      rule.consequent_hedges.resize(rule.consequents.size());
+      rule.consequent_hedges.back() = hs;
+    }
   }
   void parse() {
     if (!at_word("if")) throw RuleError("a rule starts with 'if', got " + describe(peek()));
@@ -195,12 +251,36 @@ struct Node {
 
 std::string print(const FuzzySystem& f, const Node& n, bool neg, int parent) {
   using Op = FuzzyRule::Op;
-  switch (n.op) {
-    case Op::degree: {
-      const auto& v = f.inputs()[n.input];
-      return v.name + " is " + (neg ? "not " : "") + v.terms[n.term].name;
+  // A hedged proposition: hedges from the outside in, then the leaf.
+  auto proposition = [&](const Node& top) -> std::string {
+    std::string words = neg ? "not " : "";
+    const Node* x = &top;
+    while (x->op == Op::hedge || x->op == Op::not_) {
+      words += x->op == Op::not_ ? std::string("not ") : std::string(hedge_name(static_cast<FuzzyHedge>(x->input))) + " ";
+      x = x->a.get();
     }
-    case Op::not_: return print(f, *n.a, !neg, parent);
+    if (x->op == Op::any) {
+      const auto& v = x->term == 0 ? f.inputs()[x->input] : f.outputs()[x->input];
+      return v.name + " is " + words + "any";
+    }
+    const auto& v = x->op == Op::degree ? f.inputs()[x->input] : f.outputs()[x->input];
+    return v.name + " is " + words + v.terms[x->term].name;
+  };
+  switch (n.op) {
+    case Op::degree:
+    case Op::out_degree:
+    case Op::hedge: return proposition(n);
+    case Op::any: return proposition(n);
+    case Op::not_: {
+      // "not" over a proposition (possibly hedged) prints as a hedge.
+      const Node* x = n.a.get();
+      while (x->op == Op::hedge || x->op == Op::not_) x = x->a.get();
+      if (x->op == Op::degree || x->op == Op::out_degree || x->op == Op::any) {
+        if (n.a->op == Op::degree || n.a->op == Op::out_degree) return print(f, *n.a, !neg, parent);
+        return proposition(n);
+      }
+      return print(f, *n.a, !neg, parent);
+    }
     default: {
       // De Morgan: not (a and b) = (not a) or (not b) with min/max/1-x.
       const bool is_and = (n.op == Op::and_) != neg;
@@ -227,10 +307,11 @@ std::string canonical_rule(const FuzzySystem& f, const FuzzyRule& r) {
   for (const auto& ins : r.program) {
     auto n = std::make_unique<Node>();
     n->op = ins.op;
-    if (ins.op == FuzzyRule::Op::degree) {
+    if (ins.op == FuzzyRule::Op::degree || ins.op == FuzzyRule::Op::out_degree || ins.op == FuzzyRule::Op::any) {
       n->input = ins.input;
       n->term = ins.term;
-    } else if (ins.op == FuzzyRule::Op::not_) {
+    } else if (ins.op == FuzzyRule::Op::not_ || ins.op == FuzzyRule::Op::hedge) {
+      n->input = ins.input;
       n->a = std::move(st.back());
       st.pop_back();
     } else {
@@ -244,7 +325,10 @@ std::string canonical_rule(const FuzzySystem& f, const FuzzyRule& r) {
   std::string s = "if " + print(f, *st.back(), false, 0) + " then ";
   for (size_t k = 0; k < r.consequents.size(); ++k) {
     const auto& v = f.outputs()[r.consequents[k].first];
-    s += (k ? " and " : "") + v.name + " is " + v.terms[r.consequents[k].second].name;
+    std::string hs;
+    if (k < r.consequent_hedges.size())
+      for (FuzzyHedge h : r.consequent_hedges[k]) hs += std::string(hedge_name(h)) + " ";
+    s += (k ? " and " : "") + v.name + " is " + hs + v.terms[r.consequents[k].second].name;
   }
   if (r.weight != 1.0) s += " with " + number_text(r.weight);
   return s;

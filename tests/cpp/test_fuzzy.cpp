@@ -362,8 +362,14 @@ TEST(Fuzzy, RuleTextErrorsNameRules) {
   EXPECT_TRUE(starts_with(e, "rules:") && contains(e, "'big'")) << e;
   e = error_of([&] { f.add_rules("apf is big then correction is Z"); });
   EXPECT_TRUE(starts_with(e, "rules:") && contains(e, "'if'")) << e;
-  e = error_of([&] { f.add_rules("if correction is Z then correction is Z"); });
-  EXPECT_TRUE(starts_with(e, "rules:") && contains(e, "output")) << e;
+  {
+    // An output in the condition reads its term's activation so far
+    // (fuzzylite's chained engines): accepted, and off the fast path.
+    FuzzySystem g = correction_unit();
+    g.add_rules("if correction is Z then correction is SP");
+    EXPECT_EQ(g.num_rules(), before + 1);
+    EXPECT_FALSE(g.fast_path());
+  }
   e = error_of([&] { f.add_rules("if apf is big then side is left"); });
   EXPECT_TRUE(starts_with(e, "rules:") && contains(e, "input")) << e;
   e = error_of([&] { f.add_rules("if (apf is big then correction is Z"); });
@@ -492,8 +498,10 @@ TEST(FuzzyFll, ExportUsesFuzzyliteSpelling) {
   EXPECT_TRUE(contains(t, "  term: hi Ramp 0.7 1.9\n"));
   EXPECT_TRUE(contains(t, "  term: mid Trapezoid 0.1 0.4 0.6 1.1\n"));
   // shortest text that reads back to the same double (Python repr: 0.9333333333333333)
-  EXPECT_TRUE(contains(t, "  term: y Triangle 0.3 0.3 0.9333333333333333\n"));
   EXPECT_TRUE(contains(t, "  defuzzifier: WeightedAverage\n  default: 0.25\n"));
+  EXPECT_TRUE(contains(t, "  term: y Triangle 0.3 0.3 0.9333333333333333\n"));
+  // The centre of sets: Constant terms at the centres, shapes in a comment.
+  EXPECT_TRUE(contains(t, "  term: p Constant 1.05  # motionlab: Trapezoid 0.2 0.9 1.2 1.9\n")) << t;
   EXPECT_TRUE(contains(t, "  conjunction: Minimum\n  disjunction: Maximum\n  implication: Minimum\n"));
   // "not" before a group is pushed to the propositions (De Morgan); mixed groups get parentheses.
   EXPECT_TRUE(contains(t, "  rule: if a is not hi or b is not x then v is large with 0.25\n")) << t;
@@ -574,7 +582,8 @@ TEST(FuzzyFll, MalformedTextNamesFllAndTheLine) {
   } cases[] = {
       {3, "  range: -1 one", "range"},
       {3, "  range: 1 -1", "range"},
-      {6, "  term: left Gaussian 0 1", "Gaussian"},
+      {6, "  term: left Arc 0 1", "Arc"},
+      {6, "  term: left Gaussian 0 1 1 1", "Gaussian"},
       {6, "  term: left Triangle 0 1", "Triangle"},
       {6, "  term: left Ramp 0 0", "Ramp"},
       {6, "  colour: blue", "colour"},
@@ -590,21 +599,252 @@ TEST(FuzzyFll, MalformedTextNamesFllAndTheLine) {
   EXPECT_TRUE(starts_with(e, "fll: line 2:") && contains(e, "range")) << e;
   e = error_of([&] { FuzzySystem::from_fll(good + "  rule: if side is sideways then correction is Z\n"); });
   EXPECT_TRUE(starts_with(e, "fll: line ") && contains(e, "rules") && contains(e, "'sideways'")) << e;
-  e = error_of([&] { FuzzySystem::from_fll("Engine: x\nOutputVariable: b\n  range: 0 1\n  default: nan\n"); });
+  e = error_of([&] { FuzzySystem::from_fll("Engine: x\nOutputVariable: b\n  range: 0 1\n  default: none\n"); });
   EXPECT_TRUE(starts_with(e, "fll: line 4:") && contains(e, "default")) << e;
-  e = error_of([&] { FuzzySystem::from_fll("Engine: x\nOutputVariable: b\n  range: 0 1\n  aggregation: AlgebraicSum\n"); });
-  EXPECT_TRUE(starts_with(e, "fll: line 4:") && contains(e, "AlgebraicSum")) << e;
-  e = error_of([&] { FuzzySystem::from_fll("Engine: x\nRuleBlock: r\n  implication: AlgebraicProduct\n"); });
-  EXPECT_TRUE(starts_with(e, "fll: line 3:") && contains(e, "AlgebraicProduct")) << e;
+  e = error_of([&] { FuzzySystem::from_fll("Engine: x\nOutputVariable: b\n  range: 0 1\n  aggregation: Minimum\n"); });
+  EXPECT_TRUE(starts_with(e, "fll: line 4:") && contains(e, "aggregation 'Minimum'")) << e;
+  e = error_of([&] { FuzzySystem::from_fll("Engine: x\nRuleBlock: r\n  implication: Maximum\n"); });
+  EXPECT_TRUE(starts_with(e, "fll: line 3:") && contains(e, "implication 'Maximum'")) << e;
+  e = error_of([&] { FuzzySystem::from_fll("Engine: x\nRuleBlock: r\n  activation: Highest 2\n"); });
+  EXPECT_TRUE(starts_with(e, "fll: line 3:") && contains(e, "activation 'Highest 2'")) << e;
+  e = error_of([&] {
+    FuzzySystem::from_fll("Engine: x\nOutputVariable: b\n  range: 0 1\n  defuzzifier: WeightedAverage Tsukamoto\n");
+  });
+  EXPECT_TRUE(starts_with(e, "fll: line 4:") && contains(e, "Tsukamoto")) << e;
+  // WeightedAverage over shapes: fuzzylite takes their membership at the
+  // degree, not the centre; refused at the defuzzifier line.
+  e = error_of([&] {
+    FuzzySystem::from_fll("Engine: x\nOutputVariable: b\n  range: 0 1\n  defuzzifier: WeightedAverage\n"
+                          "  term: t Triangle 0 0.5 1\n");
+  });
+  EXPECT_TRUE(starts_with(e, "fll: line 4:") && contains(e, "WeightedAverage") && contains(e, "'t'")) << e;
+  e = error_of([&] {
+    FuzzySystem::from_fll("Engine: x\nInputVariable: a\n  range: 0 1\n  term: t Triangle 0 0.5 1\n"
+                          "OutputVariable: b\n  range: 0 1\n  defuzzifier: Centroid\n  term: u Triangle 0 0.5 1\n"
+                          "RuleBlock: r\n  conjunction: none\n  rule: if a is t and a is t then b is u\n");
+  });
+  EXPECT_TRUE(starts_with(e, "fll: line 11:") && contains(e, "conjunction is none")) << e;
   e = error_of([&] { FuzzySystem::from_fll("Engine: x\nInputVariable: a\n  enabled: false\n"); });
   EXPECT_TRUE(starts_with(e, "fll: line 3:")) << e;
+}
+
+// ---- fuzzylite semantics (FLL as fuzzylite writes it) ----------------------------------
+
+namespace {
+
+// One input x in [0, 2] with a triangle t(0, 1, 2) and a Gaussian g(1, 0.3);
+// one output; the rule block and the output's lines are given.
+FuzzySystem one_rule(const std::string& output_lines, const std::string& rule,
+                     const std::string& block_lines = "") {
+  return FuzzySystem::from_fll(
+      "Engine: t\nInputVariable: x\n  range: 0 2\n  lock-range: true\n  term: t Triangle 0 1 2\n"
+      "  term: g Gaussian 1 0.3\n  term: r Ramp 1 2\nOutputVariable: y\n  range: 0 2\n" +
+      output_lines + "RuleBlock: b\n" + block_lines + "  rule: " + rule + "\n");
+}
+
+}  // namespace
+
+TEST(FuzzyFuzzylite, NormsAndHedgesByHand) {
+  // WeightedSum over one Constant 1 term gives the rule's activation w
+  // itself, and WeightedAverage gives 1 for any w > 0.
+  const std::string sum = "  defuzzifier: WeightedSum\n  aggregation: Maximum\n  term: one Constant 1\n";
+  auto act = [&](const std::string& rule, const std::string& block) {
+    FuzzySystem f = one_rule(sum, rule, block);
+    double x = 1.25, y;  // t(1.25) = 0.75, r(1.25) = 0.25, both exact in binary
+    f.evaluate(&x, &y, f.defuzzifier());
+    return y;
+  };
+  const double a = 0.75, b = 0.25, ab = a * b;
+  EXPECT_EQ(act("if x is t then y is one", ""), a);
+  EXPECT_EQ(act("if x is very t then y is one", ""), a * a);
+  EXPECT_NEAR(act("if x is somewhat t then y is one", ""), std::sqrt(a), 1e-15);
+  EXPECT_NEAR(act("if x is extremely t then y is one", ""), 1 - 2 * b * b, 1e-15);
+  EXPECT_NEAR(act("if x is seldom r then y is one", ""), std::sqrt(0.5 * b), 1e-15);
+  EXPECT_NEAR(act("if x is not very t then y is one", ""), 1 - a * a, 1e-15);
+  EXPECT_NEAR(act("if x is very not t then y is one", ""), b * b, 1e-15);
+  EXPECT_EQ(act("if x is any then y is one", ""), 1.0);
+  EXPECT_EQ(act("if x is not any then y is one", ""), 0.0);
+  EXPECT_EQ(act("if x is t then y is very one", ""), a * a);  // a hedge on the consequent
+  EXPECT_EQ(act("if x is t then y is one with 0.5", ""), 0.5 * a);
+  struct C {
+    const char* norm;
+    bool conj;
+    double want;
+  } cases[] = {{"Minimum", true, b},
+               {"AlgebraicProduct", true, ab},
+               {"BoundedDifference", true, 0.0},
+               {"DrasticProduct", true, 0.0},
+               {"EinsteinProduct", true, ab / (2 - (a + b - ab))},
+               {"HamacherProduct", true, ab / (a + b - ab)},
+               {"NilpotentMinimum", true, 0.0},  // a + b = 1 is not > 1
+               {"Maximum", false, a},
+               {"AlgebraicSum", false, a + b - ab},
+               {"BoundedSum", false, 1.0},
+               {"DrasticSum", false, 1.0},
+               {"EinsteinSum", false, (a + b) / (1 + ab)},
+               {"HamacherSum", false, (a + b - 2 * ab) / (1 - ab)},
+               {"NilpotentMaximum", false, 1.0},
+               {"NormalizedSum", false, 1.0},
+               {"UnboundedSum", false, 1.0}};
+  for (const auto& c : cases) {
+    const std::string block = std::string(c.conj ? "  conjunction: " : "  disjunction: ") + c.norm + "\n";
+    const std::string rule = std::string("if x is t ") + (c.conj ? "and" : "or") + " x is r then y is one";
+    EXPECT_NEAR(act(rule, block), c.want, 1e-15) << c.norm;
+  }
+  FuzzySystem f = one_rule("  defuzzifier: WeightedAverage\n  term: one Constant 1\n", "if x is t then y is one");
+  double x = 1.25, y = 0;
+  f.evaluate(&x, &y, f.defuzzifier());
+  EXPECT_EQ(y, 1.0);
+  // The canonical text keeps hedges and reads back to the same rule.
+  FuzzySystem g = one_rule(sum, "if x is not very t or x is any then y is somewhat one");
+  EXPECT_EQ(g.to_fll(), FuzzySystem::from_fll(g.to_fll()).to_fll());
+  EXPECT_TRUE(contains(g.to_fll(), "rule: if x is not very t or x is any then y is somewhat one\n")) << g.to_fll();
+}
+
+TEST(FuzzyFuzzylite, SampledDefuzzifiersOfAClippedTriangle) {
+  // t clipped at 0.5 (x = 0.5 or 1.5) on [0, 2]: a plateau on [0.5, 1.5].
+  // Smallest/largest/mean of maximum: 0.5, 1.5, 1 (within one cell); the
+  // bisector and the centroid: 1 by symmetry.
+  const double dx = 2.0 / 1000;
+  struct C { const char* name; double want, tol; } cases[] = {
+      {"SmallestOfMaximum", 0.5, dx}, {"LargestOfMaximum", 1.5, dx}, {"MeanOfMaximum", 1.0, dx},
+      {"Bisector", 1.0, dx}, {"Centroid", 1.0, 1e-12}};
+  for (const auto& c : cases) {
+    FuzzySystem f = one_rule(std::string("  defuzzifier: ") + c.name + "\n  aggregation: Maximum\n"
+                                 "  term: u Triangle 0 1 2\n  term: v Gaussian 1 0.4\n",
+                             "if x is t then y is u", "  implication: AlgebraicProduct\n");
+    // AlgebraicProduct scales instead of clipping: the plateau is then a
+    // peak; use Minimum for the plateau cases.
+    FuzzySystem g = one_rule(std::string("  defuzzifier: ") + c.name + "\n  aggregation: AlgebraicSum\n"
+                                 "  term: u Triangle 0 1 2\n  term: v Gaussian 1 0.4\n",
+                             "if x is t then y is u");
+    double x = 0.5, y = 0;
+    g.evaluate(&x, &y, g.defuzzifier());
+    EXPECT_NEAR(y, c.want, c.tol) << c.name;
+    f.evaluate(&x, &y, f.defuzzifier());
+    EXPECT_NEAR(y, 1.0, c.tol) << c.name << " (scaled peak at 1)";
+  }
+}
+
+TEST(FuzzyFuzzylite, SampledCentroidMatchesADenseIntegral) {
+  // A Gaussian output with AlgebraicSum aggregation: our midpoint rule at
+  // resolution 200 against an independent 2e5-point trapezoid integral.
+  FuzzySystem f = one_rule("  defuzzifier: Centroid 200\n  aggregation: AlgebraicSum\n  term: u Gaussian 0.6 0.3\n"
+                           "  term: w Bell 1.5 0.2 2\n",
+                           "if x is t then y is u and y is w", "  implication: AlgebraicProduct\n");
+  const double x = 0.8, d = 0.8;  // t(0.8) = 0.8
+  double y = 0;
+  f.evaluate(&x, &y, f.defuzzifier());
+  auto mu = [&](double v) {
+    const double a = d * std::exp(-(v - 0.6) * (v - 0.6) / (2 * 0.09));
+    const double b = d / (1 + std::pow(std::fabs((v - 1.5) / 0.2), 4.0));
+    return a + b - a * b;
+  };
+  double num = 0, den = 0;
+  const int n = 200000;
+  for (int i = 0; i <= n; ++i) {
+    const double v = 2.0 * i / n, wgt = (i == 0 || i == n) ? 0.5 : 1.0;
+    num += wgt * v * mu(v);
+    den += wgt * mu(v);
+  }
+  EXPECT_NEAR(y, num / den, 2e-4);  // midpoint rule error at 200 cells of a smooth set
+}
+
+TEST(FuzzyFuzzylite, DefaultNanLockPreviousAndLockRange) {
+  FuzzySystem f = one_rule("  defuzzifier: Centroid\n  default: nan\n  lock-previous: true\n  term: u Triangle 0 1 2\n",
+                           "if x is r then y is u");
+  double x = 0.5, y = 0;
+  EXPECT_FALSE(f.evaluate(&x, &y, f.defuzzifier()));  // r(0.5) = 0: nothing fires, no previous
+  EXPECT_TRUE(std::isnan(y));
+  x = 1.5;
+  EXPECT_TRUE(f.evaluate(&x, &y, f.defuzzifier()));
+  EXPECT_NEAR(y, 1.0, 1e-12);
+  x = 0.2;
+  f.evaluate(&x, &y, f.defuzzifier());
+  EXPECT_NEAR(y, 1.0, 1e-12);  // locked to the previous value
+  // lock-range clamps a weighted result outside the range.
+  FuzzySystem g = one_rule("  defuzzifier: WeightedAverage\n  lock-range: true\n  term: far Constant 5\n",
+                           "if x is t then y is far");
+  x = 1.0;
+  g.evaluate(&x, &y, g.defuzzifier());
+  EXPECT_EQ(y, 2.0);
+  FuzzySystem h = one_rule("  defuzzifier: WeightedAverage\n  term: far Constant 5\n", "if x is t then y is far");
+  h.evaluate(&x, &y, h.defuzzifier());
+  EXPECT_EQ(y, 5.0);
+}
+
+TEST(FuzzyFuzzylite, ChainedOutputPropositionsAndTermKinds) {
+  // "if y is u then z is ..." reads u's activation so far.
+  FuzzySystem f = FuzzySystem::from_fll(
+      "Engine: c\nInputVariable: x\n  range: 0 1\n  term: a Ramp 0 1\n"
+      "OutputVariable: y\n  range: 0 1\n  defuzzifier: WeightedSum\n  term: u Constant 1\n"
+      "OutputVariable: z\n  range: 0 1\n  defuzzifier: WeightedSum\n  term: v Constant 1\n"
+      "RuleBlock:\n  rule: if x is a then y is u\n  rule: if y is very u then z is v\n");
+  double x = 0.4, yz[2];
+  f.evaluate(&x, yz, f.defuzzifier());
+  EXPECT_NEAR(yz[0], 0.4, 1e-15);
+  EXPECT_NEAR(yz[1], 0.16, 1e-15);
+  EXPECT_FALSE(f.fast_path());
+  EXPECT_TRUE(correction_unit().fast_path());
+  EXPECT_TRUE(FuzzySystem::from_fll(correction_unit().to_fll()).fast_path());
+  // Term kinds against their formulas at a few points.
+  FuzzySystem k = FuzzySystem::from_fll(
+      "Engine: k\nInputVariable: x\n  range: -10 10\n"
+      "  term: a Bell 1 2 3\n  term: b Sigmoid 1 2\n  term: c ZShape 0 2\n  term: d SShape 0 2\n"
+      "  term: e Cosine 1 4\n  term: f Spike 1 2\n  term: g Concave 1 2\n  term: h Discrete 0 0 1 1 2 0.5\n"
+      "  term: i GaussianProduct 0 1 2 1\n  term: j PiShape 0 1 2 3\n  term: l Rectangle 0 1 0.5\n"
+      "  term: m SigmoidDifference 0 2 2 2\n  term: n SigmoidProduct 0 2 -2 2\n  term: o Binary 1 5\n"
+      "  term: p Triangle 0 1 2 0.5\n");
+  const double v = 1.5;
+  auto m = [&](const char* t) { return k.membership("x", t, v); };
+  auto sg = [](double z) { return 1 / (1 + std::exp(-z)); };
+  EXPECT_NEAR(m("a"), 1 / (1 + std::pow(0.25, 6)), 1e-15);
+  EXPECT_NEAR(m("b"), sg(2 * 0.5), 1e-15);
+  EXPECT_NEAR(m("c"), 2 * 0.25 * 0.25, 1e-15);
+  EXPECT_NEAR(m("d"), 1 - 2 * 0.25 * 0.25, 1e-15);
+  EXPECT_NEAR(m("e"), 0.5 * (1 + std::cos(0.5 * std::acos(-1.0) * 0.5)), 1e-15);
+  EXPECT_NEAR(m("f"), std::exp(-2.5), 1e-15);
+  EXPECT_NEAR(m("g"), 1.0 / (4 - 1 - 1.5), 1e-15);
+  EXPECT_NEAR(m("h"), 0.75, 1e-15);
+  EXPECT_NEAR(m("i"), 1.0, 1e-15);
+  EXPECT_NEAR(m("j"), 1.0 * 1.0, 1e-15);
+  EXPECT_NEAR(m("l"), 0.0, 0);  // height 0.5 of a rectangle ending at 1
+  EXPECT_NEAR(k.membership("x", "l", 0.5), 0.5, 0);
+  EXPECT_NEAR(m("m"), std::fabs(sg(3) - sg(-1)), 1e-15);
+  EXPECT_NEAR(m("n"), sg(3) * sg(1), 1e-15);
+  EXPECT_NEAR(m("o"), 1.0, 0);
+  EXPECT_NEAR(m("p"), 0.25, 1e-15);
+  // Every kind (and the height) survives to_fll -> from_fll.
+  EXPECT_EQ(FuzzySystem::from_fll(k.to_fll()).to_fll(), k.to_fll());
+}
+
+TEST(FuzzyFll, CentreOfSetsExportsAsConstantsWithTheirShapes) {
+  const std::string t = correction_unit().to_fll();
+  EXPECT_TRUE(contains(t, "  defuzzifier: WeightedAverage\n")) << t;
+  EXPECT_TRUE(contains(t, "  term: BN Constant -1  # motionlab: Ramp -0.75 -1\n")) << t;
+  FuzzySystem g = FuzzySystem::from_fll(t);
+  EXPECT_TRUE(g.fast_path());
+  EXPECT_EQ(g.outputs()[0].terms[0].kind, TermKind::left_shoulder);
+  // A Constant that is not its shape's centre is refused.
+  std::string bad = t;
+  bad.replace(bad.find("BN Constant -1 "), 15, "BN Constant -0.9 ");
+  const std::string e = error_of([&] { FuzzySystem::from_fll(bad); });
+  EXPECT_TRUE(starts_with(e, "fll: line ") && contains(e, "centre")) << e;
 }
 
 // ---- allocation-free evaluation ------------------------------------------------------
 
 #if MOTIONLAB_COUNTS_ALLOCATIONS
 TEST(Fuzzy, EvaluationAllocatesNothing) {
-  for (FuzzySystem f : {correction_unit(), mixed_system()}) {
+  FuzzySystem general = FuzzySystem::from_fll(
+      "Engine: g\nInputVariable: x\n  range: -1 1\n  term: a Gaussian 0 0.5\n  term: b Ramp -1 1\n"
+      "InputVariable: x2\n  range: 0 1\n  term: c Bell 0.5 0.2 2\n"
+      "InputVariable: x3\n  range: 0 1\n  term: d Triangle 0 0.5 1\n"
+      "OutputVariable: y\n  range: 0 1\n  aggregation: AlgebraicSum\n  defuzzifier: Bisector 300\n"
+      "  default: nan\n  lock-previous: true\n  term: u Gaussian 0.3 0.1\n  term: v Sigmoid 0.6 10\n"
+      "RuleBlock:\n  conjunction: AlgebraicProduct\n  implication: AlgebraicProduct\n"
+      "  rule: if x is very a and x2 is c then y is u\n  rule: if x is b or x3 is not d then y is v\n");
+  for (FuzzySystem f : {correction_unit(), mixed_system(), general}) {
     std::vector<double> in(f.num_inputs(), 0.3), out(f.num_outputs());
     MatX X = MatX::Constant(20, f.num_inputs(), 0.4);
     MatX Y(20, f.num_outputs());

@@ -337,8 +337,8 @@ def test_data_file_is_the_correction_unit():
 
 def test_malformed_fll_names_fll_and_line():
     good = ml.fuzzy_correction_unit().to_fll().splitlines()
-    bad = good[:5] + ["  term: left Bell 0 1 2"] + good[6:]
-    with pytest.raises(ValueError, match=r"^fll: line 6:.*Bell"):
+    bad = good[:5] + ["  term: left Linear 0 1 2"] + good[6:]
+    with pytest.raises(ValueError, match=r"^fll: line 6:.*Linear"):
         ml.FuzzySystem.from_fll("\n".join(bad))
     with pytest.raises(ValueError, match=r"^fll: line 4:.*range"):
         ml.FuzzySystem.from_fll("\n".join(good[:3] + ["  range: 0 zero"] + good[4:]))

@@ -15,7 +15,7 @@ namespace {
 
 Defuzzifier defuzz_arg(const FuzzySystem& f, py::handle d) {
   if (d.is_none()) return f.defuzzifier();
-  if (!py::isinstance<py::str>(d)) throw py::value_error("defuzzifier: must be 'centre_of_sets' or 'centroid'");
+  if (!py::isinstance<py::str>(d)) throw py::value_error("defuzzifier: must be a string such as 'centre_of_sets' or 'centroid'");
   return defuzzifier_from_string(d.cast<std::string>());
 }
 
@@ -87,8 +87,9 @@ py::list terms_py(const FuzzySystem& f, const std::string& var) {
   const FuzzyVariable& v = f.variable(var);
   py::list l;
   for (const auto& t : v.terms) {
-    py::tuple p(t.num_params());
-    for (int i = 0; i < t.num_params(); ++i) p[i] = t.p[i];
+    const int n = t.kind == TermKind::discrete ? static_cast<int>(t.xy.size()) : t.num_params();
+    py::tuple p(n);
+    for (int i = 0; i < n; ++i) p[i] = t.kind == TermKind::discrete ? t.xy[i] : t.p[i];
     l.append(py::make_tuple(t.name, to_string(t.kind), p));
   }
   return l;
@@ -203,9 +204,15 @@ rules: line 1: unknown term 'huge' of variable 'apf' (its terms: zero, small, me
       .def_static(
           "from_fll", [](py::handle text) { return FuzzySystem::from_fll(str_arg(text, "fll")); }, py::arg("text"),
           R"doc(
-Builds a system from fuzzylite's FLL text (Triangle, Trapezoid and Ramp
-terms; Minimum/Maximum operators; Centroid or WeightedAverage). Errors
-raise ValueError starting with ``fll: line <k>:``.
+Builds a system from fuzzylite's FLL text as fuzzylite writes it: all
+its Mamdani term kinds (with heights), hedges, t-/s-norms, the General
+activation, Centroid, Bisector, Mean/Smallest/LargestOfMaximum
+[resolution], WeightedAverage/WeightedSum over Constant terms,
+``default: nan``, lock-range and lock-previous; a system that uses more
+than the engine's own features is evaluated with fuzzylite's semantics
+(sampled integrals at the file's resolution, 1000 by default, except an
+exact centroid for piecewise-linear Min/Max outputs). What is not
+read raises ValueError starting with ``fll: line <k>:`` and naming it.
 
 >>> f = ml.fuzzy_correction_unit()
 >>> g = ml.FuzzySystem.from_fll(f.to_fll())
@@ -214,9 +221,12 @@ raise ValueError starting with ``fll: line <k>:``.
 (True, True)
 )doc")
       .def("to_fll", &FuzzySystem::to_fll, R"doc(
-The system as FLL text, readable by fuzzylite and other tools; shoulders
+The system as FLL text that fuzzylite evaluates the same way; shoulders
 are written as Ramp terms, numbers in their shortest exact form, so
-``from_fll(to_fll())`` gives the same system.
+``from_fll(to_fll())`` gives the same system. The centre of sets is
+written as fuzzylite's WeightedAverage over Constant terms at the term
+centres, each followed by a ``# motionlab:`` comment with its shape
+(fuzzylite skips comments; ``from_fll`` reads the shape back).
 
 >>> print(ml.fuzzy_correction_unit().to_fll().splitlines()[5])
   term: left Ramp 0 -1

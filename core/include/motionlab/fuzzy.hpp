@@ -43,8 +43,25 @@
 //   aggregated set has zero area (only zero-width terms active, or all of
 //   them outside the universe), centroid falls back to the centre of sets.
 //
-// Inputs outside a universe are clamped to it (fuzzylite's "lock-range");
+// Inputs outside a universe are clamped to it (fuzzylite's "lock-range";
+// an input read from FLL with lock-range false is not clamped);
 // NaN or inf inputs are an error naming the variable.
+//
+// fuzzylite semantics (systems read from FLL that use more than the above,
+// see fast_path()): a rule's activation is weight times its antecedent,
+// with its block's conjunction / disjunction and hedges; a proposition on
+// an output variable ("if Power is LOW", chained engines) takes that term's
+// activation so far (aggregated). Every consequent adds (term, degree) to
+// its output; the output set is mu(y) = S_k I(degree_k, mu_term_k(y)) with
+// the block's implication I and the output's aggregation S. Centroid is
+// exact when every term of the output is piecewise linear, I = Minimum and
+// S = Maximum; otherwise it and Bisector, Mean/Smallest/LargestOfMaximum
+// sample mu at the midpoints of `resolution` equal cells (fuzzylite's
+// rule). Weighted defuzzifiers group the activations per term with S (sum
+// when S is none) and use a constant's value or a shape's centre. When
+// nothing fired (or the set is empty) the result is NaN, then replaced by
+// the previous value (lock-previous), then by the default unless it is
+// NaN; lock-range then clamps it to the output's range.
 //
 // Evaluation allocates nothing: its working memory (term degrees, rule
 // activations, centroid buffers) lives in a FuzzyScratch sized once for the
@@ -64,8 +81,36 @@
 
 namespace motionlab {
 
-enum class TermKind { triangle, trapezoid, left_shoulder, right_shoulder };
-enum class Defuzzifier { centre_of_sets, centroid };
+// The first four kinds are the engine's own (piecewise linear, exact
+// centroid, fast path). The others are read from fuzzylite's FLL (see
+// "fuzzylite semantics" below); their parameters are fuzzylite's, in its order:
+//   rectangle(s, e) discrete(x1 y1 x2 y2 ...) gaussian(mean, sd)
+//   gaussian_product(m1, sd1, m2, sd2) bell(centre, width, slope)
+//   sigmoid(inflection, slope) sigmoid_difference(left, rising, falling, right)
+//   sigmoid_product(left, rising, falling, right) zshape(s, e) sshape(s, e)
+//   pishape(bl, tl, tr, br) cosine(centre, width) spike(centre, width)
+//   concave(inflection, end) binary(start, direction) constant(value)
+//   (a constant is not a fuzzy set: only for weighted defuzzifiers).
+enum class TermKind {
+  triangle, trapezoid, left_shoulder, right_shoulder, rectangle, discrete, gaussian, gaussian_product,
+  bell, sigmoid, sigmoid_difference, sigmoid_product, zshape, sshape, pishape, cosine, spike, concave,
+  binary, constant
+};
+// centre_of_sets is fuzzylite's WeightedAverage over term centres; the
+// integral ones after centroid sample the output set (fuzzylite's midpoint
+// rule, at the output's resolution); weighted_sum is fuzzylite's WeightedSum.
+enum class Defuzzifier {
+  centre_of_sets, centroid, bisector, mean_of_maximum, smallest_of_maximum, largest_of_maximum, weighted_sum
+};
+// fuzzylite's t-norms (conjunction, implication) and s-norms (disjunction,
+// aggregation); none: not set (an operator that is then needed is refused).
+enum class FuzzyNorm {
+  none, minimum, algebraic_product, bounded_difference, drastic_product, einstein_product, hamacher_product,
+  nilpotent_minimum, maximum, algebraic_sum, bounded_sum, drastic_sum, einstein_sum, hamacher_sum,
+  nilpotent_maximum, normalized_sum, unbounded_sum
+};
+// Hedges of fuzzylite ("x is very small"), applied nearest-the-term first.
+enum class FuzzyHedge { not_, very, somewhat, extremely, seldom, any };
 
 const char* to_string(TermKind k);
 const char* to_string(Defuzzifier d);
@@ -79,7 +124,10 @@ struct FuzzyTerm {
   std::string name;
   TermKind kind = TermKind::triangle;
   double p[4] = {0, 0, 0, 0};  // triangle l c r; trapezoid a b c d; shoulders two numbers
-  int num_params() const;
+  double height = 1.0;         // fuzzylite's optional last parameter: membership is scaled by it
+  std::vector<double> xy;      // discrete: x1 y1 x2 y2 ... (x non-decreasing)
+  int num_params() const;      // discrete: -1 (any even count)
+  bool piecewise_linear() const { return kind <= TermKind::right_shoulder && height == 1.0; }
   double membership(double x) const;
   double centre() const;
 };
@@ -87,7 +135,12 @@ struct FuzzyTerm {
 struct FuzzyVariable {
   std::string name;
   double lo = 0.0, hi = 1.0;
-  double default_value = 0.0;  // outputs only: value when no rule fires
+  double default_value = 0.0;  // outputs only: value when no rule fires (may be NaN, as in fuzzylite)
+  bool lock_range = true;      // inputs: clamp to [lo, hi]; outputs: clamp the result (FLL default false)
+  bool lock_previous = false;  // outputs: when no rule fires, keep the last evaluation's value
+  Defuzzifier defuzzifier = Defuzzifier::centre_of_sets;  // outputs (set_defuzzifier sets all)
+  int resolution = 0;          // outputs, sampled defuzzifiers: samples (0: fuzzylite's 1000)
+  FuzzyNorm aggregation = FuzzyNorm::maximum;  // outputs
   std::vector<FuzzyTerm> terms;
   int term_index(const std::string& term) const;  // -1 when absent
 };
@@ -95,15 +148,24 @@ struct FuzzyVariable {
 // One parsed rule. The antecedent is a postfix program over the input term
 // degrees (evaluated with a fixed-size stack).
 struct FuzzyRule {
-  enum class Op { degree, not_, and_, or_ };
+  enum class Op { degree, not_, and_, or_, hedge, any, out_degree };
   struct Instr {
     Op op;
-    int input, term;  // Op::degree: the proposition "input is term"
+    int input, term;  // Op::degree: "input is term"; out_degree: (output, term); hedge: (FuzzyHedge, -)
   };
   std::string text;  // the line as given (trimmed)
   std::vector<Instr> program;
   std::vector<std::pair<int, int>> consequents;  // (output index, term index)
+  std::vector<std::vector<FuzzyHedge>> consequent_hedges;  // per consequent, as written (usually empty)
   double weight = 1.0;
+  int block = 0;  // index of its rule block (operators)
+};
+
+// A rule block's operators (FLL "RuleBlock:"); rules added by add_rules go
+// to the last block.
+struct FuzzyRuleBlock {
+  std::string name;
+  FuzzyNorm conjunction = FuzzyNorm::minimum, disjunction = FuzzyNorm::maximum, implication = FuzzyNorm::minimum;
 };
 
 class FuzzySystem;
@@ -117,6 +179,10 @@ struct FuzzyScratch {
   std::vector<char> fired;
   std::vector<double> pts, sub, seg_a, seg_b;  // centroid
   std::vector<int> active;
+  // fuzzylite semantics: each output's activations (term, degree) in rule
+  // order, their count, and each output's previous value (lock-previous).
+  std::vector<int> act_term, act_count, act_impl;
+  std::vector<double> act_degree, previous;
 
  private:
   friend class FuzzySystem;
@@ -161,9 +227,17 @@ class FuzzySystem {
   // Membership of term `term` of variable `variable` at x (no clamping).
   double membership(const std::string& variable, const std::string& term, double x) const;
 
-  // Defuzzifier written to / read from FLL (evaluate's argument wins).
+  // Defuzzifier written to / read from FLL (evaluate's argument wins); it
+  // is every output's (an FLL file may give outputs different ones: then
+  // this is the first output's and evaluate() uses each output's own).
   Defuzzifier defuzzifier() const { return defuzzifier_; }
-  void set_defuzzifier(Defuzzifier d) { defuzzifier_ = d; }
+  void set_defuzzifier(Defuzzifier d);
+  const std::vector<FuzzyRuleBlock>& rule_blocks() const { return blocks_; }
+  // True when the system uses only the engine's own features (min/max,
+  // clip, max aggregation, the four piecewise-linear kinds, no hedges but
+  // "not", one defuzzifier, centroid or centre of sets): evaluation then
+  // takes the fast path. Otherwise fuzzylite's semantics (below) apply.
+  bool fast_path() const { return fast_; }
 
   // ---- evaluation (allocation-free) ----
   // inputs: num_inputs() values in the order of add_input; outputs:
@@ -171,6 +245,9 @@ class FuzzySystem {
   // one rule fired (for every output see fired()).
   bool evaluate(const double* inputs, double* outputs, Defuzzifier d);
   bool evaluate(const double* inputs, double* outputs) { return evaluate(inputs, outputs, defuzzifier_); }
+  // With fuzzylite semantics and outputs of different defuzzifiers, d is
+  // used for every output only when it differs from defuzzifier(); the
+  // system's own d means "each output's own".
   // Thread-safe forms: the same computation in a caller's scratch; the
   // system itself is only read.
   bool evaluate(const double* inputs, double* outputs, Defuzzifier d, FuzzyScratch& scratch) const;
@@ -223,8 +300,16 @@ class FuzzySystem {
   double centroid(int output, FuzzyScratch& s) const;
   double centre_of_sets(int output, const FuzzyScratch& s) const;
 
+  bool evaluate_general(const double* in, double* out, const Defuzzifier* d, FuzzyScratch& s) const;
+  double sampled(int output, Defuzzifier d, const FuzzyScratch& s) const;
+  double aggregated(int output, double y, const FuzzyScratch& s) const;
+
   std::string name_ = "fuzzy";
   Defuzzifier defuzzifier_ = Defuzzifier::centre_of_sets;
+  std::vector<FuzzyRuleBlock> blocks_ = {FuzzyRuleBlock()};
+  bool fast_ = true;
+  std::vector<int> act_offset_;  // per output: where its activations start in a scratch
+  std::vector<char> exact_;  // per output: centroid may use the exact (piecewise-linear) integral
   std::vector<FuzzyVariable> inputs_, outputs_;
   std::vector<FuzzyRule> rules_;
   // Evaluation layout and the system's own scratch (the last evaluation).
