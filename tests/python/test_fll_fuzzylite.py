@@ -71,8 +71,8 @@ def _exact_centroid(engine, out) -> bool:
     )
 
 
-@pytest.mark.skipif(not EXAMPLES.exists(), reason="this pyfuzzylite ships no examples folder")
-def test_fuzzylite_examples_replay():
+def replay_examples():
+    """{(file, output): (largest |ours - fuzzylite|, tolerance)}; asserts each within its tolerance."""
     files = _example_files()
     assert len(files) >= 17, [p.name for p in files]
     refused, worst = {}, {}
@@ -84,7 +84,7 @@ def test_fuzzylite_examples_replay():
             refused[str(path.relative_to(EXAMPLES))] = str(e)
             continue
         header, table = _read_fld(path.with_suffix(".fld"))
-        ni, no = f.num_inputs, f.num_outputs
+        ni = len(f.inputs)
         assert header == f.inputs + f.outputs, path
         ours = f.evaluate(table[:, :ni])
         for j, name in enumerate(f.outputs):
@@ -92,7 +92,7 @@ def test_fuzzylite_examples_replay():
             tol = _tolerance(f, text, name)
             both_nan = np.isnan(theirs) & np.isnan(ours[:, j])
             err = np.where(both_nan, 0.0, np.abs(ours[:, j] - theirs))
-            worst[(path.name, name)] = (float(np.nanmax(err)), tol)
+            worst[(str(path.relative_to(EXAMPLES)), name)] = (float(np.nanmax(err)), tol)
             bad = ~(err <= tol)
             assert not bad.any(), (
                 f"{path.name} {name}: {bad.sum()} of {len(theirs)} rows differ by more than {tol:g}; "
@@ -101,6 +101,13 @@ def test_fuzzylite_examples_replay():
             )
     # Nothing of the Mamdani and hybrid examples is refused.
     assert not refused, refused
+    return worst
+
+
+@pytest.mark.skipif(not EXAMPLES.exists(), reason="this pyfuzzylite ships no examples folder")
+def test_fuzzylite_examples_replay():
+    worst = replay_examples()
+    assert len({k[0] for k in worst}) >= 17
 
 
 def _golden_inputs():
@@ -116,11 +123,11 @@ def _golden_inputs():
 def _fuzzylite_outputs(fll: str, X: np.ndarray) -> np.ndarray:
     engine = fl.FllImporter().from_string(fll)
     out = np.empty((len(X), len(engine.output_variables)))
-    for i, x in enumerate(X):
+    for i, x in enumerate(X):  # one row at a time, as a controller would
         for v, value in zip(engine.input_variables, x):
             v.value = float(value)
         engine.process()
-        out[i] = [float(v.value) for v in engine.output_variables]
+        out[i] = [float(np.take(v.value, -1)) for v in engine.output_variables]
     return out
 
 

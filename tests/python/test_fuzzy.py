@@ -296,9 +296,9 @@ def test_bad_input_raises_value_error_naming_the_argument():
     with pytest.raises(ValueError, match=r"^inputs"):
         f.evaluate(np.zeros((4, 2)))
     with pytest.raises(ValueError, match=r"^defuzzifier"):
-        f.evaluate([0, 0, 0], defuzzifier="bisector")
+        f.evaluate([0, 0, 0], defuzzifier="middle_of_maximum")
     with pytest.raises(ValueError, match=r"^kind"):
-        f.add_term("apf", "huge", "gaussian", (0, 1))
+        f.add_term("apf", "huge", "blob", (0, 1))
     with pytest.raises(ValueError, match=r"^params"):
         f.add_term("apf", "huge", "triangle", (0, 1))
     with pytest.raises(ValueError, match=r"^params"):

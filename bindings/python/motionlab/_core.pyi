@@ -557,7 +557,8 @@ class FuzzySystem:
     def evaluate(self, inputs: Dict[str, float], defuzzifier: Optional[str] = None) -> Dict[str, float]: ...
     @overload
     def evaluate(self, inputs: ArrayLike, defuzzifier: Optional[str] = None) -> FloatArray: ...
-    # defuzzifier: "centre_of_sets" | "centroid" | None (the system's)
+    # defuzzifier: "centre_of_sets" | "centroid" | "bisector" | "mean_of_maximum" | "smallest_of_maximum" |
+    #   "largest_of_maximum" | "weighted_sum" | None (the system's; each output's own)
     @overload
     def membership(self, variable: str, term: str, x: float) -> float: ...
     @overload

@@ -235,8 +235,11 @@ centres, each followed by a ``# motionlab:`` comment with its shape
 Evaluates the system. ``inputs``: a dict {input: value} (returns a dict
 {output: value}), an (n_inputs,) array (returns (n_outputs,)) or an
 (m, n_inputs) array, one evaluation per row (returns (m, n_outputs), in C++
-without the GIL). ``defuzzifier``: "centre_of_sets" or "centroid"; None uses
-the system's ``defuzzifier``. After the call ``activations``, ``degrees``,
+without the GIL). ``defuzzifier``: "centre_of_sets" or "centroid" (also
+"bisector", "mean_of_maximum", "smallest_of_maximum", "largest_of_maximum",
+"weighted_sum", sampled as fuzzylite does); None uses the system's
+``defuzzifier`` (each output's own, for an FLL file that gives outputs
+different ones). After the call ``activations``, ``degrees``,
 ``strengths`` and ``fired`` describe the last evaluation.
 
 >>> f = ml.fuzzy_correction_unit()
