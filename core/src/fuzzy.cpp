@@ -123,16 +123,13 @@ static double smooth_membership(const FuzzyTerm& t, double x) {
   }
 }
 
-double FuzzyTerm::membership(double x) const {
-  if (kind > TermKind::right_shoulder) return kind == TermKind::constant ? p[0] : height * smooth_membership(*this, x);
-  if (height != 1.0) {
-    FuzzyTerm u = *this;  // rare: a scaled piecewise-linear term read from FLL
-    u.height = 1.0;
-    return height * u.membership(x);
-  }
+// The engine's own four kinds at height 1: the fast path calls this
+// directly (no kind or height test in the hot loop).
+static inline double pl_membership(const FuzzyTerm& term, double x) {
+  const double* p = term.p;
   // Branches are ordered so that a vertical side (two equal parameters) never
   // divides by zero: x strictly between two parameters implies they differ.
-  switch (kind) {
+  switch (term.kind) {
     case TermKind::triangle: {
       const double l = p[0], c = p[1], r = p[2];
       if (x < l || x > r) return 0.0;
@@ -162,6 +159,11 @@ double FuzzyTerm::membership(double x) const {
     default: break;
   }
   return 0.0;
+}
+
+double FuzzyTerm::membership(double x) const {
+  if (kind > TermKind::right_shoulder) return kind == TermKind::constant ? p[0] : height * smooth_membership(*this, x);
+  return height == 1.0 ? pl_membership(*this, x) : height * pl_membership(*this, x);
 }
 
 static double t_centre_first(const double* p) { return p[0]; }
@@ -546,7 +548,7 @@ bool FuzzySystem::evaluate(const double* in, double* out, Defuzzifier d, FuzzySc
     const FuzzyVariable& v = inputs_[i];
     const double x = std::min(std::max(in[i], v.lo), v.hi);
     double* deg = sc.degree.data() + term_offset_[i];
-    for (size_t t = 0; t < v.terms.size(); ++t) deg[t] = v.terms[t].membership(x);
+    for (size_t t = 0; t < v.terms.size(); ++t) deg[t] = pl_membership(v.terms[t], x);
   }
   std::fill(sc.strength.begin(), sc.strength.end(), 0.0);
   const double* degree = sc.degree.data();
@@ -672,8 +674,8 @@ double FuzzySystem::centroid(int o, FuzzyScratch& sc) const {
     const double p1 = a + w / 3.0, p2 = a + 2.0 * w / 3.0;
     for (int j = 0; j < nr; ++j) {
       const int t = rel[j];
-      const double g1 = std::min(s[t], v.terms[t].membership(p1));
-      const double g2 = std::min(s[t], v.terms[t].membership(p2));
+      const double g1 = std::min(s[t], pl_membership(v.terms[t], p1));  // exact only for these kinds
+      const double g2 = std::min(s[t], pl_membership(v.terms[t], p2));
       ga[j] = 2.0 * g1 - g2;  // linear extrapolation to the piece's ends
       gb[j] = 2.0 * g2 - g1;
     }
