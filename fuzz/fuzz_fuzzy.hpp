@@ -1,8 +1,9 @@
 // What the two fuzzy harnesses check on a system that parsed: evaluation at
 // a few points of every universe (and outside it) with both defuzzifiers
-// gives finite outputs, activations in [0, 1], the default value for an
-// output no rule fired, and the FLL export reads back to a system with the
-// same FLL text and the same outputs.
+// gives finite outputs (NaN only where the default is NaN), finite
+// non-negative activations (in [0, 1] on the fast path), the default value
+// (clamped under lock-range) for an output no rule fired, and the FLL
+// export reads back to a system with the same FLL text and the same outputs.
 #pragma once
 
 #include <algorithm>
@@ -42,13 +43,18 @@ inline std::vector<double> evaluate_all(FuzzySystem& f, std::vector<char>* fired
       const bool any = f.evaluate(x.data(), out.data(), d);
       bool some = false;
       for (double a : f.activations()) {
-        FUZZ_CHECK(a >= 0.0 && a <= 1.0);
+        FUZZ_CHECK(a >= 0.0 && std::isfinite(a));
+        FUZZ_CHECK(!f.fast_path() || a <= 1.0);
         some = some || a > 0.0;
       }
-      FUZZ_CHECK(any == some);
+      if (f.fast_path()) FUZZ_CHECK(any == some);  // (a hedge on a consequent can zero a degree)
       for (int o = 0; o < f.num_outputs(); ++o) {
-        FUZZ_CHECK(std::isfinite(out[o]));
-        if (!f.fired(o)) FUZZ_CHECK(out[o] == f.outputs()[o].default_value);
+        const auto& v = f.outputs()[o];
+        FUZZ_CHECK(std::isfinite(out[o]) || (std::isnan(out[o]) && std::isnan(v.default_value)));
+        if (!f.fired(o) && !v.lock_previous) {
+          const double want = v.lock_range ? std::min(std::max(v.default_value, v.lo), v.hi) : v.default_value;
+          FUZZ_CHECK(out[o] == want || (std::isnan(out[o]) && std::isnan(want)));
+        }
         all.push_back(out[o]);
         if (fired) fired->push_back(f.fired(o) ? 1 : 0);
       }
@@ -71,6 +77,10 @@ inline void exercise(FuzzySystem& f) {
   // Morgan moves a "not" inwards), so degrees may differ in the last bits.
   for (size_t i = 0; i < y.size(); ++i) {
     if (fired[i] != fired_g[i]) continue;  // a degree of 1e-17 against 0
+    if (std::isnan(y[i]) || std::isnan(z[i])) {
+      FUZZ_CHECK(std::isnan(y[i]) && std::isnan(z[i]));
+      continue;
+    }
     const double scale = std::max({1.0, std::fabs(y[i]), std::fabs(z[i])});
     FUZZ_CHECK(std::fabs(y[i] - z[i]) <= 1e-9 * scale);
   }

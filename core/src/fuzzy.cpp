@@ -446,7 +446,9 @@ void FuzzySystem::resize_buffers() {
     const FuzzyVariable& v = outputs_[o];
     bool pl = true;
     for (const auto& t : v.terms) pl = pl && t.piecewise_linear();
-    exact_[o] = pl && ops_exact && v.aggregation == N::maximum;
+    bool constant = false;
+    for (const auto& t : v.terms) constant = constant || t.kind == TermKind::constant;
+    exact_[o] = static_cast<char>((pl && ops_exact && v.aggregation == N::maximum ? 1 : 0) | (constant ? 2 : 0));
     if (!pl || v.lock_range || v.lock_previous || v.aggregation != N::maximum || v.defuzzifier != defuzzifier_ ||
         (v.defuzzifier != Defuzzifier::centroid && v.defuzzifier != Defuzzifier::centre_of_sets))
       fast = false;
@@ -860,7 +862,9 @@ bool FuzzySystem::evaluate_general(const double* in, double* out, const Defuzzif
   bool any = false;
   for (size_t o = 0; o < outputs_.size(); ++o) {
     const FuzzyVariable& v = outputs_[o];
-    const Defuzzifier d = dz ? *dz : v.defuzzifier;
+    Defuzzifier d = dz ? *dz : v.defuzzifier;
+    // A Constant is no fuzzy set: an output with one is always weighted.
+    if ((exact_[o] & 2) && d != Defuzzifier::weighted_sum) d = Defuzzifier::centre_of_sets;
     const int base = act_offset_[o], n = sc.act_count[o];
     bool f = false;
     for (int k = 0; k < n; ++k) f = f || sc.act_degree[base + k] > 0.0;
@@ -885,7 +889,7 @@ bool FuzzySystem::evaluate_general(const double* in, double* out, const Defuzzif
           den += strength[t];
         }
         value = d == Defuzzifier::weighted_sum ? num : num / den;
-      } else if (d == Defuzzifier::centroid && exact_[o]) {
+      } else if (d == Defuzzifier::centroid && (exact_[o] & 1)) {
         value = centroid(static_cast<int>(o), sc);
       } else {
         value = sampled(static_cast<int>(o), d, sc);

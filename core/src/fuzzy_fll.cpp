@@ -70,13 +70,16 @@ std::string FuzzySystem::to_fll() const {
     terms(v, false);
   }
   for (const auto& v : outputs_) {
-    const bool weighted = v.defuzzifier == Defuzzifier::centre_of_sets || v.defuzzifier == Defuzzifier::weighted_sum;
+    bool constant = false;  // an output with a Constant is always weighted (see fuzzy.hpp)
+    for (const auto& t : v.terms) constant = constant || t.kind == TermKind::constant;
+    const Defuzzifier dz = constant && v.defuzzifier != Defuzzifier::weighted_sum ? Defuzzifier::centre_of_sets : v.defuzzifier;
+    const bool weighted = dz == Defuzzifier::centre_of_sets || dz == Defuzzifier::weighted_sum;
     s << "OutputVariable: " << v.name << '\n'
       << "  enabled: true\n"
       << "  range: " << number_text(v.lo) << ' ' << number_text(v.hi) << '\n'
       << "  lock-range: " << (v.lock_range ? "true" : "false") << '\n'
       << "  aggregation: " << kFllNorm[static_cast<int>(v.aggregation)] << '\n'
-      << "  defuzzifier: " << kFllDefuzz[static_cast<int>(v.defuzzifier)]
+      << "  defuzzifier: " << kFllDefuzz[static_cast<int>(dz)]
       << (!weighted && v.resolution > 0 ? " " + fmt(v.resolution) : std::string()) << '\n'
       << "  default: " << number_or_nan(v.default_value) << '\n'
       << "  lock-previous: " << (v.lock_previous ? "true" : "false") << '\n';
@@ -220,8 +223,6 @@ FuzzySystem FuzzySystem::from_fll(const std::string& text) {
             for (const auto& x : split_words(comment.substr(10))) tw.push_back(x);
           }
           if (tw.size() < 2) fail("term takes a name, a kind and numbers (got '" + value + "')");
-          std::vector<double> p;
-          for (size_t i = 2; i < tw.size(); ++i) p.push_back(number(tw[i], "term parameter"));
           const std::string& kind = tw[1];
           int k = -1;
           for (int i = 0; i < static_cast<int>(std::size(kFllKind)); ++i)
@@ -233,6 +234,8 @@ FuzzySystem FuzzySystem::from_fll(const std::string& text) {
             fail("term kind '" + kind + "' is not supported (Triangle, Trapezoid, Ramp, Rectangle, Discrete, "
                  "Gaussian, GaussianProduct, Bell, Sigmoid, SigmoidDifference, SigmoidProduct, ZShape, SShape, "
                  "PiShape, Cosine, Spike, Concave, Binary, Constant)");
+          std::vector<double> p;
+          for (size_t i = 2; i < tw.size(); ++i) p.push_back(number(tw[i], kind + " parameter"));
           TermKind tk = static_cast<TermKind>(k);
           FuzzyTerm probe;
           probe.kind = tk;

@@ -325,7 +325,7 @@ E = {
  'ml_fuzzy_from_fll', 'range NaN', @() ml_fuzzy_from_fll(sprintf('Engine: e\nInputVariable: x\n  range: nan 1\n')), inv, 'fll'
  'ml_fuzzy_from_fll', 'triangle with two parameters', @() ml_fuzzy_from_fll(sprintf('Engine: e\nInputVariable: x\n  range: 0 1\n  term: a Triangle 0 1\n')), inv, 'fll'
  'ml_fuzzy_from_fll', 'rule with an unknown term', @() ml_fuzzy_from_fll(strrep(fs.fll, 'is med', 'is medium')), inv, 'fll'
- 'ml_fuzzy_from_fll', 'truncated text', @() ml_fuzzy_from_fll(fs.fll(1:floor(end / 2))), inv, 'fll'
+ 'ml_fuzzy_from_fll', 'truncated text', @() ml_fuzzy_from_fll(fs.fll(1:strfind(fs.fll, 'Triangle 0 0.2 0.4') + 5)), inv, 'fll'
  'ml_fuzzy_from_fll', 'a number', @() ml_fuzzy_from_fll(5), inv, 'fll'
  'ml_fuzzy_system', 'rule with an unknown variable', @() ml_fuzzy_system(fin, fout, 'if speed is poor then tip is low'), inv, 'rules'
  'ml_fuzzy_system', 'rule with an unknown term', @() ml_fuzzy_system(fin, fout, 'if service is great then tip is low'), inv, 'rules'

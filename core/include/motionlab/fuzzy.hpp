@@ -58,7 +58,8 @@
 // S = Maximum; otherwise it and Bisector, Mean/Smallest/LargestOfMaximum
 // sample mu at the midpoints of `resolution` equal cells (fuzzylite's
 // rule). Weighted defuzzifiers group the activations per term with S (sum
-// when S is none) and use a constant's value or a shape's centre. When
+// when S is none) and use a constant's value or a shape's centre (an
+// output with a Constant term is always weighted, whatever evaluate's d). When
 // nothing fired (or the set is empty) the result is NaN, then replaced by
 // the previous value (lock-previous), then by the default unless it is
 // NaN; lock-range then clamps it to the output's range.
