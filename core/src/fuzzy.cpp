@@ -17,7 +17,7 @@ namespace {
 const char* const kKindNames[] = {"triangle", "trapezoid", "left_shoulder", "right_shoulder", "rectangle",
                                   "discrete", "gaussian", "gaussian_product", "bell", "sigmoid",
                                   "sigmoid_difference", "sigmoid_product", "zshape", "sshape", "pishape",
-                                  "cosine", "spike", "concave", "binary", "constant"};
+                                  "cosine", "spike", "concave", "binary", "constant", "semi_ellipse", "arc"};
 const char* const kDefuzzNames[] = {"centre_of_sets", "centroid", "bisector", "mean_of_maximum",
                                     "smallest_of_maximum", "largest_of_maximum", "weighted_sum"};
 }  // namespace
@@ -119,6 +119,18 @@ static double smooth_membership(const FuzzyTerm& t, double x) {
     case TermKind::binary:
       return ((p[1] > p[0] && x >= p[0]) || (p[1] < p[0] && x <= p[0])) ? 1.0 : 0.0;
     case TermKind::constant: return p[0];
+    case TermKind::semi_ellipse: {
+      const double r = 0.5 * (p[1] - p[0]), c = p[0] + r;
+      return (x >= p[0] && x <= p[1]) ? std::sqrt(std::max(0.0, r * r - (x - c) * (x - c))) / r : 0.0;
+    }
+    case TermKind::arc: {
+      // Centre at the end; rising (start < end) or falling (start > end).
+      const double s = p[0], e = p[1], r = e - s;
+      const bool rising = s < e;
+      if ((rising && x >= s && x <= e) || (!rising && x >= e && x <= s))
+        return std::sqrt(std::max(0.0, r * r - (x - e) * (x - e))) / std::fabs(r);
+      return ((rising && x > e) || (!rising && x < e)) ? 1.0 : 0.0;
+    }
     default: return 0.0;
   }
 }
@@ -176,7 +188,9 @@ double FuzzyTerm::centre() const {
     case TermKind::right_shoulder: return p[1];
     // The other kinds: the middle of their core (where they reach 1), or
     // the value of a constant.
-    case TermKind::rectangle: return 0.5 * (p[0] + p[1]);
+    case TermKind::rectangle:
+    case TermKind::semi_ellipse: return 0.5 * (p[0] + p[1]);
+    case TermKind::arc: return p[1];
     case TermKind::cosine:
     case TermKind::spike:
     case TermKind::gaussian:
@@ -336,7 +350,8 @@ void FuzzySystem::add_term(const std::string& variable, const std::string& name,
                                       "4 values (left, rising, falling, right)", "2 values (start, end)",
                                       "2 values (start, end)", "4 values (bottom-left, top-left, top-right, bottom-right)",
                                       "2 values (centre, width)", "2 values (centre, width)", "2 values (inflection, end)",
-                                      "2 values (start, direction)", "1 value"};
+                                      "2 values (start, direction)", "1 value", "2 values (start, end)",
+                                      "2 values (start, end)"};
         want(static_cast<size_t>(k), forms[static_cast<int>(kind)]);
       }
       std::copy(params.begin(), params.end(), t.p);
@@ -345,7 +360,13 @@ void FuzzySystem::add_term(const std::string& variable, const std::string& name,
       };
       switch (kind) {
         case TermKind::rectangle:
+        case TermKind::semi_ellipse:
           if (t.p[0] > t.p[1]) std::swap(t.p[0], t.p[1]);
+          if (kind == TermKind::semi_ellipse && !(t.p[0] < t.p[1]))
+            invalid("params", "semi_ellipse needs start != end");
+          break;
+        case TermKind::arc:
+          if (t.p[0] == t.p[1]) invalid("params", "arc needs start != end");
           break;
         case TermKind::gaussian: nonzero(t.p[1], "the standard deviation"); break;
         case TermKind::gaussian_product:

@@ -18,7 +18,8 @@ namespace {
 // both "Ramp").
 const char* const kFllKind[] = {"Triangle", "Trapezoid", "Ramp", "Ramp", "Rectangle", "Discrete", "Gaussian",
                                 "GaussianProduct", "Bell", "Sigmoid", "SigmoidDifference", "SigmoidProduct",
-                                "ZShape", "SShape", "PiShape", "Cosine", "Spike", "Concave", "Binary", "Constant"};
+                                "ZShape", "SShape", "PiShape", "Cosine", "Spike", "Concave", "Binary", "Constant",
+                                "SemiEllipse", "Arc"};
 const char* const kFllNorm[] = {"none", "Minimum", "AlgebraicProduct", "BoundedDifference", "DrasticProduct",
                                 "EinsteinProduct", "HamacherProduct", "NilpotentMinimum", "Maximum",
                                 "AlgebraicSum", "BoundedSum", "DrasticSum", "EinsteinSum", "HamacherSum",
@@ -233,7 +234,11 @@ FuzzySystem FuzzySystem::from_fll(const std::string& text) {
           if (k < 0)
             fail("term kind '" + kind + "' is not supported (Triangle, Trapezoid, Ramp, Rectangle, Discrete, "
                  "Gaussian, GaussianProduct, Bell, Sigmoid, SigmoidDifference, SigmoidProduct, ZShape, SShape, "
-                 "PiShape, Cosine, Spike, Concave, Binary, Constant)");
+                 "PiShape, Cosine, Spike, Concave, Binary, Constant, SemiEllipse, Arc)");
+          // A Binary's direction only says which side: +-inf (fuzzylite's
+          // usual spelling) is read as start +- 1.
+          if (kind == "Binary" && tw.size() >= 4 && (tw[3] == "inf" || tw[3] == "-inf"))
+            tw[3] = number_text(number(tw[2], "Binary parameter") + (tw[3] == "inf" ? 1.0 : -1.0));
           std::vector<double> p;
           for (size_t i = 2; i < tw.size(); ++i) p.push_back(number(tw[i], kind + " parameter"));
           TermKind tk = static_cast<TermKind>(k);

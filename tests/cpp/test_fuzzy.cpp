@@ -582,7 +582,7 @@ TEST(FuzzyFll, MalformedTextNamesFllAndTheLine) {
   } cases[] = {
       {3, "  range: -1 one", "range"},
       {3, "  range: 1 -1", "range"},
-      {6, "  term: left Arc 0 1", "Arc"},
+      {6, "  term: left Linear 0 1", "Linear"},
       {6, "  term: left Gaussian 0 1 1 1", "Gaussian"},
       {6, "  term: left Triangle 0 1", "Triangle"},
       {6, "  term: left Ramp 0 0", "Ramp"},
@@ -794,7 +794,8 @@ TEST(FuzzyFuzzylite, ChainedOutputPropositionsAndTermKinds) {
       "  term: e Cosine 1 4\n  term: f Spike 1 2\n  term: g Concave 1 2\n  term: h Discrete 0 0 1 1 2 0.5\n"
       "  term: i GaussianProduct 0 1 2 1\n  term: j PiShape 0 1 2 3\n  term: l Rectangle 0 1 0.5\n"
       "  term: m SigmoidDifference 0 2 2 2\n  term: n SigmoidProduct 0 2 -2 2\n  term: o Binary 1 5\n"
-      "  term: p Triangle 0 1 2 0.5\n");
+      "  term: p Triangle 0 1 2 0.5\n  term: q SemiEllipse 0 2\n  term: s Arc 1 2\n  term: u Arc 2 1\n"
+      "  term: w Binary 1 -inf\n");
   const double v = 1.5;
   auto m = [&](const char* t) { return k.membership("x", t, v); };
   auto sg = [](double z) { return 1 / (1 + std::exp(-z)); };
@@ -814,6 +815,13 @@ TEST(FuzzyFuzzylite, ChainedOutputPropositionsAndTermKinds) {
   EXPECT_NEAR(m("n"), sg(3) * sg(1), 1e-15);
   EXPECT_NEAR(m("o"), 1.0, 0);
   EXPECT_NEAR(m("p"), 0.25, 1e-15);
+  EXPECT_NEAR(m("q"), std::sqrt(0.75), 1e-15);
+  EXPECT_NEAR(m("s"), std::sqrt(0.75), 1e-15);
+  EXPECT_NEAR(m("u"), std::sqrt(0.75), 1e-15);
+  EXPECT_NEAR(k.membership("x", "s", 2.5), 1.0, 0);  // an Arc is 1 beyond its end
+  EXPECT_NEAR(k.membership("x", "u", 0.5), 1.0, 0);
+  EXPECT_NEAR(m("w"), 0.0, 0);                        // Binary 1 -inf: 1 for x <= 1
+  EXPECT_NEAR(k.membership("x", "w", 1.0), 1.0, 0);
   // Every kind (and the height) survives to_fll -> from_fll.
   EXPECT_EQ(FuzzySystem::from_fll(k.to_fll()).to_fll(), k.to_fll());
 }

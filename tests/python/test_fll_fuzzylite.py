@@ -168,3 +168,33 @@ def test_exported_centre_of_sets_reads_back_exactly():
     engine = fl.FllImporter().from_string(text)
     assert type(engine.output_variable("correction").term("SN")).__name__ == "Constant"
     assert math.isclose(engine.output_variable("correction").term("SN").value, -0.25)
+
+
+@pytest.mark.skipif(not (EXAMPLES / "terms").exists(), reason="this pyfuzzylite ships no terms examples")
+def test_fuzzylite_term_examples_against_live_pyfuzzylite():
+    # One engine per term kind. Compared with pyfuzzylite run here (its
+    # shipped discrete.fld is off from pyfuzzylite's own output by 7.6e-5),
+    # on the .fld inputs; Linear and Function (Takagi-Sugeno only) are refused.
+    read = 0
+    for path in sorted((EXAMPLES / "terms").glob("*.fll")):
+        text = path.read_text()
+        try:
+            f = ml.FuzzySystem.from_fll(text)
+        except ValueError as e:
+            assert path.stem in ("linear", "function"), (path.name, str(e))
+            assert "'Linear'" in str(e) or "'Function'" in str(e)
+            continue
+        read += 1
+        _, table = _read_fld(path.with_suffix(".fld"))
+        ni = len(f.inputs)
+        engine = fl.FllImporter().from_string(text)
+        for k, v in enumerate(engine.input_variables):
+            v.value = table[:, k]
+        engine.process()
+        ours = f.evaluate(table[:, :ni])
+        for j, out in enumerate(engine.output_variables):
+            theirs = np.atleast_1d(out.value).astype(float)
+            tol = _tolerance(f, text, out.name)
+            err = np.where(np.isnan(theirs) & np.isnan(ours[:, j]), 0.0, np.abs(ours[:, j] - theirs))
+            assert np.all(err <= tol), f"{path.name} {out.name}: {np.nanmax(err):g} > {tol:g}"
+    assert read >= 18

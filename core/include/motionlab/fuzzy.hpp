@@ -91,11 +91,13 @@ namespace motionlab {
 //   sigmoid_product(left, rising, falling, right) zshape(s, e) sshape(s, e)
 //   pishape(bl, tl, tr, br) cosine(centre, width) spike(centre, width)
 //   concave(inflection, end) binary(start, direction) constant(value)
-//   (a constant is not a fuzzy set: only for weighted defuzzifiers).
+//   semi_ellipse(start, end) arc(start, end) (a quarter circle from 0 at
+//   start to 1 at end, 1 beyond). A constant is not a fuzzy set: only for
+//   weighted defuzzifiers.
 enum class TermKind {
   triangle, trapezoid, left_shoulder, right_shoulder, rectangle, discrete, gaussian, gaussian_product,
   bell, sigmoid, sigmoid_difference, sigmoid_product, zshape, sshape, pishape, cosine, spike, concave,
-  binary, constant
+  binary, constant, semi_ellipse, arc
 };
 // centre_of_sets is fuzzylite's WeightedAverage over term centres; the
 // integral ones after centroid sample the output set (fuzzylite's midpoint
