@@ -452,6 +452,7 @@ void FuzzySystem::resize_buffers() {
   bool fast = true;
   bool ops_exact = true;  // every block: Minimum implication
   for (const auto& b : blocks_) {
+    if (b.activation != FuzzyActivation::general) fast = false;
     if (b.implication != N::minimum) fast = ops_exact = false;
     if ((b.conjunction != N::minimum && b.conjunction != N::none) ||
         (b.disjunction != N::maximum && b.disjunction != N::none))
@@ -517,6 +518,7 @@ void FuzzySystem::prepare(FuzzyScratch& s) const {
   s.act_degree.assign(na, 0.0);
   s.act_count.assign(outputs_.size(), 0);
   s.previous.assign(outputs_.size(), std::nan(""));
+  s.chosen.assign(rules_.size(), 0);
   s.layout = layout_;
 }
 
@@ -840,7 +842,8 @@ bool FuzzySystem::evaluate_general(const double* in, double* out, const Defuzzif
   const double* degree = sc.degree.data();
   double* st = sc.stack.data();
   using Op = FuzzyRule::Op;
-  for (size_t r = 0; r < rules_.size(); ++r) {
+  // A rule's activation degree (weight times its antecedent).
+  auto activate = [&](size_t r) {
     const FuzzyRule& rule = rules_[r];
     const FuzzyRuleBlock& b = blocks_[rule.block];
     int top = -1;
@@ -865,8 +868,13 @@ bool FuzzySystem::evaluate_general(const double* in, double* out, const Defuzzif
         case Op::or_: st[top - 1] = norm(b.disjunction, st[top - 1], st[top]); --top; break;
       }
     }
-    const double a = rule.weight * st[0];
-    sc.activation[r] = a;
+    sc.activation[r] = rule.weight * st[0];
+    return sc.activation[r];
+  };
+  // Adds the rule's consequents, with degree a, to their outputs.
+  auto trigger = [&](size_t r, double a) {
+    const FuzzyRule& rule = rules_[r];
+    const FuzzyRuleBlock& b = blocks_[rule.block];
     for (size_t c = 0; c < rule.consequents.size(); ++c) {
       const auto [o, t] = rule.consequents[c];
       double dg = a;
@@ -879,6 +887,72 @@ bool FuzzySystem::evaluate_general(const double* in, double* out, const Defuzzif
       sc.act_degree[k] = dg;
       sc.act_impl[k] = static_cast<int>(b.implication);
     }
+  };
+  // Blocks in order; a block's rules are contiguous.
+  for (size_t r0 = 0; r0 < rules_.size();) {
+    size_t r1 = r0;
+    while (r1 < rules_.size() && rules_[r1].block == rules_[r0].block) ++r1;
+    const FuzzyRuleBlock& b = blocks_[rules_[r0].block];
+    using A = FuzzyActivation;
+    switch (b.activation) {
+      case A::general:
+        for (size_t r = r0; r < r1; ++r) trigger(r, activate(r));
+        break;
+      case A::first:
+      case A::last: {
+        int n = 0;
+        for (size_t i = 0; i < r1 - r0; ++i) {
+          const size_t r = b.activation == A::first ? r0 + i : r1 - 1 - i;
+          const double a = activate(r);
+          if (n < b.count && a > 0.0 && a >= b.threshold) {
+            trigger(r, a);
+            ++n;
+          }
+        }
+        break;
+      }
+      case A::highest:
+      case A::lowest: {
+        for (size_t r = r0; r < r1; ++r) {
+          activate(r);
+          sc.chosen[r] = 0;
+        }
+        for (int n = 0; n < b.count; ++n) {
+          size_t best = r1;
+          for (size_t r = r0; r < r1; ++r) {
+            const double a = sc.activation[r];
+            if (sc.chosen[r] || !(a > 0.0)) continue;
+            if (best == r1 || (b.activation == A::highest ? a > sc.activation[best] : a < sc.activation[best])) best = r;
+          }
+          if (best == r1) break;
+          sc.chosen[best] = 1;
+          trigger(best, sc.activation[best]);
+        }
+        break;
+      }
+      case A::proportional: {
+        double sum = 0.0;
+        for (size_t r = r0; r < r1; ++r) {
+          const double a = activate(r);
+          if (a > 0.0) sum += a;
+        }
+        for (size_t r = r0; r < r1; ++r)
+          if (sc.activation[r] > 0.0) {
+            sc.activation[r] /= sum;
+            trigger(r, sc.activation[r]);
+          }
+        break;
+      }
+      case A::threshold:
+        for (size_t r = r0; r < r1; ++r) {
+          const double a = activate(r), t = b.threshold;
+          const bool ok = b.comparison == 0 ? a < t : b.comparison == 1 ? a <= t : b.comparison == 2 ? a == t
+                        : b.comparison == 3 ? a != t : b.comparison == 4 ? a >= t : a > t;
+          if (ok) trigger(r, a);
+        }
+        break;
+    }
+    r0 = r1;
   }
   bool any = false;
   for (size_t o = 0; o < outputs_.size(); ++o) {

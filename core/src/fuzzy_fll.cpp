@@ -27,6 +27,22 @@ const char* const kFllNorm[] = {"none", "Minimum", "AlgebraicProduct", "BoundedD
 const char* const kFllDefuzz[] = {"WeightedAverage", "Centroid", "Bisector", "MeanOfMaximum",
                                   "SmallestOfMaximum", "LargestOfMaximum", "WeightedSum"};
 
+const char* const kFllActivation[] = {"General", "First", "Last", "Highest", "Lowest", "Proportional", "Threshold"};
+const char* const kComparison[] = {"<", "<=", "==", "!=", ">=", ">"};
+
+std::string activation_text(const FuzzyRuleBlock& b) {
+  std::string s = kFllActivation[static_cast<int>(b.activation)];
+  if (!b.activation_params) return s;
+  switch (b.activation) {
+    case FuzzyActivation::first:
+    case FuzzyActivation::last: return s + " " + std::to_string(b.count) + " " + number_text(b.threshold);
+    case FuzzyActivation::highest:
+    case FuzzyActivation::lowest: return s + " " + std::to_string(b.count);
+    case FuzzyActivation::threshold: return s + " " + kComparison[b.comparison] + " " + number_text(b.threshold);
+    default: return s;
+  }
+}
+
 std::string number_or_nan(double x) { return std::isnan(x) ? "nan" : number_text(x); }
 
 // "Kind p1 p2 ..." of a term in fuzzylite's form (a height other than 1 is
@@ -93,7 +109,7 @@ std::string FuzzySystem::to_fll() const {
       << "  conjunction: " << kFllNorm[static_cast<int>(k.conjunction)] << '\n'
       << "  disjunction: " << kFllNorm[static_cast<int>(k.disjunction)] << '\n'
       << "  implication: " << kFllNorm[static_cast<int>(k.implication)] << '\n'
-      << "  activation: General\n";
+      << "  activation: " << activation_text(k) << '\n';
     for (const auto& r : rules_)
       if (r.block == static_cast<int>(b)) s << "  rule: " << canonical_rule(*this, r) << '\n';
   }
@@ -312,7 +328,44 @@ FuzzySystem FuzzySystem::from_fll(const std::string& text) {
         } else if (key == "implication") {
           blk.implication = norm_of(value, true, "implication");
         } else if (key == "activation") {
-          if (value != "General") fail("activation '" + value + "' is not supported (General)");
+          const std::vector<std::string> w = split_words(value);
+          int a = -1;
+          for (int i = 0; i < static_cast<int>(std::size(kFllActivation)); ++i)
+            if (!w.empty() && w[0] == kFllActivation[i]) a = i;
+          if (a < 0)
+            fail("activation '" + value + "' is not supported (General, First, Last, Highest, Lowest, Proportional, "
+                 "Threshold)");
+          blk.activation = static_cast<FuzzyActivation>(a);
+          blk.activation_params = w.size() > 1;
+          auto count = [&](const std::string& x) {
+            const double n = number(x, w[0] + " rules");
+            if (!(n >= 0 && n <= 1e9 && n == std::floor(n))) fail(w[0] + " takes a whole number of rules (got '" + x + "')");
+            return static_cast<int>(n);
+          };
+          using A = FuzzyActivation;
+          const A act = blk.activation;
+          if (act == A::general || act == A::proportional) {
+            if (w.size() > 1) fail("activation " + w[0] + " takes no parameters (got '" + value + "')");
+          } else if (act == A::first || act == A::last) {
+            if (w.size() != 1 && w.size() != 3) fail(w[0] + " takes a number of rules and a threshold (got '" + value + "')");
+            if (w.size() == 3) {
+              blk.count = count(w[1]);
+              blk.threshold = number(w[2], w[0] + " threshold");
+            }
+          } else if (act == A::highest || act == A::lowest) {
+            if (w.size() > 2) fail(w[0] + " takes a number of rules (got '" + value + "')");
+            if (w.size() == 2) blk.count = count(w[1]);
+          } else {
+            if (w.size() != 1 && w.size() != 3) fail("Threshold takes a comparison and a value (got '" + value + "')");
+            if (w.size() == 3) {
+              int c = -1;
+              for (int i = 0; i < 6; ++i)
+                if (w[1] == kComparison[i]) c = i;
+              if (c < 0) fail("Threshold comparison '" + w[1] + "' is not one of < <= == != >= >");
+              blk.comparison = c;
+              blk.threshold = number(w[2], "Threshold value");
+            }
+          }
         } else if (key == "rule") {
           FuzzyRule r;
           try {

@@ -605,8 +605,10 @@ TEST(FuzzyFll, MalformedTextNamesFllAndTheLine) {
   EXPECT_TRUE(starts_with(e, "fll: line 4:") && contains(e, "aggregation 'Minimum'")) << e;
   e = error_of([&] { FuzzySystem::from_fll("Engine: x\nRuleBlock: r\n  implication: Maximum\n"); });
   EXPECT_TRUE(starts_with(e, "fll: line 3:") && contains(e, "implication 'Maximum'")) << e;
-  e = error_of([&] { FuzzySystem::from_fll("Engine: x\nRuleBlock: r\n  activation: Highest 2\n"); });
-  EXPECT_TRUE(starts_with(e, "fll: line 3:") && contains(e, "activation 'Highest 2'")) << e;
+  e = error_of([&] { FuzzySystem::from_fll("Engine: x\nRuleBlock: r\n  activation: Highest two\n"); });
+  EXPECT_TRUE(starts_with(e, "fll: line 3:") && contains(e, "Highest") && contains(e, "two")) << e;
+  e = error_of([&] { FuzzySystem::from_fll("Engine: x\nRuleBlock: r\n  activation: Widest\n"); });
+  EXPECT_TRUE(starts_with(e, "fll: line 3:") && contains(e, "activation 'Widest'")) << e;
   e = error_of([&] {
     FuzzySystem::from_fll("Engine: x\nOutputVariable: b\n  range: 0 1\n  defuzzifier: WeightedAverage Tsukamoto\n");
   });
@@ -699,6 +701,33 @@ TEST(FuzzyFuzzylite, NormsAndHedgesByHand) {
   FuzzySystem g = one_rule(sum, "if x is not very t or x is any then y is somewhat one");
   EXPECT_EQ(g.to_fll(), FuzzySystem::from_fll(g.to_fll()).to_fll());
   EXPECT_TRUE(contains(g.to_fll(), "rule: if x is not very t or x is any then y is somewhat one\n")) << g.to_fll();
+}
+
+TEST(FuzzyFuzzylite, ActivationMethodsByHand) {
+  // Rules of degree t = 0.75, r = 0.25 and g = exp(-0.0625 / 0.18) at x =
+  // 1.25, each naming a Constant 1, 10, 100: WeightedSum = sum of degree x
+  // constant over the rules the method triggers.
+  const double a = 0.75, b = 0.25, c = std::exp(-0.0625 / 0.18);
+  auto run = [&](const std::string& activation) {
+    FuzzySystem f = FuzzySystem::from_fll(
+        "Engine: t\nInputVariable: x\n  range: 0 2\n  term: t Triangle 0 1 2\n  term: g Gaussian 1 0.3\n"
+        "  term: r Ramp 1 2\nOutputVariable: y\n  range: 0 2\n  aggregation: none\n  defuzzifier: WeightedSum\n"
+        "  term: p Constant 1\n  term: q Constant 10\n  term: s Constant 100\nRuleBlock: b\n  activation: " +
+        activation + "\n  rule: if x is t then y is p\n  rule: if x is r then y is q\n  rule: if x is g then y is s\n");
+    double x = 1.25, y = 0;
+    f.evaluate(&x, &y, f.defuzzifier());
+    EXPECT_EQ(FuzzySystem::from_fll(f.to_fll()).to_fll(), f.to_fll()) << activation;
+    return y;
+  };
+  EXPECT_NEAR(run("General"), a + 10 * b + 100 * c, 1e-12);
+  EXPECT_NEAR(run("First"), a, 1e-12);
+  EXPECT_NEAR(run("First 2 0.5"), a + 100 * c, 1e-12);
+  EXPECT_NEAR(run("Last 1 0"), 100 * c, 1e-12);
+  EXPECT_NEAR(run("Highest 2"), a + 100 * c, 1e-12);
+  EXPECT_NEAR(run("Lowest"), 10 * b, 1e-12);
+  EXPECT_NEAR(run("Proportional"), (a + 10 * b + 100 * c) / (a + b + c), 1e-12);
+  EXPECT_NEAR(run("Threshold < 0.5"), 10 * b, 1e-12);
+  EXPECT_NEAR(run("Threshold >= 0.25"), a + 10 * b + 100 * c, 1e-12);
 }
 
 TEST(FuzzyFuzzylite, SampledDefuzzifiersOfAClippedTriangle) {

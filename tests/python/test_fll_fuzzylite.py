@@ -198,3 +198,85 @@ def test_fuzzylite_term_examples_against_live_pyfuzzylite():
             err = np.where(np.isnan(theirs) & np.isnan(ours[:, j]), 0.0, np.abs(ours[:, j] - theirs))
             assert np.all(err <= tol), f"{path.name} {out.name}: {np.nanmax(err):g} > {tol:g}"
     assert read >= 18
+
+
+_OWN_ENGINE = """Engine: own
+InputVariable: x
+  enabled: true
+  range: 0 2
+  lock-range: false
+  term: t Triangle 0 1 2
+  term: g Gaussian 1 0.3
+  term: r Ramp 1 2
+  term: b Bell 0.5 0.4 2 0.9
+InputVariable: w
+  enabled: true
+  range: 0 1
+  lock-range: true
+  term: lo ZShape 0 0.6
+  term: hi SShape 0.4 1
+OutputVariable: y
+  enabled: true
+  range: 0 2
+  lock-range: false
+  aggregation: {aggregation}
+  defuzzifier: {defuzzifier}
+  default: nan
+  lock-previous: false
+  term: a Triangle 0 0.5 1
+  term: c Cosine 1 0.8
+  term: e Sigmoid 1.5 8
+  term: k Discrete 0 0 0.5 1 1.2 0.3 2 0
+RuleBlock: b
+  enabled: true
+  conjunction: {conjunction}
+  disjunction: {disjunction}
+  implication: {implication}
+  activation: {activation}
+  rule: if x is t and w is lo then y is a
+  rule: if x is very g or w is hi then y is c with 0.8
+  rule: if x is somewhat r and w is not hi then y is e
+  rule: if x is extremely b or x is seldom t then y is k
+  rule: if x is any and w is hi then y is very a
+"""
+
+
+@pytest.mark.parametrize(
+    "settings",
+    [
+        dict(activation="General", aggregation="Maximum", defuzzifier="Centroid", conjunction="Minimum",
+             disjunction="Maximum", implication="Minimum"),
+        dict(activation="First 2 0.3", aggregation="AlgebraicSum", defuzzifier="Bisector 500",
+             conjunction="AlgebraicProduct", disjunction="AlgebraicSum", implication="AlgebraicProduct"),
+        dict(activation="Last 2 0.1", aggregation="EinsteinSum", defuzzifier="MeanOfMaximum 400",
+             conjunction="EinsteinProduct", disjunction="EinsteinSum", implication="Minimum"),
+        dict(activation="Highest 2", aggregation="BoundedSum", defuzzifier="SmallestOfMaximum",
+             conjunction="HamacherProduct", disjunction="HamacherSum", implication="BoundedDifference"),
+        dict(activation="Lowest 3", aggregation="NormalizedSum", defuzzifier="LargestOfMaximum",
+             conjunction="NilpotentMinimum", disjunction="NilpotentMaximum", implication="DrasticProduct"),
+        dict(activation="Proportional", aggregation="DrasticSum", defuzzifier="Centroid 300",
+             conjunction="BoundedDifference", disjunction="BoundedSum", implication="AlgebraicProduct"),
+        dict(activation="Threshold >= 0.2", aggregation="UnboundedSum", defuzzifier="Centroid",
+             conjunction="DrasticProduct", disjunction="DrasticSum", implication="EinsteinProduct"),
+    ],
+    ids=lambda s: s["activation"].split()[0],
+)
+def test_own_engines_match_pyfuzzylite(settings):
+    # Our own engine text, exercising hedges, norms, activations and
+    # defuzzifiers; pyfuzzylite computes the reference here. Where the same
+    # midpoint rule is used on both sides, they agree to rounding; where the
+    # maximum-based defuzzifiers meet ties, a sample may land one cell apart.
+    text = _OWN_ENGINE.format(**settings)
+    f = ml.FuzzySystem.from_fll(text)
+    xs, ws = np.meshgrid(np.linspace(0, 2, 41), np.linspace(0, 1, 11))
+    X = np.column_stack([xs.ravel(), ws.ravel()])
+    engine = fl.FllImporter().from_string(text)
+    theirs = _fuzzylite_outputs(text, X)[:, 0]
+    ours = f.evaluate(X)[:, 0]
+    out = engine.output_variable("y")
+    cell = (out.maximum - out.minimum) / out.defuzzifier.resolution
+    tol = cell if "Maximum" in settings["defuzzifier"] or "Bisector" in settings["defuzzifier"] else 1e-9
+    same_nan = np.isnan(theirs) == np.isnan(ours)
+    assert same_nan.all(), X[~same_nan]
+    err = np.abs(np.nan_to_num(ours) - np.nan_to_num(theirs))
+    assert err.max() <= tol, (settings, err.max(), X[np.argmax(err)])

@@ -166,9 +166,20 @@ struct FuzzyRule {
 
 // A rule block's operators (FLL "RuleBlock:"); rules added by add_rules go
 // to the last block.
+// Activation (fuzzylite's): general triggers every rule in order; first /
+// last the first / last `count` rules (in order / reverse) with degree > 0
+// and >= threshold; highest / lowest the `count` rules of largest /
+// smallest positive degree; proportional every positive rule with its
+// degree divided by their sum; threshold every rule whose degree compares
+// true with `threshold` (comparison: 0 <, 1 <=, 2 ==, 3 !=, 4 >=, 5 >).
+enum class FuzzyActivation { general, first, last, highest, lowest, proportional, threshold };
 struct FuzzyRuleBlock {
   std::string name;
   FuzzyNorm conjunction = FuzzyNorm::minimum, disjunction = FuzzyNorm::maximum, implication = FuzzyNorm::minimum;
+  FuzzyActivation activation = FuzzyActivation::general;
+  int count = 1, comparison = 5;
+  double threshold = 0.0;
+  bool activation_params = false;  // parameters were written (kept for the FLL text)
 };
 
 class FuzzySystem;
@@ -186,6 +197,7 @@ struct FuzzyScratch {
   // order, their count, and each output's previous value (lock-previous).
   std::vector<int> act_term, act_count, act_impl;
   std::vector<double> act_degree, previous;
+  std::vector<char> chosen;  // highest / lowest activation: rules already triggered
 
  private:
   friend class FuzzySystem;
