@@ -2,7 +2,7 @@
 // input/output variables with universes, triangle / trapezoid / shoulder
 // terms, rules parsed from text, min/max inference, clip implication, max
 // aggregation, and two defuzzifiers (centre of sets, exact centroid).
-// Import and export in fuzzylite's FLL text format (the subset used here).
+// Import and export in fuzzylite's FLL text format (see to_fll / from_fll).
 //
 // Terms (x is the crisp value, all kinds piecewise linear):
 //   triangle(l, c, r)        max(min((x-l)/(c-l), (r-x)/(r-c)), 0)  (spec eq. 6-8);
@@ -296,14 +296,22 @@ class FuzzySystem {
   // the shortest form that reads back to the same double; rules regenerated
   // in fuzzylite's grammar ("x is not t", De Morgan pushes a "not" in front
   // of a group down to the propositions; groups are parenthesised).
-  // centre_of_sets is written as "WeightedAverage" and centroid as
-  // "Centroid" (note: fuzzylite itself computes a sampled centroid and
-  // treats WeightedAverage differently for Mamdani terms, so its numbers
-  // can differ slightly or, for WeightedAverage, entirely).
+  // Centroid is written as "Centroid" (fuzzylite samples it at its
+  // resolution: the two differ by the sampling error, under 1e-5 for the
+  // correction unit). The centre of sets is written so that fuzzylite
+  // computes the same numbers: "WeightedAverage" over Constant terms at the
+  // term centres (fuzzylite groups a term's activations with the Maximum
+  // aggregation, as we do), each followed by "# motionlab: <its shape>",
+  // a comment fuzzylite skips and from_fll reads back, so the round trip
+  // keeps the shapes. (fuzzylite's WeightedAverage over shapes evaluates
+  // their membership at the activation degree instead: from_fll refuses it.)
   std::string to_fll() const;
-  // Import of the same subset. Every error (unknown section or key,
-  // unsupported operator, bad number, bad rule, ...) starts with
-  // "fll: line <k>:" (a bad rule continues "rules: ...").
+  // Import of FLL as fuzzylite writes it (see "fuzzylite semantics" above).
+  // Not read: Linear and Function terms, the Tsukamoto weighted type,
+  // disabled variables or blocks. Every error (unknown section or key,
+  // unsupported term, operator or defuzzifier, bad number, bad rule, ...)
+  // starts with "fll: line <k>:" and names it (a bad rule continues
+  // "rules: ...").
   static FuzzySystem from_fll(const std::string& text);
 
  private:
