@@ -8,7 +8,9 @@ function [Y, fired, activations] = ml_fuzzy_evaluate(fs, X, varargin)
 %   fired (logical, m x outputs) tells whether some rule fired (if not, the
 %   output is its default); activations (m x rules) are the rule activations.
 %   'defuzzifier': 'centre_of_sets' (the paper's) or 'centroid' (exact);
-%   default fs.defuzzifier.
+%   also 'bisector', 'mean_of_maximum', 'smallest_of_maximum',
+%   'largest_of_maximum', 'weighted_sum' (sampled as fuzzylite does);
+%   default fs.defuzzifier (each output's own, for FLL files that differ).
 %
 %   Example:
 %     fs = ml_fuzzy_correction_unit();
