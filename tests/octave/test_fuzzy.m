@@ -68,4 +68,13 @@ bad.terms = {'poor', 'circle', [0 5]};
 ml_assert_error(@() ml_fuzzy_system(bad, out, rules), id, 'kind');
 bad.terms = {'poor', 'triangle', [0 5]};
 ml_assert_error(@() ml_fuzzy_system(bad, out, rules), id, 'params');
+% FLL as fuzzylite writes it: a hedge, a Gaussian, a NaN default. WeightedSum
+% over one Constant 1 gives the rule's degree: very(t(1.25)) = 0.75^2.
+fl = ml_fuzzy_from_fll(sprintf(['Engine: h\nInputVariable: x\n  range: 0 2\n  term: t Triangle 0 1 2\n' ...
+  '  term: g Gaussian 1 0.3\nOutputVariable: y\n  range: 0 2\n  default: nan\n  defuzzifier: WeightedSum\n' ...
+  '  term: one Constant 1\nRuleBlock: b\n  rule: if x is very t then y is one\n']));
+[Yh, fh] = ml_fuzzy_evaluate(fl, [1.25; 2]);
+assert(abs(Yh(1) - 0.5625) < 1e-15 && fh(1));
+assert(isnan(Yh(2)) && ~fh(2));  % t(2) = 0: nothing fired, the default is NaN
+ml_assert_error(@() ml_fuzzy_from_fll(sprintf('Engine: x\nInputVariable: a\n  range: 0 1\n  term: l Linear 1 0\n')), id, 'fll');
 disp('test_fuzzy: ok');
