@@ -10,6 +10,9 @@ Two checks, both needing pyfuzzylite and skipped cleanly without it:
 * every FLL the project ships or exports is run by pyfuzzylite on the
   golden inputs of the correction unit, and must give our outputs.
 
+pyfuzzylite 8 declares numpy < 2 but runs on numpy 2 (checked with 2.4.6):
+install it with ``pip install --no-deps pyfuzzylite==8.0.6``.
+
 Tolerances (why): where we sample as fuzzylite does (same midpoint rule, same
 resolution) the two differ only by rounding, and the ``.fld`` tables print 9
 decimals, so 1e-6 x (range) is ample. Where we integrate exactly
@@ -31,7 +34,8 @@ import motionlab as ml
 
 fl = pytest.importorskip(
     "fuzzylite",
-    reason="pyfuzzylite is not installed (it is in the 'test' extra: pip install pyfuzzylite)",
+    reason="pyfuzzylite is not installed (pip install --no-deps pyfuzzylite==8.0.6; see the module note)",
+    exc_type=ImportError,
 )
 
 ROOT = Path(__file__).resolve().parents[2]
