@@ -97,7 +97,9 @@ std::string FuzzySystem::to_fll() const {
       << "  lock-range: " << (v.lock_range ? "true" : "false") << '\n'
       << "  aggregation: " << kFllNorm[static_cast<int>(v.aggregation)] << '\n'
       << "  defuzzifier: " << kFllDefuzz[static_cast<int>(dz)]
-      << (!weighted && v.resolution > 0 ? " " + fmt(v.resolution) : std::string()) << '\n'
+      // The resolution is always written: fuzzylite 6 and 8 default to 100
+      // and 1000 samples, so a stated one makes both sample alike.
+      << (!weighted ? " " + fmt(v.resolution > 0 ? v.resolution : 1000) : std::string()) << '\n'
       << "  default: " << number_or_nan(v.default_value) << '\n'
       << "  lock-previous: " << (v.lock_previous ? "true" : "false") << '\n';
     terms(v, weighted);

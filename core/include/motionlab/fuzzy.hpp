@@ -296,15 +296,18 @@ class FuzzySystem {
   // the shortest form that reads back to the same double; rules regenerated
   // in fuzzylite's grammar ("x is not t", De Morgan pushes a "not" in front
   // of a group down to the propositions; groups are parenthesised).
-  // Centroid is written as "Centroid" (fuzzylite samples it at its
-  // resolution: the two differ by the sampling error, under 1e-5 for the
-  // correction unit). The centre of sets is written so that fuzzylite
+  // Centroid is written as "Centroid <resolution>" (1000 unless set; the
+  // exact centroid ignores it, fuzzylite samples at it: they differ by the
+  // sampling error, under 1e-5 for the correction unit). The centre of sets is written so that fuzzylite
   // computes the same numbers: "WeightedAverage" over Constant terms at the
   // term centres (fuzzylite groups a term's activations with the Maximum
   // aggregation, as we do), each followed by "# motionlab: <its shape>",
   // a comment fuzzylite skips and from_fll reads back, so the round trip
   // keeps the shapes. (fuzzylite's WeightedAverage over shapes evaluates
   // their membership at the activation degree instead: from_fll refuses it.)
+  // fuzzylite 6 does not group a term's activations: where two rules name
+  // one output term and both fire it sums their degrees, so it differs
+  // from the centre of sets there (fuzzylite 8 / pyfuzzylite agree).
   std::string to_fll() const;
   // Import of FLL as fuzzylite writes it (see "fuzzylite semantics" above).
   // Not read: Linear and Function terms, the Tsukamoto weighted type,
