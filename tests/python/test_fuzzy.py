@@ -296,9 +296,9 @@ def test_bad_input_raises_value_error_naming_the_argument():
     with pytest.raises(ValueError, match=r"^inputs"):
         f.evaluate(np.zeros((4, 2)))
     with pytest.raises(ValueError, match=r"^defuzzifier"):
-        f.evaluate([0, 0, 0], defuzzifier="bisector")
+        f.evaluate([0, 0, 0], defuzzifier="middle_of_maximum")
     with pytest.raises(ValueError, match=r"^kind"):
-        f.add_term("apf", "huge", "gaussian", (0, 1))
+        f.add_term("apf", "huge", "blob", (0, 1))
     with pytest.raises(ValueError, match=r"^params"):
         f.add_term("apf", "huge", "triangle", (0, 1))
     with pytest.raises(ValueError, match=r"^params"):
@@ -337,8 +337,8 @@ def test_data_file_is_the_correction_unit():
 
 def test_malformed_fll_names_fll_and_line():
     good = ml.fuzzy_correction_unit().to_fll().splitlines()
-    bad = good[:5] + ["  term: left Bell 0 1 2"] + good[6:]
-    with pytest.raises(ValueError, match=r"^fll: line 6:.*Bell"):
+    bad = good[:5] + ["  term: left Linear 0 1 2"] + good[6:]
+    with pytest.raises(ValueError, match=r"^fll: line 6:.*Linear"):
         ml.FuzzySystem.from_fll("\n".join(bad))
     with pytest.raises(ValueError, match=r"^fll: line 4:.*range"):
         ml.FuzzySystem.from_fll("\n".join(good[:3] + ["  range: 0 zero"] + good[4:]))
