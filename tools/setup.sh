@@ -51,6 +51,13 @@ if ! cmp -s tools/requirements.txt "$stamp"; then
 else
   say "Python requirements present"
 fi
+# pyfuzzylite is the reference of the FLL cross-check (tests/python/test_fll_fuzzylite.py).
+# Its metadata pins numpy<2, which pandas and the rest here cannot have, yet it runs on
+# numpy 2; so it is installed without its pins (its only dependency, numpy, is present).
+if ! "$PY" -c "import fuzzylite" >/dev/null 2>&1; then
+  say "pip install --no-deps pyfuzzylite==8.0.6"
+  "$PY" -m pip install -q --no-deps pyfuzzylite==8.0.6 || fail "pip install --no-deps pyfuzzylite==8.0.6"
+fi
 
 # One CMake build serves everything: the editable install points the package
 # at bindings/python and puts the extension there; ctest uses the same tree.
