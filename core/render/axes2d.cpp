@@ -42,6 +42,52 @@ double side_tick(Scene& sc, const std::string& s, double X, double Y, int side) 
   return text_width(sc, s, kTickFont);
 }
 
+bool uniform(const std::vector<double>& e) {
+  const double step = (e.back() - e.front()) / static_cast<double>(e.size() - 1);
+  for (size_t k = 1; k < e.size(); ++k)
+    if (std::abs((e[k] - e[k - 1]) - step) > 1e-9 * std::max(1.0, std::abs(step))) return false;
+  return true;
+}
+
+// A heatmap in the vector output: one embedded image when the cells are
+// uniform (a C-space map has 10^5 of them), else one rectangle per cell.
+void record_heatmap(Scene& sc, const Axes2DData& d, const std::vector<double>& ex, const std::vector<double>& ey,
+                    const MatX& Z, Colormap cmap, double lo, double hi) {
+  const Eigen::Index ny = Z.rows(), nx = Z.cols();
+  if (uniform(ex) && uniform(ey)) {
+    VecOp& op = sc.record(VecOp::Kind::image);
+    // Rows of Z go up in y; image rows go down the screen.
+    const P3 a = d.px(ex.front(), ey.back()), b = d.px(ex.back(), ey.front());
+    op.pts = {a, b};
+    op.image_w = static_cast<int>(nx);
+    op.image_h = static_cast<int>(ny);
+    op.rgba.resize(static_cast<size_t>(nx * ny) * 4, 0);
+    for (Eigen::Index i = 0; i < ny; ++i)
+      for (Eigen::Index j = 0; j < nx; ++j) {
+        const double z = Z(i, j);
+        if (!std::isfinite(z)) continue;
+        const Color c = colormap_color(cmap, (z - lo) / (hi - lo));
+        std::uint8_t* px = op.rgba.data() + static_cast<size_t>((ny - 1 - i) * nx + j) * 4;
+        px[0] = static_cast<std::uint8_t>(std::lround(std::clamp(c.r, 0.0, 1.0) * 255));
+        px[1] = static_cast<std::uint8_t>(std::lround(std::clamp(c.g, 0.0, 1.0) * 255));
+        px[2] = static_cast<std::uint8_t>(std::lround(std::clamp(c.b, 0.0, 1.0) * 255));
+        px[3] = static_cast<std::uint8_t>(std::lround(std::clamp(c.a, 0.0, 1.0) * 255));
+      }
+    return;
+  }
+  for (Eigen::Index i = 0; i < ny; ++i)
+    for (Eigen::Index j = 0; j < nx; ++j) {
+      const double z = Z(i, j);
+      if (!std::isfinite(z)) continue;
+      const P3 a = d.px(ex[static_cast<size_t>(j)], ey[static_cast<size_t>(i)]);
+      const P3 b = d.px(ex[static_cast<size_t>(j) + 1], ey[static_cast<size_t>(i) + 1]);
+      VecOp& op = sc.record(VecOp::Kind::path);
+      op.pts = {a, {b.x, a.y, 0}, b, {a.x, b.y, 0}};
+      op.closed = true;
+      op.fill = colormap_color(cmap, (z - lo) / (hi - lo));
+    }
+}
+
 }  // namespace
 
 ClipRect Axes2DData::clip() const {
@@ -348,6 +394,8 @@ void Axes2D::heatmap(const VecX& xs, const VecX& ys, const MatX& Z, Colormap cma
   const Axes2DData* d = d_.get();
   const double lo = *vmin, hi = *vmax;
   d_->items.push_back([d, ex, ey, Z, cmap, lo, hi](Scene& sc) {
+    if (sc.recording()) detail::record_heatmap(sc, *d, ex, ey, Z, cmap, lo, hi);
+    detail::NoRecord inner(sc);
     for (Eigen::Index i = 0; i < Z.rows(); ++i)
       for (Eigen::Index j = 0; j < Z.cols(); ++j) {
         const double z = Z(i, j);

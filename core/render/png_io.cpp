@@ -1,7 +1,9 @@
 // PNG encoding and decoding through libpng (RGB8 images, row 0 at the top).
 #include <png.h>
 
+#include <cstdint>
 #include <cstdio>
+#include <vector>
 #include <memory>
 #include <stdexcept>
 
@@ -26,21 +28,23 @@ void on_warning(png_structp, png_const_charp) {}
 
 // libpng reports errors by longjmp, so no C++ object with a destructor may
 // live in the frames it jumps over: everything is set up before setjmp.
-void encode(const Image& im, png_rw_ptr write_fn, void* io) {
+void encode_pixels(int width, int height, const std::uint8_t* pixels, int channels, png_rw_ptr write_fn,
+                   void* io) {
   std::string err;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &err, on_error, on_warning);
   if (!png) throw std::runtime_error("libpng: out of memory");
   png_infop info = png_create_info_struct(png);
-  std::vector<png_bytep> rows(static_cast<size_t>(im.height));
-  for (int r = 0; r < im.height; ++r)
-    rows[static_cast<size_t>(r)] = const_cast<png_bytep>(im.pixels.data() + static_cast<size_t>(r) * im.width * 3);
+  std::vector<png_bytep> rows(static_cast<size_t>(height));
+  for (int r = 0; r < height; ++r)
+    rows[static_cast<size_t>(r)] = const_cast<png_bytep>(pixels + static_cast<size_t>(r) * width * channels);
   if (!info || setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
     throw std::runtime_error("libpng: " + (err.empty() ? std::string("write failed") : err));
   }
   png_set_write_fn(png, io, write_fn, nullptr);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(im.width), static_cast<png_uint_32>(im.height), 8,
-               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+               channels == 4 ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(png, 6);
   png_write_info(png, info);
@@ -49,7 +53,26 @@ void encode(const Image& im, png_rw_ptr write_fn, void* io) {
   png_destroy_write_struct(&png, &info);
 }
 
+void encode(const Image& im, png_rw_ptr write_fn, void* io) {
+  encode_pixels(im.width, im.height, im.pixels.data(), 3, write_fn, io);
+}
+
 }  // namespace
+
+namespace detail {
+std::vector<std::uint8_t> encode_png_rgba(int width, int height, const std::vector<std::uint8_t>& rgba) {
+  require(width > 0 && height > 0 && rgba.size() == static_cast<size_t>(width) * height * 4, "image",
+          "RGBA buffer size does not match width * height * 4");
+  std::vector<std::uint8_t> out;
+  encode_pixels(width, height, rgba.data(), 4,
+                [](png_structp png, png_bytep data, png_size_t n) {
+                  auto* v = static_cast<std::vector<std::uint8_t>*>(png_get_io_ptr(png));
+                  v->insert(v->end(), data, data + n);
+                },
+                &out);
+  return out;
+}
+}  // namespace detail
 
 std::vector<std::uint8_t> encode_png(const Image& im) {
   check_image(im);

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,7 +51,11 @@ struct P3 {
 
 // One vector operation, in the same figure pixels as the triangles.
 struct VecOp {
-  enum class Kind { path, text, triangle } kind = Kind::path;
+  enum class Kind { path, text, triangle, image } kind = Kind::path;
+  // image: RGBA pixels, row 0 at the top, stretched over pts[0] (top left)
+  // to pts[1] (bottom right): a heatmap of uniform cells in one element.
+  int image_w = 0, image_h = 0;
+  std::vector<std::uint8_t> rgba;
   std::vector<P3> pts;         // path vertices, or the three corners of a triangle
   bool closed = false;         // path: closed outline
   std::optional<Color> fill;   // path / triangle fill (a triangle is already shaded)
@@ -180,6 +185,8 @@ double draw_text(Scene& sc, const std::string& s, double x, double y, double siz
 double text_width(Scene& sc, const std::string& s, double size);
 
 // ---- vector output (svg.cpp) ---------------------------------------------------
+// PNG bytes of an RGBA8 buffer (png_io.cpp).
+std::vector<std::uint8_t> encode_png_rgba(int width, int height, const std::vector<std::uint8_t>& rgba);
 // An SVG document of the recorded operations, width x height pixels (one
 // SVG user unit per pixel), on `background`. Depth-tested operations are
 // drawn far to near (painter's order), the others in recording order.

@@ -107,6 +107,25 @@ void path_data(std::ostringstream& o, const std::vector<P3>& pts, bool closed) {
   o << '"';
 }
 
+std::string base64(const std::vector<std::uint8_t>& in) {
+  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((in.size() + 2) / 3 * 4);
+  size_t i = 0;
+  for (; i + 2 < in.size(); i += 3) {
+    const unsigned v = (unsigned(in[i]) << 16) | (unsigned(in[i + 1]) << 8) | in[i + 2];
+    out += k[(v >> 18) & 63], out += k[(v >> 12) & 63], out += k[(v >> 6) & 63], out += k[v & 63];
+  }
+  if (i + 1 == in.size()) {
+    const unsigned v = unsigned(in[i]) << 16;
+    out += k[(v >> 18) & 63], out += k[(v >> 12) & 63], out += "==";
+  } else if (i + 2 == in.size()) {
+    const unsigned v = (unsigned(in[i]) << 16) | (unsigned(in[i + 1]) << 8);
+    out += k[(v >> 18) & 63], out += k[(v >> 12) & 63], out += k[(v >> 6) & 63], out += '=';
+  }
+  return out;
+}
+
 void write_op(std::ostringstream& o, const VecOp& op, const std::string& family) {
   switch (op.kind) {
     case VecOp::Kind::path: {
@@ -138,6 +157,16 @@ void write_op(std::ostringstream& o, const VecOp& op, const std::string& family)
       // the triangles of a mesh (only where it cannot darken an overlap).
       if (op.fill->a >= 1.0) o << " stroke=\"" << rgb(*op.fill) << "\" stroke-width=\"0.5\" stroke-linejoin=\"round\"";
       o << "/>\n";
+      break;
+    }
+    case VecOp::Kind::image: {
+      const P3& a = op.pts[0];
+      const P3& b = op.pts[1];
+      const std::vector<std::uint8_t> png = encode_png_rgba(op.image_w, op.image_h, op.rgba);
+      o << "<image x=\"" << num(std::min(a.x, b.x)) << "\" y=\"" << num(std::min(a.y, b.y)) << "\" width=\""
+        << num(std::abs(b.x - a.x)) << "\" height=\"" << num(std::abs(b.y - a.y))
+        << "\" preserveAspectRatio=\"none\" style=\"image-rendering:pixelated\" xlink:href=\"data:image/png;base64,"
+        << base64(png) << "\"/>\n";
       break;
     }
     case VecOp::Kind::text: {
@@ -176,7 +205,7 @@ std::string write_svg(const std::vector<VecOp>& ops, int width, int height, cons
   }
   std::ostringstream o;
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-    << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << width << "\" height=\""
+    << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" version=\"1.1\" width=\"" << width << "\" height=\""
     << height << "\" viewBox=\"0 0 " << width << ' ' << height << "\">\n";
   // Clip rectangles, one definition each.
   std::map<std::tuple<int, int, int, int>, int> clip_id;

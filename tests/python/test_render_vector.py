@@ -168,3 +168,35 @@ def test_bad_arguments_name_themselves(tmp_path):
         fig.save_svg(str(tmp_path / "missing" / "f.svg"))
     with pytest.raises(TypeError, match="svg"):
         mr.svg_to_pdf(b"<svg/>", tmp_path / "f.pdf")
+
+
+@needs_tools
+def test_uniform_heatmap_is_one_image_and_draws_like_the_png(tmp_path, backend):
+    fig = mr.Figure(320, 240, backend=backend)
+    ax = fig.axes(rect=(0, 0, 1, 1), xlim=(-1, 1), ylim=(-1, 1))
+    x = np.linspace(-0.99, 0.99, 200)
+    y = np.linspace(-0.99, 0.99, 150)
+    Z = np.add.outer(y ** 2, np.sin(3 * x))
+    Z[70:80, 90:110] = np.nan                       # a hole stays empty (transparent)
+    ax.heatmap(x, y, Z, colormap="viridis")
+    doc = fig.svg()
+    root = ET.fromstring(doc.encode("utf-8"))
+    images = list(root.iter(SVG_NS + "image"))
+    assert len(images) == 1 and len(doc) < 200_000, (len(images), len(doc))   # not 30 000 cells
+    pdf = tmp_path / "h.pdf"
+    fig.save(pdf)
+    subprocess.run(["pdftoppm", "-r", "96", "-png", "-singlefile", str(pdf), str(tmp_path / "h")], check=True)
+    page, png = mr_read(tmp_path / "h.png"), fig.render().astype(float)
+    assert np.abs(page - png).mean() < 6.0
+    assert page[120, 160].min() > 240 and png[120, 160].min() > 240  # the hole shows the white background
+
+
+def test_non_uniform_heatmap_is_one_rectangle_per_cell(backend):
+    fig = mr.Figure(160, 120, backend=backend)
+    ax = fig.axes(rect=(0, 0, 1, 1), xlim=(0, 10), ylim=(0, 3))
+    ax.heatmap([0.5, 1.5, 4.0, 9.0], [0.5, 1.5, 2.5], np.arange(12.0).reshape(3, 4))
+    root = ET.fromstring(fig.svg().encode("utf-8"))
+    assert not list(root.iter(SVG_NS + "image"))
+    rects = [p for p in root.iter(SVG_NS + "path") if p.get("d", "").count("L") == 3 and p.get("d").endswith("Z")
+             and p.get("fill") != "none"]                    # (the axes frame is an outline)
+    assert len(rects) == 12
