@@ -1,4 +1,4 @@
-// Benchmark (printed, never asserted): the C-space maps of spec 02 section 2
+// Benchmark (printed, never asserted): the C-space maps of docs/models/p000.md
 // at their default resolutions: the 2-dof map (256 x 256), the 3-dof voxel
 // map (64^3), the C-space potential and the fitness space (256 x 256).
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Benchmark (printed, never asserted): one GA run of the spec 02 size
+// Benchmark (printed, never asserted): one GA run of the docs/models/p000.md size
 // (population 30 x 25 generations) on cheap objectives, binary and real
 // coded: median microseconds per run and evaluations per second.
 #include <algorithm>
@@ -44,7 +44,7 @@ static void bench(const char* name, GeneticAlgorithm& ga, const Objective& f, in
 }
 
 int main() {
-  GAOptions o;  // spec 02 defaults: population 30, 25 generations, tournament 2, elitism 1
+  GAOptions o;  // docs/models/p000.md defaults: population 30, 25 generations, tournament 2, elitism 1
   const int runs = 2001;
   auto bin7 = GeneticAlgorithm::binary(7, 5, VecX::Constant(7, 1.0 / 15.0), o);
   Sphere s7(7);

@@ -1,6 +1,6 @@
 """Benchmark (printed, never asserted): what a Python cost costs.
 
-The same GA run (spec 02 size, population 30 x 25 generations, 7 variables)
+The same GA run (docs/models/p000.md size, population 30 x 25 generations, 7 variables)
 and the same EMCOA run (table 2 parameters, 10-D) with the cost given as
   - a native ml.Objective (C++ loop, GIL released),
   - a vectorised Python callable (one numpy call per batch),

@@ -1,4 +1,4 @@
-// Benchmark (printed, never asserted): one evaluation of the spec 02
+// Benchmark (printed, never asserted): one evaluation of the docs/models/p000.md
 // correction unit with each defuzzifier, median ns over random inputs,
 // beside the target of 1 us.
 #include <algorithm>

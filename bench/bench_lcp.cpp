@@ -37,7 +37,7 @@ static void bench_problem(const char* label, const MatX& M, const VecX& q, int r
 }
 
 int main() {
-  // The 2R arm of spec 04 example 2 touching three circles with both links:
+  // The 2R arm of docs/models/p004.md example 2 touching three circles with both links:
   // W is 2 x 6, A = h W^T M^-1 W has rank 2; b from the distances and a push
   // into the obstacles so that contacts bind.
   const TwoLinkDynamics arm({{Vec2(1.2, 0.9), 0.3}, {Vec2(-0.5, 1.0), 0.25}, {Vec2(0.4, -1.3), 0.35}});

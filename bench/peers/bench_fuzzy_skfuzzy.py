@@ -1,10 +1,10 @@
-"""Peer benchmark (optional): the spec 02 correction unit
+"""Peer benchmark (optional): the docs/models/p000.md correction unit
 (``ml.fuzzy_correction_unit()``, data/p000/correction_unit.fll) in
 scikit-fuzzy's ControlSystemSimulation beside ours, both in centroid mode,
 per evaluation and batched (skfuzzy takes arrays as inputs).
 
 Agreement: skfuzzy integrates on sampled universes (every 0.0005, so every
-breakpoint of the spec lies on a sample); ours integrates the piecewise-linear
+breakpoint of the unit's terms lies on a sample); ours integrates the piecewise-linear
 aggregate exactly. On the output range [-1, 1] the two centroids must agree
 to 1e-3 (absolute) wherever a rule fires. Skips cleanly when scikit-fuzzy
 (or networkx, which its control module imports) is missing.
@@ -25,7 +25,7 @@ TOL = 1e-3
 
 def skfuzzy_unit(fuzz, ctrl):
     """The same sets and rules; universes sampled every 0.0005 so that every
-    breakpoint of the spec lies on a sample."""
+    breakpoint of the unit's terms lies on a sample."""
     side = ctrl.Antecedent(np.round(np.arange(-1, 1 + RES / 2, RES), 6), "side")
     apf = ctrl.Antecedent(np.round(np.arange(0, 1 + RES / 2, RES), 6), "apf")
     error = ctrl.Antecedent(np.round(np.arange(0, 1 + RES / 2, RES), 6), "error")
@@ -79,7 +79,7 @@ def _sk_batch(sim, X):
 
 
 def run(quick=False):
-    res = C.result("fuzzy", "spec 02 correction unit: motionlab vs scikit-fuzzy (centroid)")
+    res = C.result("fuzzy", "docs/models/p000.md correction unit: motionlab vs scikit-fuzzy (centroid)")
     C.header(res)
     fuzz, ctrl = C.optional("skfuzzy"), C.optional("skfuzzy.control")
     if fuzz is None or ctrl is None:

@@ -263,7 +263,7 @@ int TwoLinkDynamics::contacts(const VecX& q, double activation, std::vector<Cont
       if (!(d.distance < activation)) continue;
       const double xc = d.witness_robot.x(), yc = d.witness_robot.y();
       const Eigen::Index j = static_cast<Eigen::Index>(out.size());
-      // Column J^T n with the Jacobians of spec 04 section 2.
+      // Column J^T n with the Jacobians of docs/models/p004.md
       if (link == 0) {
         W(0, j) = -yc * d.normal.x() + xc * d.normal.y();
         W(1, j) = 0.0;

@@ -1,4 +1,4 @@
-// C-space obstacle maps, C-space potential and GA fitness space (spec 02 section 2).
+// C-space obstacle maps, C-space potential and GA fitness space (docs/models/p000.md).
 //
 // Every map walks the configurations joint by joint: link j depends only on
 // q1..qj, so its pose is computed once per prefix (q1..qj) and reused for all

@@ -441,7 +441,7 @@ double TwoArmCell::min_distance(const Eigen::Ref<const VecX>& q_a, const Eigen::
 TwoArmCell two_arm_cell_paper(int dof) {
   if (dof == 3) return TwoArmCell(PlanarArm(VecX::Constant(3, 0.7)), PlanarArm(VecX::Constant(3, 0.7), Vec2(3.6, 0.0), 3.14159265358979323846));
   if (dof == 7) return TwoArmCell(PlanarArm(VecX::Constant(7, 0.6)), PlanarArm(VecX::Constant(7, 0.6), Vec2(5.95, 0.0), 3.14159265358979323846));
-  invalid("dof", "must be 3 or 7 (the cells of spec 02 section 5)");
+  invalid("dof", "must be 3 or 7 (the cells of docs/models/p000.md)");
 }
 
 double fugatp_fitness(const PlanarArm& arm, const Eigen::Ref<const VecX>& q, const Vec2& goal,

@@ -1,5 +1,5 @@
 // Mamdani fuzzy engine: terms, variables, evaluation and both defuzzifiers,
-// and the spec 02 correction unit. Rule parsing is in fuzzy_rules.cpp, the
+// and the docs/models/p000.md correction unit. Rule parsing is in fuzzy_rules.cpp, the
 // FLL reader and writer in fuzzy_fll.cpp.
 #include "motionlab/fuzzy.hpp"
 
@@ -1038,7 +1038,7 @@ MatX FuzzySystem::evaluate_batch(const Eigen::Ref<const MatX>& X, Defuzzifier d)
   return Y;
 }
 
-// ---- the spec 02 correction unit ----------------------------------------------------
+// ---- the docs/models/p000.md correction unit ----------------------------------------------------
 
 const std::string& fuzzy_correction_rules() {
   static const std::string text =

@@ -1,4 +1,4 @@
-// Line-obstacle potential field (spec 02 section 1).
+// Line-obstacle potential field (docs/models/p000.md).
 #include "motionlab/line_field.hpp"
 
 #include <cmath>

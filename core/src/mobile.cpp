@@ -1,4 +1,4 @@
-// Mecanum kinematics and the speed-limited holonomic path follower (spec 03 section 3).
+// Mecanum kinematics and the speed-limited holonomic path follower (docs/models/p003.md).
 #include "motionlab/mobile.hpp"
 
 #include <algorithm>

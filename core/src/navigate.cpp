@@ -1,4 +1,4 @@
-// The replanning loop of spec 03 section 3 (see navigate.hpp for the rules).
+// The replanning loop of docs/models/p003.md (see navigate.hpp for the rules).
 #include "motionlab/navigate.hpp"
 
 #include <time.h>

@@ -1,4 +1,4 @@
-// Via-point path cost (spec 03 eq. 7, sign corrected); see pathcost.hpp.
+// Via-point path cost (docs/models/p003.md eq. 7, sign corrected); see pathcost.hpp.
 #include "motionlab/pathcost.hpp"
 
 #include <cmath>

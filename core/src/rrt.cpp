@@ -1,4 +1,4 @@
-// Kinodynamic RRTs and level expansion (spec 04 section 3); see rrt.hpp.
+// Kinodynamic RRTs and level expansion (docs/models/p004.md); see rrt.hpp.
 #include "motionlab/rrt.hpp"
 
 #include <algorithm>

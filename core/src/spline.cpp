@@ -1,5 +1,5 @@
 // Two-cubic trajectory, minimum node spacing and the N-node clamped cubic
-// spline (spec 01 §3). The time-optimal durations live in
+// spline (docs/models/p001.md). The time-optimal durations live in
 // spline_time_optimal.cpp.
 #include "motionlab/spline.hpp"
 

@@ -1,16 +1,16 @@
 # Two arms sharing a workspace: the eleven cases of paper 000 tables 1, 2 and 4
-# (spec 02 section 5). Angles are in DEGREES here; the scenario loader
+# (docs/models/p000.md). Angles are in DEGREES here; the scenario loader
 # (motionlab.scenarios.p000.case) converts them to radians. Goals are
 # end-effector positions. "0..." in the paper means "all remaining joints 0";
 # it is written out in full below.
 #
-# Cell (choice of spec 02, the paper gives no link lengths): arm A at (0, 0)
+# Cell (choice of docs/models/p000.md, the paper gives no link lengths): arm A at (0, 0)
 # with base angle 0; arm B at (x_B, 0) with base angle pi (mirrored).
 cells:
   3dof: {lengths: [0.7, 0.7, 0.7], x_B: 3.6}
   7dof: {lengths: [0.6, 0.6, 0.6, 0.6, 0.6, 0.6, 0.6], x_B: 5.95}
 
-# Planner parameters of spec 02 sections 3-5 (choices marked there).
+# Planner parameters of docs/models/p000.md (choices marked there).
 planner:
   goal_tol: 0.01
   s: 0.5

@@ -1,8 +1,8 @@
-# Paper 000 (spec 02 sections 1-2): the line-obstacle field and the C-space
+# Paper 000 (docs/models/p000.md): the line-obstacle field and the C-space
 # scenarios. Everything here is a choice of ours; the paper prints no
 # numbers except the goal (1.7, 0.5) of its fitness-space example.
 
-# Fig. 1: combined potential of one line obstacle and a goal (spec 02 §1 choice).
+# Fig. 1: combined potential of one line obstacle and a goal (docs/models/p000.md choice).
 line_field:
   goal: [10.0, 10.0]
   segments: [[3.0, 7.0, 7.0, 3.0]]
@@ -15,7 +15,7 @@ line_field:
 # Fig. 2-4: two-link arm and one static line obstacle.
 cspace2:
   arm: {lengths: [1.0, 1.0], base: [0.0, 0.0], base_angle: 0.0}
-  # Spec 02 §2 suggests the segment (1.2, -0.2)-(1.2, 0.4). With the goal
+  # docs/models/p000.md suggests the segment (1.2, -0.2)-(1.2, 0.4). With the goal
   # (1.7, 0.5) that segment crosses the second link of the elbow-down IK
   # solution, so the fitness space could not show the paper's two maxima at
   # the two IK solutions. We keep its shape (vertical, length 0.6, at

@@ -21,7 +21,7 @@ resolution: 0.05
 origin: [-6.5, -4.6]
 size: [8.0, 6.0]          # metres (x, y): 160 x 120 cells
 fill: occupied
-inflate: 0.2              # robot radius used for collision (spec 03 section 1)
+inflate: 0.2              # robot radius used for collision (docs/models/p003.md)
 start: [0.0, 0.0]
 goal: [-5.76, -1.04]
 pocket: [0.65, -3.05]     # centre of the trap pocket

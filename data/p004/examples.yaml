@@ -1,6 +1,6 @@
 # Paper 004 (complementarity-based dynamic simulation for kinodynamic motion
 # planning): its two simulation examples. Numbers the paper prints are marked
-# "paper"; everything else is our choice (spec 04 section 2) and is marked
+# "paper"; everything else is our choice (docs/models/p004.md) and is marked
 # "choice". Units: metres / radians, seconds, kg, N and N m.
 #
 # States are (q, v): example 1 (x, y, vx, vy), example 2 (q1, q2, q1', q2').

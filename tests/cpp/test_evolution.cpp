@@ -476,7 +476,7 @@ void expect_binomial(int n_vars, int bits, double pm) {
 }  // namespace
 
 TEST(GA, BitFlipCountIsBinomialPackedPath) {
-  expect_binomial(7, 5, 1.0 / 35);  // spec 02 size: 35 bits, the default rate
+  expect_binomial(7, 5, 1.0 / 35);  // docs/models/p000.md size: 35 bits, the default rate
   expect_binomial(7, 5, 0.7);       // most bits flip
   expect_binomial(8, 8, 0.1);       // exactly 64 bits
 }

@@ -36,7 +36,7 @@ struct PaperCase {
   int paper_segments;
 };
 
-// Spec 02 section 5 (degrees), typed in independently of data/p000/cases.yaml.
+// docs/models/p000.md (degrees), typed in independently of data/p000/cases.yaml.
 std::vector<PaperCase> paper_cases() {
   const std::vector<double> z3(3, 0.0), z7(7, 0.0);
   std::vector<double> up7 = z7, down7 = z7, tilt7 = z7;

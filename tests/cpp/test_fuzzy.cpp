@@ -1,4 +1,4 @@
-// Fuzzy engine: memberships at breakpoints and midpoints, the spec 02
+// Fuzzy engine: memberships at breakpoints and midpoints, the docs/models/p000.md
 // correction unit at hand-computed inputs, the exact centroid against a
 // dense numerical centroid, rule-text and FLL errors, the FLL round trip.
 #include <gtest/gtest.h>
@@ -108,7 +108,7 @@ TEST(Fuzzy, TrapezoidAndShoulderMembership) {
   EXPECT_DOUBLE_EQ(r.membership(7.0), 1.0);
   EXPECT_DOUBLE_EQ(r.membership(0.0), 0.0);
   EXPECT_DOUBLE_EQ(r.centre(), 1.0);
-  // The spec's three-number form of shoulders: zero (0, 0, 0.05), big (0.7, 1, 1).
+  // The three-number form of shoulders: zero (0, 0, 0.05), big (0.7, 1, 1).
   FuzzyTerm z = term(TermKind::left_shoulder, {0.0, 0.0, 0.05});
   EXPECT_DOUBLE_EQ(z.p[0], 0.0);
   EXPECT_DOUBLE_EQ(z.p[1], 0.05);

@@ -95,7 +95,7 @@ TEST(FuzzyThreads, ScratchFollowsTheSystemItIsUsedWith) {
   EXPECT_EQ(ys, 2.0);  // one term fired: its centre
   EXPECT_EQ(s.activation.size(), 1u);
   unit.evaluate(xu, &yu, Defuzzifier::centre_of_sets, s);
-  EXPECT_NEAR(yu, 0.85, 1e-12);  // the value the spec's rules give (test_fuzzy.cpp)
+  EXPECT_NEAR(yu, 0.85, 1e-12);  // the value the unit's rules give (test_fuzzy.cpp)
   EXPECT_EQ(s.activation.size(), static_cast<size_t>(unit.num_rules()));
   // Now sized for the unit: further evaluations allocate nothing, and a
   // copy of the system accepts the scratch as it is.

@@ -399,7 +399,7 @@ TEST(IKHalfAngle, MatchesTextbookFormulasWithStdAtan2) {
     const double lo = std::abs(L1 - L2), hi = L1 + L2;
     const double r = lo + (hi - lo) * (0.01 + 0.98 * u(rng)), a = ang(rng);
     const double x = r * std::cos(a), y = r * std::sin(a);
-    // Spec 01 formulas, computed directly.
+    // docs/models/p001.md formulas, computed directly.
     const double r2 = x * x + y * y;
     const double q2 = 2 * std::atan2(std::sqrt(hi * hi - r2), std::sqrt(r2 - lo * lo));
     const double psi = std::atan2(L2 * std::sin(q2), L1 + L2 * std::cos(q2));

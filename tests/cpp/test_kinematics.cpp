@@ -25,7 +25,7 @@ TEST(PlanarArm, TwoLinkHandComputed) {
   EXPECT_NEAR(p(1, 1), 2.0, 1e-15);
   EXPECT_NEAR(p(2, 0), 1.0, 1e-15);
   EXPECT_NEAR(p(2, 1), 2.0, 1e-15);
-  // Spec 01 closed form x = L1 c1 + L2 c12, y = L1 s1 + L2 s12.
+  // docs/models/p001.md closed form x = L1 c1 + L2 c12, y = L1 s1 + L2 s12.
   const double q1 = 0.7, q2 = -1.9;
   const Vec2 ee = arm.end_effector(vec({q1, q2}));
   EXPECT_NEAR(ee[0], 2.0 * std::cos(q1) + std::cos(q1 + q2), 1e-14);
@@ -45,7 +45,7 @@ TEST(PlanarArm, TwoLinkWithBaseOffset) {
 }
 
 TEST(PlanarArm, ThreeLinkMirroredBase) {
-  // Base angle pi: the zero configuration points toward -x (spec 00 mirrored arm).
+  // Base angle pi: the zero configuration points toward -x (docs/models/conventions.md mirrored arm).
   const PlanarArm arm(vec({1.0, 2.0, 3.0}), Vec2(1.0, 2.0), kPi);
   const JointPoints z = arm.fk(vec({0.0, 0.0, 0.0}));
   EXPECT_NEAR(z(3, 0), 1.0 - 6.0, 1e-14);

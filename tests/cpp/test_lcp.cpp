@@ -1,4 +1,4 @@
-// LCP solvers: the named problems of spec 04 section 1 with their known
+// LCP solvers: the named problems of docs/models/p004.md with their known
 // answers, random PD / PSD problems checked by the complementarity
 // conditions, agreement of the three methods, and input validation.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Kinodynamic RRTs and level expansion (spec 04 section 3) on the paper's two
+// Kinodynamic RRTs and level expansion (docs/models/p004.md) on the paper's two
 // examples: reaching the goal, collision-free re-simulated segments, success
 // rates of the basic and the complementarity RRT, determinism, validation.
 //

@@ -1,4 +1,4 @@
-% Octave tests of the fuzzy wrappers: hand-computed outputs of the spec 02
+% Octave tests of the fuzzy wrappers: hand-computed outputs of the docs/models/p000.md
 % correction unit, a system built from variables and rules text, the FLL
 % round trip and file, and the error identifier on bad input.
 id = 'motionlab:invalidArgument';

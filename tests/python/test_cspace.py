@@ -1,4 +1,4 @@
-"""C-space maps, C-space potential and fitness space (spec 02 §2) through Python."""
+"""C-space maps, C-space potential and fitness space (docs/models/p000.md) through Python."""
 from collections import deque
 
 import numpy as np

@@ -15,7 +15,7 @@ def paper_field():
 
 
 def reference_potential(P, goal, obstacles, zeta, d, eta, rho0):
-    """Independent numpy evaluation of the spec formulas (outside obstacles)."""
+    """Independent numpy evaluation of the field's formulas (docs/models/p001.md) (outside obstacles)."""
     P = np.atleast_2d(np.asarray(P, float))
     rf = np.hypot(P[:, 0] - goal[0], P[:, 1] - goal[1])
     U = np.where(rf <= d, 0.5 * zeta * rf**2, d * zeta * rf - 0.5 * zeta * d**2)

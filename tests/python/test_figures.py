@@ -1,5 +1,5 @@
 """The figure scripts run (at reduced size) through every renderer backend and
-produce every file of spec 05 for the papers done so far, plus the report."""
+produce every figure and table of the papers, plus the report."""
 import csv
 import os
 import subprocess
@@ -23,7 +23,7 @@ EXPECTED_P001 = [
 ]
 
 
-# Every item of spec 05 by paper: figure and table numbers (the slugs are ours).
+# Every figure and table of the papers, by paper: figure and table numbers (the slugs are ours).
 SPEC05 = {
     "p001": {"fig": {3, 4, 5, 6, 7}, "table": {1, 2, 3}},
     "p000": {"fig": {1, 2, 3, 4, 5, 12, 13, 14}, "table": {3, 5}},

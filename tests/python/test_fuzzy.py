@@ -122,7 +122,7 @@ def test_membership_agrees_with_reference_everywhere():
         np.testing.assert_allclose(f.membership("correction", t, x), ref_membership(k, p, x), atol=1e-14)
 
 
-# ---- the spec 02 unit -----------------------------------------------------------
+# ---- the docs/models/p000.md unit -----------------------------------------------------------
 
 # Golden table, computed by hand (see tests/cpp/test_fuzzy.cpp for the steps):
 # (side, apf, error) -> centre of sets.

@@ -1,4 +1,4 @@
-"""Line-obstacle potential field (spec 02 §1) through the Python bindings."""
+"""Line-obstacle potential field (docs/models/p000.md) through the Python bindings."""
 import numpy as np
 import pytest
 
@@ -8,7 +8,7 @@ S, R, BETA, M = 2.0, 0.3, 2.0, 10.0
 
 
 def po_reference(DO, s=S, r=R, beta=BETA, m=M):
-    """The piecewise formula of spec 02 §1, written out independently."""
+    """The piecewise formula of docs/models/p000.md, written out independently."""
     DO = np.asarray(DO, float)
     return np.where(DO >= s, 0.0, np.where(DO >= r, beta * (s - DO), beta * (s - r) + m * (r - DO)))
 
@@ -141,7 +141,7 @@ def test_evaluation_validation():
 
 
 def test_goal_on_an_obstacle_segment_is_an_error():
-    # spec 00: a goal inside an obstacle is invalid input (the attractive minimum would sit on it)
+    # docs/models/conventions.md: a goal inside an obstacle is invalid input (the attractive minimum would sit on it)
     with pytest.raises(ValueError, match="^goal: lies on obstacle segment 1"):
         ml.LineObstacleField([[3, 7, 7, 3], [0, 0, 2, 2]], (1.0, 1.0))
     f = ml.LineObstacleField([[3, 7, 7, 3], [0, 0, 2, 2]], (1.0, 1.001))  # beside it: fine

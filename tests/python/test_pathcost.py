@@ -100,7 +100,7 @@ def test_validation():
 
 @pytest.mark.parametrize("start, goal, arg", [((5.5, 3.5), (8.5, 1.5), "start"), ((1.5, 1.5), (5.2, 0.1), "goal")])
 def test_start_or_goal_in_an_obstacle_is_an_error(start, goal, arg):
-    # spec 00: invalid input; the wall occupies column 5 (x in [5, 6)) for y < 8
+    # docs/models/conventions.md: invalid input; the wall occupies column 5 (x in [5, 6)) for y < 8
     occ = np.zeros((10, 10), bool)
     occ[:8, 5] = True
     with pytest.raises(ValueError, match=f"^{arg}: lies in an occupied cell"):

@@ -11,7 +11,7 @@ def test_p001_scenario_is_paper_table3():
 
 
 def test_p001_arm_reaches_every_path_point():
-    # spec 01: every path point must satisfy |L1 - L2| <= r <= L1 + L2 for the chosen arm
+    # docs/models/p001.md: every path point must satisfy |L1 - L2| <= r <= L1 + L2 for the chosen arm
     arm = ml.scenarios.p001.arm()
     f = ml.scenarios.p001.field()
     p = ml.plan_gradient(f, ml.scenarios.p001.start())

@@ -1,6 +1,6 @@
 """The shipped paper-003 environments: start and goal free on the inflated
 map, A* finds a path everywhere, the zigzag corridor is ~0.7 m wide with the
-pocket where the spec puts it, a path with k = 6 via points fits with
+pocket where the model notes put it, a path with k = 6 via points fits with
 margin, u_shape_unknown's known/true maps and scenarios A-E, and the map
 files are up to date with their descriptions."""
 import subprocess
@@ -86,7 +86,7 @@ def _string_pulled(grid, pts):
     ("zigzag", None, 0.3),
 ])
 def test_a_path_with_six_via_points_fits_with_margin(name, route, margin):
-    # The via-point planners use k = 6 (spec 03 section 2): the maps must leave
+    # The via-point planners use k = 6 (docs/models/p003.md): the maps must leave
     # room for such a path, with clearance well above the 0.2 m robot radius.
     e = p003.env(name)
     if route is None:

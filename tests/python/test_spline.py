@@ -1,4 +1,4 @@
-"""Cubic-spline trajectories through the Python bindings (spec 01 section 3).
+"""Cubic-spline trajectories through the Python bindings (docs/models/p001.md).
 
 Values are checked against hand derivations and properties, never against
 numbers printed by the library itself.

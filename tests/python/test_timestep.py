@@ -98,7 +98,7 @@ def test_errors():
 
 
 def test_a_state_inside_an_obstacle_is_an_error():
-    # spec 00: like the planners' start, a state in collision is invalid input
+    # docs/models/conventions.md: like the planners' start, a state in collision is invalid input
     wall = ml.PointRobot(polygons=[[(1, -5), (2, -5), (2, 5), (1, 5)]])
     with pytest.raises(ValueError, match="^q: is in collision"):
         ml.complementarity_step(wall, (1.5, 0), (0, 0))

@@ -1,5 +1,5 @@
 function fs = ml_fuzzy_correction_unit()
-% ML_FUZZY_CORRECTION_UNIT  The fuzzy correction unit of spec 02 section 4.
+% ML_FUZZY_CORRECTION_UNIT  The fuzzy correction unit of docs/models/p000.md
 %   fs = ml_fuzzy_correction_unit()
 %
 %   Inputs side [-1 1] (left, right), apf [0 1] (zero, small, med, medbig,

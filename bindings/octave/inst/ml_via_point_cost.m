@@ -1,5 +1,5 @@
 function c = ml_via_point_cost(m, start, goal, varargin)
-% ML_VIA_POINT_COST  Via-point path cost of spec 03 (paper eq. 7, minimised).
+% ML_VIA_POINT_COST  Via-point path cost of docs/models/p003.md (paper eq. 7, minimised).
 %   c = ml_via_point_cost(m, start, goal)
 %   c = ml_via_point_cost(m, start, goal, 'k', 6, 'r_o', 0.6, 'gamma', 1, ...
 %                         'c_coll', 1000, 'inflate', 0.2)

@@ -42,7 +42,7 @@ void cmd_line_obstacle_field(int, mxArray* plhs[], int nrhs, const mxArray* prhs
   const LineFieldParams p{opts.scalar("s", 2.0), opts.scalar("r", 0.3), opts.scalar("beta", 2.0),
                           opts.scalar("m", 10.0)};
   const LineObstacleField f(segs, goal, p);
-  // spec 00: a goal on an obstacle is invalid input (as in Python, after the parameters)
+  // docs/models/conventions.md: a goal on an obstacle is invalid input (as in Python, after the parameters)
   for (Eigen::Index i = 0; i < segs.rows(); ++i)
     if (point_segment_distance(goal, Vec2(segs(i, 0), segs(i, 1)), Vec2(segs(i, 2), segs(i, 3))).distance == 0.0)
       invalid("goal", "lies on obstacle segment " + std::to_string(i));

@@ -39,7 +39,7 @@ void cmd_via_point_cost(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   opts.check_known({"k", "r_o", "gamma", "c_coll", "inflate"});
   const GridMap m = map_from_struct(prhs[0], "m");
   const Vec2 start = arg_vector(prhs[1], "start", 2), goal = arg_vector(prhs[2], "goal", 2);
-  ViaPointCost::require_free_endpoints(m, start, goal);  // spec 00: invalid input for a user, as in Python
+  ViaPointCost::require_free_endpoints(m, start, goal);  // docs/models/conventions.md: invalid input for a user, as in Python
   const ViaPointCost c(m, start, goal,
                        k_value(opts.scalar("k", 6)), opts.scalar("r_o", 0.6), opts.scalar("gamma", 1.0),
                        opts.scalar("c_coll", 1000.0), opts.scalar("inflate", 0.2));

@@ -177,7 +177,7 @@ static void cmd_complementarity_step(int, mxArray* plhs[], int nrhs, const mxArr
   const std::unique_ptr<Robot> robot = robot_from_struct(prhs[0], "robot");
   const int n = robot->dof();
   const VecX q = arg_vector(prhs[1], "q", n), v = arg_vector(prhs[2], "v", n);
-  // spec 00: a state inside an obstacle is invalid input (as in Python)
+  // docs/models/conventions.md: a state inside an obstacle is invalid input (as in Python)
   if (robot->clearance(q) < 0.0) invalid("q", "is in collision (clearance " + fmt(robot->clearance(q)) + ")");
   const Options o(nrhs, prhs, 3);
   o.check_known(kStepOptions);

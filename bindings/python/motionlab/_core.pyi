@@ -563,7 +563,7 @@ class EMCOA:
 
 def emcoa_motion_coefficient(U: float, b: float, inside: bool, cap: float = 10.0) -> float: ...
 
-# ---- fuzzy (Mamdani engine, spec 02 section 4) -------------------------------
+# ---- fuzzy (Mamdani engine, docs/models/p000.md) -------------------------------
 # Uses ArrayLike / FloatArray and the typing imports of _core.pyi.
 
 class FuzzySystem:
@@ -1020,7 +1020,7 @@ def propagate(robot: Robot, q0: ArrayLike, v0: ArrayLike, u: Optional[ArrayLike]
               lcp: str = "lemke", stuck_tol: float = 1e-9,
               collision_margin: float = 0.0) -> Propagation: ...
 
-# ---- rrt (kinodynamic RRTs and level expansion, spec 04 section 3) ---------
+# ---- rrt (kinodynamic RRTs and level expansion, docs/models/p004.md) ---------
 # Robot, PointRobot, TwoLinkDynamics and PlanStatus come from the contact and
 # field stubs.
 

@@ -1,6 +1,6 @@
 """Paper 003 end to end: the four global planners behind one call, the
 traversal of a plan by the holonomic base, and the 30-seed comparison of
-spec 03 section 4 (tables 3 and 4).
+docs/models/p003.md (tables 3 and 4).
 
 ``plan_global(env, method, seed)`` plans once on an environment's known map
 with ``"astar"`` (the costmap A*, the paper's global planner),
@@ -41,7 +41,7 @@ METHODS = ("astar", "astar_length", "ga", "coa", "mcoa", "emcoa")
 #: The maps of scenarios.p003.names() and the five scenarios of the unknown map.
 UNKNOWN = tuple(f"u_shape_unknown/{x}" for x in "ABCDE")
 
-# The paper's settings (spec 03 section 2; the same numbers as the native
+# The paper's settings (docs/models/p003.md; the same numbers as the native
 # adapter behind navigate(planner="...")): k = 6 via points, r_o = 0.6 m,
 # gamma = 1, C_coll = 1000, robot radius 0.2 m; GA population 600 and
 # crossover probability 0.95 (fig. 8); cuckoo table 2 (N_pop = 14, eggs 3-6,
@@ -406,7 +406,7 @@ def summarize(rows: List[dict]) -> List[dict]:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m motionlab.p003", description=__doc__.split("\n\n")[0])
     sub = ap.add_subparsers(dest="cmd", required=True)
-    c = sub.add_parser("compare", help="the 30-seed comparison of spec 03 section 4")
+    c = sub.add_parser("compare", help="the 30-seed comparison of docs/models/p003.md")
     c.add_argument("--seeds", type=int, default=30)
     c.add_argument("--out", default="results.csv")
     c.add_argument("--envs", nargs="+", default=["u_shape", "u_shape_unknown"])

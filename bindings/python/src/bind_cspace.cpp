@@ -1,5 +1,5 @@
 // Python bindings of the C-space maps, the C-space potential and the GA
-// fitness space (spec 02 section 2).
+// fitness space (docs/models/p000.md).
 #include <sstream>
 
 #include "convert.hpp"

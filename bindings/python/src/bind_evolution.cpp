@@ -395,7 +395,7 @@ True
             VecX lo = to_vector(lower, "lower");
             VecX hi = bound_arg(upper, "upper", lo.size());
             GAOptions o;
-            o.crossover = Crossover::blend;  // the real-coded default (spec 03)
+            o.crossover = Crossover::blend;  // the real-coded default (docs/models/p003.md)
             return GeneticAlgorithm::real(lo, hi, ga_options(kw, o));
           },
           py::arg("lower"), py::arg("upper"),

@@ -1,4 +1,4 @@
-// Python bindings of the fuzzy-GA planner for two arms (spec 02 sections 3-5).
+// Python bindings of the fuzzy-GA planner for two arms (docs/models/p000.md sections 3-5).
 #include <pybind11/stl.h>
 
 #include <sstream>
@@ -121,7 +121,7 @@ std::string result_repr(const FugatpResult& r) {
 
 static void init_fugatp(py::module_& m) {
   py::class_<TwoArmCell>(m, "TwoArmCell", R"doc(
-Two planar arms sharing one workspace (spec 02 section 5). Each arm sees the
+Two planar arms sharing one workspace (docs/models/p000.md). Each arm sees the
 other's links as moving segment obstacles.
 
 ``TwoArmCell.paper(3)`` / ``TwoArmCell.paper(7)`` build the cells of the
@@ -136,7 +136,7 @@ paper's tables (A at the origin, B mirrored at ``(x_B, 0)``).
 )doc")
       .def(py::init<const PlanarArm&, const PlanarArm&>(), py::arg("arm_a"), py::arg("arm_b"))
       .def_static("paper", &two_arm_cell_paper, py::arg("dof"),
-                  "The cell of spec 02 section 5 for dof 3 (links 0.7, x_B = 3.6) or 7 (links 0.6, x_B = 5.95).\n\n"
+                  "The cell of docs/models/p000.md for dof 3 (links 0.7, x_B = 3.6) or 7 (links 0.6, x_B = 5.95).\n\n"
                   ">>> import motionlab as ml\n>>> round(ml.TwoArmCell.paper(7).arm_a.reach, 12)\n4.2")
       .def_property_readonly("arm_a", &TwoArmCell::arm_a, "Arm A (a PlanarArm).")
       .def_property_readonly("arm_b", &TwoArmCell::arm_b, "Arm B (a PlanarArm).")
@@ -230,7 +230,7 @@ is the smallest link-link distance after segment k.
       },
       py::arg("cell"), py::arg("case"), py::arg("seed") = 0, py::arg("fuzzy") = true, py::arg("ga") = true,
       py::arg("max_segments") = 3000, R"doc(
-Plans both arms of ``cell`` with the fuzzy-GA planner (spec 02 sections 3-5).
+Plans both arms of ``cell`` with the fuzzy-GA planner (docs/models/p000.md sections 3-5).
 
 ``case`` is a dict or an object with ``start_a``, ``goal_a``, ``start_b``,
 ``goal_b`` (radians, end-effector goals) and ``mode`` ("static": B frozen,

@@ -180,7 +180,7 @@ when no rule fires.
           py::arg("variable"), py::arg("name"), py::arg("kind"), py::arg("params"), R"doc(
 Adds a term to a variable. ``kind``: "triangle" (l, c, r), "trapezoid"
 (a, b, c, d), "left_shoulder" (peak, zero) or "right_shoulder" (zero, peak);
-a shoulder also accepts (l, c, r) like the spec's tables.
+a shoulder also accepts (l, c, r) like the tables of docs/models/p000.md.
 
 >>> f = ml.FuzzySystem(); f.add_input("apf", 0, 1)
 >>> f.add_term("apf", "big", "right_shoulder", (0.7, 1, 1))
@@ -390,7 +390,7 @@ output took its default).
       .def("__repr__", &system_repr);
 
   m.def("fuzzy_correction_unit", &correction_unit, R"doc(
-The fuzzy correction unit of spec 02 section 4 (one per joint in the fuzzy-GA
+The fuzzy correction unit of docs/models/p000.md (one per joint in the fuzzy-GA
 planner). Inputs: ``side`` in [-1, 1] (terms left, right: shoulders meeting
 at 0), ``apf`` in [0, 1] (zero, small, med, medbig, big), ``error`` in [0, 1]
 (zero, nonzero). Output ``correction`` in [-1, 1], in units of the largest

@@ -1,4 +1,4 @@
-// Python bindings of the line-obstacle potential field (spec 02 section 1).
+// Python bindings of the line-obstacle potential field (docs/models/p000.md).
 #include <sstream>
 
 #include "convert.hpp"
@@ -58,7 +58,7 @@ std::string field_repr(const LineObstacleField& f) {
 static void init_line_field(py::module_& m) {
   py::class_<LineObstacleField>(m, "LineObstacleField", R"doc(
 Potential field of straight-segment obstacles and a goal (paper 000, eq. 1-2
-as reconstructed in spec 02 §1).
+as reconstructed in docs/models/p000.md).
 
 For a point at distance DO from a segment the repulsive magnitude is
 
@@ -87,7 +87,7 @@ the goal, and ``potential = attractive + repulsive``.
              const Vec2 g = to_vector(goal, "goal", 2);
              LineFieldParams p{to_scalar(s, "s"), to_scalar(r, "r"), to_scalar(beta, "beta"), to_scalar(mm, "m")};
              LineObstacleField f(seg, g, p);  // validates the parameters first, as Octave does
-             // spec 00: a goal on an obstacle is invalid input (the planners' own fields are built in C++)
+             // docs/models/conventions.md: a goal on an obstacle is invalid input (the planners' own fields are built in C++)
              for (Eigen::Index i = 0; i < seg.rows(); ++i)
                if (point_segment_distance(g, Vec2(seg(i, 0), seg(i, 1)), Vec2(seg(i, 2), seg(i, 3))).distance == 0.0)
                  invalid("goal", "lies on obstacle segment " + std::to_string(i));

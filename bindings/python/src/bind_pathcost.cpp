@@ -51,7 +51,7 @@ void define_methods(Cls& cls, bool define_call) {
   cls.def(py::init([](const GridMap& map, py::handle start, py::handle goal, int k, py::handle r_o, py::handle gamma,
                       py::handle c_coll, py::handle inflate) {
             const Vec2 s = to_vector(start, "start", 2), g = to_vector(goal, "goal", 2);
-            ViaPointCost::require_free_endpoints(map, s, g);  // spec 00: invalid input for a user
+            ViaPointCost::require_free_endpoints(map, s, g);  // docs/models/conventions.md: invalid input for a user
             const double ro = to_scalar(r_o, "r_o"), ga = to_scalar(gamma, "gamma"), cc = to_scalar(c_coll, "c_coll"),
                          inf = to_scalar(inflate, "inflate");
             return without_gil([&] { return std::make_shared<ViaPointCost>(map, s, g, k, ro, ga, cc, inf); });  // inflation and distance transform
@@ -160,7 +160,7 @@ cost = length + gamma * clearance + c_coll * collisions.
       .def("__repr__", &terms_repr);
 
   const char* doc = R"doc(
-Via-point path cost of spec 03 (paper eq. 7, sign corrected, minimised):
+Via-point path cost of docs/models/p003.md (paper eq. 7, sign corrected, minimised):
 the path runs start -> k via points -> goal, x = (x1, y1, ..., xk, yk) lies
 in the map's box [lower, upper], and
 

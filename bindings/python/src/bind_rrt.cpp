@@ -1,4 +1,4 @@
-// Python bindings of the kinodynamic RRTs and the level expansion (spec 04
+// Python bindings of the kinodynamic RRTs and the level expansion (docs/models/p004.md
 // section 3). The planner keeps a reference to its robot (held by
 // shared_ptr, as the contact bindings register it).
 #include <memory>

@@ -1,4 +1,4 @@
-// Python bindings of the cubic-spline trajectories (spec 01 §3).
+// Python bindings of the cubic-spline trajectories (docs/models/p001.md).
 #include <sstream>
 
 #include "convert.hpp"

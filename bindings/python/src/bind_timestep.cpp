@@ -200,7 +200,7 @@ stopped before an obstacle), ``min_clearance`` over the stored states and
          double h, double eps, double activation_extra, py::handle u_min, py::handle u_max, const std::string& lcp,
          double stuck_tol) {
         const VecX qq = to_vector(q, "q", robot.dof()), vv = to_vector(v, "v", robot.dof());
-        // spec 00: a state inside an obstacle is invalid input, as for the planners' start
+        // docs/models/conventions.md: a state inside an obstacle is invalid input, as for the planners' start
         if (robot.clearance(qq) < 0.0) invalid("q", "is in collision (clearance " + fmt(robot.clearance(qq)) + ")");
         const InputLaw in = input_arg(robot, u, q_goal, Kp, Kd);
         const StepOptions o = options_arg(robot, h, eps, activation_extra, u_min, u_max, lcp, stuck_tol, 0.0);

@@ -1,6 +1,6 @@
 // Shared validation helpers and small types used by every core module.
 // Invalid input is rejected before any work with std::invalid_argument whose
-// message starts with the argument's name (spec 00, "Errors").
+// message starts with the argument's name (docs/models/conventions.md, "Errors").
 #pragma once
 
 #include <Eigen/Core>

@@ -1,8 +1,8 @@
 // Contact geometry and rigid-body dynamics for complementarity time stepping
-// (spec 04, section 2): signed distances with normals and witness points
+// (docs/models/p004.md, section 2): signed distances with normals and witness points
 // between a point and convex polygons / circles, and between a planar link
 // and circles; the robots the stepper drives (a point mass and a gravity-free
-// planar 2R arm, spec 04 eq. 10-11) with their contact Jacobians.
+// planar 2R arm, docs/models/p004.md eq. 10-11) with their contact Jacobians.
 //
 // Sign conventions: psi > 0 outside the obstacle, < 0 inside; the normal is
 // a unit vector pointing from the obstacle into free space, so moving the
@@ -93,7 +93,7 @@ class Robot {
   void check_state(const VecX& q, const VecX& v, const char* qname = "q", const char* vname = "v") const;
 };
 
-// Point mass in the plane (spec 04 example 1): q = (x, y), M = m I, no
+// Point mass in the plane (docs/models/p004.md example 1): q = (x, y), M = m I, no
 // Coriolis term, contact Jacobian = identity, one contact per obstacle.
 class PointRobot : public Robot {
  public:
@@ -113,7 +113,7 @@ class PointRobot : public Robot {
   double m_;
 };
 
-// Parameters of the 2R arm of spec 04 eq. 10-11 (uniform rods by default):
+// Parameters of the 2R arm of docs/models/p004.md eq. 10-11 (uniform rods by default):
 // masses, link lengths, centre-of-mass distances from the proximal joint,
 // inertias about the centre of mass.
 struct TwoLinkParams {

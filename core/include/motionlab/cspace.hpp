@@ -1,4 +1,4 @@
-// Configuration-space maps of a planar chain (spec 02 section 2): the
+// Configuration-space maps of a planar chain (docs/models/p000.md): the
 // C-space obstacle of segment and circle obstacles (2 dof: a grid, 3 dof: a
 // voxel grid), the potential over the C-space and the GA fitness space.
 //

@@ -1,4 +1,4 @@
-// Cuckoo optimisation: COA, MCOA and EMCOA (spec 03 section 2, steps 1-8,
+// Cuckoo optimisation: COA, MCOA and EMCOA (docs/models/p003.md, steps 1-8,
 // defaults of the paper's table 2). Minimises an Objective inside a box.
 //
 // One iteration on the current habitats (cuckoos) with known costs:
@@ -28,7 +28,7 @@
 // x_best itself is neither moved nor mutated (as in Rajabioun's original
 // code, where the goal habitat is re-inserted), so the best cost never rises.
 //
-// Variants (our reading of spec 03 and the papers it cites):
+// Variants (our reading of docs/models/p003.md and the papers it cites):
 //  coa    Rajabioun's original COA: no mutation step; each cuckoo flies a
 //         random fraction lambda = MC * U(0,1) of the way to the goal with
 //         MC = 2 by default (lambda in (0, 2), i.e. it may overshoot the goal,

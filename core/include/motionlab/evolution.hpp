@@ -1,5 +1,5 @@
-// A generic genetic algorithm (spec 02 section 3; also used for the via-point
-// paths of spec 03). The cost is MINIMISED; it is evaluated in batches, one
+// A generic genetic algorithm (docs/models/p000.md; also used for the via-point
+// paths of docs/models/p003.md). The cost is MINIMISED; it is evaluated in batches, one
 // candidate per column, so a native cost can vectorise and a Python cost is
 // called once per generation.
 //
@@ -162,7 +162,7 @@ class GeneticAlgorithm {
   // Real-coded inside [lower, upper] (clipped). opt.crossover is used as
   // given: set Crossover::blend for BLX-alpha (the Python and Octave front
   // ends default to blend for real coding; GAOptions' default single_point
-  // suits the binary coding of spec 02).
+  // suits the binary coding of docs/models/p000.md).
   static GeneticAlgorithm real(const VecX& lower, const VecX& upper, const GAOptions& opt = {});
 
   // Runs with options().seed unless a seed is given. Reuses internal buffers:

@@ -1,5 +1,5 @@
 // Artificial potential field for a point robot (the end effector) in the
-// plane, and a gradient-descent path planner on it (spec 01, section 1).
+// plane, and a gradient-descent path planner on it (docs/models/p001.md, section 1).
 //
 //   U = U_att + sum_k U_rep,k,  F = -grad U
 //   U_att: parabolic bowl within distance d of the goal, cone beyond it,

@@ -1,5 +1,5 @@
 // The fuzzy-GA trajectory planner for two planar arms sharing a workspace
-// (FuGATP, spec 02 sections 3-5).
+// (FuGATP, docs/models/p000.md sections 3-5).
 //
 // Every trajectory segment, for each moving arm:
 //  1. a small binary GA (the library's GeneticAlgorithm) picks the joint
@@ -72,7 +72,7 @@
 namespace motionlab {
 
 // Two arms in one cell. The arms are independent PlanarArms (any dof each);
-// spec 02 section 5 puts A at (0, 0) angle 0 and B at (x_B, 0) angle pi,
+// docs/models/p000.md puts A at (0, 0) angle 0 and B at (x_B, 0) angle pi,
 // see two_arm_cell_paper().
 class TwoArmCell {
  public:
@@ -86,7 +86,7 @@ class TwoArmCell {
   PlanarArm a_, b_;
 };
 
-// The cell of spec 02 section 5 for n = 3 (links 0.7, x_B = 3.6) or n = 7
+// The cell of docs/models/p000.md for n = 3 (links 0.7, x_B = 3.6) or n = 7
 // (links 0.6, x_B = 5.95). Other n: invalid_argument naming "dof".
 TwoArmCell two_arm_cell_paper(int dof);
 
@@ -127,7 +127,7 @@ struct FugatpOptions {
   // fuzzy_gate, guard) are ignored; start from fugatp_options(paper) for
   // the paper variant's values of kappa, correction_gain and s.
   FugatpVariant variant = FugatpVariant::enhanced;
-  // GA (simple-GABTP step). dq_max <= 0 selects the spec default per arm:
+  // GA (simple-GABTP step). dq_max <= 0 selects the default per arm (docs/models/p000.md):
   // 3 degrees for arms with at most 3 joints, 1 degree otherwise.
   int bits = 5;                // b bits per joint: 1 sign bit + (b-1) magnitude bits
   double dq_max = 0.0;         // largest |dq_i| of the GA, radians (m_inc = dq_max / (2^(b-1) - 1))
@@ -163,7 +163,7 @@ struct FugatpOptions {
   // increment that would end closer than guard * r to the other arm (and
   // closer than before) is halved up to four times, then dropped. 0 = off.
   double guard = 1.5;       // finite-difference step of d APF / d q_i (radians)
-  // Link-link field (spec 02 section 1 with s = 0.5, r = 0.1).
+  // Link-link field (docs/models/p000.md with s = 0.5, r = 0.1).
   double s = 0.5, r = 0.1, beta = 1.0, m = 10.0;
   // Termination.
   double goal_tol = 0.01;

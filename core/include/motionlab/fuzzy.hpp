@@ -1,11 +1,11 @@
-// A small generic Mamdani fuzzy inference engine (spec 02, section 4):
+// A small generic Mamdani fuzzy inference engine (docs/models/p000.md, section 4):
 // input/output variables with universes, triangle / trapezoid / shoulder
 // terms, rules parsed from text, min/max inference, clip implication, max
 // aggregation, and two defuzzifiers (centre of sets, exact centroid).
 // Import and export in fuzzylite's FLL text format (see to_fll / from_fll).
 //
 // Terms (x is the crisp value, all kinds piecewise linear):
-//   triangle(l, c, r)        max(min((x-l)/(c-l), (r-x)/(r-c)), 0)  (spec eq. 6-8);
+//   triangle(l, c, r)        max(min((x-l)/(c-l), (r-x)/(r-c)), 0)  (docs/models/p000.md);
 //                            l == c gives a vertical left side (1 from c on),
 //                            c == r a vertical right side.
 //   trapezoid(a, b, c, d)    0 up to a, rising to 1 at b, 1 up to c, 0 at d.
@@ -13,7 +13,7 @@
 //   right_shoulder(z, p)     0 for x <= z, rising linearly to 1 at p (z < p),
 //                            1 beyond.
 //   A shoulder needs p != z (use a trapezoid for a step).
-//   Shoulders also accept the spec's three-number form (l, c, r):
+//   Shoulders also accept the three-number form of docs/models/p000.md (l, c, r):
 //   left_shoulder(l, c, r) = left_shoulder(c, r), right_shoulder(l, c, r) =
 //   right_shoulder(l, c); they are stored with two numbers.
 //   The centre of a term (used by the centre-of-sets defuzzifier) is c for a
@@ -345,8 +345,8 @@ class FuzzySystem {
   FuzzyScratch last_;
 };
 
-// The spec 02 section 4 correction unit (one per joint in the fuzzy-GA
-// planner), built from the rules text of the spec:
+// The docs/models/p000.md correction unit (one per joint in the fuzzy-GA
+// planner), built from the rules text of docs/models/p000.md:
 //   inputs  side  [-1, 1]: left = left_shoulder(-1, 0), right = right_shoulder(0, 1)
 //           apf   [0, 1]:  zero = left_shoulder(0, 0.05), small = triangle(0, 0.2, 0.4),
 //                          med = triangle(0.2, 0.45, 0.7), medbig = triangle(0.45, 0.7, 0.9),
@@ -355,7 +355,7 @@ class FuzzySystem {
 //   output  correction [-1, 1] in units of dq_max: BN = left_shoulder(-1, -0.75),
 //           MBN MN SN Z SP MP MBP = triangles of half-width 0.25 centred at
 //           -0.75 ... 0.75, BP = right_shoulder(0.75, 1); default 0.
-//   rules   the ten rules of spec 02 section 4 (fuzzy_correction_rules()).
+//   rules   the ten rules of docs/models/p000.md (fuzzy_correction_rules()).
 // Defuzzifier: centre_of_sets (the paper's).
 FuzzySystem correction_unit();
 // The rules text of the correction unit, one rule per line.

@@ -1,4 +1,4 @@
-// Occupancy grid maps in the ROS map_server format (spec 03 section 1):
+// Occupancy grid maps in the ROS map_server format (docs/models/p003.md):
 // loading and saving YAML + PGM, world <-> cell conversion, obstacle
 // inflation by a robot radius, an exact Euclidean distance transform
 // (clearance in metres) and collision / clearance queries along polylines.

@@ -1,4 +1,4 @@
-// Inverse kinematics of planar chains (spec 01 section 2):
+// Inverse kinematics of planar chains (docs/models/p001.md):
 //  * ik_jacobian: iterative damped-least-squares IK for any n-link chain;
 //  * ik_halfangle: closed-form IK of a 2-link arm in the half-angle form,
 //    single target or a batch.

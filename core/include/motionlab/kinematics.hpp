@@ -1,5 +1,5 @@
 // Forward kinematics and the positional Jacobian of an n-link planar serial
-// chain (spec 00 "Units and frames", spec 01 section 2).
+// chain (docs/models/conventions.md "Units and frames", docs/models/p001.md).
 //
 // Geometry: the chain starts at `base` (x0, y0); link 0 leaves it at the
 // absolute angle base_angle + q[0]; joint i turns link i relative to link

@@ -1,4 +1,4 @@
-// Linear complementarity problems (spec 04, section 1):
+// Linear complementarity problems (docs/models/p004.md, section 1):
 //
 //   find z >= 0 with w = M z + q >= 0 and z^T w = 0.
 //

@@ -1,4 +1,4 @@
-// Potential field of straight-segment ("line") obstacles (spec 02 section 1,
+// Potential field of straight-segment ("line") obstacles (docs/models/p000.md,
 // a reconstruction of paper 000 eq. 1-2).
 //
 // For a point x, DO is its distance to the nearest point c of a segment and
@@ -31,7 +31,7 @@ struct LineFieldParams {
   double m = 10.0;
 };
 
-// Po(DO) of spec 02 section 1. Hot-loop helper: no validation (call
+// Po(DO) of docs/models/p000.md Hot-loop helper: no validation (call
 // validate() once on the parameters). A negative DO (a signed distance that
 // has entered a disc, say) keeps growing along the contact-zone line.
 inline double line_obstacle_potential(double DO, const LineFieldParams& p) {

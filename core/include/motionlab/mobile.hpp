@@ -1,4 +1,4 @@
-// The holonomic mobile base of paper 003 (spec 03 section 3): mecanum-wheel
+// The holonomic mobile base of paper 003 (docs/models/p003.md): mecanum-wheel
 // kinematics of the KUKA youBot, a speed- and acceleration-limited path
 // follower, and a simulated 2-D LiDAR that scans a GridMap.
 #pragma once

@@ -1,4 +1,4 @@
-// Navigation in a partially known map (spec 03 section 3, paper section 4.2):
+// Navigation in a partially known map (docs/models/p003.md, paper section 4.2):
 // the robot follows a global plan, scans the TRUE (world) map with its LiDAR,
 // adds what it sees to its KNOWN map and replans from where it is when the
 // rest of its plan runs into something it has just discovered.
@@ -111,7 +111,7 @@ NavigationResult navigate(const GridMap& world_map, const GridMap& known_map, co
 //   astar            8-connected A* on the map inflated by robot_radius,
 //                    by default the costmap variant (each move also pays
 //                    gamma * max(0, safety_radius - d), astar.hpp);
-//   ga, coa, mcoa,   the via-point path (spec 03 section 2, k via points)
+//   ga, coa, mcoa,   the via-point path (docs/models/p003.md, k via points)
 //   emcoa            optimised with the GA / cuckoo variant; the path counts
 //                    as found only when it is collision-free on the inflated
 //                    map (no colliding samples).

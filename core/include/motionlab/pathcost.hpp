@@ -1,4 +1,4 @@
-// The via-point path cost of spec 03 section 2 (paper eq. 7 with the sign
+// The via-point path cost of docs/models/p003.md (paper eq. 7 with the sign
 // corrected so that it is minimised).
 //
 // A candidate is the decision vector x = (x1, y1, x2, y2, ..., xk, yk) of k

@@ -1,4 +1,4 @@
-// Kinodynamic planners of spec 04 section 3 (paper algorithm 1): the basic
+// Kinodynamic planners of docs/models/p004.md (paper algorithm 1): the basic
 // kinodynamic RRT (plain Euler propagation, a segment is thrown away at its
 // first collision), the complementarity RRT (propagation through the
 // complementarity time stepping, so every segment is collision-free and the

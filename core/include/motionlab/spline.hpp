@@ -1,4 +1,4 @@
-// Cubic-spline joint trajectories (spec 01 §3).
+// Cubic-spline joint trajectories (docs/models/p001.md).
 //
 //  * two_cubic: the paper's pair of cubics through three equally spaced
 //    nodes, coefficients in absolute time from one 8x8 linear solve.
@@ -35,7 +35,7 @@ struct TwoCubic {
   Eigen::VectorXd evaluate(const Eigen::VectorXd& t, int derivative = 0) const;
 };
 
-// Solves the eight conditions of spec 01 §3 (positions at the nodes, clamped
+// Solves the eight conditions of docs/models/p001.md (positions at the nodes, clamped
 // end velocities, C1 and C2 at the via node) as one 8x8 system.
 // Throws std::invalid_argument for non-finite input or ts <= 0.
 TwoCubic two_cubic(double p0, double v0, double p1, double p2, double v2, double ts,

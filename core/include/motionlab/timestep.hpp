@@ -1,4 +1,4 @@
-// Complementarity time stepping (spec 04, section 2, paper eq. 4-7) and the
+// Complementarity time stepping (docs/models/p004.md, section 2, paper eq. 4-7) and the
 // plain semi-implicit Euler propagation the basic kinodynamic RRT uses.
 //
 // One complementarity step of length h:

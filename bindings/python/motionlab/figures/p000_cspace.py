@@ -97,7 +97,7 @@ def fig01_line_field_surface(quick=False):
     g = np.asarray(sc["goal"], float)
     ax.markers(np.array([[g[0], g[1], 0.0]]), color="C1", size=14, shape="*", label="goal (10, 10)")
     ax.legend(loc="upper right")
-    notes = (f"Spec 02 §1 reconstruction of the paper's eq. 1-2 with s = {f.s:g}, r = {f.r:g}, beta = {f.beta:g}, "
+    notes = (f"docs/models/p000.md reconstruction of the paper's eq. 1-2 with s = {f.s:g}, r = {f.r:g}, beta = {f.beta:g}, "
              f"m = {f.m:g} (our choices); Po on the segment is beta (s - r) + m r = {f.contact_value:g}, "
              f"P ranges over [0, {Z.max():.2f}] on this {n} x {n} grid.")
     return fig, notes
@@ -130,8 +130,8 @@ def fig02_arm_cspace(quick=False):
     b.markers(np.array([ik.elbow_up]), color="C0", size=11, shape="o", label="elbow up")
     b.markers(np.array([ik.elbow_down]), color="C1", size=11, shape="s", label="elbow down")
     b.legend(loc="upper right")
-    notes = (f"Two links of length 1 at the origin (spec 02 choice). The obstacle is the spec's vertical segment "
-             f"moved down to ({segs[0, 0]:g}, {segs[0, 1]:g})-({segs[0, 2]:g}, {segs[0, 3]:g}): the spec's "
+    notes = (f"Two links of length 1 at the origin (docs/models/p000.md choice). The obstacle is the notes' vertical segment "
+             f"moved down to ({segs[0, 0]:g}, {segs[0, 1]:g})-({segs[0, 2]:g}, {segs[0, 3]:g}): the notes' "
              f"{tuple(sc['spec_segment'])} crosses the elbow-down solution for the goal (1.7, 0.5). "
              f"{M.sum()} of {n * n} cells ({100 * M.mean():.1f} %) are forbidden at {n} x {n}, cells sampled at "
              "their centres; dark = forbidden.")
@@ -266,7 +266,7 @@ def fig05_cspace_3dof(quick=False):
         Mk = core.cspace_map(arm, clearance=sc["clearance"], resolution=n, **part)
         counts.append(int(Mk.sum()))
         b.voxels(q, q, q, Mk, color=col)
-    notes = (f"Links of 0.7 (spec 02 choice); obstacles (our choice) 1.5 from the base at -70, 0 and 70 "
+    notes = (f"Links of 0.7 (docs/models/p000.md choice); obstacles (our choice) 1.5 from the base at -70, 0 and 70 "
              f"degrees: a segment of length 0.4 and two circles of radius 0.2. {n}^3 voxels, {int(M.sum())} forbidden "
              f"({100 * M.mean():.1f} %), one colour per obstacle ({', '.join(map(str, counts))} voxels); "
              "no configuration touches two obstacles, so the regions are separate.")

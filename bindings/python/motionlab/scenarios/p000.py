@@ -1,13 +1,13 @@
 """Paper 000: line obstacles, C-space, and the fuzzy-GA planner for two arms.
 
 The data live in ``data/p000/``; the choices the paper leaves open are the
-ones of spec 02 and are marked in the files.
+ones of docs/models/p000.md and are marked in the files.
 """
 from __future__ import annotations
 
 from . import load_yaml  # noqa: F401
 
-# ---- C-space and fitness scenarios (spec 02 §1-2) ----------------------------
+# ---- C-space and fitness scenarios (docs/models/p000.md-2) ----------------------------
 
 CSPACE_FILE = "p000/cspace.yaml"
 
@@ -88,11 +88,11 @@ def cspace3() -> dict:
 
 
 
-# ---- two-arm cell cases (spec 02 §5, tables 1-5) -----------------------------
+# ---- two-arm cell cases (docs/models/p000.md, tables 1-5) -----------------------------
 #
 # The eleven cases of paper 000 tables 1, 2 and 4 live in data/p000/cases.yaml
 # (angles in degrees there); case() converts them to radians and builds the
-# cell of spec 02 section 5.
+# cell of docs/models/p000.md
 
 import dataclasses as _dc
 import math as _math
@@ -127,7 +127,7 @@ def _cases_data() -> dict:
 
 
 def cell(dof: str | int = "7dof"):
-    """The two-arm cell of spec 02 section 5 (``"3dof"``/``3`` or ``"7dof"``/``7``).
+    """The two-arm cell of docs/models/p000.md (``"3dof"``/``3`` or ``"7dof"``/``7``).
 
     >>> import motionlab as ml
     >>> c = ml.scenarios.p000.cell("3dof")
@@ -199,7 +199,7 @@ def case(dof: str | int, mode: str, name: str) -> ArmCase:
 
 
 def planner_settings() -> dict:
-    """The planner parameters of spec 02 section 5 stored with the cases (goal_tol, s, r, dt).
+    """The planner parameters of docs/models/p000.md stored with the cases (goal_tol, s, r, dt).
 
     >>> import motionlab as ml
     >>> ml.scenarios.p000.planner_settings()["r"]

@@ -1,4 +1,4 @@
-"""Paper 003: the grid-map environments of spec 03 section 1.
+"""Paper 003: the grid-map environments of docs/models/p003.md
 
 Each environment is described in ``data/p003/<name>.world.yaml`` (named
 rectangles, polygons, circles and thick paths painted onto a grid) and
