@@ -14,6 +14,7 @@ import numpy as np
 from .. import _core as core
 from .. import scenarios
 from . import item
+from .style import mark_goal
 
 P000 = scenarios.p000
 DEG = 180.0 / np.pi
@@ -74,6 +75,41 @@ def _ik(sc):
 
 
 # --------------------------------------------------------------------- fig 1
+#: Node spacing of fig. 1's grid round the segment and elsewhere, by ``quick``.
+RIDGE_H = {True: 0.05, False: 0.025}
+COARSE_H = {True: 0.2, False: 0.08}
+
+
+def line_field_grid(quick=False):
+    """Grid axes (xs, ys) of fig. 1: fine (``RIDGE_H``) over the segment's box
+    widened by 2 r (the contact zone and a margin), coarse (``COARSE_H``) elsewhere. The renderer splits every
+    grid cell along its rising diagonal, so a ridge along a falling diagonal
+    (the segment (3, 7)-(7, 3)) crosses every split; a node row on the ridge
+    then shows as a row of spikes. With the fine nodes offset by a quarter
+    spacing, x + y of the nodes falls half a spacing either side of the
+    ridge's x + y, and the two rows nearest the ridge are at one height.
+
+    >>> xs, ys = line_field_grid(quick=True)
+    >>> bool(np.all(np.diff(xs) > 0)), float(np.diff(xs).min())
+    (True, 0.05)
+    """
+    sc = P000.cspace_data()["line_field"]
+    f = P000.line_field()
+    seg = np.asarray(sc["segments"][0], float)
+    h, hc = RIDGE_H[quick], COARSE_H[quick]
+    c = seg[0] + seg[1]  # the ridge's x + y (the segment (3, 7)-(7, 3) has x + y = 10 all along)
+    axes = []
+    for lo, hi, a, b in ((sc["domain"][0], sc["domain"][1], seg[0], seg[2]),
+                         (sc["domain"][2], sc["domain"][3], seg[1], seg[3])):
+        f0, f1 = min(a, b) - 2 * f.r, max(a, b) + 2 * f.r
+        k0, k1 = int(np.ceil((f0 - c / 2) / h - 0.25)), int(np.floor((f1 - c / 2) / h - 0.25))
+        fine = c / 2 + (np.arange(k0, k1 + 1) + 0.25) * h
+        left = np.linspace(lo, fine[0], max(2, int(np.ceil((fine[0] - lo) / hc)) + 1))[:-1]
+        right = np.linspace(fine[-1], hi, max(2, int(np.ceil((hi - fine[-1]) / hc)) + 1))[1:]
+        axes.append(np.round(np.r_[left, fine, right], 12))
+    return axes[0], axes[1]
+
+
 @item("p000", "fig", 1, "line_field_surface",
       "Surface of the combined field of one line obstacle and a goal: a ridge along the segment "
       "on top of a cone that falls toward the goal.")
@@ -81,8 +117,8 @@ def fig01_line_field_surface(quick=False):
     sc = P000.cspace_data()["line_field"]
     f = P000.line_field()
     x0, x1, y0, y1 = sc["domain"]
-    n = 61 if quick else 181
-    xs, ys = np.linspace(x0, x1, n), np.linspace(y0, y1, n)
+    xs, ys = line_field_grid(quick)
+    n = f"{len(xs)} x {len(ys)}"
     Z = f.grid(xs, ys)
     zmax = float(np.ceil(Z.max()))
     fig = _figure(quick)
@@ -95,11 +131,13 @@ def fig01_line_field_surface(quick=False):
     pts = np.outer(1 - t, seg[:2]) + np.outer(t, seg[2:])
     ax.line(np.c_[pts, f.potential(pts) + 0.2], color="r", width=3.0, label="segment (3, 7)-(7, 3)")
     g = np.asarray(sc["goal"], float)
-    ax.markers(np.array([[g[0], g[1], 0.0]]), color="C1", size=14, shape="*", label="goal (10, 10)")
+    mark_goal(ax, [g[0], g[1], 0.0], label="goal (10, 10)")
     ax.legend(loc="upper right")
     notes = (f"docs/models/p000.md reconstruction of the paper's eq. 1-2 with s = {f.s:g}, r = {f.r:g}, beta = {f.beta:g}, "
              f"m = {f.m:g} (our choices); Po on the segment is beta (s - r) + m r = {f.contact_value:g}, "
-             f"P ranges over [0, {Z.max():.2f}] on this {n} x {n} grid.")
+             f"P ranges over [0, {Z.max():.2f}] on this {n} grid: {RIDGE_H[quick]:g} apart round the segment "
+             f"(nodes placed so the ridge runs midway between two node rows, so no node row jumps onto and off "
+             f"it), {COARSE_H[quick]:g} elsewhere.")
     return fig, notes
 
 
@@ -123,7 +161,7 @@ def fig02_arm_cspace(quick=False):
     _draw_segments(a, segs)
     _draw_arm(a, arm, ik.elbow_up, "C0", "elbow up")
     _draw_arm(a, arm, ik.elbow_down, "C1", "elbow down", style="dashed")
-    a.markers(np.asarray([sc["goal"]]), color="C3", size=13, shape="*", label="goal")
+    mark_goal(a, sc["goal"])
     a.legend(loc="upper left")
     b = _cspace_axes(fig, (0.57, 0.17), "(b) C-space obstacle")
     b.heatmap(q, q, np.where(M, 0.2, 0.96), colormap="gray", vmin=0.0, vmax=1.0)
@@ -151,7 +189,7 @@ def fig03_potential_workspace_cspace(quick=False):
     W = f.grid(xs, ys, part="repulsive")
     n = 128 if quick else sc["resolution"]
     q = core.cspace_axis(n)
-    C = core.cspace_potential(arm, f, resolution=n, samples_per_link=sc["samples_per_link"])
+    C = link_potential(arm, f, n, sc["samples_per_link"])
     vmax = f.contact_value
     fig = _figure(quick)
     a = fig.axes(rect=(0.06, 0.17, 0.38, 0.38 * fig.width / fig.height), xlim=(x0, x1), ylim=(y0, y1),
@@ -167,9 +205,58 @@ def fig03_potential_workspace_cspace(quick=False):
     b.colorbar(colormap="viridis", vmin=0.0, vmax=vmax, label="Po")
     notes = (f"Field s = {f.s:g}, r = {f.r:g}, beta = {f.beta:g}, m = {f.m:g}, scaled to links of length 1 "
              f"(our choice); Po on the segment = {vmax:g}. C-space potential: the largest Po over "
-             f"{sc['samples_per_link']} evenly spaced points per link, {n} x {n} cells; "
+             f"{sc['samples_per_link']} evenly spaced points per link and the points of each link nearest to the "
+             f"obstacle (exact for one segment: Po falls with the distance), {n} x {n} cells; "
              f"{100 * np.mean(C > 0):.1f} % of the configurations feel the obstacle.")
     return fig, notes
+
+
+def _nearest_on_links(A, B, c, d):
+    """Candidate points of the links A[k]-B[k] nearest to the segment c-d: the
+    link's ends, the feet of c and d on the link, and the crossing point when
+    the two cross (else A). The nearest pair of two segments that do not
+    cross has an end of one of them, so one candidate is the nearest point."""
+    AB = B - A
+    L2 = np.maximum(np.einsum("kd,kd->k", AB, AB), 1e-300)
+
+    def foot(p):
+        t = np.clip(np.einsum("kd,kd->k", p - A, AB) / L2, 0.0, 1.0)
+        return A + t[:, None] * AB
+
+    e = d - c
+    den = AB[:, 0] * e[1] - AB[:, 1] * e[0]
+    w = c - A
+    safe = np.where(np.abs(den) > 1e-300, den, 1.0)
+    t = (w[:, 0] * e[1] - w[:, 1] * e[0]) / safe
+    u = (w[:, 0] * AB[:, 1] - w[:, 1] * AB[:, 0]) / safe
+    cross = (np.abs(den) > 1e-300) & (t >= 0) & (t <= 1) & (u >= 0) & (u <= 1)
+    X = np.where(cross[:, None], A + t[:, None] * AB, A)
+    return [A, B, foot(c[None]), foot(d[None]), X]
+
+
+def link_potential(arm, field, n, samples_per_link):
+    """The largest Po along the two links over the n x n C-space grid of
+    ``cspace_axis`` (indexed [i2, i1]): the core's evenly spaced samples, and
+    the points of each link nearest to each segment. The samples alone miss
+    the peak where a link crosses the obstacle (Po falls by m per unit of
+    distance inside r), which drew rings of constant sample offset in fig. 3(b).
+
+    >>> sc = P000.cspace2()
+    >>> C = link_potential(sc["arm"], sc["field"], 32, 4)
+    >>> bool(C.max() == sc["field"].contact_value)
+    True
+    """
+    q = core.cspace_axis(n)
+    C = np.asarray(core.cspace_potential(arm, field, resolution=n, samples_per_link=samples_per_link))
+    Q1, Q2 = np.meshgrid(q, q)  # [i2, i1]
+    J = np.asarray(arm.fk_batch(np.c_[Q1.ravel(), Q2.ravel()]))  # (n * n, 3, 2): base, elbow, tip
+    best = np.zeros(J.shape[0])
+    for s in np.asarray(field.segments, float).reshape(-1, 4):
+        c, d = s[:2], s[2:]
+        for k in range(J.shape[1] - 1):
+            for P in _nearest_on_links(J[:, k], J[:, k + 1], c, d):
+                best = np.maximum(best, np.asarray(field.repulsive(P), float))
+    return np.maximum(C, best.reshape(n, n))
 
 
 def fitness_maxima(quick=False):
@@ -213,8 +300,10 @@ def fig04_fitness_space(quick=False):
                       width=0.8 * fig.height / fig.width)
     ax.heatmap(fs.q1, fs.q2, fs.F, colormap="viridis", vmin=0.0, vmax=1.0)
     ax.contour(fs.q1, fs.q2, fs.F, levels=[0.3, 0.5, 0.7, 0.9], colormap="gray", width=1.0, vmin=0.0, vmax=1.0)
-    ax.markers(np.array([ik.elbow_up, ik.elbow_down]), color="w", size=14, shape="o", label="half-angle IK")
-    ax.markers(top, color="r", size=18, shape="+", label="two highest maxima")
+    # the maxima's crosses first and larger, the IK discs on top: both stay visible where they coincide
+    ax.markers(top, color="r", size=24, shape="+", label="two highest maxima")
+    ax.markers(np.array([ik.elbow_up, ik.elbow_down]), color="k", size=12, shape="o")
+    ax.markers(np.array([ik.elbow_up, ik.elbow_down]), color="w", size=8, shape="o", label="half-angle IK")
     ax.legend(loc="lower left")
     ax.colorbar(colormap="viridis", vmin=0.0, vmax=1.0, label="fitness")
     rest = [m[2] for m in fs.maxima[2:]]
@@ -249,16 +338,20 @@ def fig05_cspace_3dof(quick=False):
     th = np.linspace(-np.pi, np.pi, 200)
     a.line(np.c_[arm.reach * np.cos(th), arm.reach * np.sin(th)], color="gray", width=1.0, style="dotted",
            label="reach")
-    _draw_segments(a, sc["segments"])
-    _draw_circles(a, sc["circles"], label=None)
+    # each obstacle in the colour of its C-space region in (b)
+    colours = [(0.85, 0.3, 0.25), (0.25, 0.55, 0.85), (0.3, 0.7, 0.35)]
+    nseg = len(sc["segments"])
+    for k, s in enumerate(np.asarray(sc["segments"], float).reshape(-1, 4)):
+        a.line(s.reshape(2, 2), color=colours[k], width=5.0, label="obstacles" if k == 0 else None)
+    for k, c in enumerate(np.asarray(sc["circles"], float).reshape(-1, 3)):
+        a.circle(c[:2], c[2], fill=colours[nseg + k] + (1.0,), edge="k", width=1.5)
     poses = [q_ for q_ in ((0.5, 0.2, 0.3), (-0.6, 0.5, 0.6), (2.4, 0.5, 0.4), (0.3, 0.9, 1.2))
              if _free(arm, q_, sc["segments"], sc["circles"])][:3]
-    for k, (qq, col) in enumerate(zip(poses, ("C0", "C1", "C2"))):
-        _draw_arm(a, arm, qq, col, "arm (free poses)" if k == 0 else None)
-    a.legend(loc="upper left")
+    for k, (qq, col) in enumerate(zip(poses, ("C4", "C5", "C7"))):  # colours no region uses
+        _draw_arm(a, arm, qq, col, "free poses" if k == 0 else None)
+    a.legend(loc="lower left")
     b = fig.axes3d(rect=(0.46, 0.0, 0.54, 1.0), xlim=(-np.pi, np.pi), ylim=(-np.pi, np.pi), zlim=(-np.pi, np.pi),
                    elev=25.0, azim=-60.0, title="(b) C-space obstacles", xlabel="q1", ylabel="q2", zlabel="q3")
-    colours = [(0.85, 0.3, 0.25), (0.25, 0.55, 0.85), (0.3, 0.7, 0.35)]
     parts = [dict(segments=sc["segments"][k:k + 1]) for k in range(len(sc["segments"]))]
     parts += [dict(circles=sc["circles"][k:k + 1]) for k in range(len(sc["circles"]))]
     counts = []
@@ -268,6 +361,6 @@ def fig05_cspace_3dof(quick=False):
         b.voxels(q, q, q, Mk, color=col)
     notes = (f"Links of 0.7 (docs/models/p000.md choice); obstacles (our choice) 1.5 from the base at -70, 0 and 70 "
              f"degrees: a segment of length 0.4 and two circles of radius 0.2. {n}^3 voxels, {int(M.sum())} forbidden "
-             f"({100 * M.mean():.1f} %), one colour per obstacle ({', '.join(map(str, counts))} voxels); "
+             f"({100 * M.mean():.1f} %), one colour per obstacle, the same in (a) and (b) ({', '.join(map(str, counts))} voxels); "
              "no configuration touches two obstacles, so the regions are separate.")
     return fig, notes
