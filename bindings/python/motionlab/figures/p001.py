@@ -17,6 +17,7 @@ import numpy as np
 from .. import _core as core
 from .. import scenarios
 from . import Claim, Table, claims, item, shared
+from .style import MPL_GOAL, MPL_START, mark_goal, mark_start
 
 # Display cap for the potential: the repulsive part is unbounded at a point
 # obstacle, so pictures clip it (the values themselves are not changed).
@@ -35,12 +36,42 @@ def _field_setup():
     return sc, f, start, path
 
 
+def grid_axis(lo, hi, n, through=()):
+    """About n increasing nodes from lo to hi that include every value of
+    ``through`` (the obstacles' coordinates): a point obstacle's peak is then
+    sampled on its top, not beside it at a height that depends on where the
+    grid happens to fall. Even nodes closer than a third of the spacing to a
+    required value are dropped.
+
+    >>> grid_axis(0.0, 10.0, 6, through=[3.0]).tolist()
+    [0.0, 2.0, 3.0, 4.0, 6.0, 8.0, 10.0]
+    >>> grid_axis(0.0, 10.0, 6, through=[4.5]).tolist()
+    [0.0, 2.0, 4.5, 6.0, 8.0, 10.0]
+    """
+    xs = np.linspace(lo, hi, n)
+    t = np.asarray([v for v in through if lo <= v <= hi], float)
+    if t.size:
+        h = (hi - lo) / (n - 1)
+        far = np.abs(xs[:, None] - t[None, :]).min(axis=1) >= h / 3
+        far[[0, -1]] = True
+        xs = np.unique(np.r_[xs[far], t])
+    return xs
+
+
 def _grid(f, sc, n):
+    """The potential and the force on a grid of about n x n nodes through the obstacles."""
     x0, x1, y0, y1 = sc["domain"]
-    xs = np.linspace(x0, x1, n)
-    ys = np.linspace(y0, y1, n)
+    obs = np.asarray(sc["obstacles"], float)
+    xs = grid_axis(x0, x1, n, obs[:, 0])
+    ys = grid_axis(y0, y1, n, obs[:, 1])
     U, Fx, Fy = f.grid(xs, ys)
     return xs, ys, U, Fx, Fy
+
+
+def _square_rect(fig, left, bottom, height):
+    """An axes rect whose plot area is square on screen, ``height`` of the figure
+    high: with equal aspect a square domain then fills it to the axes."""
+    return (left, bottom, height * fig.height / fig.width, height)
 
 
 def _mark_scene(ax, sc, path=None):
@@ -48,8 +79,8 @@ def _mark_scene(ax, sc, path=None):
     if path is not None:
         ax.line(path.path, color="C3", width=2.5, label=f"path ({path.status.name}, {len(path.path)} points)")
     ax.markers(obs, color="k", size=11, shape="x", label="obstacles")
-    ax.markers(np.asarray([sc["start"]]), color="C2", size=11, shape="o", label="start")
-    ax.markers(np.asarray([sc["goal"]]), color="C1", size=14, shape="*", label="goal")
+    mark_start(ax, sc["start"])
+    mark_goal(ax, sc["goal"])
 
 
 def diagonal_offset(P, start, goal):
@@ -232,16 +263,32 @@ def fig05_potential_mesh(quick=False):
     Up = np.minimum(f.potential(P), U_CAP)
     ax.line(np.c_[P, Up + 30.0], color="r", width=3.0, label="path")
     obs = np.asarray(sc["obstacles"], float)
-    # Mark each obstacle on top of its (grid-sampled, clipped) peak.
-    ix = np.abs(xs[None, :] - obs[:, :1]).argmin(axis=1)
-    iy = np.abs(ys[None, :] - obs[:, 1:2]).argmin(axis=1)
-    ax.markers(np.c_[obs, Z[iy, ix]], color="k", size=10, shape="x", label="obstacles")
+    # Each obstacle on top of its peak; the grid passes through the obstacles (grid_axis),
+    # so the three identical obstacles show the same (clipped) peak.
+    peaks = obstacle_peaks(xs, ys, Z, obs)
+    ax.markers(np.c_[obs, peaks], color="k", size=10, shape="x", label="obstacles")
     g = np.asarray(sc["goal"], float)
-    ax.markers(np.asarray([[start[0], start[1], min(f.potential(start), U_CAP)]]), color="C2", size=11,
-               label="start")
-    ax.markers(np.asarray([[g[0], g[1], 0.0]]), color="C1", size=14, shape="*", label="goal")
+    mark_start(ax, [start[0], start[1], min(f.potential(start), U_CAP)])
+    mark_goal(ax, [g[0], g[1], 0.0])
     ax.legend(loc="upper right")
-    return fig, f"Gains are our choice: zeta={f.zeta:g}, d={f.d:g}, eta={f.eta:g}, rho0={f.rho0:g}."
+    return fig, (f"Gains are our choice: zeta={f.zeta:g}, d={f.d:g}, eta={f.eta:g}, rho0={f.rho0:g}. "
+                 f"{len(xs)} x {len(ys)} nodes, through the obstacle points, so each peak is sampled on its "
+                 f"top: peaks {', '.join(f'{v:.0f}' for v in peaks)} (U is unbounded at a point obstacle; "
+                 f"drawn clipped at {U_CAP:g}).")
+
+
+def obstacle_peaks(xs, ys, Z, obs):
+    """The grid's largest value within one node of each obstacle: the height
+    its peak is drawn at.
+
+    >>> obstacle_peaks(np.arange(3.0), np.arange(3.0), np.eye(3), np.array([[1.0, 1.0]])).tolist()
+    [1.0]
+    """
+    out = []
+    for x, y in np.asarray(obs, float):
+        j, i = int(np.abs(xs - x).argmin()), int(np.abs(ys - y).argmin())
+        out.append(float(Z[max(i - 1, 0):i + 2, max(j - 1, 0):j + 2].max()))
+    return np.array(out)
 
 
 # --------------------------------------------------------------------- fig 6
@@ -254,13 +301,15 @@ def contour_figure(quick=False, width=None, height=None):
     w, h = _size(quick)
     fig = render.Figure(width=width or w, height=height or h)
     x0, x1, y0, y1 = sc["domain"]
-    ax = fig.axes(rect=(0.08, 0.09, 0.74, 0.82), xlim=(x0, x1), ylim=(y0, y1),
+    # a square plot area: with equal aspect the square domain fills it, so the
+    # contours (sampled over the domain) reach the axes
+    ax = fig.axes(rect=_square_rect(fig, 0.1, 0.12, 0.8), xlim=(x0, x1), ylim=(y0, y1),
                   title="Equipotential lines and the collision-free path", xlabel="x", ylabel="y",
                   equal_aspect=True)
     levels = np.linspace(50.0, U_CAP, 30)
     ax.contour(xs, ys, np.minimum(U, U_CAP), levels=levels, colormap="viridis", width=1.2, vmin=0, vmax=U_CAP)
     _mark_scene(ax, sc, path)
-    ax.legend(loc="lower right")
+    ax.legend(loc="lower right")  # the corner the path and the obstacles leave free
     ax.colorbar(colormap="viridis", vmin=0.0, vmax=U_CAP, label="U")
     return fig, path
 
@@ -285,8 +334,14 @@ def fig07_force_quiver(quick=False):
     from .. import render
 
     sc, f, start, path = _field_setup()
-    n = 17 if quick else 31
-    xs, ys, U, Fx, Fy = _grid(f, sc, n)
+    n = 16 if quick else 30
+    x0, x1, y0, y1 = sc["domain"]
+    # arrows at the centres of n x n cells, each centred on its cell, so no
+    # arrow of the first or last row or column sticks out of the axes
+    spacing = (x1 - x0) / n
+    xs = x0 + (np.arange(n) + 0.5) * spacing
+    ys = y0 + (np.arange(n) + 0.5) * (y1 - y0) / n
+    U, Fx, Fy = f.grid(xs, ys)
     X, Y = np.meshgrid(xs, ys)
     P = np.c_[X.ravel(), Y.ravel()]
     V = np.c_[Fx.ravel(), Fy.ravel()]
@@ -295,16 +350,16 @@ def fig07_force_quiver(quick=False):
     # Arrows show direction at a common length; the magnitude spans orders of
     # magnitude near the obstacles and would hide the rest of the field.
     V = np.where(ok[:, None], V / np.where(ok, mag, 1.0)[:, None], 0.0)
-    spacing = xs[1] - xs[0]
+    length = 0.8 * spacing
     w, h = _size(quick)
     fig = render.Figure(width=w, height=h)
-    x0, x1, y0, y1 = sc["domain"]
-    ax = fig.axes(rect=(0.08, 0.09, 0.84, 0.82), xlim=(x0, x1), ylim=(y0, y1),
+    ax = fig.axes(rect=_square_rect(fig, 0.14, 0.12, 0.8), xlim=(x0, x1), ylim=(y0, y1),
                   title="Force field F = -grad U (unit arrows)", xlabel="x", ylabel="y", equal_aspect=True)
-    ax.quiver(P[ok], V[ok], color="C0", scale=0.8 * spacing, width=1.2, head=0.35)
+    ax.quiver(P[ok] - 0.5 * length * V[ok], V[ok], color="C0", scale=length, width=1.2, head=0.35)
     _mark_scene(ax, sc, None)
-    ax.legend(loc="lower right")
-    return fig, "Arrows have a common length and show the force's direction; the force grows without bound at a point obstacle."
+    ax.legend(loc="best")
+    return fig, (f"{n} x {n} arrows at the cell centres, each centred on its point; arrows have a common length "
+                 "and show the force's direction; the force grows without bound at a point obstacle.")
 
 
 # --------------------------------------------------------------------- fig 9
@@ -331,7 +386,8 @@ def fig09_path_start(quick=False):
         ax.plot(lit[:, 0], lit[:, 1], "s--", color="k", ms=4, lw=0.8, mfc="none", label="paper, as printed")
         ax.plot(swp[:, 0], swp[:, 1], "^-", color="C0", ms=5, lw=0.8, label="paper, x and y swapped")
         ax.plot(obs[:, 0], obs[:, 1], "kx", ms=9, mew=2, label="obstacles")
-        ax.plot(*sc["goal"], "*", color="C1", ms=12)
+        ax.plot(*sc["goal"], **MPL_GOAL)
+        ax.plot(*sc["start"], **MPL_START)
         ax.set_xlim(*lim)
         ax.set_ylim(*lim)
         ax.set_aspect("equal")

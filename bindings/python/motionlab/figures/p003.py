@@ -22,6 +22,7 @@ import numpy as np
 from .. import _core as core
 from .. import scenarios
 from . import Claim, Table, claims, item, shared
+from .style import mark_goal, mark_start
 
 
 def _runner():
@@ -84,8 +85,9 @@ def _draw_map(ax, env, world=None):
 
 
 def _ends(ax, env):
-    ax.markers(np.asarray([env.start]), color="C2", size=12, shape="o", label="start")
-    ax.markers(np.asarray([env.goal]), color="C1", size=15, shape="*", label="goal")
+    # black disc and star (figures/style.py): not the GA's green or A*'s orange
+    mark_start(ax, env.start)
+    mark_goal(ax, env.goal)
 
 
 # ----------------------------------------------------------- shared sweeps

@@ -18,6 +18,7 @@ import numpy as np
 from .. import _core as core
 from .. import scenarios
 from . import Claim, Table, claims, item, shared
+from .style import mark_goal, mark_start
 
 P004 = scenarios.p004
 
@@ -67,16 +68,18 @@ def _snapshot_rows(r, k):
     return np.unique(np.linspace(0, len(r.path) - 1, k).round().astype(int))
 
 
-def _draw_cspace(ax, ex, r, n, mark_rows=None):
+def _draw_cspace(ax, ex, r, n, mark_rows=None, mark_colors=None):
     q1s, q2s, C = cspace_grid(n)
     ax.heatmap(q1s, q2s, (C > 0).astype(float), colormap="gray", vmin=-0.5, vmax=1.0)
     ax.line(r.path[:, :2], color="C3", width=2.5, label=f"path ({len(r.path) - 1} steps)")
     nodes = r.nodes[r.path_nodes]
     ax.markers(nodes[:, :2], color="k", size=9, shape="s", label="tree nodes on the path")
-    if mark_rows is not None:
-        ax.markers(r.path[mark_rows, :2], color="C0", size=10, shape="o", label="snapshots")
-    ax.markers(ex["start"][None, :2], color="C2", size=13, shape="o", label="S (start)")
-    ax.markers(ex["goal"][None, :2], color="C1", size=16, shape="*", label="G (goal)")
+    mark_start(ax, ex["start"][:2], label="S (start)")
+    mark_goal(ax, ex["goal"][:2], label="G (goal)")
+    if mark_rows is not None:  # each snapshot in its arm's colour of the workspace panel, on top of S and G
+        for k, i in enumerate(mark_rows):
+            ax.markers(r.path[i:i + 1, :2], color="k", size=10, shape="o")
+            ax.markers(r.path[i:i + 1, :2], color=mark_colors[k % len(mark_colors)], size=6, shape="o")
 
 
 def _draw_arm(ax, ex, q, color, width=3.0, label=None):
@@ -110,8 +113,8 @@ def fig02_point_robot_path(quick=False):
     ax.line(np.vstack([ex["start"][:2], ex["goal"][:2]]), color=(0.3, 0.3, 0.3), width=1.0, style="dashed",
             label="straight line start-goal")
     ax.line(r.path[:, :2], color="C3", width=2.5, label=f"path ({r.path_t[-1]:.1f} s)")
-    ax.markers(ex["start"][None, :2], color="C2", size=12, shape="o", label="start")
-    ax.markers(ex["goal"][None, :2], color="C1", size=15, shape="*", label="goal")
+    mark_start(ax, ex["start"][:2])
+    mark_goal(ax, ex["goal"][:2])
     ax.legend(loc="best")
     psi = min(ex["robot"].clearance(q) for q in r.path[:, :2])
     notes = (f"The sawtooth is our design (the paper prints no coordinates). Start {ex['start'][:2].tolist()}, "
@@ -251,18 +254,21 @@ def _snapshots(quick, part):
     w, h = _size(quick)
     fig = render.Figure(width=w, height=h)
     which = "first" if part == 0 else "last"
-    ws = fig.axes(rect=(0.06, 0.12, 0.42, 0.76), xlim=(-2.1, 2.1), ylim=(-2.1, 2.1),
-                  title=f"workspace: the {which} {len(sel)} snapshots", xlabel="x [m]", ylabel="y [m]",
+    # square plot areas: with equal aspect each shows exactly its limits (+-pi for the angles)
+    side = min(0.42 * w, 0.76 * h)
+    sw, sh = side / w, side / h
+    ws = fig.axes(rect=(0.06, 0.12, sw, sh), xlim=(-2.1, 2.1), ylim=(-2.1, 2.1),
+                  title=f"workspace: {which} {len(sel)} snapshots", xlabel="x [m]", ylabel="y [m]",
                   equal_aspect=True, grid=True)
     _draw_circles(ws, ex)
     cols = ["C0", "C2", "C4", "C1", "C5", "C6", "C7", "C8"]
     for k, i in enumerate(sel):
         _draw_arm(ws, ex, r.path[i, :2], cols[k % len(cols)], label=f"t = {r.path_t[i]:.2f} s")
     ws.legend(loc="best")
-    cs = fig.axes(rect=(0.56, 0.12, 0.42, 0.76), xlim=(-np.pi, np.pi), ylim=(-np.pi, np.pi),
-                  title="the same configurations in C-space", xlabel="q1 [rad]", ylabel="q2 [rad]",
+    cs = fig.axes(rect=(0.56, 0.12, sw, sh), xlim=(-np.pi, np.pi), ylim=(-np.pi, np.pi),
+                  title="the same in C-space", xlabel="q1 [rad]", ylabel="q2 [rad]",
                   equal_aspect=True, grid=True)
-    _draw_cspace(cs, ex, r, 61 if quick else 181, mark_rows=sel)
+    _draw_cspace(cs, ex, r, 61 if quick else 181, mark_rows=sel, mark_colors=cols)
     notes = (f"Snapshots at t = {', '.join(f'{r.path_t[i]:.2f}' for i in sel)} s of the level-expansion path "
              "(eight snapshots spread evenly in time, split over figures 9 and 10).")
     return fig, notes
