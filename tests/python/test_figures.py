@@ -2,6 +2,7 @@
 produce every figure and table of the papers, plus the report."""
 import csv
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -99,17 +100,84 @@ def test_figure_script_runs_through_each_backend(tmp_path, backend):
     assert claims[0] == mf.CLAIM_COLUMNS and len(claims) > 5
     # GL figures record which backend drew them
     assert backend in report
+    # every table the command writes follows the table rules
+    problems = {p.name: csv_problems(p) for p in sorted(out.glob("*.csv")) if p.name not in CSV_RULES_PENDING}
+    assert not {k: v for k, v in problems.items() if v}, problems
+
+
+# Tables another branch is rewriting to these rules (p000 tables 3 and 5);
+# drop them from here once they follow them.
+CSV_RULES_PENDING = {"p000_table03_static.csv", "p000_table05_dynamic.csv"}
+
+
+def _number(cell):
+    try:
+        return float(cell)
+    except ValueError:
+        return None
+
+
+def _significant_digits(cell):
+    digits = cell.strip().lstrip("+-").replace(".", "").lstrip("0")
+    return len(digits.rstrip("0")) if "." not in cell else len(digits)
+
+
+def csv_problems(path):
+    """What breaks the table rules in one CSV the figure command wrote: a
+    numeric column without a unit suffix (motionlab.figures.style.UNITS), a
+    percentage written as text, a value in exponent notation or with more
+    than 6 significant digits (round-off shown as data). The claims tables
+    are sentences and are not scanned."""
+    from motionlab.figures.style import has_unit
+
+    if path.name.endswith("_claims.csv"):
+        return []
+    with open(path, newline="", encoding="utf-8") as fh:
+        head, *rows = list(csv.reader(fh))
+    out = []
+    for k, col in enumerate(head):
+        cells = [r[k] for r in rows if k < len(r) and r[k].strip() != ""]
+        if cells and all(_number(c) is not None for c in cells):
+            if not has_unit(col):
+                out.append(f"numeric column {col!r} has no unit suffix")
+            for c in cells:
+                if "e" in c.lower() and c.lower() not in ("nan", "inf", "-inf"):
+                    out.append(f"{col}: exponent notation {c!r}")
+                elif c.lower() not in ("nan", "inf", "-inf") and _significant_digits(c) > 6:
+                    out.append(f"{col}: {c!r} has more than 6 significant digits")
+        for c in cells:
+            if re.search(r"\d\s*%", c):
+                out.append(f"{col}: percentage as text {c!r}")
+    return out
+
+
+def test_csv_problems_flags_each_rule(tmp_path):
+    good = tmp_path / "good.csv"
+    good.write_text("name,length_m,successes_count,success_fraction,note\n"
+                    "a,6.684,3,0.75,text\nb,nan,0,0,\nc,,1,1,10 of 30\n")
+    assert csv_problems(good) == []
+    bad = tmp_path / "bad.csv"
+    bad.write_text("name,length,success,err_m,long_m\na,6.68,90 %,2.26201e-11,0.123456789\n")
+    got = csv_problems(bad)
+    assert any("'length' has no unit" in g for g in got)
+    assert any("percentage" in g for g in got)
+    assert any("exponent" in g for g in got)
+    assert any("significant" in g for g in got)
+    claims = tmp_path / "p9_claims.csv"
+    claims.write_text(bad.read_text())
+    assert csv_problems(claims) == []
 
 
 def test_table01_iterated_errors_reach_tolerance():
     t = mf.p001.table01_ik_errors(quick=True)
-    one, it = t.rows
+    one, it, paper_row = t.rows
     assert "node spacing" in one[0] and "node spacing" in it[0]
+    assert paper_row[1:] == t.paper["rows"][0]          # the paper's values beside ours
     # the default spacing is chosen so one update leaves errors of the paper's size
     # (0.0107-0.0664): each within a factor 3 of that range
     paper = t.paper["rows"][0]
     assert all(min(paper) / 3 < v < 3 * max(paper) for v in one[1:]), one
-    assert all(v < 1e-8 for v in it[1:]), it              # iterating removes it
+    assert all(v < 1e-8 for v in it[1:]), it              # iterating removes it (shown to 1e-6: 0)
 
 
 def test_default_spacing_gives_the_papers_mean_error():
@@ -141,7 +209,7 @@ def test_table02_path_starts_at_start_with_unit_steps():
     t = mf.p001.table02_path_nodes(quick=True)
     pts = np.array([[r[1], r[2]] for r in t.rows])
     steps = np.linalg.norm(np.diff(np.vstack([[0.0, 0.0], pts]), axis=0), axis=1)
-    np.testing.assert_allclose(steps, 1.0, atol=1e-9)
+    np.testing.assert_allclose(steps, 1.0, atol=2e-4)       # positions shown to 1e-4
     # the paper's nodes are kept beside ours, as printed and swapped
     assert [r[3] for r in t.rows] == [2, 3, 4, 5, 6, 7, 8, 9, 10]
     assert [r[6] for r in t.rows] == [2, 3, 4, 5, 6, 7, 8, 9, 10]
@@ -174,9 +242,10 @@ def test_table03_matches_paper_input(tmp_path):
     t = mf.p001.table03_scenario()
     t.write_csv(tmp_path / "t.csv")
     rows = list(csv.reader(open(tmp_path / "t.csv")))
-    assert rows[0] == ["what", "x", "y"]
+    assert rows[0] == ["what", "x_lu", "y_lu", "x_paper_lu", "y_paper_lu"]
     got = [[float(r[1]), float(r[2])] for r in rows[1:]]
     assert got == [[30, 10], [30, 50], [50, 10], [0, 0], [100, 100]]
+    assert [[float(r[3]), float(r[4])] for r in rows[1:]] == got
 
 
 def test_contour_figure_shows_path_in_red_region():
@@ -233,3 +302,25 @@ def test_claims_item_writes_csv_and_opens_the_papers_section(tmp_path):
         assert "1 holds, 1 does not hold" in md
     finally:
         mf._REGISTRY[:] = [i for i in mf._REGISTRY if i.paper != "p999"]
+
+
+@pytest.mark.parametrize("n", [41, 121])
+def test_fig5_identical_obstacles_peak_alike(n):
+    # The three obstacles are identical points, so their drawn peaks must be
+    # equal: the grid passes through each of them (U is infinite there, drawn
+    # clipped at U_CAP). A plain 41-node grid (3 apart) misses them and drew
+    # peaks of about 3200, 2200 and 2500.
+    p1 = mf.p001
+    sc, f, _, _ = p1._field_setup()
+    obs = np.asarray(sc["obstacles"], float)
+    xs, ys, U, _, _ = p1._grid(f, sc, n)
+    peaks = p1.obstacle_peaks(xs, ys, np.minimum(U, p1.U_CAP), obs)
+    np.testing.assert_allclose(peaks, p1.U_CAP, rtol=1e-12)
+    for x, y in obs:
+        assert x in xs and y in ys
+    assert np.all(np.diff(xs) > 0) and np.diff(xs).min() > (xs[-1] - xs[0]) / (n - 1) / 3 - 1e-9
+    old = np.linspace(*sc["domain"][:2], 41)
+    U_old = np.minimum(f.grid(old, old)[0], p1.U_CAP)
+    old_peaks = p1.obstacle_peaks(old, old, U_old, obs)
+    assert old_peaks.max() - old_peaks.min() > 0.1 * p1.U_CAP   # what the old grid drew
+

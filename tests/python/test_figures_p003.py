@@ -71,12 +71,18 @@ def test_all_items_quick(tmp_path):
             assert labels[:5] == ["EMCOA", "MCOA", "GA", "A*", "A* (length)"]
             assert all(len(r) == len(t.columns) for r in t.rows)
             assert t.paper["rows"] and "quick mode" in t.notes
-            assert all(isinstance(r[t.columns.index("success [of runs]")], int) for r in t.rows)
+            assert all(isinstance(r[t.columns.index("successes_count")], int) for r in t.rows)
+            c = t.columns
+            for r in t.rows:  # success as a count of runs and the fraction of it
+                assert r[c.index("success_fraction")] == pytest.approx(
+                    r[c.index("successes_count")] / r[c.index("runs_count")], abs=5e-4)
         if it.kind == "table" and it.number == 3:
             astar = out.table.rows[3]
             assert astar[1] == 1  # the one deterministic A* plan succeeds here
             c = out.table.columns
-            assert astar[c.index("time mean [s]")] >= astar[c.index("length mean [m]")] / 0.3
+            assert astar[c.index("time_mean_s")] >= astar[c.index("length_mean_m")] / 0.3
+            # the paper's values beside ours: its A* row of table 3
+            assert (astar[c.index("paper_time_best_s")], astar[c.index("paper_length_best_m")]) == (24.81, 8.13)
         if it.kind == "claims":
             assert out.table.columns == ["claim", "paper", "ours", "verdict", "reason"]
             assert len(out.table.rows) >= 10
@@ -94,10 +100,10 @@ def test_table3_costs_recomputed_independently():
         for r, mine in zip(ok, costs):
             assert r["cost"] == pytest.approx(mine, rel=1e-9, abs=1e-9), (m, r["seed"])
         row = next(x for x in t.rows if x[0] == label)
-        assert row[c.index("success [of runs]")] == len(ok)
-        if costs:
-            assert row[c.index("cost mean")] == pytest.approx(np.mean(costs))
-            assert row[c.index("cost best")] == pytest.approx(min(costs))
+        assert row[c.index("successes_count")] == len(ok)
+        if costs:  # shown to 0.01
+            assert row[c.index("cost_mean_m")] == pytest.approx(np.mean(costs), abs=0.005 + 1e-9)
+            assert row[c.index("cost_best_m")] == pytest.approx(min(costs), abs=0.005 + 1e-9)
 
 
 def test_table4_costs_recomputed_independently():
@@ -109,10 +115,10 @@ def test_table4_costs_recomputed_independently():
             rs = [r for r in rows if r["env"] == f"u_shape_unknown/{letter}" and r["method"] == m]
             row = next(x for x in t.rows if x[0] == letter and x[1] == f.NAMES[m])
             ok = [r for r in rs if r["success"]]
-            assert row[c.index("success [of runs]")] == len(ok)
-            assert row[c.index("replans mean")] == pytest.approx(np.mean([r["replans"] for r in rs]))
+            assert row[c.index("successes_count")] == len(ok)
+            assert row[c.index("replans_mean_count")] == pytest.approx(np.mean([r["replans"] for r in rs]), abs=0.005)
             if ok:
-                assert row[c.index("cost mean")] == pytest.approx(np.mean([r["cost"] for r in ok]))
+                assert row[c.index("cost_mean_m")] == pytest.approx(np.mean([r["cost"] for r in ok]), abs=0.005)
     # the cost of a driven run: re-drive two of them and score the trajectory here
     for letter, m in (("E", "emcoa"), ("B", "astar")):
         r = next((r for r in rows if r["env"] == f"u_shape_unknown/{letter}" and r["method"] == m and r["success"]),
@@ -150,5 +156,6 @@ def test_tables_are_the_same_from_a_process_pool(monkeypatch):
     monkeypatch.setenv("MOTIONLAB_WORKERS", "2")
     mf._SHARED.clear()
     b = f.table04_unknown_map(quick=True)
-    # every column but the CPU time (the last) is a function of the seeds
-    assert str([r[:-1] for r in a.rows]) == str([r[:-1] for r in b.rows])
+    # every column but the CPU time is a function of the seeds
+    k = a.columns.index("cpu_mean_ms")
+    assert str([r[:k] + r[k + 1:] for r in a.rows]) == str([r[:k] + r[k + 1:] for r in b.rows])

@@ -1,5 +1,6 @@
 """Paper 004 figure and table scripts run at reduced size and show what they claim."""
 import numpy as np
+import pytest
 
 import motionlab as ml
 import motionlab.figures as mf
@@ -41,22 +42,30 @@ def test_text_results_table_beside_the_paper():
     # every input set on both scenes, numbers as numbers
     assert len(t.rows) == 2 * 6 and all(isinstance(row[4], int) for row in t.rows)
     assert t.paper["rows"][:2] == [["levels", 3], ["tree nodes", 27]]
+    # the paper's levels and nodes beside each run with its input set and stuck rule, and only there
+    c = t.columns
+    for row in t.rows:
+        paper_like = row[1].startswith("one_sign") and "reject" in row[1]
+        assert (row[c.index("paper_levels_count")], row[c.index("paper_tree_nodes_count")]) == \
+            ((3, 27) if paper_like else ("", ""))
 
 
 def test_rrt_table_from_the_experiments_sweep():
     t = p004.table02_rrt_success(quick=True)
     cols = t.columns
-    assert cols[3] == "dt [s]" and cols[-2:] == ["successes", "success fraction"]
+    assert cols[3] == "dt_s" and cols[-3:] == ["successes_count", "success_fraction", "paper_successes_count"]
     assert len(t.rows) == 2 * 2 * 2 * 3   # examples x budget kinds x planners x dt
     seeds, base = p004._sweep_sizes(True)
     df = p004.rrt_sweep(quick=True)
     assert set(df["seed"]) == set(range(seeds))
     for row in t.rows:
-        n, _, planner, dt, kind, budget, _, m, k, frac = row
+        example, _, planner, dt, kind, budget, _, m, k, frac, paper_k = row
+        n = int(example.split()[-1])
         assert budget == (base if kind == "equal nodes" else round(base * 2.0 / dt))
+        assert paper_k == (0 if (planner == "basic RRT" and dt == 0.1) else "")
         prop = "euler" if planner == "basic RRT" else "complementarity"
         sel = df[(df.example == n) & (df.variant == prop) & (df.dt == dt) & (df.budget == budget)]
-        assert (m, k) == (len(sel), int(sel.success.sum())) and frac == k / m
+        assert (m, k) == (len(sel), int(sel.success.sum())) and frac == pytest.approx(k / m, abs=5e-4)
     # at dt = 2 s the two budget kinds are one run
     same = [r for r in t.rows if r[3] == 2.0]
     assert all(r[5] == base for r in same)
@@ -70,7 +79,7 @@ def test_claims_read_the_same_sweep():
     claims, notes = p004.claims_p004(quick=True)
     verdicts = {c.verdict for c in claims}
     assert verdicts <= {"holds", "partly", "does not hold"} and len(claims) >= 7
-    row = {(r[0], r[2], r[3], r[4]): r for r in t.rows}
+    row = {(int(r[0].split()[-1]), r[2], r[3], r[4]): r for r in t.rows}
     for n in (1, 2):
         for kind in ("equal nodes", "equal time"):
             c = next(c for c in claims if c.claim.startswith(f"example {n}: the basic RRT") and kind in c.claim)

@@ -7,8 +7,8 @@ returns a figure (plus notes for the report) or a :class:`Table`.
 
 >>> from motionlab.figures import p001
 >>> t = p001.table03_scenario()
->>> t.rows[0][:3]
-['obstacle 1', 30.0, 10.0]
+>>> t.rows[0]
+['obstacle 1', 30.0, 10.0, 30, 10]
 """
 from __future__ import annotations
 
@@ -17,7 +17,7 @@ import numpy as np
 from .. import _core as core
 from .. import scenarios
 from . import Claim, Table, claims, item, shared
-from .style import MPL_GOAL, MPL_START, mark_goal, mark_start
+from .style import MPL_GOAL, MPL_START, mark_goal, mark_start, rounded
 
 # Display cap for the potential: the repulsive part is unbounded at a point
 # obstacle, so pictures clip it (the values themselves are not changed).
@@ -468,6 +468,10 @@ def _sweep():
     return shared(("p001", "spacing"), _spacing_sweep)
 
 
+#: Table 1's error columns: |x| and |y| error at the intermediate (1) and final (2) node.
+IK_COLUMNS = ["xerr1_lu", "yerr1_lu", "xerr2_lu", "yerr2_lu"]
+
+
 def _paper_ik():
     pe = scenarios.p001.load()["paper_ik_errors"]
     return [pe["xerr1"], pe["yerr1"], pe["xerr2"], pe["yerr2"]]
@@ -480,9 +484,11 @@ def table01_ik_errors(quick=False):
     trk = scenarios.p001.load()["ik_tracking"]
     d = _sweep()["default"]
     h = d["spacing"]
-    rows = [[f"one Jacobian update per node, node spacing {h:.3g}"] + list(d["one"]),
-            [f"iterated to tol {trk['tol']:g}, node spacing {h:.3g}"] + list(d["iterated"])]
-    paper = {"columns": ["xerr1", "yerr1", "xerr2", "yerr2"], "rows": [_paper_ik()]}
+    # errors to 1e-6 (the paper prints 4 decimals); the iterated ones are below the tolerance and show as 0
+    rows = [[f"one Jacobian update per node, node spacing {h:.3g}"] + [rounded(v, 6) for v in d["one"]],
+            [f"iterated to tol {trk['tol']:g}, node spacing {h:.3g}"] + [rounded(v, 6) for v in d["iterated"]],
+            ["paper table 1 (its node spacing not given)"] + list(_paper_ik())]
+    paper = {"columns": IK_COLUMNS, "rows": [_paper_ik()]}
     one = np.asarray(d["one"])
     notes = (f"The end effector follows the field path through nodes {h:.3f} apart (our choice, nearest to "
              f"{trk['node_spacing']:g} that divides the path evenly; of the spacings of fig. 8, {_sweep()['best']:.3g} "
@@ -491,8 +497,9 @@ def table01_ik_errors(quick=False):
              f"paper's {min(_paper_ik()):.4f}-{max(_paper_ik()):.4f}. The error grows like the spacing to the power "
              f"{_sweep()['slope']:.2f} (fig. 8): a Jacobian step is exact to first order only. The paper does not say "
              "where its nodes or arm are, so only the magnitude is comparable. Iterating removes the error to the "
-             "tolerance.")
-    return Table(["method", "xerr1", "yerr1", "xerr2", "yerr2"], rows, paper, notes)
+             f"tolerance (largest {max(d['iterated']):.1e}, shown to 1e-6 as 0). Lengths in lu, the paper's unnamed "
+             "workspace unit (its obstacles at 30 and 50, the goal at 100).")
+    return Table(["method"] + IK_COLUMNS, rows, paper, notes)
 
 
 @item("p001", "fig", 8, "ik_error_vs_spacing",
@@ -555,7 +562,8 @@ def table02_path_nodes(quick=False):
     P = sm["path"].path[1:10]
     lit, swp = paper_nodes("literal"), paper_nodes("swapped")
     dist = _dist_to_polyline(swp, sm["path"].path)
-    rows = [[k + 1, P[k, 0], P[k, 1], lit[k, 0], lit[k, 1], swp[k, 0], swp[k, 1], dist[k]] for k in range(len(P))]
+    rows = [[k + 1, rounded(P[k, 0], 4), rounded(P[k, 1], 4), int(lit[k, 0]), int(lit[k, 1]), int(swp[k, 0]),
+             int(swp[k, 1]), rounded(dist[k], 4)] for k in range(len(P))]
     f = scenarios.p001.field()
     n_turn = sum(r["literal_turn"] for r in scan["rows"])
     b = scan["best"]
@@ -570,19 +578,21 @@ def table02_path_nodes(quick=False):
              f"along the path, the paper's lie on an integer grid, so node k is compared by position only: the "
              f"last column is the distance of the paper's swapped node to our path (largest "
              f"{sm['fit_swapped']:.2f}; literal reading {sm['fit_literal']:.2f}).")
-    return Table(["node", "x (ours)", "y (ours)", "x (paper)", "y (paper)", "x (paper, swapped)",
-                  "y (paper, swapped)", "distance to our path"], rows, None, notes)
+    return Table(["node_index", "x_ours_lu", "y_ours_lu", "x_paper_lu", "y_paper_lu", "x_paper_swapped_lu",
+                  "y_paper_swapped_lu", "paper_swapped_to_our_path_lu"], rows, None, notes)
 
 
 @item("p001", "table", 3, "scenario",
       "Trial obstacle positions (30, 10), (30, 50), (50, 10); start (0, 0), goal (100, 100).")
 def table03_scenario(quick=False):
     sc = scenarios.p001.load()["field"]
-    rows = [[f"obstacle {i + 1}", float(x), float(y)] for i, (x, y) in enumerate(sc["obstacles"])]
-    rows.append(["start", float(sc["start"][0]), float(sc["start"][1])])
-    rows.append(["goal", float(sc["goal"][0]), float(sc["goal"][1])])
-    paper = {"columns": ["x", "y"], "rows": [[30, 10], [30, 50], [50, 10], [0, 0], [100, 100]]}
-    return Table(["what", "x", "y"], rows, paper, "Identical to the paper (this is its input).")
+    paper_rows = [[30, 10], [30, 50], [50, 10], [0, 0], [100, 100]]  # the paper's table 3
+    ours = [(f"obstacle {i + 1}", x, y) for i, (x, y) in enumerate(sc["obstacles"])]
+    ours += [("start", *sc["start"]), ("goal", *sc["goal"])]
+    rows = [[w, float(x), float(y)] + p for (w, x, y), p in zip(ours, paper_rows)]
+    paper = {"columns": ["x_lu", "y_lu"], "rows": paper_rows}
+    return Table(["what", "x_lu", "y_lu", "x_paper_lu", "y_paper_lu"], rows, paper,
+                 "Identical to the paper (this is its input); lu: the paper's unnamed workspace length unit.")
 
 
 # ------------------------------------------------------------------ claims

@@ -22,7 +22,7 @@ import numpy as np
 from .. import _core as core
 from .. import scenarios
 from . import Claim, Table, claims, item, shared
-from .style import mark_goal, mark_start
+from .style import mark_goal, mark_start, rounded
 
 
 def _runner():
@@ -282,9 +282,14 @@ def fig09_replanning(quick=False):
 
 
 # --------------------------------------------------------------------- tables
-COLUMNS = ["algorithm", "success [of runs]", "success rate", "replans mean", "time mean [s]", "time sd [s]",
-           "time best [s]", "length mean [m]", "length sd [m]", "length best [m]", "cost mean", "cost sd",
-           "cost best", "cpu mean [ms]"]
+COLUMNS = ["algorithm", "successes_count", "runs_count", "success_fraction", "replans_mean_count", "time_mean_s",
+           "time_sd_s", "time_best_s", "length_mean_m", "length_sd_m", "length_best_m", "cost_mean_m", "cost_sd_m",
+           "cost_best_m", "cpu_mean_ms"]
+#: The paper's values beside ours in tables 3 and 4 (empty where the paper has none).
+PAPER_COLUMNS = ["paper_time_best_s", "paper_length_best_m", "paper_cpu_s", "paper_note"]
+#: Decimals of each measured quantity: time on the 0.05 s control step, length to the
+#: millimetre, eq. 7 cost to 0.01, CPU to 0.1 ms, means of counts and fractions to 0.001.
+DECIMALS = {"time": 2, "length": 3, "cost": 2, "cpu": 1, "fraction": 3, "replans": 2}
 
 
 def _stats(vals):
@@ -302,15 +307,16 @@ def summary_row(label, rows):
     >>> r = f.summary_row("X", [{"success": True, "time": 2.0, "length": 1.0, "cost": 3.0, "replans": 1,
     ...                          "cpu_time": 0.01}, {"success": False, "time": float("nan"),
     ...                          "length": float("nan"), "cost": float("nan"), "replans": 0, "cpu_time": 0.03}])
-    >>> r[:4], r[10], r[-1]
-    (['X', 1, 0.5, 0.5], 3.0, 20.0)
+    >>> r[:5], r[11], r[-1]
+    (['X', 1, 2, 0.5, 0.5], 3.0, 20.0)
     """
     ok = [r for r in rows if r["success"]]
-    out = [label, len(ok), len(ok) / len(rows) if rows else math.nan,
-           float(np.mean([r["replans"] for r in rows])) if rows else math.nan]
+    d = DECIMALS
+    out = [label, len(ok), len(rows), rounded(len(ok) / len(rows), d["fraction"]) if rows else math.nan,
+           rounded(float(np.mean([r["replans"] for r in rows])), d["replans"]) if rows else math.nan]
     for q in ("time", "length", "cost"):
-        out += list(_stats(r[q] for r in ok))
-    out.append(1000 * float(np.mean([r["cpu_time"] for r in rows])) if rows else math.nan)
+        out += [rounded(v, d[q]) for v in _stats(r[q] for r in ok)]
+    out.append(rounded(1000 * float(np.mean([r["cpu_time"] for r in rows])), d["cpu"]) if rows else math.nan)
     return out
 
 
@@ -338,8 +344,11 @@ def known_rows(env_name, quick):
       "Known u_shape room, best of 30 runs: EMCOA 21.46 s / 6.68 m, GA 32.67 s / 10.48 m, A* 24.81 s / 8.13 m.")
 def table03_known_map(quick=False):
     rows = known_rows("u_shape", quick)
-    out = [summary_row(NAMES[m], [r for r in rows if r["method"] == m]) for m in TABLE_METHODS]
-    paper = [[NAMES[m], t, L] for m, (t, L) in _runner().PAPER_TABLE3.items()]
+    p3, cpu = _runner().PAPER_TABLE3, _runner().PAPER_CPU
+    out = [summary_row(NAMES[m], [r for r in rows if r["method"] == m])
+           + ([p3[m][0], p3[m][1], cpu[m], "best of 30 runs"] if m in p3 else ["", "", "", "not in the paper"])
+           for m in TABLE_METHODS]
+    paper = [[NAMES[m], t, L] for m, (t, L) in p3.items()]
     n = len(_seeds(quick))
     notes = (f"Ours over {n} seeds{' (quick mode: reduced from 30)' if quick else ''} (A*: deterministic, one "
              "plan); time, length and cost over the successful runs; cost = eq. 7 of the path on the map "
@@ -347,20 +356,30 @@ def table03_known_map(quick=False):
              "A* is the costmap variant (moves pay the clearance term, r_o = 0.6 m, the paper's costmap "
              "inflation radius); A* (length) is the textbook variant. Cuckoo immigration: the direct form "
              "(see table 5 for eq. 3). Paper: best of 30 runs, CPU per plan on a "
-             "1.66 GHz Atom: EMCOA 2.5 s, GA 2.4 s, A* 6 s. Our map is not the paper's room.")
-    return Table(COLUMNS, out, paper={"columns": ["algorithm", "traversed time [s]", "path length [m]"],
-                                      "rows": paper}, notes=notes)
+             "1.66 GHz Atom: EMCOA 2.5 s, GA 2.4 s, A* 6 s (paper_cpu_s). Our map is not the paper's room. Cost: "
+             "eq. 7 in metres (path length + clearance penalty in m + 1000 per colliding sample).")
+    return Table(COLUMNS + PAPER_COLUMNS, out,
+                 paper={"columns": ["algorithm", "traversed time [s]", "path length [m]"], "rows": paper},
+                 notes=notes)
 
 
 @item("p003", "table", 4, "unknown_map",
       "Partially unknown u_shape room: EMCOA 23.46 s / 7.31 m; GA fails (> 45 s, no path); A* 30.82 s / 8.39 m.")
 def table04_unknown_map(quick=False):
     rows = unknown_rows(quick)
+    p4 = _runner().PAPER_TABLE4
+    note4 = {"emcoa": "scenario E", "ga": "scenario E: failed (over 45 s, no path)",
+             "astar": "scenario E (printed 839, read 8.39 m)"}
     out = []
     for letter in scenarios.p003.SCENARIOS:
         for m in TABLE_METHODS:
             rs = [r for r in rows if r["env"] == f"u_shape_unknown/{letter}" and r["method"] == m]
-            out.append([letter] + summary_row(NAMES[m], rs))
+            if letter == "E" and m in p4:
+                t, L = p4[m]
+                paper_cells = ["" if t is None else t, "" if L is None else L, "", note4[m]]
+            else:
+                paper_cells = ["", "", "", "not in the paper" if letter == "E" else ""]
+            out.append([letter] + summary_row(NAMES[m], rs) + paper_cells)
     paper = [["EMCOA", 23.46, 7.31], ["GA", "> 45 (failed)", "N/A"], ["A*", 30.82, 8.39]]
     n = len(_seeds(quick))
     notes = (f"Scenarios A-E (A: no unmapped object present; B: {{2}}; C: {{2, 4}}; D: {{2, 4, 5}}; E: all), "
@@ -370,8 +389,9 @@ def table04_unknown_map(quick=False):
              "(decimated to one vertex per cell); success needs the body (0.15 m) clear of the world, while eq. 7 "
              "counts samples inside the 0.2 m inflation as collisions (1000 each), so a grazing success can cost "
              "over 1000. The paper's table 4 is its scenario E (printed A* length 839, read 8.39 m).")
-    return Table(["scenario"] + COLUMNS, out, paper={"columns": ["algorithm", "traversed time [s]",
-                                                                "path length [m]"], "rows": paper}, notes=notes)
+    return Table(["scenario"] + COLUMNS + PAPER_COLUMNS, out,
+                 paper={"columns": ["algorithm", "traversed time [s]", "path length [m]"], "rows": paper},
+                 notes=notes)
 
 
 # ---------------------------------------------------------- immigration study
@@ -399,14 +419,15 @@ def table05_immigration(quick=False):
     for env_name, m, form, ps in immigration_rows(quick):
         ok = [p for p in ps if p.collision_free]
         c = sorted(p.cost for p in ok)
-        out.append([env_name, NAMES[m], form, len(ok), len(ps), float(np.median(c)) if c else math.nan,
-                    min(c) if c else math.nan])
+        out.append([env_name, NAMES[m], form, len(ok), len(ps), rounded(len(ok) / len(ps), DECIMALS["fraction"]),
+                    rounded(float(np.median(c)), DECIMALS["cost"]) if c else math.nan,
+                    rounded(min(c), DECIMALS["cost"]) if c else math.nan, "none: our study of eq. 3"])
     default = _runner().SETTINGS["cuckoo"]["immigration"]
     notes = (f"Known maps, {len(_seeds(quick))} seeds per row; cost = eq. 7 over the successful plans. eq3: the "
              "paper's eq. 3 with its factor (the distance to the nearer face of the box, in metres); direct: "
              f"without it. The tables and figures use '{default}'.")
-    return Table(["map", "algorithm", "immigration", "successes", "runs", "cost median", "cost best"], out,
-                 notes=notes)
+    return Table(["map", "algorithm", "immigration", "successes_count", "runs_count", "success_fraction",
+                  "cost_median_m", "cost_best_m", "paper"], out, notes=notes)
 
 
 # --------------------------------------------------------------------- claims
@@ -445,38 +466,38 @@ def claims_p003(quick=False):
     k3 = known_rows("u_shape", quick)
     unk = unknown_rows(quick)
     E = [r for r in unk if r["env"] == "u_shape_unknown/E"]
-    def v(row, name):  # a column by its name without the unit
-        return row[next(i for i, c in enumerate(COLUMNS) if c == name or c.startswith(name + " ["))]
+    def v(row, name):  # a column of a summary_row by its name
+        return row[COLUMNS.index(name)]
 
     em, ga, a, al, mc = (_row(k3, m) for m in ("emcoa", "ga", "astar", "astar_length", "mcoa"))
     eE, gE, aE = (_row(E, m) for m in ("emcoa", "ga", "astar"))
     n = len(_seeds(quick))
     out = []
-    gap = v(em, "cost best") - v(a, "cost best")
+    gap = v(em, "cost_best_m") - v(a, "cost_best_m")
     out.append(Claim("u_shape known map: EMCOA's path is shorter than A*'s (table 3, best of 30)",
                      "6.68 m vs 8.13 m",
-                     f"{v(em, 'length best'):.2f} m vs {v(a, 'length best'):.2f} m (costmap A*); textbook A* "
-                     f"{v(al, 'length best'):.2f} m",
-                     "holds" if v(em, "length best") < v(a, "length best") else "does not hold",
-                     "" if v(em, "length best") < v(a, "length best") else
+                     f"{v(em, 'length_best_m'):.2f} m vs {v(a, 'length_best_m'):.2f} m (costmap A*); textbook A* "
+                     f"{v(al, 'length_best_m'):.2f} m",
+                     "holds" if v(em, "length_best_m") < v(a, "length_best_m") else "does not hold",
+                     "" if v(em, "length_best_m") < v(a, "length_best_m") else
                      "both minimise the same eq. 7 cost; A* is optimal on the grid, so its path is longer "
                      "only where the cost favours clearance."))
     out.append(Claim("u_shape known map: EMCOA's path costs less than A*'s on the same objective (implied)",
-                     "EMCOA better", f"eq. 7 cost best {v(em, 'cost best'):.2f} vs {v(a, 'cost best'):.2f} "
+                     "EMCOA better", f"eq. 7 cost best {v(em, 'cost_best_m'):.2f} vs {v(a, 'cost_best_m'):.2f} "
                      f"(gap {gap:+.2f})",
                      "holds" if gap < 0 else "does not hold",
                      "" if gap < 0 else
                      f"the costmap A* is optimal on the same per-cell cost, so a 6-via-point path can beat it only "
                      f"through grid discretisation; measured gap {gap:+.2f}."))
     out.append(Claim("u_shape known map: EMCOA's traversal is faster than A*'s (table 3)", "21.46 s vs 24.81 s",
-                     f"{v(em, 'time best'):.2f} s vs {v(a, 'time best'):.2f} s",
-                     "holds" if v(em, "time best") < v(a, "time best") else "does not hold",
-                     "" if v(em, "time best") < v(a, "time best") else
+                     f"{v(em, 'time_best_s'):.2f} s vs {v(a, 'time_best_s'):.2f} s",
+                     "holds" if v(em, "time_best_s") < v(a, "time_best_s") else "does not hold",
+                     "" if v(em, "time_best_s") < v(a, "time_best_s") else
                      "A*'s staircase path is longer and turns more often than EMCOA's, not less."))
-    ok_ga = v(ga, "success [of runs]")
-    ga_worse = math.isnan(v(ga, "length best")) or v(ga, "length best") > v(em, "length best")
+    ok_ga = v(ga, "successes_count")
+    ga_worse = math.isnan(v(ga, "length_best_m")) or v(ga, "length_best_m") > v(em, "length_best_m")
     out.append(Claim("u_shape known map: the GA's path is the longest (table 3)", "10.48 m (EMCOA 6.68 m)",
-                     f"GA {v(ga, 'length best'):.2f} m ({ok_ga}/{n} ok) vs EMCOA {v(em, 'length best'):.2f} m",
+                     f"GA {v(ga, 'length_best_m'):.2f} m ({ok_ga}/{n} ok) vs EMCOA {v(em, 'length_best_m'):.2f} m",
                      "holds" if ga_worse else "does not hold",
                      "" if ga_worse else "with 600 individuals the GA finds as short a path as EMCOA here."))
     out.append(Claim("MCOA gets stuck where EMCOA passes (fig. 6, two_walls)", "MCOA stuck",
@@ -487,30 +508,30 @@ def claims_p003(quick=False):
                      *_fail_verdict("zigzag", "emcoa", "ga", quick, GA_FIG7)))
     # unknown map (scenario E = the paper's table 4)
     out.append(Claim("unknown map (E): EMCOA reaches the goal", "23.46 s / 7.31 m",
-                     f"{v(eE, 'success [of runs]')}/{n} ok; best {v(eE, 'time best'):.2f} s / "
-                     f"{v(eE, 'length best'):.2f} m, replans {v(eE, 'replans mean'):.1f}",
-                     "holds" if v(eE, "success rate") >= 0.5 else "partly",
-                     "" if v(eE, "success rate") >= 0.5 else "EMCOA fails in most seeds on our map."))
+                     f"{v(eE, 'successes_count')}/{n} ok; best {v(eE, 'time_best_s'):.2f} s / "
+                     f"{v(eE, 'length_best_m'):.2f} m, replans {v(eE, 'replans_mean_count'):.1f}",
+                     "holds" if v(eE, "success_fraction") >= 0.5 else "partly",
+                     "" if v(eE, "success_fraction") >= 0.5 else "EMCOA fails in most seeds on our map."))
     out.append(Claim("unknown map (E): the GA fails (no path in 45 s)", "failed",
-                     f"{v(gE, 'success [of runs]')}/{n} ok",
-                     "holds" if v(gE, "success rate") <= 0.2 else
-                     ("partly" if v(gE, "success rate") < 0.8 else "does not hold"),
-                     "" if v(gE, "success rate") <= 0.2 else
-                     f"the GA (600 x 15) reaches the goal in {v(gE, 'success [of runs]')} of {n} seeds on our map."))
-    shorter = v(eE, "length best") < v(aE, "length best")
+                     f"{v(gE, 'successes_count')}/{n} ok",
+                     "holds" if v(gE, "success_fraction") <= 0.2 else
+                     ("partly" if v(gE, "success_fraction") < 0.8 else "does not hold"),
+                     "" if v(gE, "success_fraction") <= 0.2 else
+                     f"the GA (600 x 15) reaches the goal in {v(gE, 'successes_count')} of {n} seeds on our map."))
+    shorter = v(eE, "length_best_m") < v(aE, "length_best_m")
     out.append(Claim("unknown map (E): EMCOA shorter than A* (table 4)", "7.31 m vs 8.39 m",
-                     f"{v(eE, 'length best'):.2f} m vs {v(aE, 'length best'):.2f} m",
+                     f"{v(eE, 'length_best_m'):.2f} m vs {v(aE, 'length_best_m'):.2f} m",
                      "holds" if shorter else "does not hold",
                      "" if shorter else "the costmap A* replans optimally on the same cost; its route is shorter."))
-    k_e, k_k = v(eE, "length best"), v(em, "length best")
+    k_e, k_k = v(eE, "length_best_m"), v(em, "length_best_m")
     out.append(Claim("unknown map costs EMCOA a longer path than the known map (table 4 vs 3)", "7.31 m > 6.68 m",
                      f"{k_e:.2f} m > {k_k:.2f} m", "holds" if k_e > k_k else "does not hold",
                      "" if k_e > k_k else "the unmapped objects do not lengthen the best EMCOA route on our map."))
     # the scenarios differ and the objects are in the way
     lens = {x: _row([r for r in unk if r["env"] == f"u_shape_unknown/{x}"], "emcoa") for x in "ABCDE"}
-    reps = ", ".join(f"{x} {v(lens[x], 'replans mean'):.1f}" for x in "ABCDE")
-    more = all(v(lens[x], "replans mean") >= v(lens["A"], "replans mean") for x in "BCDE") and \
-        v(lens["E"], "replans mean") > 0.5
+    reps = ", ".join(f"{x} {v(lens[x], 'replans_mean_count'):.1f}" for x in "ABCDE")
+    more = all(v(lens[x], "replans_mean_count") >= v(lens["A"], "replans_mean_count") for x in "BCDE") and \
+        v(lens["E"], "replans_mean_count") > 0.5
     out.append(Claim("the robot replans when the LiDAR sees unmapped objects (fig. 9, A-E)", "replans in B-E",
                      f"EMCOA mean replans {reps}", "holds" if more else "partly",
                      "" if more else "some scenarios rarely trigger a replan on our map."))
@@ -523,11 +544,11 @@ def claims_p003(quick=False):
                      "holds" if many >= 3 else "partly",
                      "" if many >= 3 else f"only {many} of B-E block both routes in most seeds."))
     out.append(Claim("CPU time per global plan: EMCOA 2.5 s, GA 2.4 s, A* 6 s (A* slowest)", "A* slowest",
-                     f"EMCOA {v(em, 'cpu mean [ms]'):.0f} ms, GA {v(ga, 'cpu mean [ms]'):.0f} ms, A* "
-                     f"{v(a, 'cpu mean [ms]'):.0f} ms",
-                     "holds" if v(a, "cpu mean [ms]") > max(v(em, "cpu mean [ms]"), v(ga, "cpu mean [ms]"))
+                     f"EMCOA {v(em, 'cpu_mean_ms'):.0f} ms, GA {v(ga, 'cpu_mean_ms'):.0f} ms, A* "
+                     f"{v(a, 'cpu_mean_ms'):.0f} ms",
+                     "holds" if v(a, "cpu_mean_ms") > max(v(em, "cpu_mean_ms"), v(ga, "cpu_mean_ms"))
                      else "does not hold",
-                     "" if v(a, "cpu mean [ms]") > max(v(em, "cpu mean [ms]"), v(ga, "cpu mean [ms]")) else
+                     "" if v(a, "cpu_mean_ms") > max(v(em, "cpu_mean_ms"), v(ga, "cpu_mean_ms")) else
                      "our A* is native code on a 0.05 m grid of ~16 000 cells; it plans in milliseconds."))
     return out, ("Every 'ours' is read from this run's sweeps (the tables' plans and navigate runs); best = the "
                  "smallest over the successful seeds, as the paper's tables report.")

@@ -18,7 +18,7 @@ import numpy as np
 from .. import _core as core
 from .. import scenarios
 from . import Claim, Table, claims, item, shared
-from .style import mark_goal, mark_start
+from .style import mark_goal, mark_start, rounded
 
 P004 = scenarios.p004
 
@@ -347,7 +347,10 @@ def table01_text_results(quick=False):
     for scene in ("passages", "open"):
         for label, r in runs[scene].items():
             tag = " (our default)" if (scene == "passages" and label == default) else ""
-            rows.append([scene, label + tag, r.status.name, r.levels, r.n_nodes, r.rejected])
+            # the paper's one run used its 3-input set and the reject rule: its numbers beside those rows
+            papers = label.startswith("one_sign") and label.endswith("reject")
+            rows.append([scene, label + tag, r.status.name, r.levels, r.n_nodes, r.rejected,
+                         P004.PAPER_LEVELS if papers else "", P004.PAPER_NODES if papers else ""])
     paper = {"columns": ["quantity", "paper"],
              "rows": [["levels", P004.PAPER_LEVELS], ["tree nodes", P004.PAPER_NODES],
                       ["inputs per node", "3 (goal pull + one per joint)"]]}
@@ -361,8 +364,10 @@ def table01_text_results(quick=False):
              f"width {wS:.3f} rad at the start and {wG:.3f} rad at the goal; 'open' is the earlier scene without "
              "the passages. Our default signs are (-1, -1): the start's passage opens toward -q1, and the goal lies "
              "toward -q2.")
-    return Table(["scene", "input set, stuck rule", "status", "levels", "tree nodes", "rejected inputs"], rows,
-                 paper, notes)
+    notes += (" paper_levels_count, paper_tree_nodes_count: the paper's one run (its own scene, its input set and "
+              "stuck rule), beside each of our runs with that input set and rule.")
+    return Table(["scene", "input set, stuck rule", "status", "levels_count", "tree_nodes_count",
+                  "rejected_inputs_count", "paper_levels_count", "paper_tree_nodes_count"], rows, paper, notes)
 
 
 DTS = (0.1, 0.5, 2.0)
@@ -434,7 +439,10 @@ def table02_rrt_success(quick=False):
             for prop, name in PLANNERS:
                 for dt in DTS:
                     k, m, b = rates[(n, prop, dt, kind)]
-                    rows.append([n, P004.example(n)["variant"], name, dt, kind, b, b * dt, m, k, k / m])
+                    # the paper: the basic RRT found no solution at dt = 0.1 s (number of runs not given)
+                    paper_k = 0 if (prop == "euler" and dt == 0.1) else ""
+                    rows.append([f"example {n}", P004.example(n)["variant"], name, dt, kind, b, rounded(b * dt, 6),
+                                 m, k, rounded(k / m, 3), paper_k])
     paper = {"columns": ["claim", "paper"],
              "rows": [["basic RRT, dt = 0.1 s, example 1", "no solution"],
                       ["basic RRT, dt = 0.1 s, example 2", "no solution"]]}
@@ -444,8 +452,10 @@ def table02_rrt_success(quick=False):
                f"{REFERENCE_DT:g} s / dt, so every tree can hold the same simulated time ({base * REFERENCE_DT:g} s "
                "of input). At dt = 2 s the two budgets are one run. At most 20 samples per node. Input set: the "
                "goal pull, one maximum input per coordinate (the scenario's signs) and one random input.")
-    return Table(["example", "scene", "planner", "dt [s]", "budget kind", "max nodes", "max nodes x dt [s]",
-                  "seeds", "successes", "success fraction"], rows, paper, notes)
+    notes += (" paper_successes_count: the paper's basic RRT found no solution at dt = 0.1 s (0 successes; it "
+              "does not say of how many runs); it prints no other success numbers.")
+    return Table(["example", "scene", "planner", "dt_s", "budget kind", "max_nodes_count", "max_simulated_time_s",
+                  "seeds_count", "successes_count", "success_fraction", "paper_successes_count"], rows, paper, notes)
 
 
 def _verdict(ok, partly=False):
