@@ -308,19 +308,15 @@ def test_claims_item_writes_csv_and_opens_the_papers_section(tmp_path):
 def test_fig5_identical_obstacles_peak_alike(n):
     # The three obstacles are identical points, so their drawn peaks must be
     # equal: the grid passes through each of them (U is infinite there, drawn
-    # clipped at U_CAP). A plain 41-node grid (3 apart) misses them and drew
-    # peaks of about 3200, 2200 and 2500.
+    # clipped at U_CAP), whatever the node count.
     p1 = mf.p001
     sc, f, _, _ = p1._field_setup()
     obs = np.asarray(sc["obstacles"], float)
-    xs, ys, U, _, _ = p1._grid(f, sc, n)
-    peaks = p1.obstacle_peaks(xs, ys, np.minimum(U, p1.U_CAP), obs)
-    np.testing.assert_allclose(peaks, p1.U_CAP, rtol=1e-12)
-    for x, y in obs:
-        assert x in xs and y in ys
-    assert np.all(np.diff(xs) > 0) and np.diff(xs).min() > (xs[-1] - xs[0]) / (n - 1) / 3 - 1e-9
-    old = np.linspace(*sc["domain"][:2], 41)
-    U_old = np.minimum(f.grid(old, old)[0], p1.U_CAP)
-    old_peaks = p1.obstacle_peaks(old, old, U_old, obs)
-    assert old_peaks.max() - old_peaks.min() > 0.1 * p1.U_CAP   # what the old grid drew
-
+    for m in (n, n + 2, 9):
+        xs, ys, U, _, _ = p1._grid(f, sc, m)
+        peaks = p1.obstacle_peaks(xs, ys, np.minimum(U, p1.U_CAP), obs)
+        np.testing.assert_allclose(peaks, p1.U_CAP, rtol=1e-12)
+        for x, y in obs:
+            assert x in xs and y in ys
+            assert np.isinf(U[list(ys).index(y), list(xs).index(x)])   # sampled on the point itself
+        assert np.all(np.diff(xs) > 0) and np.diff(xs).min() > (xs[-1] - xs[0]) / (m - 1) / 3 - 1e-9

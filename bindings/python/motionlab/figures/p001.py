@@ -267,14 +267,20 @@ def fig05_potential_mesh(quick=False):
     # so the three identical obstacles show the same (clipped) peak.
     peaks = obstacle_peaks(xs, ys, Z, obs)
     ax.markers(np.c_[obs, peaks], color="k", size=10, shape="x", label="obstacles")
+    # leaders at each peak's height to the back wall, where the z ticks are: in an
+    # oblique view a farther top sits higher on screen, so the eye needs them to compare
+    for k, (o, zp) in enumerate(zip(obs, peaks)):
+        ax.line(np.array([[o[0], o[1], zp], [o[0], y1, zp]]), color=(0.35, 0.35, 0.35), width=1.2,
+                label="peak height, carried to the back wall" if k == 0 else None)
     g = np.asarray(sc["goal"], float)
-    mark_start(ax, [start[0], start[1], min(f.potential(start), U_CAP)])
+    mark_start(ax, [start[0], start[1], min(f.potential(start), U_CAP) + 30.0])
     mark_goal(ax, [g[0], g[1], 0.0])
     ax.legend(loc="upper right")
     return fig, (f"Gains are our choice: zeta={f.zeta:g}, d={f.d:g}, eta={f.eta:g}, rho0={f.rho0:g}. "
                  f"{len(xs)} x {len(ys)} nodes, through the obstacle points, so each peak is sampled on its "
                  f"top: peaks {', '.join(f'{v:.0f}' for v in peaks)} (U is unbounded at a point obstacle; "
-                 f"drawn clipped at {U_CAP:g}).")
+                 f"drawn clipped at {U_CAP:g}). In the oblique view a farther top sits higher on screen; the grey leaders carry "
+                 "each peak's height to the back wall, where the z axis can be read.")
 
 
 def obstacle_peaks(xs, ys, Z, obs):
