@@ -18,6 +18,7 @@ import numpy as np
 from .. import _core as core
 from .. import scenarios
 from . import Table, claims, item
+from .style import mark_goal
 
 _P000 = scenarios.p000
 
@@ -141,7 +142,7 @@ def fig13_static_case_III(quick=False):
                 label="arm A (snapshots)" if j == 0 else None)
     ax.line(case.cell.arm_b.fk(r.q_b[0]), color="C1", width=3.0, label="arm B (frozen)")
     ax.line(_tip_path(case.cell.arm_a, r.q_a), color="C3", width=2.0, label="tip path")
-    ax.markers(np.asarray([case.goal_a]), color="C3", size=14, shape="*", label="goal")
+    mark_goal(ax, case.goal_a)
     ax.legend(loc="upper left")
     tr = r.trajectory(dt=0.05)
     qdeg = np.degrees(tr.q[:, :7])
@@ -179,12 +180,14 @@ def fig14_dynamic_case_I(quick=False):
             ax.line(tips_a[: i + 1], color="C0", width=1.0, style="dotted")
             ax.line(tips_b[: i + 1], color="C1", width=1.0, style="dotted")
         _draw_cell(ax, case, r.q_a[i], r.q_b[i], label=(j == 0))
-        ax.markers(np.asarray([case.goal_a]), color="C0", size=12, shape="*")
-        ax.markers(np.asarray([case.goal_b]), color="C1", size=12, shape="*")
+        # goals: black stars (figures/style.py) ringed in their arm's colour
+        # (no legend entry: a legend would show two identical black stars)
+        mark_goal(ax, case.goal_a, label=None, size=13, halo="C0")
+        mark_goal(ax, case.goal_b, label=None, size=13, halo="C1")
         if j == 0:
             ax.legend(loc="upper left")
     notes = (f"Seed 0: {r.status.name} after {n} segments (paper 71); smallest link-link distance "
-             f"{r.min_distance.min():.3f} (r = {r.r:g}). Stars: the goals (A blue, B orange).")
+             f"{r.min_distance.min():.3f} (r = {r.r:g}). Stars: the goals, ringed in their arm's colour (A blue, B orange).")
     return fig, notes
 
 

@@ -39,7 +39,7 @@ def has_unit(column: str) -> bool:
 START = {"color": "k", "shape": "o", "size": 11.0}
 GOAL = {"color": "k", "shape": "*", "size": 17.0}
 #: The halo behind each: a white marker this many pixels larger.
-HALO = 4.0
+HALO = 5.0
 #: The same for matplotlib's ``Axes.plot`` (marker face black, edge white).
 MPL_START = {"marker": "o", "color": "k", "mec": "w", "mew": 1.2, "ms": 8, "ls": "none"}
 MPL_GOAL = {"marker": "*", "color": "k", "mec": "w", "mew": 1.0, "ms": 13, "ls": "none"}
