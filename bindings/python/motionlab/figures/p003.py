@@ -539,7 +539,8 @@ def claims_p003(quick=False):
     many = sum(cr[x]["emcoa"] > 0.5 and cr[x]["astar"] > 0.5 for x in "BCDE")
     out.append(Claim("(ours) the known-map routes cross the unmapped objects, seeds 1000+ unused elsewhere",
                      "objects 2, 4, 5, 6 in the way",
-                     "; ".join(f"{x}: EMCOA {100 * cr[x]['emcoa']:.0f} %, A* {'yes' if cr[x]['astar'] else 'no'}"
+                     "; ".join(f"{x}: EMCOA {round(cr[x]['emcoa'] * cr[x]['seeds'])}/{cr[x]['seeds']} seeds, "
+                               f"A* {'yes' if cr[x]['astar'] else 'no'}"
                                for x in "BCDE"),
                      "holds" if many >= 3 else "partly",
                      "" if many >= 3 else f"only {many} of B-E block both routes in most seeds."))
@@ -565,12 +566,12 @@ def _fig_counts(env_name, methods, quick, overrides=None):
 def _fail_verdict(env_name, good, bad, quick, bad_overrides=None):
     g = plans(env_name, good, quick)
     b = plans(env_name, bad, quick, **(bad_overrides or {}))
-    sg = np.mean([p.collision_free for p in g])
-    sb = np.mean([p.collision_free for p in b])
+    kg, kb = sum(p.collision_free for p in g), sum(p.collision_free for p in b)
+    sg, sb = kg / len(g), kb / len(b)
     if sb <= 0.2 and sg >= 0.8:
         return "holds", ""
     if sb < sg:
-        return "partly", (f"{NAMES[bad]} fails more often ({100 * (1 - sb):.0f} % of seeds) than {NAMES[good]} "
-                          f"({100 * (1 - sg):.0f} %), but not always.")
-    return "does not hold", (f"{NAMES[bad]} succeeds in {100 * sb:.0f} % of seeds, {NAMES[good]} in "
-                             f"{100 * sg:.0f} %.")
+        return "partly", (f"{NAMES[bad]} fails more often ({len(b) - kb} of {len(b)} seeds) than {NAMES[good]} "
+                          f"({len(g) - kg} of {len(g)}), but not always.")
+    return "does not hold", (f"{NAMES[bad]} succeeds in {kb} of {len(b)} seeds, {NAMES[good]} in "
+                             f"{kg} of {len(g)}.")
