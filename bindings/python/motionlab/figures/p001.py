@@ -309,7 +309,7 @@ def contour_figure(quick=False, width=None, height=None):
     x0, x1, y0, y1 = sc["domain"]
     # a square plot area: with equal aspect the square domain fills it, so the
     # contours (sampled over the domain) reach the axes
-    ax = fig.axes(rect=_square_rect(fig, 0.1, 0.12, 0.8), xlim=(x0, x1), ylim=(y0, y1),
+    ax = fig.axes(rect=_square_rect(fig, 0.15, 0.12, 0.8), xlim=(x0, x1), ylim=(y0, y1),
                   title="Equipotential lines and the collision-free path", xlabel="x", ylabel="y",
                   equal_aspect=True)
     levels = np.linspace(50.0, U_CAP, 30)
