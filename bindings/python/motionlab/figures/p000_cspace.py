@@ -90,7 +90,7 @@ def line_field_grid(quick=False):
     ridge's x + y, and the two rows nearest the ridge are at one height.
 
     >>> xs, ys = line_field_grid(quick=True)
-    >>> bool(np.all(np.diff(xs) > 0)), float(np.diff(xs).min())
+    >>> bool(np.all(np.diff(xs) > 0)), round(float(np.diff(xs).min()), 9)
     (True, 0.05)
     """
     sc = P000.cspace_data()["line_field"]
