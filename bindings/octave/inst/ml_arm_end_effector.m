@@ -11,3 +11,12 @@ function p = ml_arm_end_effector(arm, q)
 %   See also ml_arm_fk, ml_arm_segments.
   p = motionlab_mex('arm_end_effector', arm, q);
 end
+
+%!test
+%! % link 1 along +x to (160, 0), link 2 turned a right angle: straight up 60
+%! arm = ml_planar_arm([60 60], [100 0], 0);
+%! assert (ml_arm_end_effector (arm, [0 pi/2]), [160 60], 1e-12);
+%! q = [0.3 -1.1];
+%! assert (ml_arm_end_effector (arm, q), [100 0] + 60 * [cos(0.3) + cos(-0.8), sin(0.3) + sin(-0.8)], 1e-12);
+%!error id=motionlab:invalidArgument ml_arm_end_effector (ml_planar_arm ([1 1]), [NaN 0])
+%!error <^q:> ml_arm_end_effector (ml_planar_arm ([1 1]), [NaN 0])

@@ -11,3 +11,13 @@ function P = ml_arm_fk(arm, q)
 %   See also ml_arm_fk_batch, ml_arm_jacobian.
   P = motionlab_mex('arm_fk', arm, q);
 end
+
+%!test
+%! arm = ml_planar_arm([2 1]);
+%! assert (ml_arm_fk (arm, [pi/2 -pi/2]), [0 0; 0 2; 1 2], 1e-12);
+%!test
+%! % a mirrored arm (base angle pi) at zero angles points along -x
+%! arm = ml_planar_arm([1 2], [5 1], pi);
+%! assert (ml_arm_fk (arm, [0 0]), [5 1; 4 1; 2 1], 1e-12);
+%!error id=motionlab:invalidArgument ml_arm_fk (ml_planar_arm ([2 1]), [0 0 0])
+%!error <^q:> ml_arm_fk (ml_planar_arm ([2 1]), [0 0 0])

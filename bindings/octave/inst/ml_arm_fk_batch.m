@@ -12,3 +12,12 @@ function P = ml_arm_fk_batch(arm, Q)
 %   See also ml_arm_fk.
   P = motionlab_mex('arm_fk_batch', arm, Q);
 end
+
+%!test
+%! arm = ml_planar_arm([1 1]);
+%! P = ml_arm_fk_batch (arm, [0 0; pi 0; pi/2 pi/2]);
+%! assert (size (P), [3 3 2]);
+%! assert (squeeze (P(:, end, :)), [2 0; -2 0; -1 1], 1e-12);
+%! assert (squeeze (P(3, :, :)), [0 0; 0 1; -1 1], 1e-12);
+%!error id=motionlab:invalidArgument ml_arm_fk_batch (ml_planar_arm ([1 1]), [0 0 0])
+%!error <^Q:> ml_arm_fk_batch (ml_planar_arm ([1 1]), [0 0 0])

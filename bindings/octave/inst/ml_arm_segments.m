@@ -11,3 +11,9 @@ function S = ml_arm_segments(arm, q)
 %   See also ml_arm_fk.
   S = motionlab_mex('arm_segments', arm, q);
 end
+
+%!test
+%! arm = ml_planar_arm([1 1]);
+%! assert (ml_arm_segments (arm, [0 pi/2]), [0 0 1 0; 1 0 1 1], 1e-12);
+%!error id=motionlab:invalidArgument ml_arm_segments (ml_planar_arm ([1 1]), 0)
+%!error <^q:> ml_arm_segments (ml_planar_arm ([1 1]), 0)

@@ -29,3 +29,20 @@ function r = ml_astar(m, start, goal, varargin)
 %     c.cost >= c.length   % the clearance term is never negative
   r = motionlab_mex('astar', m, start, goal, varargin{:});
 end
+
+%!test
+%! % an empty 5 x 5 map: 2 diagonal and 2 straight moves, 2 sqrt(2) + 2
+%! m = ml_grid_map(false(5), 1);
+%! r = ml_astar(m, [0.5 0.5], [4.5 2.5]);
+%! assert (r.status, 'reached');
+%! assert (r.length, 2*sqrt(2) + 2, 1e-12);
+%! assert (r.path([1 end], :), [0.5 0.5; 4.5 2.5]);
+%! c = ml_astar(m, [0.5 0.5], [4.5 2.5], 'variant', 'costmap');
+%! assert (c.cost, c.length + c.clearance, 1e-12);
+%!test
+%! % a wall across the map: no path
+%! occ = false(5); occ(:, 3) = true;
+%! r = ml_astar(ml_grid_map(occ, 1), [0.5 0.5], [4.5 0.5]);
+%! assert (r.status, 'no_path');
+%!error id=motionlab:invalidArgument ml_astar (ml_grid_map (logical ([1 0]), 1), [0.5 0.5], [1.5 0.5])
+%!error <^start:> ml_astar (ml_grid_map (logical ([1 0]), 1), [0.5 0.5], [1.5 0.5])

@@ -27,3 +27,23 @@ function r = ml_coa(cost, lower, upper, varargin)
   end
   r = motionlab_mex('coa', cost, lower, upper, varargin{:});
 end
+
+%!test
+%! % the result is a point of the box whose cost is the best cost, re-evaluated here
+%! lo = -5 * ones(1, 3); hi = 5 * ones(1, 3);
+%! r = ml_coa(@(X) sum(X.^2, 1), lo, hi, 'seed', 2, 'max_iterations', 30);
+%! assert (all (r.best(:)' >= lo & r.best(:)' <= hi));
+%! assert (r.best_cost, sum (r.best.^2), 1e-12);
+%! assert (r.history(end), r.best_cost, 1e-12);
+%! assert (all (diff (r.history) <= 0));
+%! % the same seed gives the same run
+%! s = ml_coa(@(X) sum(X.^2, 1), lo, hi, 'seed', 2, 'max_iterations', 30);
+%! assert (s.best, r.best);
+%!test
+%! % a named test function: Rastrigin's 10 n + sum(x^2 - 10 cos(2 pi x)), minimum 0 at 0
+%! r = ml_coa('rastrigin', -5.12 * ones(1, 2), 5.12 * ones(1, 2), 'seed', 1, 'max_iterations', 20);
+%! x = r.best;
+%! assert (r.best_cost, 20 + sum (x.^2 - 10 * cos (2*pi*x)), 1e-9);
+%! assert (r.best_cost >= 0);
+%!error id=motionlab:invalidArgument ml_coa ('sphere', [1 1], [0 0])
+%!error <^lower:> ml_coa ('sphere', [1 1], [0 0])

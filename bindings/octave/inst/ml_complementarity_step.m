@@ -18,3 +18,20 @@ function r = ml_complementarity_step(robot, q, v, varargin)
 %     disp(r.p)   % 0.5
   r = motionlab_mex('complementarity_step', robot, q, v, varargin{:});
 end
+
+%!test
+%! % floor top at y = 0, eps = h = 0.01: free flight would end at 0.005 < eps, so the
+%! % impulse p makes 0.015 + h (v + p) = eps: p = 0.5, v+ = -0.5, q+ = 0.01
+%! robot = ml_point_robot({[-9 -1; 9 -1; 9 0; -9 0]}, []);
+%! r = ml_complementarity_step(robot, [0 0.015], [0 -1]);
+%! assert (r.p, 0.5, 1e-9);
+%! assert (r.v(:)', [0 -0.5], 1e-9);
+%! assert (r.q(:)', [0 0.01], 1e-9);
+%!test
+%! % far from the floor nothing pushes: q+ = q + h (v + h u / m)
+%! robot = ml_point_robot({[-9 -1; 9 -1; 9 0; -9 0]}, [], 'mass', 2);
+%! r = ml_complementarity_step(robot, [0 5], [1 0], 'u', [2 0]);
+%! assert (r.v(:)', [1.01 0], 1e-12);
+%! assert (r.q(:)', [0.0101 5], 1e-12);
+%!error id=motionlab:invalidArgument ml_complementarity_step (ml_point_robot ({}, []), [0 0], [0 0], 'h', 0)
+%!error <^h:> ml_complementarity_step (ml_point_robot ({}, []), [0 0], [0 0], 'h', 0)

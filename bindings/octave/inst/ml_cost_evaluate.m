@@ -10,3 +10,11 @@ function f = ml_cost_evaluate(c, X)
 %     ml_cost_evaluate(c, [5 1; 5 4])   % [8; 10]
   f = motionlab_mex('cost_evaluate', c, X);
 end
+
+%!test
+%! % no walls, r_o = 0: the cost is the length of start -> via -> goal
+%! c = ml_via_point_cost(ml_grid_map(false(20), 0.5), [1 1], [9 1], 'k', 1, 'r_o', 0);
+%! assert (ml_cost_evaluate (c, [5 1; 5 4]), [8; 10], 1e-9);
+%! assert (ml_cost_evaluate (c, [NaN 1]), Inf);
+%!error id=motionlab:invalidArgument ml_cost_evaluate (ml_via_point_cost (ml_grid_map (false (20), 0.5), [1 1], [9 1], 'k', 1), [1 2 3])
+%!error <^X:> ml_cost_evaluate (ml_via_point_cost (ml_grid_map (false (20), 0.5), [1 1], [9 1], 'k', 1), [1 2 3])

@@ -7,3 +7,9 @@ function P = ml_cost_path(c, x)
 %     ml_cost_path(c, [2 3 4 5])   % [1 1; 2 3; 4 5; 7 7]
   P = motionlab_mex('cost_path', c, x);
 end
+
+%!test
+%! c = ml_via_point_cost(ml_grid_map(false(8), 1), [1 1], [7 7], 'k', 2);
+%! assert (ml_cost_path (c, [2 3 4 5]), [1 1; 2 3; 4 5; 7 7]);
+%!error id=motionlab:invalidArgument ml_cost_path (ml_via_point_cost (ml_grid_map (false (8), 1), [1 1], [7 7], 'k', 2), [2 3 4])
+%!error <^x:> ml_cost_path (ml_via_point_cost (ml_grid_map (false (8), 1), [1 1], [7 7], 'k', 2), [2 3 4])

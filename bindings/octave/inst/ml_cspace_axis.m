@@ -14,3 +14,10 @@ function q = ml_cspace_axis(resolution)
     q = motionlab_mex('cspace_axis', resolution);
   end
 end
+
+%!test
+%! assert (ml_cspace_axis (4), pi * [-0.75 -0.25 0.25 0.75], 1e-12);
+%! q = ml_cspace_axis(3);
+%! assert (q, [-2*pi/3 0 2*pi/3], 1e-12);
+%!error id=motionlab:invalidArgument ml_cspace_axis (0)
+%!error <^resolution:> ml_cspace_axis (0)

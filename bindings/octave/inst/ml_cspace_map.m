@@ -17,3 +17,19 @@ function [M, q] = ml_cspace_map(arm, segments, circles, varargin)
 %     imagesc(q, q, M); axis xy;
   [M, q] = motionlab_mex('cspace_map', arm, segments, circles, varargin{:});
 end
+
+%!test
+%! % resolution 3 samples -2pi/3, 0, 2pi/3: only the stretched arm (0, 0) reaches the
+%! % short wall at x = 1.5 across y = 0; the wall is at column q1 = 0, row q2 = 0
+%! arm = ml_planar_arm([1 1]);
+%! [M, q] = ml_cspace_map(arm, [1.5 -0.1 1.5 0.1], [], 'resolution', 3);
+%! assert (q, [-2*pi/3 0 2*pi/3], 1e-12);
+%! assert (M, logical ([0 0 0; 0 1 0; 0 0 0]));
+%!test
+%! % a circle around the base is touched by every configuration, a far one by none
+%! arm = ml_planar_arm([1 1]);
+%! assert (all (ml_cspace_map (arm, [], [0 0 0.1], 'resolution', 16)(:)));
+%! assert (! any (ml_cspace_map (arm, [], [10 10 1], 'resolution', 16)(:)));
+%! assert (size (ml_cspace_map (ml_planar_arm ([1 1 1]), [], [10 10 1], 'resolution', 5)), [5 5 5]);
+%!error id=motionlab:invalidArgument ml_cspace_map (ml_planar_arm ([1 1]), [1 2 3], [])
+%!error <^segments:> ml_cspace_map (ml_planar_arm ([1 1]), [1 2 3], [])

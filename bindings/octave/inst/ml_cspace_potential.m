@@ -16,3 +16,17 @@ function [P, q] = ml_cspace_potential(arm, f, varargin)
 %     imagesc(q, q, P); axis xy;
   [P, q] = motionlab_mex('cspace_potential', arm, f, varargin{:});
 end
+
+%!test
+%! % a segment through the base: each configuration's largest Po is at the base point,
+%! % DO = 0, so Po = beta (s - r) + m r = 4*0.2 + 40*0.05 everywhere
+%! arm = ml_planar_arm([1 1]);
+%! f = ml_line_obstacle_field([0 -0.5 0 0.5], [1.7 0.5], 's', 0.25, 'r', 0.05, 'beta', 4, 'm', 40);
+%! [P, q] = ml_cspace_potential(arm, f, 'resolution', 16);
+%! assert (size (P), [16 16]);
+%! assert (P, 2.8 * ones (16), 1e-12);
+%! % far from every configuration's links: no repulsion
+%! g = ml_line_obstacle_field([5 5 5 6], [1.7 0.5], 's', 0.25, 'r', 0.05, 'beta', 4, 'm', 40);
+%! assert (ml_cspace_potential (arm, g, 'resolution', 16), zeros (16));
+%!error id=motionlab:invalidArgument ml_cspace_potential (ml_planar_arm ([1 1]), ml_line_obstacle_field ([], [0 0]), 'resolution', -2)
+%!error <^resolution:> ml_cspace_potential (ml_planar_arm ([1 1]), ml_line_obstacle_field ([], [0 0]), 'resolution', -2)

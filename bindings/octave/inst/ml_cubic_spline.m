@@ -22,3 +22,19 @@ function s = ml_cubic_spline(t, Q, v_start, v_end)
     s = motionlab_mex('cubic_spline', t, Q, v_start, v_end);
   end
 end
+
+%!test
+%! % clamped, equal spacing h: the middle velocity is 3 (p2 - p0) / (4 h) - (v0 + v2) / 4 = 0.9
+%! s = ml_cubic_spline([0 1 2], [0 0.5 1.2]');
+%! assert (ml_spline_eval (s, [0 1 2]), [0; 0.5; 1.2], 1e-12);
+%! assert (ml_spline_eval (s, 1, 1), 0.9, 1e-12);
+%! assert (ml_spline_eval (s, [0 2], 1), [0; 0], 1e-12);
+%! assert (ppval (s, 0.5), ml_spline_eval (s, 0.5), 1e-12);
+%!test
+%! % a cubic spline reproduces a cubic polynomial: q = t^3 - t with its end velocities
+%! t = [0 0.5 1.7 3];
+%! s = ml_cubic_spline(t, (t.^3 - t)', -1, 26);
+%! assert (ml_spline_eval (s, 2.2), 2.2^3 - 2.2, 1e-10);
+%! assert (s.max_velocity, 26, 1e-10);
+%!error id=motionlab:invalidArgument ml_cubic_spline ([0 1 1], [0 1 2]')
+%!error <^t_nodes:> ml_cubic_spline ([0 1 1], [0 1 2]')

@@ -15,3 +15,13 @@ function mc = ml_emcoa_motion_coefficient(U, b, inside, cap)
     mc = motionlab_mex('emcoa_motion_coefficient', U, b, inside, cap);
   end
 end
+
+%!test
+%! % |1 - U/b|^b inside, min(|1 - U/b|^(-b-1), cap) outside
+%! assert (ml_emcoa_motion_coefficient (0.5, 1, true), 0.5, 1e-12);
+%! assert (ml_emcoa_motion_coefficient (0.5, 1, false), 4, 1e-12);
+%! assert (ml_emcoa_motion_coefficient (0.9, 1, false), 10, 1e-12);
+%! assert (ml_emcoa_motion_coefficient (0.9, 1, false, 50), 50, 1e-12);
+%! assert (ml_emcoa_motion_coefficient (0.3, 2, true), (1 - 0.15)^2, 1e-12);
+%!error id=motionlab:invalidArgument ml_emcoa_motion_coefficient (1.5, 1, true)
+%!error <^U:> ml_emcoa_motion_coefficient (1.5, 1, true)

@@ -13,3 +13,13 @@ function [U, Fx, Fy] = ml_field_grid(f, xs, ys)
 %     contour(xs, xs, min(U, 5000), 40);
   [U, Fx, Fy] = motionlab_mex('field_grid', f, xs, ys);
 end
+
+%!test
+%! % no obstacles, goal at the origin, all points within d: U = (x^2 + y^2) / 2, F = -(x, y)
+%! f = ml_potential_field([0 0], []);
+%! [U, Fx, Fy] = ml_field_grid(f, [0 1 2], [0 1]);
+%! assert (U, [0 0.5 2; 0.5 1 2.5], 1e-12);
+%! assert (Fx, -[0 1 2; 0 1 2], 1e-12);
+%! assert (Fy, -[0 0 0; 1 1 1], 1e-12);
+%!error id=motionlab:invalidArgument ml_field_grid (ml_potential_field ([0 0], []), [0 NaN], [0 1])
+%!error <^xs:> ml_field_grid (ml_potential_field ([0 0], []), [0 NaN], [0 1])

@@ -17,3 +17,19 @@ function fs = ml_fitness_space(arm, f, goal, varargin)
 %     fs.maxima(:, 1:2)     % close to ml_ik_halfangle(1, 1, [1.7 0.5])
   fs = motionlab_mex('fitness_space', arm, f, goal, varargin{:});
 end
+
+%!test
+%! % no obstacles: F = 1 / exp(error) <= 1, with its two maxima next to the two IK
+%! % solutions of (1.7, 0.5) (law of cosines, here by hand)
+%! arm = ml_planar_arm([1 1]);
+%! fs = ml_fitness_space(arm, ml_line_obstacle_field([], [0 0]), [1.7 0.5], 'resolution', 64);
+%! assert (max (fs.F(:)) <= 1);
+%! assert (fs.Po, zeros (64));
+%! c2 = (1.7^2 + 0.5^2 - 2) / 2;
+%! for q2 = [acos(c2), -acos(c2)]
+%!   q1 = atan2 (0.5, 1.7) - atan2 (sin (q2), 1 + cos (q2));
+%!   d = min (hypot (fs.maxima(1:2, 1) - q1, fs.maxima(1:2, 2) - q2));
+%!   assert (d < 2*pi/64);
+%! end
+%!error id=motionlab:invalidArgument ml_fitness_space (ml_planar_arm ([1 1]), ml_line_obstacle_field ([], [0 0]), [1 NaN])
+%!error <^goal:> ml_fitness_space (ml_planar_arm ([1 1]), ml_line_obstacle_field ([], [0 0]), [1 NaN])

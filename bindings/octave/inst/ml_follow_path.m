@@ -18,3 +18,13 @@ function r = ml_follow_path(path, varargin)
   end
   r = motionlab_mex('follow_path', path, varargin{:});
 end
+
+%!test
+%! % 0.6 s up to 0.3 m/s over 0.09 m, 2.82 m cruising (9.4 s), 0.6 s down
+%! r = ml_follow_path([0 0; 3 0]);
+%! assert (r.length, 3, 1e-9);
+%! assert (r.time, 10.6, 0.05);
+%! assert (all (abs (r.trajectory(:, 3)) < 1e-12));
+%! assert (max (hypot (r.velocity(:, 1), r.velocity(:, 2))) <= 0.3 + 1e-12);
+%!error id=motionlab:invalidArgument ml_follow_path ([0 0; 3 0], 'v_max', 0)
+%!error <^v_max:> ml_follow_path ([0 0; 3 0], 'v_max', 0)

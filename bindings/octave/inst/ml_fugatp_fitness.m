@@ -15,3 +15,13 @@ function f = ml_fugatp_fitness(arm, q, goal, lambda_ext)
     f = motionlab_mex('fugatp_fitness', arm, q, goal, lambda_ext);
   end
 end
+
+%!test
+%! % f = 1 / (1 + error + lambda (1 - R / R_max)), R the base-to-tip distance
+%! arm = ml_planar_arm([0.7 0.7 0.7]);
+%! assert (ml_fugatp_fitness (arm, [0 0 0], [2.1 0]), 1, 1e-12);
+%! assert (ml_fugatp_fitness (arm, [0 0 0], [1.1 0]), 1/2, 1e-12);
+%! % folded back to (-0.7, 0): R = 0.7 of 2.1
+%! assert (ml_fugatp_fitness (arm, [0 pi 0], [-0.7 0], 0.3), 1 / (1 + 0.3 * (1 - 1/3)), 1e-12);
+%!error id=motionlab:invalidArgument ml_fugatp_fitness (ml_planar_arm ([1 1]), [0 0], [1 1], -1)
+%!error <^lambda_ext:> ml_fugatp_fitness (ml_planar_arm ([1 1]), [0 0], [1 1], -1)

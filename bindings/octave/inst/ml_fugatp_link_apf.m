@@ -12,3 +12,17 @@ function P = ml_fugatp_link_apf(arm, q, other, q_other, varargin)
 %   See also ml_fugatp_correction, ml_plan_fugatp.
   P = motionlab_mex('fugatp_link_apf', arm, q, other, q_other, varargin{:});
 end
+
+%!test
+%! % A straight up, B stretched towards A's base: B's tip is 1.5 from A's links, far
+%! % beyond the influence distance, so nothing repels
+%! cell = ml_two_arm_cell(ml_planar_arm([0.7 0.7 0.7]), ml_planar_arm([0.7 0.7 0.7], [3.6 0], pi));
+%! assert (ml_fugatp_link_apf (cell.arm_a, [pi/2 0 0], cell.arm_b, [0 0 0]), zeros (3, 1));
+%!test
+%! % close arms: P(i) is a maximum over links i..n, so it cannot grow with i
+%! cell = ml_two_arm_cell(ml_planar_arm([0.7 0.7 0.7]), ml_planar_arm([0.7 0.7 0.7], [3.6 0], pi));
+%! P = ml_fugatp_link_apf(cell.arm_a, [0 0 0], cell.arm_b, [0 0 0]);
+%! assert (P(1) > 0);
+%! assert (all (diff (P) <= 0));
+%!error id=motionlab:invalidArgument ml_fugatp_link_apf (ml_planar_arm ([1 1]), [0 0 0], ml_planar_arm ([1 1]), [0 0])
+%!error <^q:> ml_fugatp_link_apf (ml_planar_arm ([1 1]), [0 0 0], ml_planar_arm ([1 1]), [0 0])

@@ -28,3 +28,21 @@ function fs = ml_fuzzy_system(varargin)
 %     ml_fuzzy_evaluate(fs, 7.5)   % 25: only 'good' (0.5) fires
   fs = motionlab_mex('fuzzy_system', varargin{:});
 end
+
+%!shared fs
+%! in = struct('name', 'service', 'range', [0 10], ...
+%!             'terms', {{'poor', 'left_shoulder', [0 5]; 'good', 'right_shoulder', [5 10]}});
+%! out = struct('name', 'tip', 'range', [0 30], ...
+%!              'terms', {{'low', 'triangle', [0 5 10]; 'high', 'triangle', [20 25 30]}});
+%! fs = ml_fuzzy_system(in, out, sprintf('if service is poor then tip is low\nif service is good then tip is high'));
+%!test
+%! % one rule fires at 7.5 (good = 0.5) and at 2.5 (poor = 0.5): the centre of its term
+%! assert (ml_fuzzy_evaluate (fs, [7.5; 2.5]), [25; 5], 1e-12);
+%! assert (fs.name, 'fuzzy');
+%!test
+%! % at 5 no term is active: no rule fires and the output is its default 0
+%! [y, fired] = ml_fuzzy_evaluate(fs, 5);
+%! assert (y, 0);
+%! assert (fired, false);
+%!error id=motionlab:invalidArgument ml_fuzzy_system (struct ('name', 'service', 'range', [0 10], 'terms', {{'poor', 'left_shoulder', [0 5]}}), struct ('name', 'tip', 'range', [0 30], 'terms', {{'low', 'triangle', [0 5 10]}}), 'if service is great then tip is low')
+%!error <^rules:> ml_fuzzy_system (struct ('name', 'service', 'range', [0 10], 'terms', {{'poor', 'left_shoulder', [0 5]}}), struct ('name', 'tip', 'range', [0 30], 'terms', {{'low', 'triangle', [0 5 10]}}), 'if service is great then tip is low')

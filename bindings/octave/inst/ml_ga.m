@@ -25,3 +25,18 @@ function r = ml_ga(cost, lower, upper, varargin)
   end
   r = motionlab_mex('ga', cost, lower, upper, varargin{:});
 end
+
+%!test
+%! % evaluations = population + generations (population - elites) = 30 + 60*29
+%! r = ml_ga('sphere', -5 * ones(1, 3), 5 * ones(1, 3), 'generations', 60);
+%! assert (r.evaluations, 1770);
+%! assert (numel (r.history), 61);
+%! assert (r.best_cost, sum (r.best.^2), 1e-12);
+%! assert (all (abs (r.best) <= 5));
+%! assert (all (diff (r.history) <= 0));
+%!test
+%! % a handle gets the candidates as columns
+%! r = ml_ga(@(X) sum(abs(X - [1; 2]), 1), [-4 -4], [4 4], 'seed', 3, 'generations', 10);
+%! assert (r.best_cost, sum (abs (r.best(:) - [1; 2])), 1e-12);
+%!error id=motionlab:invalidArgument ml_ga ('sphere', [0 0], [1 1], 'population', 0)
+%!error <^population:> ml_ga ('sphere', [0 0], [1 1], 'population', 0)

@@ -22,3 +22,13 @@ function m = ml_grid_map(occupied, resolution, origin)
     m = motionlab_mex('grid_map', occupied, resolution, origin);
   end
 end
+
+%!test
+%! % cell (1, 6) covers x in -1 + [2.5, 3) and y in 2 + [0, 0.5)
+%! occ = false(4, 6); occ(1, 6) = true;
+%! m = ml_grid_map(occ, 0.5, [-1 2]);
+%! assert ([m.width m.height m.resolution], [6 4 0.5]);
+%! assert (m.origin, [-1 2]);
+%! assert (ml_map_is_occupied (m, [1.9 2.1; 1.4 2.1; 1.9 2.6]), [true; false; false]);
+%!error id=motionlab:invalidArgument ml_grid_map (false (3), 0)
+%!error <^resolution:> ml_grid_map (false (3), 0)

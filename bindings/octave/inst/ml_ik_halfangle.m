@@ -15,3 +15,20 @@ function s = ml_ik_halfangle(L1, L2, targets, varargin)
 %   See also ml_ik_jacobian.
   s = motionlab_mex('ik_halfangle', L1, L2, targets, varargin{:});
 end
+
+%!test
+%! % (1, 1) with unit links: elbow up (pi/2, -pi/2), elbow down (0, pi/2); (3, 0) is out of reach
+%! s = ml_ik_halfangle(1, 1, [1 1; 3 0]);
+%! assert (s.elbow_up(1, :), [pi/2 -pi/2], 1e-12);
+%! assert (s.elbow_down(1, :), [0 pi/2], 1e-12);
+%! assert (s.reachable(:)', [true false]);
+%! assert (all (isnan (s.elbow_up(2, :))));
+%!test
+%! % both branches put the tip on the target (law of cosines, checked by forward kinematics)
+%! s = ml_ik_halfangle(0.8, 0.5, [0.9 0.4]);
+%! for q = [s.elbow_up; s.elbow_down]'
+%!   tip = [0.8*cos(q(1)) + 0.5*cos(q(1)+q(2)), 0.8*sin(q(1)) + 0.5*sin(q(1)+q(2))];
+%!   assert (tip, [0.9 0.4], 1e-12);
+%! end
+%!error id=motionlab:invalidArgument ml_ik_halfangle (-1, 1, [1 1])
+%!error <^L1:> ml_ik_halfangle (-1, 1, [1 1])

@@ -21,3 +21,17 @@ function r = ml_ik_jacobian(arm, target, q0, varargin)
 %   See also ml_ik_halfangle, ml_arm_jacobian.
   r = motionlab_mex('ik_jacobian', arm, target, q0, varargin{:});
 end
+
+%!test
+%! arm = ml_planar_arm([60 60], [100 0], 0);
+%! r = ml_ik_jacobian(arm, [150 50], [0.5 0.5], 'tol', 1e-10);
+%! assert (r.status, 'converged');
+%! q = r.q;
+%! tip = [100 0] + 60 * [cos(q(1)) + cos(q(1)+q(2)), sin(q(1)) + sin(q(1)+q(2))];
+%! assert (tip, [150 50], 1e-8);
+%!test
+%! % 400 is beyond the reach 60 + 60 (from the base at x = 100)
+%! r = ml_ik_jacobian(ml_planar_arm([60 60], [100 0], 0), [400 0], [0.5 0.5]);
+%! assert (r.status, 'unreachable');
+%!error id=motionlab:invalidArgument ml_ik_jacobian (ml_planar_arm ([1 1]), [1 1], [0 0], 'tol', -1)
+%!error <^tol:> ml_ik_jacobian (ml_planar_arm ([1 1]), [1 1], [0 0], 'tol', -1)

@@ -37,3 +37,18 @@ function r = ml_kino_rrt(robot, start, goal, varargin)
 %     disp(r.status); plot(r.path(:, 1), r.path(:, 2));
   r = motionlab_mex('kino_rrt', robot, start, goal, varargin{:});
 end
+
+%!test
+%! % free space: the tree's path runs from the start into the goal region, every h
+%! robot = ml_point_robot({}, []);
+%! r = ml_kino_rrt(robot, [0 0 0 0], [1 0 0 0], 'seed', 1, 'lower', -2 * ones(1, 4), 'upper', 2 * ones(1, 4));
+%! assert (r.status, 'reached');
+%! assert (r.path(1, :), [0 0 0 0]);
+%! assert (norm (r.path(end, 1:2) - [1 0]) <= 0.05 + 1e-12);
+%! assert (norm (r.path(end, 3:4)) <= 0.1 + 1e-12);
+%! assert (diff (r.path_t), 0.01 * ones (rows (r.path) - 1, 1), 1e-9);
+%! assert (r.nodes(1, :), [0 0 0 0]);
+%! assert (r.parents(1), 0);
+%! assert (all (r.parents(2:end) >= 1 & r.parents(2:end) < (2:r.n_nodes)'));
+%!error id=motionlab:invalidArgument ml_kino_rrt (ml_point_robot ({}, []), [0 0 0 0], [1 0 0 0], 'max_nodes', 0)
+%!error <^max_nodes:> ml_kino_rrt (ml_point_robot ({}, []), [0 0 0 0], [1 0 0 0], 'max_nodes', 0)

@@ -12,3 +12,17 @@ function r = ml_lcp_enum(M, q)
 %     disp(r.status)   % no_solution
   r = motionlab_mex('lcp_enum', M, q);
 end
+
+%!test
+%! % z = 0 leaves w = q < 0; z1 alone gives w2 = -z1 - 1 < 0 (z2 alone likewise);
+%! % both need z1 - z2 = 1 = z2 - z1: no solution
+%! r = ml_lcp_enum([1 -1; -1 1], [-1; -1]);
+%! assert (r.status, 'no_solution');
+%! s = ml_lcp_enum([2 1; 1 2], [-5; -6]);
+%! assert (s.status, 'solved');
+%! assert (s.z, [4/3; 7/3], 1e-12);
+%! % q >= 0: z = 0 is the first set tried
+%! t = ml_lcp_enum(eye(3), [1; 2; 3]);
+%! assert ([t.z t.w], [0 1; 0 2; 0 3]);
+%!error id=motionlab:invalidArgument ml_lcp_enum (eye (13), ones (13, 1))
+%!error <^M:> ml_lcp_enum (eye (13), ones (13, 1))

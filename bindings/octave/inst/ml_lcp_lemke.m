@@ -18,3 +18,21 @@ function r = ml_lcp_lemke(M, q, varargin)
 %     disp(r.z')      % 1.3333 2.3333
   r = motionlab_mex('lcp_lemke', M, q, varargin{:});
 end
+
+%!test
+%! % both z > 0: w = 0, so M z = -q: 2 z1 + z2 = 5, z1 + 2 z2 = 6
+%! r = ml_lcp_lemke([2 1; 1 2], [-5; -6]);
+%! assert (r.status, 'solved');
+%! assert (r.z, [4/3; 7/3], 1e-12);
+%! assert (r.w, [0; 0], 1e-12);
+%!test
+%! % M = I, q = (-1, 2): z = (1, 0), w = (0, 2)
+%! r = ml_lcp_lemke(eye(2), [-1; 2]);
+%! assert ([r.z r.w], [1 0; 0 2], 1e-12);
+%! assert (r.complementarity, 0, 1e-12);
+%!test
+%! % no z >= 0 solves z1 - z2 = 1 and z2 - z1 = 1 (see ml_lcp_enum)
+%! r = ml_lcp_lemke([1 -1; -1 1], [-1; -1]);
+%! assert (r.status, 'ray_termination');
+%!error id=motionlab:invalidArgument ml_lcp_lemke ([2 1; 1 2], [-5; -6; 1])
+%!error <^q:> ml_lcp_lemke ([2 1; 1 2], [-5; -6; 1])

@@ -13,3 +13,14 @@ function r = ml_lcp_pgs(M, q, varargin)
 %     disp(r.status)   % solved
   r = motionlab_mex('lcp_pgs', M, q, varargin{:});
 end
+
+%!test
+%! r = ml_lcp_pgs([2 1; 1 2], [-5; -6], 'tol', 1e-12);
+%! assert (r.status, 'solved');
+%! assert (r.z, [4/3; 7/3], 1e-10);
+%! % an active bound: z2 = 0 with w2 = z1 + 2 > 0
+%! s = ml_lcp_pgs([2 1; 1 2], [-2; 2], 'tol', 1e-12);
+%! assert ([s.z s.w], [1 0; 0 3], 1e-10);
+%!error id=motionlab:invalidArgument ml_lcp_pgs ([0 1; 1 2], [-1; -1])
+%!error <^M:> ml_lcp_pgs ([0 1; 1 2], [-1; -1])
+%!error <^omega:> ml_lcp_pgs ([2 1; 1 2], [-5; -6], 'omega', 2)

@@ -22,3 +22,23 @@ function r = ml_level_expansion(robot, start, goal, varargin)
 %     printf('%s in %d levels, %d nodes\n', r.status, r.levels, r.n_nodes);
   r = motionlab_mex('level_expansion', robot, start, goal, varargin{:});
 end
+
+%!test
+%! % free space: the PD pull alone reaches the goal region at some level
+%! robot = ml_point_robot({}, []);
+%! r = ml_level_expansion(robot, [0 0 0 0], [1 0 0 0]);
+%! assert (r.status, 'reached');
+%! assert (r.path(1, :), [0 0 0 0]);
+%! assert (norm (r.path(end, 1:2) - [1 0]) <= 0.05 + 1e-12);
+%!test
+%! % example 1, one level: the pulled point slides along the teeth and never enters one
+%! ex = ml_p004_example(1);
+%! r = ml_level_expansion(ex.robot, ex.start, ex.goal, 'dt', ex.duration, 'max_levels', 1);
+%! assert (r.status, 'reached');
+%! for i = 1:10:rows (r.path)
+%!   for k = 1:numel (ex.robot.polygons)
+%!     assert (ml_point_polygon_distance (r.path(i, 1:2), ex.robot.polygons{k}).distance > -1e-9);
+%!   end
+%! end
+%!error id=motionlab:invalidArgument ml_level_expansion (ml_point_robot ({}, []), [0 0 0 0], [1 0 0])
+%!error <^goal:> ml_level_expansion (ml_point_robot ({}, []), [0 0 0 0], [1 0 0])

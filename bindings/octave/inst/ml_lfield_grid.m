@@ -12,3 +12,13 @@ function V = ml_lfield_grid(f, xs, ys, varargin)
 %     surf(xs, xs, ml_lfield_grid(f, xs, xs));
   V = motionlab_mex('lfield_grid', f, xs, ys, varargin{:});
 end
+
+%!test
+%! % the segment from (3, 7) to (7, 3) is farther than s = 2 from (0, 0), (5, 0) and (0, 5)
+%! f = ml_line_obstacle_field([3 7 7 3], [10 10]);
+%! V = ml_lfield_grid(f, [0 5], [0 5], 'part', 'repulsive');
+%! assert (V, [0 0; 0 2*(2 - 0.3) + 10*0.3], 1e-12);
+%! T = ml_lfield_grid(f, [0 5], [0 5]);
+%! assert (T(1, 1), hypot (10, 10), 1e-12);
+%!error id=motionlab:invalidArgument ml_lfield_grid (ml_line_obstacle_field ([], [0 0]), [0 1], [0 Inf])
+%!error <^ys:> ml_lfield_grid (ml_line_obstacle_field ([], [0 0]), [0 1], [0 Inf])

@@ -13,3 +13,12 @@ function l = ml_lidar(varargin)
 %   See also ml_lidar_scan, ml_navigate.
   l = motionlab_mex('lidar', varargin{:});
 end
+
+%!test
+%! % beams = floor(fov / step) + 1 = floor(240/360 * 1024) + 1
+%! l = ml_lidar();
+%! assert (l.beams, 683);
+%! assert ([l.range_min l.range_max], [0.02 5.6]);
+%! assert (ml_lidar ('fov', pi, 'step', pi/10).beams, 11);
+%!error id=motionlab:invalidArgument ml_lidar ('range_min', 3, 'range_max', 2)
+%!error <^range_max:> ml_lidar ('range_min', 3, 'range_max', 2)

@@ -17,3 +17,15 @@ function s = ml_lidar_scan(lidar, m, pose)
 %   See also ml_lidar, ml_navigate.
   s = motionlab_mex('lidar_scan', lidar, m, pose);
 end
+
+%!test
+%! % a wall from x = 1.5, the scanner at x = 0.5: a beam at angle a hits at 1 / cos(a)
+%! occ = false(40, 40); occ(:, 31:end) = true;
+%! s = ml_lidar_scan(ml_lidar(), ml_grid_map(occ, 0.05), [0.5 1 0]);
+%! assert (numel (s.ranges), 683);
+%! front = abs (s.angles) < pi/6;
+%! assert (all (s.hit(front)));
+%! assert (s.ranges(front) .* cos (s.angles(front)), ones (nnz (front), 1), 1e-9);
+%! assert (rows (s.points), nnz (s.hit));
+%!error id=motionlab:invalidArgument ml_lidar_scan (ml_lidar (), ml_grid_map (false (4), 1), [1 1])
+%!error <^pose:> ml_lidar_scan (ml_lidar (), ml_grid_map (false (4), 1), [1 1])

@@ -18,3 +18,11 @@ function f = ml_line_obstacle_field(segments, goal, varargin)
 %     ml_lfield_potential(f, [5 5], 'part', 'repulsive')   % 6.4 = 2*(2-0.3) + 10*0.3
   f = motionlab_mex('line_obstacle_field', segments, goal, varargin{:});
 end
+
+%!test
+%! % on the segment (DO = 0): beta (s - r) + m r with the defaults s 2, r 0.3, beta 2, m 10
+%! f = ml_line_obstacle_field([3 7 7 3], [10 10]);
+%! assert (ml_lfield_potential (f, [5 5], 'part', 'repulsive'), 2*(2 - 0.3) + 10*0.3, 1e-12);
+%! assert ([f.s f.r f.beta f.m], [2 0.3 2 10]);
+%!error id=motionlab:invalidArgument ml_line_obstacle_field ([0 0 1 1], [5 5], 's', 1, 'r', 2)
+%!error <^r:> ml_line_obstacle_field ([0 0 1 1], [5 5], 's', 1, 'r', 2)

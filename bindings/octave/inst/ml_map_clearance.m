@@ -10,3 +10,12 @@ function D = ml_map_clearance(m)
 %     ml_map_clearance(ml_grid_map([true false false false], 0.5))   % [0 0.5 1 1.5]
   D = motionlab_mex('map_clearance', m);
 end
+
+%!test
+%! assert (ml_map_clearance (ml_grid_map ([true false false false], 0.5)), [0 0.5 1 1.5], 1e-12);
+%! % exact Euclidean: the diagonal neighbour is sqrt(2) cells away
+%! D = ml_map_clearance(ml_grid_map(logical([1 0; 0 0]), 1));
+%! assert (D, [0 1; 1 sqrt(2)], 1e-12);
+%! assert (ml_map_clearance (ml_grid_map (false (2), 1)), Inf (2));
+%!error id=motionlab:invalidArgument ml_map_clearance (struct ('occupied', true))
+%!error <^m> ml_map_clearance (struct ('occupied', true))

@@ -10,3 +10,9 @@ function b = ml_map_is_occupied(m, P)
 %     ml_map_is_occupied(m, [0.5 0.5; 1.5 0.5; 5 5])   % [false; true; true]
   b = motionlab_mex('map_is_occupied', m, P);
 end
+
+%!test
+%! m = ml_grid_map([false true], 1);
+%! assert (ml_map_is_occupied (m, [0.5 0.5; 1.5 0.5; 5 5; -0.1 0.5]), [false; true; true; true]);
+%!error id=motionlab:invalidArgument ml_map_is_occupied (ml_grid_map ([false true], 1), [0 NaN])
+%!error <^P:> ml_map_is_occupied (ml_grid_map ([false true], 1), [0 NaN])

@@ -11,3 +11,12 @@ function b = ml_map_polyline_collides(m, P)
 %     ml_map_polyline_collides(m, [0.5 0.5; 2.5 0.5; 2.5 2.5])   % false
   b = motionlab_mex('map_polyline_collides', m, P);
 end
+
+%!test
+%! % around the blocked centre cell, through it, and out of the map
+%! m = ml_grid_map(logical([0 0 0; 0 1 0; 0 0 0]), 1);
+%! assert (ml_map_polyline_collides (m, [0.5 0.5; 2.5 0.5; 2.5 2.5]), false);
+%! assert (ml_map_polyline_collides (m, [0.5 1.5; 2.5 1.5]), true);
+%! assert (ml_map_polyline_collides (m, [0.5 0.5; 0.5 4]), true);
+%!error id=motionlab:invalidArgument ml_map_polyline_collides (ml_grid_map (false (3), 1), [0 0 0])
+%!error <^P:> ml_map_polyline_collides (ml_grid_map (false (3), 1), [0 0 0])

@@ -11,3 +11,10 @@ function C = ml_map_to_cell(m, P)
 %     ml_map_to_cell(m, [-1 0; 0.49 0.99])   % [1 1; 2 3]
   C = motionlab_mex('map_to_cell', m, P);
 end
+
+%!test
+%! % column = floor((x - x0) / res) + 1, row = floor((y - y0) / res) + 1
+%! m = ml_grid_map(false(2, 3), 0.5, [-1 0]);
+%! assert (ml_map_to_cell (m, [-1 0; 0.49 0.99; -0.6 0.2]), [1 1; 2 3; 1 1]);
+%!error id=motionlab:invalidArgument ml_map_to_cell (ml_grid_map (false (2), 1), [Inf 0])
+%!error <^P:> ml_map_to_cell (ml_grid_map (false (2), 1), [Inf 0])

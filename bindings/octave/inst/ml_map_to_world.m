@@ -7,3 +7,11 @@ function P = ml_map_to_world(m, C)
 %     ml_map_to_world(m, [2 3])   % [0.25 0.75]
   P = motionlab_mex('map_to_world', m, C);
 end
+
+%!test
+%! % the centre of cell (row, col) is origin + ([col row] - 0.5) * res
+%! m = ml_grid_map(false(2, 3), 0.5, [-1 0]);
+%! assert (ml_map_to_world (m, [2 3; 1 1]), [0.25 0.75; -0.75 0.25], 1e-12);
+%! assert (ml_map_to_cell (m, ml_map_to_world (m, [2 2])), [2 2]);
+%!error id=motionlab:invalidArgument ml_map_to_world (ml_grid_map (false (2), 1), [1 NaN])
+%!error <^C:> ml_map_to_world (ml_grid_map (false (2), 1), [1 NaN])

@@ -23,3 +23,11 @@ function base = ml_mecanum(r, half_wheelbase, half_track)
     base = motionlab_mex('mecanum', r, half_wheelbase, half_track);
   end
 end
+
+%!test
+%! base = ml_mecanum();
+%! assert ([base.r base.half_wheelbase base.half_track], [0.0475 0.228 0.158]);
+%! b = ml_mecanum(0.05, 0.2, 0.1);
+%! assert ([b.r b.half_wheelbase b.half_track], [0.05 0.2 0.1]);
+%!error id=motionlab:invalidArgument ml_mecanum (0)
+%!error <^r:> ml_mecanum (0)

@@ -10,3 +10,12 @@ function twist = ml_mecanum_forward(base, wheels)
 %   See also ml_mecanum, ml_mecanum_inverse.
   twist = motionlab_mex('mecanum_forward', base, wheels);
 end
+
+%!test
+%! % equal wheel speeds drive straight ahead at r w; forward undoes inverse
+%! assert (ml_mecanum_forward (ml_mecanum (0.05), [2 2 2 2]), [0.1 0 0], 1e-12);
+%! base = ml_mecanum();
+%! t = [0.2 -0.1 0.4; 0 0.3 0];
+%! assert (ml_mecanum_forward (base, ml_mecanum_inverse (base, t)), t, 1e-12);
+%!error id=motionlab:invalidArgument ml_mecanum_forward (ml_mecanum (), [1 2 3])
+%!error <^wheels:> ml_mecanum_forward (ml_mecanum (), [1 2 3])

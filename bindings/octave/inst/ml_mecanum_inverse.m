@@ -12,3 +12,15 @@ function w = ml_mecanum_inverse(base, twist)
 %   See also ml_mecanum, ml_mecanum_forward.
   w = motionlab_mex('mecanum_inverse', base, twist);
 end
+
+%!test
+%! % w_fl = (vx - vy - k wz)/r, w_fr = (vx + vy + k wz)/r, w_rl = (vx + vy - k wz)/r,
+%! % w_rr = (vx - vy + k wz)/r with k = 0.2 + 0.1
+%! base = ml_mecanum(0.05, 0.2, 0.1);
+%! t = [0.1 -0.2 0.5];
+%! k = 0.3;
+%! w = [t(1) - t(2) - k*t(3), t(1) + t(2) + k*t(3), t(1) + t(2) - k*t(3), t(1) - t(2) + k*t(3)] / 0.05;
+%! assert (ml_mecanum_inverse (base, t), w, 1e-12);
+%! assert (ml_mecanum_inverse (base, [t; 2*t]), [w; 2*w], 1e-12);
+%!error id=motionlab:invalidArgument ml_mecanum_inverse (ml_mecanum (), [1 2])
+%!error <^twist:> ml_mecanum_inverse (ml_mecanum (), [1 2])

@@ -21,3 +21,14 @@ function r = ml_navigate(world_map, known_map, start, goal, varargin)
 %   See also ml_lidar, ml_follow_path, ml_astar.
   r = motionlab_mex('navigate', world_map, known_map, start, goal, varargin{:});
 end
+
+%!test
+%! % a known empty map: one plan, straight to the goal 4 m away
+%! w = ml_grid_map(false(40, 100), 0.05);
+%! r = ml_navigate(w, w, [0.5 1], [4.5 1]);
+%! assert (r.status, 'reached');
+%! assert (abs (r.length - 4) < 0.1);
+%! assert (r.replans, 0);
+%! assert (norm (r.trajectory(end, 2:3) - [4.5 1]) <= 0.1 + 1e-9);
+%!error id=motionlab:invalidArgument ml_navigate (ml_grid_map (false (40, 100), 0.05), ml_grid_map (false (40, 100), 0.05), [0.5 1], [4.5 1], 'planner', 'dijkstra')
+%!error <^planner:> ml_navigate (ml_grid_map (false (40, 100), 0.05), ml_grid_map (false (40, 100), 0.05), [0.5 1], [4.5 1], 'planner', 'dijkstra')

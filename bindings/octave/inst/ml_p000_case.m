@@ -61,3 +61,19 @@ function c = ml_p000_case(dof, mode, name)
              'start_b', T{k, 6} * pi / 180, 'goal_b', T{k, 7}, ...
              'paper', struct('segments', p(1), 'seconds', p(2), 'per_segment', p(3)));
 end
+
+%!test
+%! c = ml_p000_case('3dof', 'static', 'I');
+%! assert (c.name, '3dof static I');
+%! assert (c.start_a, [pi/2 0 0], 1e-12);
+%! assert (c.cell.arm_a.lengths, [0.7 0.7 0.7]);
+%! assert (c.cell.arm_b.base, [3.6 0]);
+%! % B's start, all zeros, points back along -x from its base
+%! assert (ml_arm_end_effector (c.cell.arm_b, c.start_b), [3.6 - 2.1, 0], 1e-12);
+%!test
+%! c = ml_p000_case(7, 'dynamic', 'II');
+%! assert (numel (c.start_a), 7);
+%! assert (c.mode, 'dynamic');
+%!error id=motionlab:invalidArgument ml_p000_case ('5dof', 'static', 'I')
+%!error <^dof:> ml_p000_case ('5dof', 'static', 'I')
+%!error <^case:> ml_p000_case ('3dof', 'static', 'IX')

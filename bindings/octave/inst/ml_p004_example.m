@@ -20,3 +20,19 @@ function ex = ml_p004_example(n, variant)
     ex = motionlab_mex('p004_example', n, variant);
   end
 end
+
+%!test
+%! ex = ml_p004_example(1);
+%! assert (ex.robot.kind, 'point');
+%! assert (size (ex.start), [1 4]);
+%! assert (size (ex.goal), [1 4]);
+%! % the start and goal states lie outside every obstacle of the passage
+%! for k = 1:numel (ex.robot.polygons)
+%!   assert (ml_point_polygon_distance (ex.start(1:2), ex.robot.polygons{k}).distance > 0);
+%!   assert (ml_point_polygon_distance (ex.goal(1:2), ex.robot.polygons{k}).distance > 0);
+%! end
+%! ex2 = ml_p004_example(2);
+%! assert (ex2.robot.kind, 'two_link');
+%! assert (all (ex2.lower < ex2.upper));
+%!error id=motionlab:invalidArgument ml_p004_example (3)
+%!error <^n:> ml_p004_example (3)

@@ -21,3 +21,22 @@ function tr = ml_plan_arm_trajectory(arm, f, start, varargin)
 %   See also ml_plan_gradient, ml_ik_halfangle, ml_cubic_spline.
   tr = motionlab_mex('plan_arm_trajectory', arm, f, start, varargin{:});
 end
+
+%!test
+%! arm = ml_planar_arm([60 60], [100 0], 0);
+%! f = ml_potential_field([100 100], [30 10; 30 50; 50 10]);
+%! tr = ml_plan_arm_trajectory(arm, f, [0 0], 'n_nodes', 8);
+%! assert (tr.status, 'ok');
+%! % every node's joint angles put the tip on that node (forward kinematics by hand);
+%! % elbow 'up' is q2 <= 0
+%! q = tr.q_nodes;
+%! tip = [100 0] + 60 * [cos(q(:,1)) + cos(q(:,1) + q(:,2)), sin(q(:,1)) + sin(q(:,1) + q(:,2))];
+%! assert (tip, tr.nodes, 1e-8);
+%! assert (all (q(:, 2) <= 0));
+%! % the splines run through the nodes at equal spacing ts; the fastest joint just reaches v_max = 1
+%! assert (ml_spline_eval (tr.spline, tr.t_nodes), q, 1e-9);
+%! assert (diff (tr.t_nodes), tr.ts * ones (7, 1), 1e-12);
+%! v = ml_spline_eval(tr.spline, linspace(0, tr.t_nodes(end), 4001), 1);
+%! assert (max (abs (v(:))), 1, 1e-4);
+%!error id=motionlab:invalidArgument ml_plan_arm_trajectory (ml_planar_arm ([60 60], [100 0], 0), ml_potential_field ([100 100], []), [0 0], 'n_nodes', 1)
+%!error <^n_nodes:> ml_plan_arm_trajectory (ml_planar_arm ([60 60], [100 0], 0), ml_potential_field ([100 100], []), [0 0], 'n_nodes', 1)

@@ -32,3 +32,19 @@ function r = ml_plan_fugatp(cell, case_, varargin)
   end
   r = motionlab_mex('plan_fugatp', cell, case_, varargin{:});
 end
+
+%!test
+%! % reached means A's tip (forward kinematics here) ends within goal_tol = 0.01 of its goal,
+%! % and no link of A ever touched B (min_distance > 0)
+%! c = ml_p000_case('3dof', 'static', 'I');
+%! r = ml_plan_fugatp(c.cell, c, 'seed', 1);
+%! assert (r.status, 'reached');
+%! tip = ml_arm_end_effector(c.cell.arm_a, r.q_a(end, :));
+%! assert (norm (tip - c.goal_a) <= 0.01);
+%! assert (min (r.min_distance) > 0);
+%! assert (r.q_a(1, :), c.start_a, 1e-12);
+%! assert (rows (r.q_a), r.segments + 1);
+%! % static mode: B stays where it started
+%! assert (r.q_b, repmat (c.start_b, rows (r.q_b), 1), 1e-12);
+%!error id=motionlab:invalidArgument ml_plan_fugatp (ml_p000_case ('3dof', 'static', 'I').cell, ml_p000_case ('3dof', 'static', 'I'), 'seed', -1)
+%!error <^seed:> ml_plan_fugatp (ml_p000_case ('3dof', 'static', 'I').cell, ml_p000_case ('3dof', 'static', 'I'), 'seed', -1)

@@ -19,3 +19,19 @@ function p = ml_plan_gradient(f, start, varargin)
 %     plot(p.path(:, 1), p.path(:, 2)); disp(p.status)   % reached
   p = motionlab_mex('plan_gradient', f, start, varargin{:});
 end
+
+%!test
+%! % no obstacles: unit steps straight at the goal, stopping once closer than goal_tol
+%! f = ml_potential_field([10 0], []);
+%! p = ml_plan_gradient(f, [0 0], 'step', 1, 'goal_tol', 1);
+%! assert (p.status, 'reached');
+%! assert (p.path, [(0:10)' zeros(11, 1)], 1e-9);
+%! assert (p.final_distance < 1);
+%!test
+%! % an obstacle on the straight line: the forces cancel on it and the descent stalls
+%! f = ml_potential_field([100 0], [50 0]);
+%! p = ml_plan_gradient(f, [0 0]);
+%! assert (any (strcmp (p.status, {'local_minimum', 'oscillation'})));
+%! assert (p.final_distance > 1);
+%!error id=motionlab:invalidArgument ml_plan_gradient (ml_potential_field ([10 0], []), [0 0], 'step', 0)
+%!error <^step:> ml_plan_gradient (ml_potential_field ([10 0], []), [0 0], 'step', 0)

@@ -20,3 +20,16 @@ function arm = ml_planar_arm(lengths, base, base_angle)
     arm = motionlab_mex('planar_arm', lengths, base, base_angle);
   end
 end
+
+%!test
+%! arm = ml_planar_arm([60 60], [100 0], 0);
+%! assert (arm.lengths, [60 60]);
+%! assert (arm.base, [100 0]);
+%! assert (arm.base_angle, 0);
+%! assert (ml_arm_fk (arm, [0 0]), [100 0; 160 0; 220 0], 1e-12);
+%!test
+%! arm = ml_planar_arm([1 2 3]);
+%! assert (arm.base, [0 0]);
+%! assert (arm.base_angle, 0);
+%!error id=motionlab:invalidArgument ml_planar_arm ([1 0])
+%!error <^lengths:> ml_planar_arm ([1 0])

@@ -12,3 +12,15 @@ function d = ml_point_polygon_distance(p, vertices)
 %   See also ml_point_robot, ml_complementarity_step.
   d = motionlab_mex('point_polygon_distance', p, vertices);
 end
+
+%!test
+%! d = ml_point_polygon_distance([2 0.5], [0 0; 1 0; 1 1; 0 1]);
+%! assert (d.distance, 1, 1e-12);
+%! assert (d.normal(:)', [1 0], 1e-12);
+%! assert (d.witness_obstacle(:)', [1 0.5], 1e-12);
+%! % inside: negative, the nearest side is y = 0
+%! d = ml_point_polygon_distance([0.5 0.25], [0 0; 0 1; 1 1; 1 0]);
+%! assert (d.distance, -0.25, 1e-12);
+%! assert (d.normal(:)', [0 -1], 1e-12);
+%!error id=motionlab:invalidArgument ml_point_polygon_distance ([2 0.5], [0 0; 2 0; 1 0.2; 2 2; 0 2])
+%!error <^vertices:> ml_point_polygon_distance ([2 0.5], [0 0; 2 0; 1 0.2; 2 2; 0 2])

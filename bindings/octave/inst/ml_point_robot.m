@@ -16,3 +16,15 @@ function robot = ml_point_robot(polygons, circles, varargin)
 %     disp(r.q')   % 0 0.0100
   robot = motionlab_mex('point_robot', polygons, circles, varargin{:});
 end
+
+%!test
+%! % a clockwise square is stored counter-clockwise: positive shoelace area
+%! robot = ml_point_robot({[0 0; 0 1; 1 1; 1 0]}, [2 1 0.5], 'mass', 2);
+%! assert (robot.kind, 'point');
+%! assert (robot.mass, 2);
+%! V = robot.polygons{1};
+%! area = sum (V(:, 1) .* V([2:end 1], 2) - V([2:end 1], 1) .* V(:, 2)) / 2;
+%! assert (area, 1, 1e-12);
+%! assert (robot.circles, [2 1 0.5]);
+%!error id=motionlab:invalidArgument ml_point_robot ({}, [2 1 -0.5])
+%!error <^circles:> ml_point_robot ({}, [2 1 -0.5])

@@ -12,3 +12,14 @@ function r = ml_point_segment_distance(p, a, b)
 %   See also ml_segment_segment_distance, ml_segments_intersect.
   r = motionlab_mex('point_segment_distance', p, a, b);
 end
+
+%!test
+%! r = ml_point_segment_distance([1 1], [0 0], [2 0]);
+%! assert ([r.distance r.t], [1 0.5], 1e-12);
+%! assert (r.closest(:)', [1 0], 1e-12);
+%! assert (r.direction(:)', [0 1], 1e-12);
+%! % beyond the end b the nearest point is b
+%! r = ml_point_segment_distance([3 1], [0 0], [2 0]);
+%! assert ([r.distance r.t], [sqrt(2) 1], 1e-12);
+%!error id=motionlab:invalidArgument ml_point_segment_distance ([1 NaN], [0 0], [2 0])
+%!error <^p:> ml_point_segment_distance ([1 NaN], [0 0], [2 0])

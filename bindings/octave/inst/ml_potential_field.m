@@ -17,3 +17,12 @@ function f = ml_potential_field(goal, obstacles, varargin)
 %     ml_field_potential(f, [103 104])   % 12.5 = 0.5*zeta*5^2
   f = motionlab_mex('potential_field', goal, obstacles, varargin{:});
 end
+
+%!test
+%! % inside distance d of the goal the bowl is 0.5 zeta |x - goal|^2
+%! f = ml_potential_field([100 100], [30 10; 30 50; 50 10]);
+%! assert (ml_field_potential (f, [103 104]), 12.5, 1e-12);
+%! assert (f.goal, [100 100]);
+%! assert (size (f.obstacles), [3 2]);
+%!error id=motionlab:invalidArgument ml_potential_field ([30 10], [30 10 5])
+%!error <^goal:> ml_potential_field ([30 10], [30 10 5])

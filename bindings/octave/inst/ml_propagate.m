@@ -19,3 +19,20 @@ function p = ml_propagate(robot, q0, v0, varargin)
 %     plot(p.q(:, 1), p.q(:, 2));   % slides along the wall at x = 0.99
   p = motionlab_mex('propagate', robot, q0, v0, varargin{:});
 end
+
+%!test
+%! % free space, constant force u: semi-implicit Euler gives v_n = n h u and
+%! % q_n = h^2 u n (n + 1) / 2; at n = 100, h = 0.01: 0.505
+%! robot = ml_point_robot({}, []);
+%! p = ml_propagate(robot, [0 0], [0 0], 'u', [1 0], 'duration', 1);
+%! assert (p.steps, 100);
+%! assert (p.q(end, :), [0.505 0], 1e-12);
+%! assert (p.v(end, :), [1 0], 1e-12);
+%!test
+%! % pulled through a wall at x = 1, the point stops eps = 0.01 short of it
+%! wall = ml_point_robot({[1 -5; 2 -5; 2 5; 1 5]}, []);
+%! p = ml_propagate(wall, [0 0], [0 0], 'q_goal', [3 1], 'duration', 10);
+%! assert (max (p.q(:, 1)) <= 0.99 + 1e-9);
+%! assert (p.min_clearance >= 0);
+%!error id=motionlab:invalidArgument ml_propagate (ml_point_robot ({}, []), [0 0], [0 0], 'duration', -1)
+%!error <^duration:> ml_propagate (ml_point_robot ({}, []), [0 0], [0 0], 'duration', -1)

@@ -9,3 +9,11 @@ function x = ml_segment_intersection(p0, p1, q0, q1)
 %   See also ml_segments_intersect, ml_segment_segment_distance.
   x = motionlab_mex('segment_intersection', p0, p1, q0, q1);
 end
+
+%!test
+%! assert (ml_segment_intersection ([0 0], [2 2], [0 2], [2 0]), [1; 1], 1e-12);
+%! assert (ml_segment_intersection ([0 0], [4 0], [1 -1], [1 3]), [1; 0], 1e-12);
+%! assert (isempty (ml_segment_intersection ([0 0], [1 0], [0 1], [1 1])));
+%! assert (isempty (ml_segment_intersection ([0 0], [1 1], [2 2], [3 0])));
+%!error id=motionlab:invalidArgument ml_segment_intersection ([0 0], [1 1], [0 1], [1 Inf])
+%!error <^q1:> ml_segment_intersection ([0 0], [1 1], [0 1], [1 Inf])

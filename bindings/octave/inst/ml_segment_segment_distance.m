@@ -12,3 +12,14 @@ function r = ml_segment_segment_distance(p0, p1, q0, q1)
 %   See also ml_point_segment_distance.
   r = motionlab_mex('segment_segment_distance', p0, p1, q0, q1);
 end
+
+%!test
+%! % the second segment ends one unit below the first
+%! r = ml_segment_segment_distance([0 1], [2 1], [1 -1], [1 0]);
+%! assert (r.distance, 1, 1e-12);
+%! assert ([r.p(:)' r.q(:)'], [1 1 1 0], 1e-12);
+%! assert ([r.s r.t], [0.5 1], 1e-12);
+%! assert (r.direction(:)', [0 1], 1e-12);
+%! assert (ml_segment_segment_distance ([0 0], [2 2], [0 2], [2 0]).distance, 0, 1e-12);
+%!error id=motionlab:invalidArgument ml_segment_segment_distance ([0 0], [1 1 1], [0 1], [1 1])
+%!error <^p1:> ml_segment_segment_distance ([0 0], [1 1 1], [0 1], [1 1])

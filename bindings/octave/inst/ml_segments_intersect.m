@@ -8,3 +8,11 @@ function tf = ml_segments_intersect(p0, p1, q0, q1)
 %   See also ml_segment_segment_distance.
   tf = motionlab_mex('segments_intersect', p0, p1, q0, q1);
 end
+
+%!test
+%! assert (ml_segments_intersect ([0 0], [2 2], [0 2], [2 0]), true);
+%! assert (ml_segments_intersect ([0 0], [1 0], [0 1], [1 1]), false);
+%! % closed segments: touching at an end point counts
+%! assert (ml_segments_intersect ([0 0], [1 0], [1 0], [1 1]), true);
+%!error id=motionlab:invalidArgument ml_segments_intersect ([0 0], [1 1], [0 1], [NaN 1])
+%!error <^q1:> ml_segments_intersect ([0 0], [1 1], [0 1], [NaN 1])

@@ -15,3 +15,17 @@ function y = ml_spline_eval(s, t, k)
     y = motionlab_mex('spline_eval', s, t, k);
   end
 end
+
+%!test
+%! % the clamped spline through t^3 at t = 0..3 (end velocities 0 and 27) is t^3 itself
+%! s = ml_cubic_spline(0:3, ((0:3).^3)', 0, 27);
+%! assert (ml_spline_eval (s, 1.5), 1.5^3, 1e-10);
+%! assert (ml_spline_eval (s, 1.5, 1), 3 * 1.5^2, 1e-10);
+%! assert (ml_spline_eval (s, 1.5, 2), 6 * 1.5, 1e-10);
+%! assert (ml_spline_eval (s, [0.2 2.9], 3), [6; 6], 1e-9);
+%!test
+%! % two joints: one column each
+%! s = ml_cubic_spline([0 1 2], [0 0; 1 2; 2 4], [1 2], [1 2]);
+%! assert (ml_spline_eval (s, 0.25), [0.25 0.5], 1e-12);
+%!error id=motionlab:invalidArgument ml_spline_eval (ml_cubic_spline ([0 1 2], [0 1 2]'), 1, 4)
+%!error <^derivative:> ml_spline_eval (ml_cubic_spline ([0 1 2], [0 1 2]'), 1, 4)

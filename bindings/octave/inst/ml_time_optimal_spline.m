@@ -18,3 +18,19 @@ function r = ml_time_optimal_spline(Q, v_max, a_max, j_max, varargin)
 %     v = ml_spline_eval(r.spline, linspace(0, r.total_time, 50), 1);
   r = motionlab_mex('time_optimal_spline', Q, v_max, a_max, j_max, varargin{:});
 end
+
+%!test
+%! Q = [0 0; 1 0.5; 1.5 2];
+%! r = ml_time_optimal_spline(Q, 1, 2, 10);
+%! assert (numel (r.durations), 2);
+%! assert (r.total_time, sum (r.durations), 1e-12);
+%! assert (ml_spline_eval (r.spline, r.knots), Q, 1e-9);
+%! % limits checked on a dense sample; the rescaling meets one of them exactly
+%! t = linspace(0, r.total_time, 4001);
+%! v = max (abs (ml_spline_eval (r.spline, t, 1))(:));
+%! a = max (abs (ml_spline_eval (r.spline, t, 2))(:));
+%! j = max (abs (ml_spline_eval (r.spline, t, 3))(:));
+%! assert (v <= 1 + 1e-9 && a <= 2 + 1e-9 && j <= 10 + 1e-9);
+%! assert (max ([v, a / 2, j / 10]), 1, 1e-3);
+%!error id=motionlab:invalidArgument ml_time_optimal_spline ([0; 1; 2], -1, 2, 10)
+%!error <^v_max:> ml_time_optimal_spline ([0; 1; 2], -1, 2, 10)

@@ -13,3 +13,13 @@ function cell = ml_two_arm_cell(arm_a, arm_b)
 %   See also ml_plan_fugatp, ml_p000_case, ml_planar_arm.
   cell = motionlab_mex('two_arm_cell', arm_a, arm_b);
 end
+
+%!test
+%! a = ml_planar_arm([0.7 0.7 0.7]);
+%! b = ml_planar_arm([0.7 0.7 0.7], [3.6 0], pi);
+%! cell = ml_two_arm_cell(a, b);
+%! assert (cell.arm_a.lengths, a.lengths);
+%! assert (cell.arm_b.base, [3.6 0]);
+%! assert (cell.arm_b.base_angle, pi);
+%!error id=motionlab:invalidArgument ml_two_arm_cell (ml_planar_arm ([1 1]), struct ('lengths', [1 -1]))
+%!error <^arm_b> ml_two_arm_cell (ml_planar_arm ([1 1]), struct ('lengths', [1 -1]))

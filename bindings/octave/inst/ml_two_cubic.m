@@ -19,3 +19,18 @@ function c = ml_two_cubic(p0, v0, p1, p2, v2, ts, t0)
     c = motionlab_mex('two_cubic', p0, v0, p1, p2, v2, ts, t0);
   end
 end
+
+%!test
+%! % via velocity 3 (p2 - p0) / (4 ts) - (v0 + v2) / 4 = 0.9; the curve hits the nodes
+%! c = ml_two_cubic(0, 0, 0.5, 1.2, 0, 1);
+%! assert (c.via_velocity, 0.9, 1e-12);
+%! assert (ml_spline_eval (c, [0 1 2]), [0; 0.5; 1.2], 1e-12);
+%! assert (ml_spline_eval (c, [0 2], 1), [0; 0], 1e-12);
+%!test
+%! % shifted start time; a straight line through the nodes stays a straight line
+%! c = ml_two_cubic(1, 2, 3, 5, 2, 1, 4);
+%! assert (c.t_nodes(:)', [4 5 6], 1e-12);
+%! assert (ml_spline_eval (c, 5.3), 3.6, 1e-12);
+%! assert (c.max_velocity, 2, 1e-12);
+%!error id=motionlab:invalidArgument ml_two_cubic (0, 0, 0.5, 1.2, 0, 0)
+%!error <^ts:> ml_two_cubic (0, 0, 0.5, 1.2, 0, 0)

@@ -17,3 +17,18 @@ function arm = ml_two_link_dynamics(circles, varargin)
 %     plot(p.t, p.q);
   arm = motionlab_mex('two_link_dynamics', circles, varargin{:});
 end
+
+%!test
+%! % defaults: unit rods, centres of mass at the middle, I = m l^2 / 12
+%! arm = ml_two_link_dynamics([1.2 0.9 0.3]);
+%! assert (arm.kind, 'two_link');
+%! assert ([arm.m1 arm.m2 arm.l1 arm.l2 arm.r1 arm.r2], [1 1 1 1 0.5 0.5]);
+%! assert ([arm.I1 arm.I2], [1 1] / 12, 1e-15);
+%! assert (arm.circles, [1.2 0.9 0.3]);
+%!test
+%! % gravity-free and at rest with no input: a step changes nothing
+%! arm = ml_two_link_dynamics([5 5 0.3]);
+%! r = ml_complementarity_step(arm, [0.2 0.3], [0 0]);
+%! assert (r.q(:)', [0.2 0.3], 1e-12);
+%!error id=motionlab:invalidArgument ml_two_link_dynamics ([1.2 0.9 0.3], 'm1', -1)
+%!error <^m1:> ml_two_link_dynamics ([1.2 0.9 0.3], 'm1', -1)

@@ -17,3 +17,20 @@ function c = ml_via_point_cost(m, start, goal, varargin)
 %     ml_cost_evaluate(c, [5.5 1.5])   % 1007: 7 m plus one sample in the wall
   c = motionlab_mex('via_point_cost', m, start, goal, varargin{:});
 end
+
+%!test
+%! % the candidates' box is the map's; with r_o = 0 and no walls the cost is the length
+%! c = ml_via_point_cost(ml_grid_map(false(20, 10), 0.5), [1 1], [4 9], 'k', 2, 'r_o', 0);
+%! assert (c.lower, [0 0 0 0], 1e-12);
+%! assert (c.upper, [5 10 5 10], 1e-12);
+%! assert (ml_cost_evaluate (c, [1 5 4 5]), 4 + 3 + 4, 1e-9);
+%!test
+%! % crossing a wall adds at least one collision penalty c_coll
+%! occ = false(10); occ(1:8, 6) = true;
+%! m = ml_grid_map(occ, 1);
+%! c = ml_via_point_cost(m, [1.5 1.5], [8.5 1.5], 'k', 1, 'r_o', 0, 'inflate', 0);
+%! f = ml_cost_evaluate(c, [5.5 1.5]);
+%! assert (f >= 7 + 1000);
+%! assert (ml_cost_evaluate (c, [5.5 9.5]), hypot (4, 8) + hypot (3, 8), 1e-9);
+%!error id=motionlab:invalidArgument ml_via_point_cost (ml_grid_map (false (4), 1), [1 1], [3 3], 'r_o', -1)
+%!error <^r_o:> ml_via_point_cost (ml_grid_map (false (4), 1), [1 1], [3 3], 'r_o', -1)

@@ -1,0 +1,67 @@
+# Builds motionlab_mex.mex, the one MEX gateway of the motionlab Octave
+# package. `pkg install` runs `make` here (with MKOCTFILE set) and installs
+# the .mex beside the ml_*.m wrappers of inst/.
+#
+# Default: compiles the motionlab core shipped in core/ together with the
+# gateway in mex/. Needs a C++17 compiler, Eigen 3.3+ and NLopt (Debian:
+# liboctave-dev libeigen3-dev libnlopt-dev libnlopt-cxx-dev).
+#
+# MOTIONLAB_PREFIX=P links the static core of an installed motionlab of the
+# same version instead (`cmake --install build --prefix P` puts the headers
+# in P/include and libmotionlab_core.a in P/lib): only the gateway is
+# compiled, which saves minutes when a build of the core exists already.
+#   MOTIONLAB_PREFIX=$HOME/opt/motionlab octave --eval 'pkg install motionlab-X.Y.Z.tar.gz'
+
+MKOCTFILE ?= mkoctfile
+VERSION := $(shell sed -n 's/^Version:[[:space:]]*//p' ../DESCRIPTION)
+
+EIGEN_CFLAGS ?= $(shell pkg-config --cflags eigen3 2>/dev/null || echo -I/usr/include/eigen3)
+NLOPT_LIBS ?= $(shell pkg-config --libs nlopt 2>/dev/null || echo -lnlopt)
+# mkoctfile's own flags without -g (debug info for Eigen-heavy code makes the
+# compile slower and the .mex ten times larger), C++17, and no asserts, as in
+# the CMake Release build.
+ML_CXXFLAGS ?= $(filter-out -g,$(shell $(MKOCTFILE) -p CXXFLAGS)) -std=c++17 -DNDEBUG
+
+MEX_SRC := $(sort $(wildcard mex/*.cpp))
+MEX_OBJ := $(MEX_SRC:.cpp=.o)
+
+ifeq ($(strip $(MOTIONLAB_PREFIX)),)
+  CORE_INC := core/include
+  CORE_SRC := $(sort $(wildcard core/src/*.cpp))
+  CORE_OBJ := $(CORE_SRC:.cpp=.o)
+  CORE_LINK := $(CORE_OBJ)
+  CORE_HDR := $(wildcard core/include/motionlab/*.hpp core/src/*.hpp)
+else
+  CORE_INC := $(MOTIONLAB_PREFIX)/include
+  CORE_LINK := $(firstword $(wildcard $(MOTIONLAB_PREFIX)/lib/libmotionlab_core.a \
+                 $(MOTIONLAB_PREFIX)/lib64/libmotionlab_core.a $(MOTIONLAB_PREFIX)/lib/*/libmotionlab_core.a))
+  ifeq ($(CORE_LINK),)
+    $(error MOTIONLAB_PREFIX=$(MOTIONLAB_PREFIX) has no lib/libmotionlab_core.a (make one with: cmake --install build --prefix DIR))
+  endif
+  # The gateway is compiled against the prefix's headers: they must be the
+  # ones of this package's version.
+  PREFIX_VERSION := $(shell sed -n 's/^set(PACKAGE_VERSION "\(.*\)")/\1/p' \
+                      $(wildcard $(MOTIONLAB_PREFIX)/lib*/cmake/motionlab/motionlabConfigVersion.cmake \
+                                 $(MOTIONLAB_PREFIX)/lib/*/cmake/motionlab/motionlabConfigVersion.cmake))
+  ifneq ($(firstword $(PREFIX_VERSION)),$(VERSION))
+    $(error MOTIONLAB_PREFIX=$(MOTIONLAB_PREFIX) holds motionlab '$(firstword $(PREFIX_VERSION))', this package is $(VERSION))
+  endif
+  CORE_OBJ :=
+  CORE_HDR := $(wildcard $(CORE_INC)/motionlab/*.hpp)
+endif
+
+all: motionlab_mex.mex
+
+motionlab_mex.mex: $(MEX_OBJ) $(CORE_OBJ)
+	$(MKOCTFILE) --mex -o $@ $(MEX_OBJ) $(CORE_LINK) $(NLOPT_LIBS)
+
+mex/%.o: mex/%.cpp $(wildcard mex/*.hpp) $(CORE_HDR)
+	CXXFLAGS='$(ML_CXXFLAGS)' $(MKOCTFILE) --mex -c $< -o $@ -I$(CORE_INC) $(EIGEN_CFLAGS)
+
+core/src/%.o: core/src/%.cpp $(CORE_HDR)
+	CXXFLAGS='$(ML_CXXFLAGS)' $(MKOCTFILE) -c $< -o $@ -Icore/include -Icore/src $(EIGEN_CFLAGS)
+
+clean:
+	rm -f mex/*.o core/src/*.o motionlab_mex.mex
+
+.PHONY: all clean
