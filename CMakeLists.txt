@@ -152,7 +152,7 @@ if(MOTIONLAB_TESTS)
     foreach(t ${MOTIONLAB_OCT_TESTS})
       get_filename_component(name ${t} NAME_WE)
       add_test(NAME octave.${name}
-        COMMAND ${OCTAVE_CLI} --no-gui --no-window-system --quiet --norc
+        COMMAND ${OCTAVE_CLI} --no-gui --no-window-system --quiet --norc --no-history
                 --eval "addpath('${PROJECT_SOURCE_DIR}/bindings/octave/inst'); addpath('${CMAKE_BINARY_DIR}/octave'); addpath('${PROJECT_SOURCE_DIR}/tests/octave'); ${name}; disp('octave test passed');")
       set_tests_properties(octave.${name} PROPERTIES TIMEOUT 300)
     endforeach()

@@ -6,7 +6,7 @@
 # wrapper and the MEX come from that prefix, and runs every wrapper's %!
 # test blocks; any failure fails the check.
 # The core is not compiled again: build/ (or $MOTIONLAB_BUILD_DIR) is
-# installed into a scratch prefix and the package's Makefile links its
+# installed into build/octave-package/prefix and the package's Makefile links its
 # static core (MOTIONLAB_PREFIX); only the MEX gateway is compiled, through
 # ccache when it is there. A plain `pkg install` compiles the core too.
 #   bash tools/check_octave_package.sh
@@ -18,7 +18,12 @@ trap 'rm -rf "$tmp"' EXIT
 say() { printf '[octave-package] %s\n' "$*"; }
 fail() { say "FAILED: $*"; exit 1; }
 
-cmake --install "$build" --prefix "$tmp/prefix" >"$tmp/install.log" 2>&1 \
+# The prefix has a fixed place in the build tree (not under $tmp) so that
+# ccache sees the same include paths every run and the gateway's objects
+# come from its cache after the first run.
+prefix="$build/octave-package/prefix"
+rm -rf "$prefix"
+cmake --install "$build" --prefix "$prefix" >"$tmp/install.log" 2>&1 \
   || { cat "$tmp/install.log"; fail "cmake --install $build"; }
 tarball="$(bash "$here/tools/octave_package.sh" "$tmp/dist")"
 say "built $(basename "$tarball") ($(du -k "$tarball" | cut -f1) kB)"
@@ -26,7 +31,7 @@ say "built $(basename "$tarball") ($(du -k "$tarball" | cut -f1) kB)"
 if command -v ccache >/dev/null && [ -z "${CXX:-}" ]; then
   export CXX="ccache $(mkoctfile -p CXX)"
 fi
-export MOTIONLAB_PREFIX="$tmp/prefix"
+export MOTIONLAB_PREFIX="$prefix"
 # --no-history: octave writes its history file at exit, and where that
 # file's folder does not exist it prints "error: ignoring const
 # execution_exception& while preparing to exit".
@@ -58,8 +63,14 @@ for k = 1:numel(names)
     bad{end+1} = sprintf('%s: not installed by the package (%s)', names{k}, f);
     continue;
   end
-  [n, nmax] = test(names{k}, 'quiet', stdout);
+  log = fullfile('$tmp', [names{k} '.log']);
+  fid = fopen(log, 'w');
+  [n, nmax] = test(names{k}, 'quiet', fid);
+  fclose(fid);
   total += nmax;
+  if n < nmax
+    printf('%s', fileread(log));
+  end
   if nmax == 0
     bad{end+1} = sprintf('%s: no %%!test or %%!error block', names{k});
   elseif n < nmax

@@ -25,6 +25,12 @@ ctest --test-dir build --output-on-failure -j"$(nproc)" || status=1
 echo "[test] CMake package: install build/ into a scratch prefix, build and run tests/cmake_consumer"
 bash tools/check_cmake_package.sh || status=1
 
+# The Octave package: build the tarball, pkg install it into a throwaway Octave
+# package prefix (linking build/'s core: only the gateway compiles), pkg load,
+# and run every ml_*.m wrapper's %!test/%!error blocks.
+echo "[test] Octave package: pkg install into a scratch prefix, every wrapper's %! tests"
+bash tools/check_octave_package.sh || status=1
+
 if [ "${MOTIONLAB_SKIP_SANITIZE:-0}" != 1 ]; then
   echo "[test] sanitizers: ASan + UBSan C++ tests and loader fuzzing (build-asan/)"
   bash tools/sanitize.sh || status=1
