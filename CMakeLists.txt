@@ -151,6 +151,8 @@ if(MOTIONLAB_TESTS)
     file(GLOB MOTIONLAB_OCT_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/octave/test_*.m)
     foreach(t ${MOTIONLAB_OCT_TESTS})
       get_filename_component(name ${t} NAME_WE)
+      # --no-history: Octave 7 writes its history at exit and, where the history
+      # folder is missing, prints "error: ignoring const execution_exception& ...".
       add_test(NAME octave.${name}
         COMMAND ${OCTAVE_CLI} --no-gui --no-window-system --quiet --norc --no-history
                 --eval "addpath('${PROJECT_SOURCE_DIR}/bindings/octave/inst'); addpath('${CMAKE_BINARY_DIR}/octave'); addpath('${PROJECT_SOURCE_DIR}/tests/octave'); ${name}; disp('octave test passed');")
