@@ -63,13 +63,13 @@ for k = 1:numel(names)
     bad{end+1} = sprintf('%s: not installed by the package (%s)', names{k}, f);
     continue;
   end
-  log = fullfile('$tmp', [names{k} '.log']);
-  fid = fopen(log, 'w');
+  logfile = fullfile('$tmp', [names{k} '.log']);
+  fid = fopen(logfile, 'w');
   [n, nmax] = test(names{k}, 'quiet', fid);
   fclose(fid);
   total += nmax;
   if n < nmax
-    printf('%s', fileread(log));
+    printf('%s', fileread(logfile));
   end
   if nmax == 0
     bad{end+1} = sprintf('%s: no %%!test or %%!error block', names{k});
