@@ -38,7 +38,7 @@ def test_octave_example_runs():
         pytest.fail("octave-cli and the MEX gateway are part of the build (tools/setup.sh)")
     code = _block("octave") + "\nassert(strcmp(r.status, 'converged')); assert(strcmp(p.status, 'reached'));" \
                               " assert(s.reachable); disp('readme ok');"
-    r = subprocess.run([octave, "--no-gui", "--quiet", "--norc", "--eval", code], cwd=ROOT,
+    r = subprocess.run([octave, "--no-gui", "--quiet", "--norc", "--no-history", "--eval", code], cwd=ROOT,
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
     assert "converged" in r.stdout and "readme ok" in r.stdout
