@@ -7,6 +7,10 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
+# The executed notebooks are kept for the documentation site, which shows
+# them instead of running every lesson a second time (docs/site/stage.py
+# reuses a copy while its cells match the lesson and it is newer than the code).
+EXECUTED = ROOT / "build" / "lessons-executed"
 NOTEBOOKS = sorted((ROOT / "lessons").glob("*.ipynb"))
 
 
@@ -39,3 +43,8 @@ def test_lesson_executes(nb_path, monkeypatch):
     errors = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", [])
               if o.get("output_type") == "error"]
     assert not errors
+    nb.metadata["motionlab"] = {"quick": True}
+    EXECUTED.mkdir(parents=True, exist_ok=True)
+    tmp = EXECUTED / (nb_path.name + ".tmp")
+    nbformat.write(nb, str(tmp))
+    tmp.replace(EXECUTED / nb_path.name)   # never a half-written notebook for the site

@@ -1,0 +1,57 @@
+"""Sphinx configuration of the motionlab documentation site.
+
+Built by ``bash tools/docs.sh``: docs/site/stage.py first lays the sources out
+in build/docs/src (these pages, the notes in docs/, the executed lessons, one
+page per Octave wrapper, the figure report), then ``sphinx-build -c docs/site``
+turns them into build/docs/html with warnings as errors. The site needs no
+network: MathJax is served from the site itself (sphinx-mathjax-offline) and
+myst-nb's widget scripts, which would come from a CDN, are switched off.
+"""
+import os
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+# The checkout's package, as everywhere in the project (PYTHONPATH wins).
+sys.path.insert(0, str(ROOT / "bindings" / "python"))
+
+project = "motionlab"
+author = "the motionlab authors"
+import motionlab  # noqa: E402
+
+release = version = motionlab.__version__
+copyright = "motionlab authors, MIT licence"
+
+extensions = [
+    "myst_nb",                  # Markdown (MyST) pages and executed notebooks
+    "sphinx.ext.autodoc",
+    "sphinx.ext.napoleon",      # the docstrings are numpydoc-style
+    "sphinx-mathjax-offline",   # MathJax 3 copied into _static: no CDN
+]
+exclude_patterns = ["_build", "**.ipynb_checkpoints"]
+root_doc = "index"
+
+# The lessons arrive executed (stage.py reuses the notebooks that
+# tests/python/test_lessons.py ran, or runs them itself): never again here.
+nb_execution_mode = "off"
+nb_ipywidgets_js = {}           # no require.js / widget manager from a CDN
+nb_merge_streams = True
+myst_enable_extensions = ["dollarmath", "amsmath", "colon_fence", "html_image"]
+myst_heading_anchors = 3
+
+autodoc_default_options = {"members": True, "undoc-members": True, "member-order": "bysource"}
+autodoc_docstring_signature = True   # pybind11 puts the signature on the docstring's first line
+autodoc_typehints = "signature"
+autodoc_class_signature = "separated"
+napoleon_numpy_docstring = True
+napoleon_google_docstring = False
+napoleon_use_rtype = False
+
+html_theme = "furo"
+html_title = f"motionlab {release}"
+html_static_path = []
+html_show_sourcelink = False
+html_last_updated_fmt = None
+
+# MOTIONLAB_DOCS_NITPICKY=1 also reports every unresolved cross-reference.
+nitpicky = os.environ.get("MOTIONLAB_DOCS_NITPICKY") == "1"
