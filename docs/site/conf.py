@@ -8,6 +8,7 @@ network: MathJax is served from the site itself (sphinx-mathjax-offline) and
 myst-nb's widget scripts, which would come from a CDN, are switched off.
 """
 import os
+import re
 import sys
 from pathlib import Path
 
@@ -49,9 +50,54 @@ napoleon_use_rtype = False
 
 html_theme = "furo"
 html_title = f"motionlab {release}"
-html_static_path = []
+html_static_path = ["_static"]
+html_css_files = ["animation-icons.css"]   # see stage.py: the lessons' animations without a CDN
+html_favicon = "_static/favicon.svg"
 html_show_sourcelink = False
 html_last_updated_fmt = None
 
 # MOTIONLAB_DOCS_NITPICKY=1 also reports every unresolved cross-reference.
 nitpicky = os.environ.get("MOTIONLAB_DOCS_NITPICKY") == "1"
+
+# myst-nb warns when a notebook's headings skip a level (a lesson's "###"
+# right under its title); the lessons are written for Jupyter, where that is
+# fine, so the site takes their headings as they are.
+suppress_warnings = ["myst.header"]
+
+# In the docstrings `|x|` is an absolute value or a norm, never a reST
+# substitution: escape the bars, except inside ``literals``, doctests and
+# literal blocks, where reST shows text as written.
+_LITERAL = re.compile(r"(``.+?``)")
+
+
+def _escape_bars(app, what, name, obj, options, lines):
+    out, mode, indent, pending = [], None, 0, False
+    for ln in lines:
+        s, ind = ln.strip(), len(ln) - len(ln.lstrip())
+        if mode == "doctest":
+            mode = mode if s else None
+            out.append(ln)
+            continue
+        if mode == "literal":
+            if not s or ind > indent:
+                out.append(ln)
+                continue
+            mode = None
+        if pending and s:
+            pending = False
+            if ind > indent:
+                mode = "literal"
+                out.append(ln)
+                continue
+        if s.startswith(">>>"):
+            mode = "doctest"
+            out.append(ln)
+            continue
+        if s.endswith("::"):
+            pending, indent = True, ind
+        out.append("".join(p if p.startswith("``") else p.replace("|", r"\|") for p in _LITERAL.split(ln)))
+    lines[:] = out
+
+
+def setup(app):
+    app.connect("autodoc-process-docstring", _escape_bars)

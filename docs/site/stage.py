@@ -115,6 +115,32 @@ def execute_lesson(lesson: Path, out: Path) -> None:
     nbformat.write(nb, str(out))
 
 
+# A stylesheet or script that an output would fetch from the network: the
+# site must work offline (and the browser check fails on a request that
+# does not come back).
+_REMOTE = re.compile(r"<(?:link|script)\b[^>]*?\b(?:href|src)\s*=\s*[\"']https?://[^>]*>", re.I)
+# matplotlib's to_jshtml links Font Awesome 4 from a CDN for its play
+# buttons; docs/site/_static/animation-icons.css draws them instead.
+_FONT_AWESOME = re.compile(r"<link\b[^>]*?href=\"https?://[^\"]*font-awesome[^\"]*\.css\"[^>]*>\s*", re.I)
+
+
+def offline_outputs(nb: dict, name: str) -> None:
+    """Drop the animations' Font Awesome link; fail on any other remote resource."""
+    for cell in nb["cells"]:
+        for out in cell.get("outputs", []):
+            data = out.get("data", {})
+            if "text/html" not in data:
+                continue
+            html = data["text/html"]
+            html = "".join(html) if isinstance(html, list) else html
+            html = _FONT_AWESOME.sub("", html)
+            remote = _REMOTE.search(html)
+            if remote:
+                raise SystemExit(f"[docs] lesson {name}: an output loads {remote.group(0)!r} from the "
+                                 "network; the site must work offline")
+            data["text/html"] = html
+
+
 def stage_lessons(src: Path, fresh: bool) -> None:
     lessons = sorted((ROOT / "lessons").glob("*.ipynb"))
     inputs = newest_mtime(ROOT / "bindings" / "python" / "motionlab", ROOT / "data")
@@ -132,9 +158,13 @@ def stage_lessons(src: Path, fresh: bool) -> None:
                   if o.get("output_type") == "error"]
         if errors:
             raise SystemExit(f"[docs] lesson {lesson.name} raised {errors}: fix it before building the site")
+        offline_outputs(nb, lesson.name)
         # The note goes after the title cell so the page keeps its heading.
         note = {"cell_type": "markdown", "metadata": {}, "source": QUICK_NOTE.format(name=lesson.name)}
         nb["cells"].insert(1, note)
+        for i, cell in enumerate(nb["cells"]):   # nbformat 4.5 wants cell ids; old lessons lack them
+            cell.setdefault("id", f"cell-{i}")
+        nb["nbformat_minor"] = max(5, nb.get("nbformat_minor", 0))
         write(src / "lessons" / lesson.name, json.dumps(nb, indent=1, ensure_ascii=False) + "\n")
         names.append(lesson.stem)
     readme = (ROOT / "lessons" / "README.md").read_text(encoding="utf-8")
@@ -166,7 +196,7 @@ def figure_dir(fresh: bool) -> Path:
     return QUICK_FIGURES
 
 
-def stage_gallery(src: Path, fresh: bool) -> None:
+def stage_gallery(src: Path, fresh: bool) -> str:
     figs = figure_dir(fresh)
     report = (figs / "report.md").read_text(encoding="utf-8")
     dest = src / "gallery"
@@ -180,11 +210,25 @@ def stage_gallery(src: Path, fresh: bool) -> None:
             dest.mkdir(parents=True, exist_ok=True)
             shutil.copy2(f, dest / name)
     write(dest / "report.md", report)
+    return report
+
+
+def teaser(report: str) -> str:
+    """The first figure of each paper's section of the report, for the index."""
+    picks = []
+    for section in re.split(r"^## ", report, flags=re.M)[1:]:
+        m = re.search(r"!\[([^]]*)\]\(([^)/]+\.png)\)", section)
+        if m:
+            picks.append(f'<img src="gallery/{m.group(2)}" alt="{m.group(1)}" width="24%">')
+    if not picks:
+        raise SystemExit("[docs] the figure report has no PNG figure")
+    return ("A figure of each paper, from the [figure gallery](gallery/report.md):\n\n"
+            + "\n".join(picks) + "\n")
 
 
 def stage(src: Path, fresh: bool = False) -> None:
-    for f in sorted(HERE.rglob("*")):
-        if f.is_file() and f.suffix in (".md", ".rst") and "__pycache__" not in f.parts:
+    for f in sorted(HERE.rglob("*")):   # the site's own pages (index.md gets its figures below)
+        if f.is_file() and f.suffix in (".md", ".rst") and f != HERE / "index.md":
             write(src / f.relative_to(HERE), f.read_bytes())
     for f in sorted((ROOT / "docs").glob("*.md")):          # api.md, rendering.md, threads.md
         write(src / "notes" / f.name, f.read_bytes())
@@ -200,7 +244,9 @@ def stage(src: Path, fresh: bool = False) -> None:
     for name, text in octave_help.pages(ROOT / "bindings" / "octave" / "inst").items():
         write(src / "octave" / name, text)
     stage_lessons(src, fresh)
-    stage_gallery(src, fresh)
+    report = stage_gallery(src, fresh)
+    index = (HERE / "index.md").read_text(encoding="utf-8")
+    write(src / "index.md", index.replace("% FIGURES\n", teaser(report)))
     for f in sorted(src.rglob("*"), reverse=True):   # a page whose source went away goes too
         if f.is_file() and f not in STAGED:
             f.unlink()
