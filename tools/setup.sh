@@ -14,7 +14,8 @@ APT_PACKAGES=(build-essential cmake ninja-build pkg-config git
   libosmesa6-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   libpng-dev libfreetype-dev fonts-dejavu-core
   libgtest-dev octave liboctave-dev clang-14 libclang-rt-14-dev llvm-14
-  librsvg2-bin poppler-utils)
+  librsvg2-bin poppler-utils
+  chromium)   # headless browser check of the documentation site (tests/python/test_docs_site.py)
 
 if [ "${MOTIONLAB_SKIP_APT:-0}" != 1 ]; then
   missing=()

@@ -5,9 +5,10 @@
 # under AddressSanitizer + UndefinedBehaviorSanitizer with short libFuzzer
 # runs of the loaders (tools/sanitize.sh, build-asan/), then Python (pytest,
 # including every lesson notebook, the figure scripts at reduced size, a
-# bounded Hypothesis profile and mypy's stubtest of the type stubs), then a
-# packaging check (`pip install .` into a throwaway virtual environment that
-# then runs the README examples, a sweep, a figure and a lesson cell).
+# bounded Hypothesis profile and mypy's stubtest of the type stubs), then the
+# documentation site (tools/docs.sh, then a headless-Chromium check of it),
+# then a packaging check (`pip install .` into a throwaway virtual environment
+# that then runs the README examples, a sweep, a figure and a lesson cell).
 # Installs and builds whatever is missing first.
 #   bash tools/test.sh
 # MOTIONLAB_SKIP_SANITIZE=1 / MOTIONLAB_SKIP_PACKAGING=1 skip those steps
@@ -32,6 +33,15 @@ fi
 
 echo "[test] pytest (Python, lessons, figure scripts)"
 "$PY" -m pytest tests/python -q -p no:cacheprovider || status=1
+
+# After pytest: the site shows the lesson notebooks that test_lessons.py just
+# executed (build/lessons-executed/) instead of running them again.
+echo "[test] docs: build the site (tools/docs.sh, warnings are errors), open it in headless Chromium"
+if MOTIONLAB_DOCS_SKIP_SETUP=1 bash tools/docs.sh; then
+  "$PY" -m pytest tests/python/test_docs_site.py -q -p no:cacheprovider || status=1
+else
+  status=1
+fi
 
 if [ "${MOTIONLAB_SKIP_PACKAGING:-0}" != 1 ]; then
   echo "[test] packaging: pip install . into a throwaway environment"

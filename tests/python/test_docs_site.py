@@ -13,6 +13,7 @@ import base64
 import doctest
 import functools
 import http.server
+import importlib
 import json
 import os
 import re
@@ -30,9 +31,19 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "docs" / "site"))
-import octave_help  # noqa: E402
-import stage  # noqa: E402
+
+
+def _site_module(name):
+    """A script of docs/site, loaded from its file (it is not a package)."""
+    sys.path.insert(0, str(ROOT / "docs" / "site"))   # stage.py imports octave_help
+    try:
+        return importlib.import_module(name)
+    finally:
+        sys.path.pop(0)
+
+
+octave_help = _site_module("octave_help")
+stage = _site_module("stage")
 
 SITE = ROOT / "build" / "docs" / "html"
 INST = ROOT / "bindings" / "octave" / "inst"
