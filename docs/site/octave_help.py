@@ -145,5 +145,5 @@ def pages(inst: Path) -> dict:
         "(a struct); a method `m` is `ml_<short>_<m>`. Bad arguments raise errors with the "
         "identifier `motionlab:invalidArgument`.\n\n"
         f"| function | summary |\n| --- | --- |\n{rows}\n\n"
-        f"```{{toctree}}\n:hidden:\n\n{toc}\n```\n")
+        f"```{{toctree}}\n:hidden:\n:titlesonly:\n\n{toc}\n```\n")
     return out

@@ -172,7 +172,7 @@ def stage_lessons(src: Path, fresh: bool) -> None:
     readme = re.sub(r"`(\d\d_\w+)\.ipynb`", lambda m: f"[{m.group(1)}]({m.group(1)}.ipynb)"
                     if m.group(1) in names else m.group(0), readme)
     toc = "\n".join(names)
-    write(src / "lessons" / "index.md", readme + f"\n```{{toctree}}\n:hidden:\n\n{toc}\n```\n")
+    write(src / "lessons" / "index.md", readme + f"\n```{{toctree}}\n:hidden:\n:titlesonly:\n\n{toc}\n```\n")
 
 
 def figure_dir(fresh: bool) -> Path:
@@ -240,7 +240,7 @@ def stage(src: Path, fresh: bool = False) -> None:
           "# Model notes\n\nHow motionlab reconstructs each paper: the equations in our own form, "
           "every value the paper does not give with the reason for our choice, and every "
           "departure from the paper with its measured effect. `conventions` holds what the "
-          f"papers share.\n\n```{{toctree}}\n:maxdepth: 1\n\n{toc}\n```\n")
+          f"papers share.\n\n```{{toctree}}\n:titlesonly:\n:maxdepth: 1\n\n{toc}\n```\n")
     for name, text in octave_help.pages(ROOT / "bindings" / "octave" / "inst").items():
         write(src / "octave" / name, text)
     stage_lessons(src, fresh)
