@@ -26,4 +26,5 @@ start=$SECONDS
 "$PY" docs/site/stage.py "$out/src" "$@"
 echo "[docs] sphinx-build -W --keep-going ($out/src -> $out/html)"
 "$PY" -m sphinx -b html -W --keep-going -q -c docs/site -d "$out/doctrees" "$out/src" "$out/html"
+touch "$out/html/.built"   # tests/python/test_docs_site.py checks the site only when it is newer than its sources
 echo "[docs] site written to $out/html/index.html in $((SECONDS - start)) s"

@@ -38,7 +38,7 @@ echo "[test] pytest (Python, lessons, figure scripts)"
 # executed (build/lessons-executed/) instead of running them again.
 echo "[test] docs: build the site (tools/docs.sh, warnings are errors), open it in headless Chromium"
 if MOTIONLAB_DOCS_SKIP_SETUP=1 bash tools/docs.sh; then
-  "$PY" -m pytest tests/python/test_docs_site.py -q -p no:cacheprovider || status=1
+  MOTIONLAB_DOCS_REQUIRE_SITE=1 "$PY" -m pytest tests/python/test_docs_site.py -q -p no:cacheprovider || status=1
 else
   status=1
 fi

@@ -5,9 +5,11 @@ then headless Chromium opens the built site, served from 127.0.0.1, and
 checks the index, a lesson and an API page the way a reader sees them: every
 image loaded, code blocks present, the lesson's equations typeset by the
 site's own MathJax, and no console error, uncaught exception or failed
-request. The browser part skips when the site has not been built (the test
-command builds it right before running this file again) or Chromium is
-missing. MOTIONLAB_DOCS_SCREENSHOTS=DIR also saves a screenshot per page.
+request. The browser part skips when the site has not been built or is older
+than its sources (the test command builds it after the main pytest run and
+then runs this file again), or when Chromium is missing; with
+MOTIONLAB_DOCS_REQUIRE_SITE=1 (the test command's docs step) those are
+failures. MOTIONLAB_DOCS_SCREENSHOTS=DIR also saves a screenshot per page.
 """
 import base64
 import doctest
@@ -48,6 +50,12 @@ stage = _site_module("stage")
 SITE = ROOT / "build" / "docs" / "html"
 INST = ROOT / "bindings" / "octave" / "inst"
 CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
+
+
+def _skip(reason):
+    if os.environ.get("MOTIONLAB_DOCS_REQUIRE_SITE") == "1":
+        pytest.fail(reason)
+    pytest.skip(reason)
 
 
 # --- the Octave pages -------------------------------------------------------
@@ -244,8 +252,14 @@ class _QuietHandler(http.server.SimpleHTTPRequestHandler):
 
 @pytest.fixture(scope="module")
 def site_url():
-    if not (SITE / "index.html").is_file():
-        pytest.skip("the site is not built: run bash tools/docs.sh (the test command does)")
+    stamp = SITE / ".built"   # tools/docs.sh writes it after a build without warnings
+    if not stamp.is_file():
+        _skip("the site is not built: run bash tools/docs.sh (the test command does)")
+    sources = stage.newest_mtime(ROOT / "bindings" / "python" / "motionlab", ROOT / "bindings" / "octave" / "inst",
+                                 ROOT / "docs", ROOT / "lessons")
+    if stamp.stat().st_mtime < sources:
+        _skip("the site is older than its sources: rebuild it with bash tools/docs.sh "
+                    "(the test command does, then runs this file again)")
     handler = functools.partial(_QuietHandler, directory=str(SITE))
     server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
     threading.Thread(target=server.serve_forever, daemon=True).start()
@@ -257,7 +271,7 @@ def site_url():
 @pytest.fixture(scope="module")
 def browser():
     if not os.access(CHROMIUM, os.X_OK):
-        pytest.skip("no chromium (tools/setup.sh installs Debian's chromium)")
+        _skip("no chromium (tools/setup.sh installs Debian's chromium)")
     profile = tempfile.mkdtemp(prefix="motionlab-chromium-")
     proc = subprocess.Popen(
         [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
@@ -346,3 +360,13 @@ def test_api_page(site_url, browser):
     public = [n for n in dir(core) if not n.startswith("_")]
     missing = [n for n in public if f'id="motionlab._core.{n}"' not in html]
     assert not missing, f"api/core.html lacks {missing}"
+
+
+def test_gallery_page(site_url, browser):
+    # Every figure of the report is on the page and loaded.
+    report = (ROOT / "build" / "docs" / "src" / "gallery" / "report.md").read_text(encoding="utf-8")
+    n_png = len(re.findall(r"!\[[^]]*\]\([^)]+\.png\)", report))
+    assert n_png > 0
+    imgs, _ = _check(browser, f"{site_url}/gallery/report.html", min_images=n_png, min_code=0,
+                     shot_name="gallery")
+    assert len(imgs) == n_png
