@@ -35,7 +35,7 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
-sys.path.insert(0, str(HERE))
+# octave_help sits beside this script, so it is importable when the script runs.
 import octave_help  # noqa: E402
 
 EXECUTED = ROOT / "build" / "lessons-executed"   # shared with tests/python/test_lessons.py
