@@ -6,7 +6,7 @@
 # figure gallery with the report. Sphinx treats every warning as an error.
 # Installs and builds whatever is missing first.
 #   bash tools/docs.sh            # reuses executed lessons and figures when current
-#   bash tools/docs.sh --fresh    # executes every lesson and redraws the quick figures
+#   bash tools/docs.sh --fresh    # executes every lesson (and redraws the quick figures) again
 # The lessons come from build/lessons-executed/ (written by
 # tests/python/test_lessons.py) while they match the code, else they are
 # executed here in quick mode; the gallery is figures/out/ when

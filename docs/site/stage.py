@@ -19,7 +19,7 @@ writes into SRC (build/docs/src):
 
 A file is rewritten only when its bytes change, so Sphinx rebuilds only the
 pages that did. ``--fresh`` executes every lesson and redraws the quick
-figures even when the cached ones are current.
+figures even when the cached ones are current (figures/out is used as it is).
 """
 from __future__ import annotations
 
@@ -31,6 +31,7 @@ import shutil
 import subprocess
 import sys
 import time
+import warnings
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -41,7 +42,7 @@ import octave_help  # noqa: E402
 EXECUTED = ROOT / "build" / "lessons-executed"   # shared with tests/python/test_lessons.py
 QUICK_FIGURES = ROOT / "build" / "docs" / "figures-quick"
 QUICK_NOTE = ("*This page was executed when the site was built, with `MOTIONLAB_LESSON_QUICK=1` "
-              "(small grids, few animation frames, few seeds). Run the notebook "
+              "(small sizes: coarse grids, few animation frames). Run the notebook "
               "`lessons/{name}` without it for the full sizes.*")
 
 
@@ -101,7 +102,9 @@ def execute_lesson(lesson: Path, out: Path) -> None:
     saved = {k: os.environ.get(k) for k in env}
     os.environ.update(env)   # the kernel inherits this process's environment
     try:
-        nb = nbformat.read(str(lesson), as_version=4)
+        with warnings.catch_warnings():   # the stored lessons have no cell ids; stage_lessons adds them
+            warnings.filterwarnings("ignore", message="Cell is missing an id field")
+            nb = nbformat.read(str(lesson), as_version=4)
         nbclient.NotebookClient(nb, timeout=600, kernel_name="python3",
                                 resources={"metadata": {"path": str(lesson.parent)}}).execute()
     finally:
@@ -177,7 +180,7 @@ def stage_lessons(src: Path, fresh: bool) -> None:
 
 def figure_dir(fresh: bool) -> Path:
     out = ROOT / "figures" / "out"
-    if (out / "report.md").is_file() and not fresh:
+    if (out / "report.md").is_file():
         log("gallery: the report in figures/out (written by the figure command)")
         return out
     inputs = newest_mtime(ROOT / "bindings" / "python" / "motionlab", ROOT / "data")

@@ -16,6 +16,7 @@ import doctest
 import functools
 import http.server
 import importlib
+import importlib.util
 import json
 import os
 import re
@@ -96,6 +97,17 @@ def test_help_text_that_does_not_open_with_the_name_is_an_error():
         octave_help.parse_help("function y = ml_f(x)\n% Doubles x.\n  y = 2 * x;\nend\n", "ml_f")
     with pytest.raises(ValueError, match="ml_f: no help text"):
         octave_help.parse_help("function y = ml_f(x)\n  y = 2 * x;\nend\n", "ml_f")
+
+
+def test_docstring_bars_are_escaped_outside_literals():
+    spec = importlib.util.spec_from_file_location("motionlab_docs_conf", ROOT / "docs" / "site" / "conf.py")
+    conf = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(conf)
+    lines = ["Stops when |x - goal| < tol (``|F| ~ 0``).", "", ">>> abs(-2)  # |x|", "2", "",
+             "The table::", "", "    |a| b", "", "after |y|"]
+    conf._escape_bars(None, "function", "f", None, {}, lines)
+    assert lines == [r"Stops when \|x - goal\| < tol (``|F| ~ 0``).", "", ">>> abs(-2)  # |x|", "2", "",
+                     "The table::", "", "    |a| b", "", r"after \|y\|"]
 
 
 # --- the lesson cache ---------------------------------------------------------
