@@ -101,13 +101,9 @@ def test_figure_script_runs_through_each_backend(tmp_path, backend):
     # GL figures record which backend drew them
     assert backend in report
     # every table the command writes follows the table rules
-    problems = {p.name: csv_problems(p) for p in sorted(out.glob("*.csv")) if p.name not in CSV_RULES_PENDING}
+    problems = {p.name: csv_problems(p) for p in sorted(out.glob("*.csv"))}
     assert not {k: v for k, v in problems.items() if v}, problems
 
-
-# Tables another branch is rewriting to these rules (p000 tables 3 and 5);
-# drop them from here once they follow them.
-CSV_RULES_PENDING = {"p000_table03_static.csv", "p000_table05_dynamic.csv"}
 
 
 def _number(cell):

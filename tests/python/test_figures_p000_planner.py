@@ -42,17 +42,23 @@ def test_tables_carry_the_papers_numbers_beside_ours():
     # Both variants side by side, paper first.
     assert [r[0] for r in t3.rows] == [n for n in names for _ in (0, 1)]
     assert [r[1] for r in t3.rows] == ["paper", "enhanced"] * len(names)
-    paper = {r[0]: r[3:6] for r in t3.paper["rows"]}
+    col = {c: k for k, c in enumerate(t3.columns)}
+    paper = {r[0]: [r[col["paper_segments_count"]], r[col["paper_time_total_s"]],
+                    r[col["paper_time_per_segment_s"]]] for r in t3.rows}
     assert paper["3dof static II"] == [61, 17.0, 0.28]
     assert paper["7dof static IV"] == [199, 40.0, 0.20]
     for r in t3.rows:
-        assert r[5] > 0 and r[6] > 0.1  # time per segment; the contact distance is never crossed
-        if r[2] == "1/1":
-            assert int(r[3]) > 0 and r[4] > 0
-        else:
-            assert r[3] == "-" and np.isnan(r[4])  # no median over failed runs
+        # time per segment; the contact distance is never crossed
+        assert r[col["time_per_segment_median_ms"]] > 0 and r[col["link_distance_min_m"]] > 0.1
+        assert r[col["reached_fraction"]] == r[col["reached_count"]] / r[col["runs_count"]]
+        if r[col["reached_count"]] == 1:
+            assert r[col["segments_median_count"]] > 0 and r[col["time_total_median_s"]] > 0
+            assert r[col["segments_route_major_count"]] == r[col["segments_median_count"]]
+        else:  # no median over failed runs
+            assert r[col["segments_median_count"]] == "" and np.isnan(r[col["time_total_median_s"]])
+    assert t3.paper is None  # the paper's values sit in the rows
     t5 = fp.table05_dynamic(quick=True)
-    assert [r[3] for r in t5.paper["rows"]] == [71, 128, 138]
+    assert [r[col["paper_segments_count"]] for r in t5.rows[::2]] == [71, 128, 138]
     assert "MATLAB" in t5.notes and "this machine" in t5.notes
     assert "static vs" in t5.notes and "twice" not in t5.notes
 
@@ -67,10 +73,10 @@ def test_table_rows_are_the_planners_runs(monkeypatch):
         case = ml.scenarios.p000.case(*keys[i // 2])
         r = ml.plan_fugatp(case.cell, case, seed=0, variant=row[1])
         assert row[0] == case.name
-        assert row[2] == ("1/1" if r.status.name == "reached" else "0/1")
+        assert (row[2], row[3]) == ((1 if r.status.name == "reached" else 0), 1)
         if r.status.name == "reached":
-            assert row[3] == str(r.segments)
-        assert row[6] == pytest.approx(r.min_distance.min())
+            assert row[5] == r.segments
+        assert row[14] == pytest.approx(r.min_distance.min(), abs=5e-4)
     assert "Seeds 0..0" in t5.notes
     # the same table from a process pool (the figure command's --workers 2)
     mf._SHARED.clear()

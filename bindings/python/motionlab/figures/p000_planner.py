@@ -18,7 +18,7 @@ import numpy as np
 from .. import _core as core
 from .. import scenarios
 from . import Table, claims, item
-from .style import mark_goal
+from .style import mark_goal, rounded
 
 _P000 = scenarios.p000
 
@@ -259,27 +259,46 @@ def _segments_text(st):
     return " / ".join(f"{m} ({share:.0%} {route})" for route, share, m in st["routes"])
 
 
+def _route_cells(st):
+    """Major and minor route of the reached runs: name, share, median
+    segments; blanks where a route is missing."""
+    cells = []
+    for k in range(2):
+        if k < len(st["routes"]):
+            route, share, med = st["routes"][k]
+            cells += [route, rounded(share, 2), med]
+        else:
+            cells += ["", "", ""]
+    return cells
+
+
 def _rows(keys, quick):
     df = sweep(quick)
     seeds = df.attrs["seeds"]
-    rows, paper_rows = [], []
+    rows = []
     for dof, mode, name in keys:
         case = _P000.case(dof, mode, name)
+        p = case.paper
         for v in VARIANTS:
             st = case_stats(df, dof, mode, name, v)
-            rows.append([case.name, v, f"{st['reached']}/{st['seeds']}", _segments_text(st),
-                         st["seconds"], st["s_per_segment"], st["min_distance"]])
-        p = case.paper
-        paper_rows.append([case.name, "paper's own", "", p["segments"], float(p["seconds"]), p["per_segment"], ""])
-    return rows, paper_rows, seeds, df
+            # One median only where the reached runs take one route: across
+            # two routes it would describe no run (the route columns have each).
+            single = st["median"] if len(st["routes"]) == 1 else ""
+            rows.append([case.name, v, st["reached"], st["seeds"], rounded(st["reached"] / st["seeds"], 3), single,
+                         *_route_cells(st), rounded(st["seconds"], 4), rounded(1e3 * st["s_per_segment"], 3),
+                         rounded(st["min_distance"], 3), p["segments"], float(p["seconds"]), p["per_segment"]])
+    return rows, seeds, df
 
 
-_COLUMNS = ["case", "variant", "reached", "segments (median of reached runs; per route)", "total time (s)",
-            "time per segment (s)", "min link-link distance"]
-_TIME_NOTE = ("Seeds 0..{n}. Segments: medians over the reached runs only; where the reached runs take two "
-              "ways round arm B (told apart by the way A's shoulder turns, cw / ccw), each route's median is "
-              "given with its share of the reached runs. Total time: median of the reached runs; time per "
-              "segment: median over all runs. Ours are wall-clock seconds of the C++ planner on this machine "
+_COLUMNS = ["case", "variant", "reached_count", "runs_count", "reached_fraction", "segments_median_count",
+            "route_major", "route_major_fraction", "segments_route_major_count", "route_minor",
+            "route_minor_fraction", "segments_route_minor_count", "time_total_median_s",
+            "time_per_segment_median_ms", "link_distance_min_m", "paper_segments_count", "paper_time_total_s",
+            "paper_time_per_segment_s"]
+_TIME_NOTE = ("Seeds 0..{n}. Segments: medians over the reached runs only; the reached runs can take two "
+              "ways round arm B (told apart by the way A's shoulder turns, cw / ccw): each route's median is "
+              "given with its share of the reached runs, and segments_median_count only where all reached runs "
+              "took one route. Total time: median of the reached runs; time per segment: median over all runs. Ours are wall-clock seconds of the C++ planner on this machine "
               "(2 shared cores), the paper's MATLAB seconds from about 2006. A segment moves each joint of the "
               "GA step by at most dq_max (3 deg for 3 dof, 1 deg for 7); the paper variant's fuzzy correction "
               "comes on top (up to {corr:.0f} deg on one joint in one segment here). Variant paper: the GA on "
@@ -304,15 +323,15 @@ def _per_segment_note(df):
       "V 170/35/0.20.")
 def table03_static(quick=False):
     keys = [k for k in _P000.cases() if k[1] == "static"]
-    rows, paper_rows, seeds, df = _rows(keys, quick)
+    rows, seeds, df = _rows(keys, quick)
     corr = float(df[df["config"] == "paper"]["max_correction_deg"].max())
     notes = _TIME_NOTE.format(n=seeds - 1, corr=corr) + " " + _per_segment_note(df)
-    bad = [f"{r[0]} ({r[2]})" for r in rows if r[1] == "paper" and int(r[2].split("/")[0]) < 0.9 * seeds]
+    bad = [f"{r[0]} ({r[2]}/{r[3]})" for r in rows if r[1] == "paper" and r[2] < 0.9 * r[3]]
     if bad:
         notes += (" The paper variant misses 90 % in " + ", ".join(bad) + ": the greedy eq. 4 step drives the "
                   "arm over B's links, where the units hold it at the edge of their zone (it would have to go "
                   "round B's free tip, away from its goal first).")
-    return Table(_COLUMNS, rows, {"columns": _COLUMNS, "rows": paper_rows}, notes)
+    return Table(_COLUMNS, rows, None, notes)
 
 
 @item("p000", "table", 5, "dynamic",
@@ -320,7 +339,7 @@ def table03_static(quick=False):
       "II 128/26/0.20, III 138/27/0.20 (the paper labels the last two rows III and III).")
 def table05_dynamic(quick=False):
     keys = [k for k in _P000.cases() if k[1] == "dynamic"]
-    rows, paper_rows, seeds, df = _rows(keys, quick)
+    rows, seeds, df = _rows(keys, quick)
     corr = float(df[df["config"] == "paper"]["max_correction_deg"].max())
     notes = _TIME_NOTE.format(n=seeds - 1, corr=corr) + " " + _per_segment_note(df)
     # The ratio to the paper's segments, per variant and case, from this run.
@@ -335,7 +354,7 @@ def table05_dynamic(quick=False):
         top = max(ratios)
         notes += (f" The largest ratio to the paper's segments is {top[0]:.2f}x ({top[1]}, {top[2]}); "
                   + ", ".join(f"{n.split()[-1]} {v} {x:.2f}x" for x, v, n in ratios) + ".")
-    return Table(_COLUMNS, rows, {"columns": _COLUMNS, "rows": paper_rows}, notes)
+    return Table(_COLUMNS, rows, None, notes)
 
 
 # ------------------------------------------------------------------- claims
