@@ -61,7 +61,7 @@ def run(quick=False):
         E = 0.5 * e_tol**2
         if name == "ours":
             def f(i, q0):
-                r = ml.ik_jacobian(arm, targets[i], q0, tol=e_tol, max_iter=MAX_ITER)
+                r = ml.ik_jacobian(arm, targets[i], q0, tol=e_tol, max_iterations=MAX_ITER)
                 return r.q, r.iterations
         elif name == "LM":
             def f(i, q0):

@@ -7,6 +7,8 @@
 #include <limits>
 #include <random>
 
+#include "motionlab/random.hpp"
+
 namespace motionlab {
 
 namespace {
@@ -328,9 +330,9 @@ GradientPath plan_gradient(const PotentialField& field, const Vec2& start, const
   require_finite(start, "start");
   require_positive(opt.step, "step");
   require_positive(opt.goal_tol, "goal_tol");
-  require(opt.max_iter >= 0, "max_iter", "must be non-negative");
+  require(opt.max_iter >= 0, "max_iterations", "must be non-negative");
   // every iteration stores a path point: 1e7 of them are 160 MB, 1e9 would not fit
-  require(opt.max_iter <= 10000000, "max_iter", "must be at most 10000000 (got " + fmt(opt.max_iter) + ")");
+  require(opt.max_iter <= 10000000, "max_iterations", "must be at most 10000000 (got " + fmt(opt.max_iter) + ")");
   require(opt.n_walk >= 1, "n_walk", "must be at least 1");
   require(opt.max_escapes >= 0, "max_escapes", "must be non-negative");
   require(opt.oscillation_lag >= 1, "oscillation_lag", "must be at least 1");
@@ -358,8 +360,7 @@ GradientPath plan_gradient(const PotentialField& field, const Vec2& start, const
     walk.push_back(is_walk ? 1 : 0);
   };
 
-  std::mt19937_64 rng(opt.seed);
-  std::uniform_real_distribution<double> angle(0.0, 6.283185307179586);
+  std::mt19937_64 rng(opt.seed);  // walk directions: 2 pi * rnd::uniform01 (random.hpp)
 
   Vec2 x = start;
   push(x, false);
@@ -388,7 +389,7 @@ GradientPath plan_gradient(const PotentialField& field, const Vec2& start, const
       // Up to 64 tries to find a direction that does not run into an obstacle;
       // if none is found this walk step is skipped.
       for (int tries = 0; tries < 64; ++tries) {
-        const double a = angle(rng);
+        const double a = rnd::uniform(rng, 0.0, 6.283185307179586);
         const Vec2 cand = x + step * Vec2(std::cos(a), std::sin(a));
         if (field.segment_free(x, cand)) {
           x = cand;

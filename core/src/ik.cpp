@@ -112,7 +112,7 @@ void validate(const PlanarArm& arm, const Vec2& target, const Eigen::Ref<const V
   require_size(q0, arm.n(), "q0");
   require_finite(q0, "q0");
   require_positive(o.tol, "tol");
-  if (o.max_iter < 1) invalid("max_iter", "must be at least 1 (got " + fmt(o.max_iter) + ")");
+  if (o.max_iter < 1) invalid("max_iterations", "must be at least 1 (got " + fmt(o.max_iter) + ")");
   if (o.damping) require_nonnegative(*o.damping, "damping");
   if (o.lower.size() != 0) {
     require_size(o.lower, arm.n(), "lower");

@@ -172,7 +172,7 @@ LcpResult lcp_pgs(const Eigen::Ref<const MatX>& M, const Eigen::Ref<const VecX>&
   require_finite(omega, "omega");
   if (!(omega > 0.0 && omega < 2.0)) invalid("omega", "must lie in (0, 2) (got " + fmt(omega) + ")");
   require_positive(tol, "tol");
-  if (max_iter < 1) invalid("max_iter", "must be at least 1 (got " + fmt(max_iter) + ")");
+  if (max_iter < 1) invalid("max_iterations", "must be at least 1 (got " + fmt(max_iter) + ")");
   const Eigen::Index n = q.size();
   for (Eigen::Index i = 0; i < n; ++i)
     if (!(M(i, i) > 0.0))

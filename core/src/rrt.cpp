@@ -7,6 +7,8 @@
 #include <random>
 #include <utility>
 
+#include "motionlab/random.hpp"
+
 namespace motionlab {
 
 const char* to_string(RRTPropagation p) {
@@ -369,8 +371,7 @@ RRTResult KinoRRT::plan() const {
   const int dof = robot_.dof();
   const int n = 2 * dof;
   Search search(*this, opt_);
-  std::mt19937_64 rng(opt_.seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::mt19937_64 rng(opt_.seed);  // drawn with rnd:: (random.hpp): the same numbers on every platform
   const std::vector<InputLaw> fixed = input_set();
   const int n_fixed = static_cast<int>(fixed.size());
   // The random input's law is reused: only its u changes per iteration, so
@@ -386,14 +387,14 @@ RRTResult KinoRRT::plan() const {
   while (goal_node < 0 && iterations < opt_.max_iterations && search.tree().size() < opt_.max_nodes) {
     ++iterations;
     // Sample: the goal with probability goal_bias, else uniform in the box.
-    if (unit(rng) < opt_.goal_bias) {
+    if (rnd::uniform01(rng) < opt_.goal_bias) {
       xr = goal_;
     } else {
-      for (int i = 0; i < n; ++i) xr[i] = opt_.lower[i] + (opt_.upper[i] - opt_.lower[i]) * unit(rng);
+      for (int i = 0; i < n; ++i) xr[i] = rnd::uniform(rng, opt_.lower[i], opt_.upper[i]);
     }
     // The random input is drawn every iteration (also when unused) so the
     // random stream does not depend on the propagation results.
-    for (int i = 0; i < dof; ++i) u[i] = opt_.u_max * (2.0 * unit(rng) - 1.0);
+    for (int i = 0; i < dof; ++i) u[i] = rnd::uniform(rng, -opt_.u_max, opt_.u_max);
     const int near = search.nearest(xr.data());
     const int n_inputs = n_fixed + (opt_.random_input ? 1 : 0);
     int best_input = -1, best_steps = 0;

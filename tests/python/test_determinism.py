@@ -107,13 +107,13 @@ def _plan_gradient(seed):
     # A goal behind a close pair of obstacles: descent stalls, the seeded
     # random walks get it out.
     f = ml.PotentialField(goal=[100, 100], obstacles=[[50, 45], [45, 50]])
-    return ml.plan_gradient(f, [0, 0], escape=True, seed=seed, max_iter=3000)
+    return ml.plan_gradient(f, [0, 0], escape=True, seed=seed, max_iterations=3000)
 
 
 def _plan_arm_trajectory(seed):
     arm = ml.PlanarArm([60.0, 60.0], base=(100.0, 0.0))
     f = ml.PotentialField(goal=[100, 100], obstacles=[[50, 45], [45, 50]])
-    return ml.plan_arm_trajectory(arm, f, [0, 0], escape=True, seed=seed, max_iter=3000)
+    return ml.plan_arm_trajectory(arm, f, [0, 0], escape=True, seed=seed, max_iterations=3000)
 
 
 def _plan_fugatp(seed):

@@ -142,7 +142,7 @@ def test_seeded_runs_identical_and_max_iterations():
     b = ml.plan_gradient(f, (0, 0), escape=True, seed=5)
     np.testing.assert_array_equal(a.path, b.path)
     assert a.walk_segments == b.walk_segments
-    m = ml.plan_gradient(paper_field(), (0, 0), max_iter=3)
+    m = ml.plan_gradient(paper_field(), (0, 0), max_iterations=3)
     assert m.status == ml.PlanStatus.max_iterations and m.iterations == 3 and m.path.shape == (4, 2)
 
 
@@ -186,8 +186,8 @@ def test_empty_obstacles_allowed():
     (dict(step=-1.0), "step"),
     (dict(goal_tol=0.0), "goal_tol"),
     (dict(goal_tol=float("nan")), "goal_tol"),
-    (dict(max_iter=-1), "max_iter"),
-    (dict(max_iter=2.5), "max_iter"),
+    (dict(max_iterations=-1), "max_iterations"),
+    (dict(max_iterations=2.5), "max_iterations"),
     (dict(seed=-1), "seed"),
     (dict(n_walk=0), "n_walk"),
     (dict(max_escapes=-2), "max_escapes"),
@@ -232,5 +232,5 @@ def test_docstring_examples():
 def test_max_iter_is_bounded():
     # every iteration stores a path point: 1e9 iterations with a tiny step used to run for minutes
     f = ml.PotentialField([100.0, 100.0], [[30.0, 10.0]])
-    with pytest.raises(ValueError, match="^max_iter: must be at most"):
-        ml.plan_gradient(f, [0.0, 0.0], step=1e-9, max_iter=10 ** 9)
+    with pytest.raises(ValueError, match="^max_iterations: must be at most"):
+        ml.plan_gradient(f, [0.0, 0.0], step=1e-9, max_iterations=10 ** 9)

@@ -168,7 +168,7 @@ for _meth, _arg in [("fk", "q"), ("end_effector", "q"), ("jacobian", "q"), ("seg
     add(f"PlanarArm.{_meth}", target=m(_meth), make=arm2, args={_arg: Q2})
 add("PlanarArm.fk_batch", target=m("fk_batch"), make=arm2, args=dict(Q=mat(st.integers(0, 5), 2, -3, 3)))
 add("ik_jacobian", target=f(ml.ik_jacobian),
-    args=dict(arm=st.just(arm2()), target=P2, q0=Q2, tol=pos(1e-12, 1e-3), max_iter=ints(1, 50),
+    args=dict(arm=st.just(arm2()), target=P2, q0=Q2, tol=pos(1e-12, 1e-3), max_iterations=ints(1, 50),
               damping=maybe(pos(1e-4, 1)), lower=maybe(vec(2, -4, -1)), upper=maybe(vec(2, 1, 4))))
 add("ik_halfangle", target=f(ml.ik_halfangle),
     args=dict(L1=pos(0.1, 3), L2=pos(0.1, 3), targets=PTS, base=P2, base_angle=num(-4, 4)),
@@ -202,12 +202,12 @@ add("PotentialField.grid", target=m("grid"), make=pfield,
     args=dict(xs=vec(st.integers(0, 6), 0, 110), ys=vec(st.integers(0, 6), 0, 110)), nonfinite=("*",))
 add("plan_gradient", target=f(ml.plan_gradient),
     args=dict(field=st.just(pfield()), start=point(0, 100), step=pos(0.5, 3), goal_tol=pos(0.5, 3),
-              max_iter=ints(1, 200), escape=st.booleans(), seed=SEED, n_walk=ints(1, 10), max_escapes=ints(0, 3)),
+              max_iterations=ints(1, 200), escape=st.booleans(), seed=SEED, n_walk=ints(1, 10), max_escapes=ints(0, 3)),
     names=("field",))
 add("plan_arm_trajectory", target=f(ml.plan_arm_trajectory),
     args=dict(arm=st.just(ml.PlanarArm([60.0, 60.0], base=(100.0, 0.0))), field=st.just(pfield()),
               start=point(0, 60), n_nodes=ints(2, 8), elbow=choice("up", "down"), v_max=pos(0.1, 2),
-              step=pos(0.5, 3), goal_tol=pos(0.5, 3), max_iter=ints(1, 200), escape=st.booleans(),
+              step=pos(0.5, 3), goal_tol=pos(0.5, 3), max_iterations=ints(1, 200), escape=st.booleans(),
               seed=SEED, n_walk=ints(1, 10), max_escapes=ints(0, 3)), weight=0.5)
 # ---- geometry
 add("Segment", target=f(ml.Segment), args=dict(a=P2, b=P2))
@@ -400,7 +400,7 @@ add("lcp_lemke", target=f(ml.lcp_lemke), args=dict(Mq=lcp_pair(), max_pivots=int
     positional=("M", "q"))
 add("lcp_enum", target=f(ml.lcp_enum), args=dict(Mq=lcp_pair(1, 3)), names=("M", "q"), positional=("M", "q"))
 add("lcp_pgs", target=f(ml.lcp_pgs), args=dict(Mq=lcp_pair(), omega=pos(0.1, 1.9), tol=pos(1e-12, 1e-3),
-                                                max_iter=ints(0, 200)), names=("M", "q"), positional=("M", "q"))
+                                                max_iterations=ints(0, 200)), names=("M", "q"), positional=("M", "q"))
 add("complementarity_step", target=f(ml.complementarity_step),
     args=dict(robot=_DYN_ROBOT, q=Q2, v=vec(2, -1, 1), u=maybe(vec(2, -1, 1)), q_goal=maybe(Q2), Kp=maybe(PSD2),
               Kd=maybe(PSD2), h=pos(1e-3, 0.05), eps=pos(1e-3, 0.05), activation_extra=pos(0, 0.2),

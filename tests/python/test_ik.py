@@ -97,12 +97,12 @@ def test_one_undamped_step_is_textbook_update():
     e = target - np.array([L1 * math.cos(q0[0]) + L2 * math.cos(q0.sum()),
                            L1 * math.sin(q0[0]) + L2 * math.sin(q0.sum())])
     expected = q0 + np.linalg.solve(J, e)
-    r = ml.ik_jacobian(arm, target, q0, damping=0.0, max_iter=1)
+    r = ml.ik_jacobian(arm, target, q0, damping=0.0, max_iterations=1)
     assert r.iterations == 1
     np.testing.assert_allclose(r.q, expected, atol=1e-12)
     lam = 0.25
     expected_damped = q0 + J.T @ np.linalg.solve(J @ J.T + lam**2 * np.eye(2), e)
-    r = ml.ik_jacobian(arm, target, q0, damping=lam, max_iter=1)
+    r = ml.ik_jacobian(arm, target, q0, damping=lam, max_iterations=1)
     np.testing.assert_allclose(r.q, expected_damped, atol=1e-12)
 
 
@@ -110,7 +110,7 @@ def test_one_undamped_step_is_textbook_update():
     (dict(tol=0.0), "tol"),
     (dict(tol=-1.0), "tol"),
     (dict(tol=float("nan")), "tol"),
-    (dict(max_iter=0), "max_iter"),
+    (dict(max_iterations=0), "max_iterations"),
     (dict(damping=-1.0), "damping"),
     (dict(lower=[0.0]), "lower"),
     (dict(lower=[0.0, float("nan")]), "lower"),

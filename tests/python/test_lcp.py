@@ -74,7 +74,7 @@ def test_methods_agree_on_symmetric_pd():
         B = rng.normal(size=(n, n))
         M = B @ B.T + 0.5 * np.eye(n)
         q = rng.normal(size=n)
-        a, b, c = ml.lcp_lemke(M, q), ml.lcp_pgs(M, q, omega=1.2, tol=1e-13, max_iter=200000), ml.lcp_enum(M, q)
+        a, b, c = ml.lcp_lemke(M, q), ml.lcp_pgs(M, q, omega=1.2, tol=1e-13, max_iterations=200000), ml.lcp_enum(M, q)
         np.testing.assert_allclose(a.z, c.z, atol=1e-9)
         np.testing.assert_allclose(b.z, c.z, atol=1e-8)
         assert b.iterations == b.pivots
@@ -111,7 +111,7 @@ def test_pgs_that_diverges_reports_a_finite_unsolved_iterate():
     # found by fuzzing: a tiny positive diagonal makes the sweeps overflow, and
     # w and z.w came back NaN; now the last finite iterate, status max_iterations
     M = np.array([[4.2e-237, 1.0], [-1.0, 1.0]])
-    r = ml.lcp_pgs(M, [-1.0, -1.0], max_iter=5)
+    r = ml.lcp_pgs(M, [-1.0, -1.0], max_iterations=5)
     assert r.status.name == "max_iterations"
     assert np.isfinite(r.z).all() and np.isfinite(r.w).all() and np.isfinite(r.complementarity)
     np.testing.assert_allclose(r.w, M @ r.z + [-1.0, -1.0])

@@ -31,7 +31,7 @@ HAVE_GL = bool(ml.render.backends())
 
 def _field_planner():
     f = ml.PotentialField(goal=[100, 100], obstacles=[[50, 45], [45, 50]])
-    return ml.plan_gradient(f, [0, 0], escape=True, seed=4, max_iter=3000)
+    return ml.plan_gradient(f, [0, 0], escape=True, seed=4, max_iterations=3000)
 
 
 def _astar():

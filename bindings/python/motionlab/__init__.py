@@ -13,6 +13,7 @@ re-exports them and adds what a classroom needs around them: ``scenarios``
 """
 from . import _core
 from ._core import *  # noqa: F401,F403
+from . import _pickle  # noqa: F401,E402  (pickling of the model objects: see its module notes)
 from . import exercises, scenarios  # noqa: E402
 
 try:  # the renderer is optional at build time (MOTIONLAB_RENDERER=OFF)

@@ -11,6 +11,9 @@ __version__: str
 
 # ---- kinematics ------------------------------------------------------------
 FloatArray = npt.NDArray[np.float64]
+# A seed (docs/api.md, "Seeds"): an int in [0, 2**64), a Generator (one draw
+# int(gen.integers(0, 2**63))) or a SeedSequence (generate_state(1, uint64)[0]).
+SeedLike = Union[int, np.integer, np.random.Generator, np.random.SeedSequence]
 
 class _Pybind11Enum:
     # What every py::enum_ has: it is not an enum.Enum; each member is an
@@ -68,9 +71,10 @@ class IKResult:
     def limited(self) -> bool: ...
 
 def ik_jacobian(arm: PlanarArm, target: ArrayLike, q0: ArrayLike, tol: float = 1e-10,
-                max_iter: int = 200, damping: Optional[float] = None,
+                max_iterations: int = 200, damping: Optional[float] = None,
                 lower: Optional[ArrayLike] = None,
-                upper: Optional[ArrayLike] = None) -> IKResult: ...
+                upper: Optional[ArrayLike] = None, *,
+                max_iter: Optional[int] = None) -> IKResult: ...  # max_iter: deprecated spelling
 
 class HalfAngleIK:
     @property
@@ -236,11 +240,13 @@ def plan_gradient(
     start: ArrayLike,
     step: float = 1.0,
     goal_tol: float = 1.0,
-    max_iter: int = 5000,
+    max_iterations: int = 5000,
     escape: bool = False,
-    seed: int = 0,
+    seed: SeedLike = 0,
     n_walk: int = 20,
     max_escapes: int = 10,
+    *,
+    max_iter: Optional[int] = None,  # deprecated spelling of max_iterations
 ) -> GradientPath: ...
 
 # ---- pipeline -------------------------------------------------------------
@@ -271,8 +277,9 @@ class ArmTrajectory:
 
 def plan_arm_trajectory(arm: PlanarArm, field: PotentialField, start: npt.ArrayLike, n_nodes: int = 10,
                         elbow: str = "up", v_max: float = 1.0, step: float = 1.0, goal_tol: float = 1.0,
-                        max_iter: int = 5000, escape: bool = False, seed: int = 0,
-                        n_walk: int = 20, max_escapes: int = 10) -> ArmTrajectory: ...
+                        max_iterations: int = 5000, escape: bool = False, seed: SeedLike = 0,
+                        n_walk: int = 20, max_escapes: int = 10, *,
+                        max_iter: Optional[int] = None) -> ArmTrajectory: ...  # max_iter: deprecated
 
 # ---- contour ------------------------------------------------------------
 def contour_lines(xs: ArrayLike, ys: ArrayLike, Z: ArrayLike, level: float) -> list[NDArray[np.float64]]: ...
@@ -475,7 +482,7 @@ class GA:
     def binary(n_vars: int, bits: int, scale: Union[float, ArrayLike], **options: Any) -> GA: ...
     @staticmethod
     def real(lower: ArrayLike, upper: Union[float, ArrayLike], **options: Any) -> GA: ...
-    def run(self, cost: Cost, seed: Optional[int] = None, vectorized: bool = True) -> GAResult: ...
+    def run(self, cost: Cost, seed: Optional[SeedLike] = None, vectorized: bool = True) -> GAResult: ...
     def decode(self, bits: ArrayLike) -> FloatArray: ...
     @property
     def dim(self) -> int: ...
@@ -487,6 +494,8 @@ class GA:
     def lower(self) -> FloatArray: ...
     @property
     def upper(self) -> FloatArray: ...
+    @property
+    def scale(self) -> FloatArray: ...          # binary coding; empty for real
     @property
     def options(self) -> Dict[str, Any]: ...
 
@@ -527,7 +536,7 @@ def cuckoo_immigrate(x: float, best: float, lower: float, upper: float, mc: floa
 
 class COA:
     def __init__(self, lower: ArrayLike, upper: Union[float, ArrayLike], **options: Any) -> None: ...
-    def run(self, cost: Cost, seed: Optional[int] = None, vectorized: bool = True) -> CuckooResult: ...
+    def run(self, cost: Cost, seed: Optional[SeedLike] = None, vectorized: bool = True) -> CuckooResult: ...
     @property
     def dim(self) -> int: ...
     @property
@@ -539,7 +548,7 @@ class COA:
 
 class MCOA:
     def __init__(self, lower: ArrayLike, upper: Union[float, ArrayLike], **options: Any) -> None: ...
-    def run(self, cost: Cost, seed: Optional[int] = None, vectorized: bool = True) -> CuckooResult: ...
+    def run(self, cost: Cost, seed: Optional[SeedLike] = None, vectorized: bool = True) -> CuckooResult: ...
     @property
     def dim(self) -> int: ...
     @property
@@ -551,7 +560,7 @@ class MCOA:
 
 class EMCOA:
     def __init__(self, lower: ArrayLike, upper: Union[float, ArrayLike], **options: Any) -> None: ...
-    def run(self, cost: Cost, seed: Optional[int] = None, vectorized: bool = True) -> CuckooResult: ...
+    def run(self, cost: Cost, seed: Optional[SeedLike] = None, vectorized: bool = True) -> CuckooResult: ...
     @property
     def dim(self) -> int: ...
     @property
@@ -775,7 +784,7 @@ class LidarScan:
 class Lidar:
     def __init__(self, range_min: float = 0.02, range_max: float = 5.6, fov: float = 4.1887902047863905,
                  step: float = 0.006135923151542565, rate: float = 10.0, noise_sigma: float = 0.0,
-                 seed: int = 0) -> None: ...
+                 seed: SeedLike = 0) -> None: ...
     @property
     def range_min(self) -> float: ...
     @property
@@ -796,7 +805,7 @@ class Lidar:
     def beams(self) -> int: ...
     def beam_angles(self) -> NDArray[np.float64]: ...
     def scan(self, map: "GridMap", pose: ArrayLike) -> LidarScan: ...
-    def reset(self, seed: int) -> None: ...
+    def reset(self, seed: SeedLike) -> None: ...
 
 # ---- navigate ------------------------------------------------------------------
 # Type stubs of the replanning loop in motionlab._core (bind_navigate.cpp).
@@ -844,7 +853,7 @@ class NavigationResult:
 PlannerCallable = Callable[["GridMap", NDArray[np.float64], NDArray[np.float64]], Optional[ArrayLike]]
 
 def navigate(world_map: "GridMap", known_map: "GridMap", start: ArrayLike, goal: ArrayLike,
-             planner: Union[str, PlannerCallable] = "astar", seed: int = 0, *, robot_radius: float = 0.2,
+             planner: Union[str, PlannerCallable] = "astar", seed: SeedLike = 0, *, robot_radius: float = 0.2,
              body_radius: float = 0.15, v_max: float = 0.3, a_max: float = 0.5, dt: float = 0.05,
              goal_tol: float = 0.1, max_time: float = 300.0, max_replans: int = 50,
              lidar: Optional["Lidar"] = None) -> NavigationResult: ...
@@ -878,7 +887,8 @@ class LcpResult:
 
 def lcp_lemke(M: ArrayLike, q: ArrayLike, max_pivots: int = 10000) -> LcpResult: ...
 def lcp_pgs(M: ArrayLike, q: ArrayLike, omega: float = 1.0, tol: float = 1e-10,
-            max_iter: int = 10000) -> LcpResult: ...
+            max_iterations: int = 10000, *,
+            max_iter: Optional[int] = None) -> LcpResult: ...  # max_iter: deprecated spelling
 def lcp_enum(M: ArrayLike, q: ArrayLike) -> LcpResult: ...
 
 # ---- contact ---------------------------------------------------------------
@@ -1081,7 +1091,7 @@ class KinoRRT:
                  propagation: str = "complementarity", dt: float = 2.0, h: float = 0.01,
                  eps: float = 0.01, u_max: float = 2.0, Kp: Optional[ArrayLike] = None,
                  Kd: Optional[ArrayLike] = None, goal_tol: float = 0.05, goal_vel_tol: float = 0.1,
-                 max_nodes: int = 1000, max_iterations: int = 0, seed: int = 0,
+                 max_nodes: int = 1000, max_iterations: int = 0, seed: SeedLike = 0,
                  lower: Optional[ArrayLike] = None, upper: Optional[ArrayLike] = None,
                  weights: Optional[ArrayLike] = None, goal_bias: float = 0.05,
                  random_input: bool = True, actuator_limit: Optional[ArrayLike] = None,
@@ -1180,7 +1190,7 @@ class FugatpResult:
     def min_distance(self) -> NDArray[np.float64]: ...
     def trajectory(self, dt: float = 0.05) -> FugatpTrajectory: ...
 
-def plan_fugatp(cell: TwoArmCell, case: Union[Mapping[str, Any], Any], seed: int = 0, fuzzy: bool = True,
+def plan_fugatp(cell: TwoArmCell, case: Union[Mapping[str, Any], Any], seed: SeedLike = 0, fuzzy: bool = True,
                 ga: bool = True, max_segments: int = 3000, **options: Any) -> FugatpResult: ...
 def fugatp_fitness(arm: PlanarArm, q: ArrayLike, goal: ArrayLike, lambda_ext: float = 0.05) -> float: ...
 def fugatp_link_apf(arm: PlanarArm, q: ArrayLike, other: PlanarArm, q_other: ArrayLike,

@@ -190,7 +190,7 @@ def _ex01_5(answer):
     if math.hypot(ox, oy) < 1e-9 or math.hypot(ox - 100, oy - 100) < 1e-9:
         return False, "the obstacle may not sit exactly on the start or the goal."
     f = _core.PotentialField([100.0, 100.0], [[ox, oy]], zeta=1.0, d=20.0, eta=2e4, rho0=15.0)
-    p = _core.plan_gradient(f, [0.0, 0.0], step=1.0, goal_tol=1.0, max_iter=5000)
+    p = _core.plan_gradient(f, [0.0, 0.0], step=1.0, goal_tol=1.0, max_iterations=5000)
     if p.status.name == "reached":
         return False, "the planner still reached the goal: the forces only cancel on the start-goal line."
     return True, f"trapped: the planner stops with status '{p.status.name}' after {p.iterations} steps."

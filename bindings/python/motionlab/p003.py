@@ -177,7 +177,8 @@ def path_cost(map, path, decimate: bool = False):
                               inflate=s["robot_radius"])
 
 
-def plan_global(env, method: str = "emcoa", seed: int = 0, **overrides) -> GlobalPlanResult:
+def plan_global(env, method: str = "emcoa", seed: "int | np.random.Generator | np.random.SeedSequence" = 0,
+                **overrides) -> GlobalPlanResult:
     """Plans once on ``env`` (a name or a ``scenarios.p003.Environment``; its
     known ``map``) from its start to its goal. ``overrides`` go to the
     optimiser (e.g. ``max_iterations=20``, ``population=50``,
@@ -190,6 +191,7 @@ def plan_global(env, method: str = "emcoa", seed: int = 0, **overrides) -> Globa
     ('emcoa', 2, 11)
     """
     _method(method, METHODS)
+    seed = core._seed(seed)  # the seed rule of every entry point (docs/api.md, "Seeds"); the record keeps the int
     e = _env(env)
     rr = SETTINGS["robot_radius"]
     inflated = e.map.inflate(rr)

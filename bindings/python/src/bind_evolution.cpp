@@ -475,6 +475,10 @@ the first bit is the sign (1 = negative), the rest the magnitude, MSB first.
           "Upper bounds (for binary coding (2**(bits-1)-1)*scale).\n\n>>> import motionlab as ml\n"
           ">>> ml.GA.real([0], [2]).upper.tolist()\n[2.0]")
       .def_property_readonly(
+          "scale", [](const GeneticAlgorithm& g) { return to_numpy(g.scale()); },
+          "Value of one magnitude step per variable (binary coding; empty for real coding).\n\n"
+          ">>> import motionlab as ml\n>>> ml.GA.binary(2, 3, [0.5, 2.0]).scale.tolist()\n[0.5, 2.0]")
+      .def_property_readonly(
           "options", [](const GeneticAlgorithm& g) { return ga_options_dict(g.options()); },
           "The options as a dict (a copy).\n\n>>> import motionlab as ml\n>>> "
           "ml.GA.real([0], [1], elites=2).options['elites']\n2")

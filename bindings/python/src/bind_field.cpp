@@ -261,30 +261,31 @@ random walks (``path[begin:end]``, starting at the stuck point).
 
   m.def(
       "plan_gradient",
-      [](const PotentialField& f, py::handle start, py::handle step, py::handle goal_tol, py::handle max_iter,
-         bool escape, py::handle seed, py::handle n_walk, py::handle max_escapes) {
+      [](const PotentialField& f, py::handle start, py::handle step, py::handle goal_tol,
+         py::handle max_iterations, bool escape, py::handle seed, py::handle n_walk, py::handle max_escapes,
+         py::handle max_iter) {
         Vec2 s = to_vector(start, "start", 2);
         GradientOptions o;
         o.step = to_scalar(step, "step");
         o.goal_tol = to_scalar(goal_tol, "goal_tol");
-        o.max_iter = int_arg(max_iter, "max_iter");
+        o.max_iter = deprecated_max_iter(max_iter) ? int_arg(max_iter, "max_iter")
+                                                   : int_arg(max_iterations, "max_iterations");
         o.escape = escape;
-        const long long sd = to_integer(seed, "seed");
-        if (sd < 0) throw py::value_error("seed: must be non-negative");
-        o.seed = static_cast<std::uint64_t>(sd);
+        o.seed = to_seed(seed);
         o.n_walk = int_arg(n_walk, "n_walk");
         o.max_escapes = int_arg(max_escapes, "max_escapes");
         return without_gil([&] { return plan_gradient(f, s, o); });
       },
       py::arg("field"), py::arg("start"), py::arg("step") = 1.0, py::arg("goal_tol") = 1.0,
-      py::arg("max_iter") = 5000, py::arg("escape") = false, py::arg("seed") = 0, py::arg("n_walk") = 20,
-      py::arg("max_escapes") = 10, R"doc(
+      py::arg("max_iterations") = 5000, py::arg("escape") = false, py::arg("seed") = 0, py::arg("n_walk") = 20,
+      py::arg("max_escapes") = 10, py::kw_only(), py::arg("max_iter") = py::none(), R"doc(
 Gradient descent on the field from ``start``: x <- x + step * F/|F| until
 |x - goal| < goal_tol. Stops with ``local_minimum`` (|F| ~ 0, no progress
 for 100 steps, or the next step would enter an obstacle), ``oscillation``
 (back within step/2 of a point visited 8 or more steps earlier) or
 ``max_iterations``. With ``escape=True`` a stuck descent random-walks
 ``n_walk`` steps (seeded) and resumes, at most ``max_escapes`` times.
+``max_iter`` is the deprecated spelling of ``max_iterations``.
 
 >>> import motionlab as ml
 >>> f = ml.PotentialField((100, 100), [(30, 10), (30, 50), (50, 10)])

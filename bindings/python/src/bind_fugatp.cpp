@@ -218,7 +218,7 @@ is the smallest link-link distance after segment k.
 
   m.def(
       "plan_fugatp",
-      [](const TwoArmCell& cell, py::handle c, std::uint64_t seed, bool fuzzy, bool ga, int max_segments,
+      [](const TwoArmCell& cell, py::handle c, Seed seed, bool fuzzy, bool ga, int max_segments,
          py::kwargs kw) {
         FugatpCase p = case_arg(cell, c);
         FugatpOptions o;

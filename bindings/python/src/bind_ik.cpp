@@ -78,13 +78,13 @@ Attributes: ``q`` (n,) joint angles, ``status`` (:class:`IKStatus`),
 
   m.def(
       "ik_jacobian",
-      [](const PlanarArm& arm, py::object target, py::object q0, py::object tol, int max_iter,
-         py::object damping, py::object lower, py::object upper) {
+      [](const PlanarArm& arm, py::object target, py::object q0, py::object tol, int max_iterations,
+         py::object damping, py::object lower, py::object upper, py::handle max_iter) {
         motionlab::IKOptions o;
         const Eigen::VectorXd t = to_vector(target, "target", 2);
         const Eigen::VectorXd q = to_vector(q0, "q0", arm.n());
         o.tol = to_scalar(tol, "tol");
-        o.max_iter = max_iter;
+        o.max_iter = deprecated_max_iter(max_iter) ? to_int(max_iter, "max_iter") : max_iterations;
         if (!damping.is_none()) o.damping = to_scalar(damping, "damping");
         // Limits may be +-inf (one-sided); NaN is rejected by the core.
         if (!lower.is_none()) o.lower = to_vector(lower, "lower", arm.n(), false);
@@ -92,18 +92,19 @@ Attributes: ``q`` (n,) joint angles, ``status`` (:class:`IKStatus`),
         return without_gil([&] { return motionlab::ik_jacobian(arm, motionlab::Vec2(t[0], t[1]), q, o); });
       },
       py::arg("arm"), py::arg("target"), py::arg("q0"), py::arg("tol") = 1e-10,
-      py::arg("max_iter") = 200, py::arg("damping") = py::none(), py::arg("lower") = py::none(),
-      py::arg("upper") = py::none(), R"doc(
+      py::arg("max_iterations") = 200, py::arg("damping") = py::none(), py::arg("lower") = py::none(),
+      py::arg("upper") = py::none(), py::kw_only(), py::arg("max_iter") = py::none(), R"doc(
 Iterative Jacobian IK of a planar chain by damped least squares.
 
 Each step is ``q <- q + J^T (J J^T + lambda^2 I)^-1 e`` with ``e = target - fk(q)``.
 With ``damping=None`` lambda adapts (Levenberg-Marquardt as a trust region
 in joint space: steps that lower ``|e|`` are kept and widen the region,
 others are rejected and shrink it). A number fixes lambda and takes every
-step; ``damping=0`` is the plain pseudo-inverse, so ``max_iter=1`` gives the
+step; ``damping=0`` is the plain pseudo-inverse, so ``max_iterations=1`` gives the
 textbook single update. ``lower``/``upper`` (n,) clamp the joints (``+-inf``
 allowed); joints on a limit that the descent direction pushes outward are
-frozen for that step.
+frozen for that step. ``max_iter`` is the deprecated spelling of
+``max_iterations``.
 
 Returns an :class:`IKResult`.
 

@@ -94,18 +94,20 @@ infeasible) or ``max_iterations``.
 
   m.def(
       "lcp_pgs",
-      [](py::handle M_, py::handle q_, double omega, double tol, int max_iter) {
+      [](py::handle M_, py::handle q_, double omega, double tol, int max_iterations, py::handle max_iter) {
+        const int iters = deprecated_max_iter(max_iter) ? to_int(max_iter, "max_iter") : max_iterations;
         MatX M;
         VecX q;
         problem_args(M_, q_, M, q);
-        return without_gil([&] { return lcp_pgs(M, q, omega, tol, max_iter); });
+        return without_gil([&] { return lcp_pgs(M, q, omega, tol, iters); });
       },
-      py::arg("M"), py::arg("q"), py::arg("omega") = 1.0, py::arg("tol") = 1e-10, py::arg("max_iter") = 10000,
-      R"doc(
+      py::arg("M"), py::arg("q"), py::arg("omega") = 1.0, py::arg("tol") = 1e-10, py::arg("max_iterations") = 10000,
+      py::kw_only(), py::arg("max_iter") = py::none(), R"doc(
 Projected Gauss-Seidel with over-relaxation ``omega`` in (0, 2): sweeps
 ``z_i <- max(0, z_i - omega (M z + q)_i / M_ii)`` until
 ``max |min(z, w)| <= tol``. Meant for symmetric positive semidefinite ``M``
 with a positive diagonal (a zero diagonal raises ``ValueError``).
+At most ``max_iterations`` sweeps (``max_iter``: its deprecated spelling).
 
 >>> import motionlab as ml
 >>> r = ml.lcp_pgs([[2, 1], [1, 2]], [-5, -6], tol=1e-12)

@@ -60,8 +60,8 @@ joint angles and times, and the joint spline.
   m.def(
       "plan_arm_trajectory",
       [](const PlanarArm& arm, const PotentialField& field, py::handle start, int n_nodes,
-         const std::string& elbow, double v_max, double step, double goal_tol, int max_iter,
-         bool escape, std::uint64_t seed, int n_walk, int max_escapes) {
+         const std::string& elbow, double v_max, double step, double goal_tol, int max_iterations,
+         bool escape, motionlab_py::Seed seed, int n_walk, int max_escapes, py::handle max_iter) {
         const Vec2 s = motionlab_py::to_vector(start, "start", 2);
         if (elbow != "up" && elbow != "down")
           throw std::invalid_argument("elbow: must be 'up' or 'down', got '" + elbow + "'");
@@ -71,7 +71,8 @@ joint angles and times, and the joint spline.
         o.v_max = v_max;
         o.plan.step = step;
         o.plan.goal_tol = goal_tol;
-        o.plan.max_iter = max_iter;
+        o.plan.max_iter = motionlab_py::deprecated_max_iter(max_iter) ? motionlab_py::to_int(max_iter, "max_iter")
+                                                                      : max_iterations;
         o.plan.escape = escape;
         o.plan.seed = seed;
         o.plan.n_walk = n_walk;
@@ -80,8 +81,9 @@ joint angles and times, and the joint spline.
       },
       py::arg("arm"), py::arg("field"), py::arg("start"), py::arg("n_nodes") = 10,
       py::arg("elbow") = "up", py::arg("v_max") = 1.0, py::arg("step") = 1.0,
-      py::arg("goal_tol") = 1.0, py::arg("max_iter") = 5000, py::arg("escape") = false,
-      py::arg("seed") = 0, py::arg("n_walk") = 20, py::arg("max_escapes") = 10,
+      py::arg("goal_tol") = 1.0, py::arg("max_iterations") = 5000, py::arg("escape") = false,
+      py::arg("seed") = 0, py::arg("n_walk") = 20, py::arg("max_escapes") = 10, py::kw_only(),
+      py::arg("max_iter") = py::none(),
       R"doc(Paper 001's pipeline in one call: field path -> IK at nodes -> joint splines.
 
 The end effector's path comes from plan_gradient on ``field``; ``n_nodes``
@@ -90,7 +92,8 @@ points are taken along it at equal index spacing; the half-angle IK of the
 ``"down"``), unwrapped so they are continuous; a clamped cubic spline per
 joint passes through them with the node spacing that makes the fastest joint
 just reach ``v_max``. The planner options (``step`` ... ``max_escapes``) are
-those of plan_gradient.
+those of plan_gradient (``max_iter`` is the deprecated spelling of
+``max_iterations``).
 
 >>> import motionlab as ml
 >>> arm = ml.PlanarArm([60.0, 60.0], base=(100.0, 0.0))

@@ -95,11 +95,69 @@ inline int to_int(py::handle obj, const std::string& name) {
   return static_cast<int>(v);
 }
 
-// A seed: a non-negative integer.
+// A seed. The one rule for every binding that takes one (docs/api.md,
+// "Seeds"): a non-negative int below 2**64 is used as is; a
+// numpy.random.Generator gives int(gen.integers(0, 2**63)), drawn once (the
+// generator advances, so the same generator state gives the same seed); a
+// numpy.random.SeedSequence gives seq.generate_state(1, numpy.uint64)[0]
+// (the sequence is not changed). Bools, floats and negative numbers are
+// errors naming the argument.
 inline std::uint64_t to_seed(py::handle obj, const std::string& name = "seed") {
-  const long long v = to_integer(obj, name);
-  if (v < 0) throw py::value_error(name + ": must be a non-negative integer");
-  return static_cast<std::uint64_t>(v);
+  if (obj.is_none()) throw py::value_error(name + ": expected an integer, numpy.random.Generator or SeedSequence, got None");
+  if (py::isinstance<py::bool_>(obj)) throw py::value_error(name + ": expected an integer, got a bool");
+  if (py::isinstance<py::float_>(obj))
+    throw py::value_error(name + ": expected an integer, got a float (" + std::string(py::repr(obj)) + ")");
+  // numpy is imported only when the value is not a plain int.
+  if (!PyLong_Check(obj.ptr())) {
+    py::module_ np = py::module_::import("numpy");
+    py::module_ npr = py::module_::import("numpy.random");
+    if (py::isinstance(obj, np.attr("bool_")))
+      throw py::value_error(name + ": expected an integer, got a bool");
+    if (py::isinstance(obj, np.attr("floating")))
+      throw py::value_error(name + ": expected an integer, got a float (" + std::string(py::repr(obj)) + ")");
+    if (py::isinstance(obj, npr.attr("Generator"))) {
+      py::object v = obj.attr("integers")(0, py::int_(1ULL << 63));
+      return static_cast<std::uint64_t>(py::int_(v).cast<unsigned long long>());
+    }
+    if (py::isinstance(obj, npr.attr("SeedSequence"))) {
+      py::object st = obj.attr("generate_state")(1, np.attr("uint64"));
+      return static_cast<std::uint64_t>(py::int_(st[py::int_(0)]).cast<unsigned long long>());
+    }
+  }
+  PyObject* v = PyNumber_Index(obj.ptr());
+  if (v == nullptr) {
+    PyErr_Clear();
+    throw py::value_error(name + ": expected an integer, numpy.random.Generator or SeedSequence, got " +
+                          std::string(py::str(py::type::of(obj).attr("__name__"))));
+  }
+  auto i = py::reinterpret_steal<py::int_>(v);
+  if (PyObject_RichCompareBool(i.ptr(), py::int_(0).ptr(), Py_LT) == 1)
+    throw py::value_error(name + ": must be a non-negative integer (got " + std::string(py::repr(i)) + ")");
+  const unsigned long long out = PyLong_AsUnsignedLongLong(i.ptr());
+  if (out == static_cast<unsigned long long>(-1) && PyErr_Occurred()) {
+    PyErr_Clear();
+    throw py::value_error(name + ": must be below 2**64");
+  }
+  return static_cast<std::uint64_t>(out);
+}
+
+// A seed parameter typed in a binding's signature: converted by to_seed, so a
+// lambda can take `Seed seed` where it took `std::uint64_t seed`.
+struct Seed {
+  std::uint64_t value = 0;
+  operator std::uint64_t() const { return value; }  // NOLINT: implicit on purpose
+};
+
+// `max_iter` is the deprecated spelling of `max_iterations` (one keyword name
+// across the API; the alias stays for one release, keyword-only, default
+// None). True when it was given: a DeprecationWarning is issued and the
+// caller uses its value instead of max_iterations.
+inline bool deprecated_max_iter(py::handle max_iter) {
+  if (max_iter.is_none()) return false;
+  if (PyErr_WarnEx(PyExc_DeprecationWarning,
+                   "max_iter is deprecated and will be removed in the next release: use max_iterations", 1) != 0)
+    throw py::error_already_set();
+  return true;
 }
 
 // Points given as one (2,) point or an (m, 2) array. Returns true for a single
@@ -187,3 +245,19 @@ inline py::array_t<double> to_numpy(const Eigen::VectorXd& v) {
 }
 
 }  // namespace motionlab_py
+
+namespace pybind11 {
+namespace detail {
+template <>
+struct type_caster<motionlab_py::Seed> {
+  PYBIND11_TYPE_CASTER(motionlab_py::Seed, const_name("int | numpy.random.Generator | numpy.random.SeedSequence"));
+  bool load(handle src, bool) {
+    value.value = motionlab_py::to_seed(src, "seed");
+    return true;
+  }
+  static handle cast(const motionlab_py::Seed& s, return_value_policy, handle) {
+    return PyLong_FromUnsignedLongLong(s.value);
+  }
+};
+}  // namespace detail
+}  // namespace pybind11
