@@ -11,6 +11,7 @@
 
 #include "motionlab/field.hpp"
 #include "motionlab/random.hpp"
+#include "motionlab/rrt.hpp"
 
 using namespace motionlab;
 
@@ -110,4 +111,32 @@ TEST(Random, FieldWalkDirectionsAreTheFormula) {
       EXPECT_EQ(p.path(b + j + 1, 1), want.y()) << "seed " << seed << " step " << j;
     }
   }
+}
+
+TEST(Random, RrtRandomInputIsTheFormula) {
+  // With goal_bias 0 every iteration draws 1 (goal test) + 2 dof (sample) +
+  // dof (random input) numbers. One iteration: when the random input (index
+  // 1 + dof after the PD pull and the one-sign inputs) wins, its stored
+  // force is u_max * (2 u - 1) of draws 2 dof + 2 .. 3 dof + 1, as the
+  // shared helper writes it: -u_max + 2 u_max * u.
+  const P004Example ex = p004_example(2);
+  RRTOptions o = ex.options;
+  o.dt = 0.5;
+  o.goal_bias = 0.0;
+  o.max_iterations = 1;
+  o.max_nodes = 2;
+  const int dof = ex.robot->dof();
+  const int random_index = 1 + dof;
+  int checked = 0;
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    o.seed = seed;
+    const RRTResult r = KinoRRT(*ex.robot, ex.start, ex.goal, o).plan();
+    if (r.n_nodes != 2 || r.input_index[1] != random_index) continue;
+    RefMt64 g(seed);
+    for (int i = 0; i < 1 + 2 * dof; ++i) g.next();
+    for (int i = 0; i < dof; ++i)
+      EXPECT_EQ(r.edge_u(1, i), -o.u_max + (o.u_max - -o.u_max) * unit_of(g.next())) << "seed " << seed;
+    ++checked;
+  }
+  EXPECT_GE(checked, 3);  // the random input wins often enough to be seen
 }

@@ -69,7 +69,7 @@ assert(reached >= 8);
 a = ml_plan_gradient(t, [0 0], 'escape', true, 'seed', 7);
 b = ml_plan_gradient(t, [0 0], 'escape', true, 'seed', 7);
 assert(isequal(a.path, b.path));
-m = ml_plan_gradient(f, [0 0], 'max_iter', 4);
+m = ml_plan_gradient(f, [0 0], 'max_iterations', 4);
 assert(strcmp(m.status, 'max_iterations') && m.iterations == 4);
 
 % Empty obstacle list.
@@ -98,7 +98,7 @@ ml_assert_error(@() ml_plan_gradient(f, [30 10]), id, 'start');
 ml_assert_error(@() ml_plan_gradient(f, [NaN 0]), id, 'start');
 ml_assert_error(@() ml_plan_gradient(f, [0 0], 'step', 0), id, 'step');
 ml_assert_error(@() ml_plan_gradient(f, [0 0], 'goal_tol', -1), id, 'goal_tol');
-ml_assert_error(@() ml_plan_gradient(f, [0 0], 'max_iter', 2.5), id, 'max_iter');
+ml_assert_error(@() ml_plan_gradient(f, [0 0], 'max_iterations', 2.5), id, 'max_iterations');
 ml_assert_error(@() ml_plan_gradient(f, [0 0], 'seed', -1), id, 'seed');
 ml_assert_error(@() ml_plan_gradient(f, [0 0], 'n_walk', 0), id, 'n_walk');
 bad = f;

@@ -106,13 +106,13 @@ T = {
  'ml_grid_map_load', {good_yaml}, {'str:path'}, {}, 1
  'ml_ik_halfangle', {1, 1, [1 1; 3 0; 0.5 0.5]}, {'pos:L1', 'pos:L2', 'mat:targets'}, {'base', 'num'; 'base_angle', 'num'}, 3
  'ml_ik_jacobian', {arm2, [1 1], [0.5 0.5]}, {'struct:arm', 'num:target', 'num:q0'}, ...
-   {'tol', 'pos'; 'max_iter', 'posint'; 'damping', 'num0'; 'lower', 'nf'; 'upper', 'nf'}, 3
+   {'tol', 'pos'; 'max_iterations', 'posint'; 'damping', 'num0'; 'lower', 'nf'; 'upper', 'nf'}, 3
  'ml_kino_rrt', {dyn, [0.2 0.3 0 0], [0.5 0.3 0 0], 'max_nodes', 20, 'max_iterations', 20, 'seed', 1}, ...
    {'struct:robot', 'num:start', 'num:goal', '', '', '', '', '', ''}, ...
    {'propagation', 'str'; 'dt', 'pos'; 'h', 'pos'; 'max_nodes', 'posint'; 'seed', 'posint'; 'goal_tol', 'pos'; 'goal_bias', 'num'; 'Kp', 'num'; 'lower', 'num'}, 3
  'ml_lcp_enum', {[2 1; 1 2], [-5; -6]}, {'nf:M', 'nf:q'}, {}, 2
  'ml_lcp_lemke', {[2 1; 1 2], [-5; -6]}, {'nf:M', 'nf:q'}, {'max_pivots', 'posint'}, 2
- 'ml_lcp_pgs', {[2 1; 1 2], [-5; -6]}, {'nf:M', 'nf:q'}, {'omega', 'pos'; 'tol', 'pos'; 'max_iter', 'posint'}, 2
+ 'ml_lcp_pgs', {[2 1; 1 2], [-5; -6]}, {'nf:M', 'nf:q'}, {'omega', 'pos'; 'tol', 'pos'; 'max_iterations', 'posint'}, 2
  'ml_level_expansion', {dyn, [0.2 0.3 0 0], [0.5 0.3 0 0], 'max_levels', 1, 'max_nodes', 20}, ...
    {'struct:robot', 'num:start', 'num:goal', '', '', '', ''}, {'dt', 'pos'; 'max_levels', 'posint'; 'propagation', 'str'}, 3
  'ml_lfield_grid', {lf, 0:0.5:2, -1:0.5:1}, {'struct:f', 'num:xs', 'num:ys'}, {'part', 'str'}, 3
@@ -138,11 +138,11 @@ T = {
  'ml_p000_case', {'3dof', 'static', 'I'}, {'str:dof', 'str:mode', 'str:name'}, {}, 3
  'ml_p004_example', {1}, {'num:n'}, {}, 1
  'ml_plan_arm_trajectory', {ml_planar_arm([60 60], [100 0], 0), fld, [0 0], 'n_nodes', 4}, {'struct:arm', 'struct:f', 'num:start', '', ''}, ...
-   {'n_nodes', 'posint'; 'elbow', 'str'; 'v_max', 'pos'; 'step', 'pos'; 'max_iter', 'posint'}, 3
+   {'n_nodes', 'posint'; 'elbow', 'str'; 'v_max', 'pos'; 'step', 'pos'; 'max_iterations', 'posint'}, 3
  'ml_plan_fugatp', {c3.cell, c3, 'max_segments', 2}, {'struct:cell', '', '', ''}, ...
    {'max_segments', 'posint'; 'population', 'posint'; 'generations', 'posint'; 'dq_max', 'num'; 'fuzzy', 'bool'; 'seed', 'posint'; 'goal_tol', 'pos'; 'variant', 'str'}, 2
- 'ml_plan_gradient', {fld, [0 0], 'max_iter', 50}, {'struct:f', 'num:start', '', ''}, ...
-   {'step', 'pos'; 'goal_tol', 'pos'; 'max_iter', 'posint'; 'escape', 'bool'; 'seed', 'posint'; 'n_walk', 'posint'; 'max_escapes', 'posint'}, 2
+ 'ml_plan_gradient', {fld, [0 0], 'max_iterations', 50}, {'struct:f', 'num:start', '', ''}, ...
+   {'step', 'pos'; 'goal_tol', 'pos'; 'max_iterations', 'posint'; 'escape', 'bool'; 'seed', 'posint'; 'n_walk', 'posint'; 'max_escapes', 'posint'}, 2
  'ml_planar_arm', {[1 1], [0 0], 0}, {'pos:lengths', 'num:base', 'num:base_angle'}, {}, 1
  'ml_point_polygon_distance', {[2 0.5], [0 0; 1 0; 1 1; 0 1]}, {'num:p', 'mat:vertices'}, {}, 2
  'ml_point_robot', {{floor_poly}, [2 1 0.5]}, {'', 'num0:circles'}, {'mass', 'pos'}, 2
@@ -186,7 +186,7 @@ E = {
  'ml_ik_jacobian', 'lower NaN', @() ml_ik_jacobian(arm2, [1 1], [0.5 0.5], 'lower', [NaN 0]), inv, 'lower'
  'ml_ik_jacobian', 'lower wrong size', @() ml_ik_jacobian(arm2, [1 1], [0.5 0.5], 'lower', [0 0 0]), inv, 'lower'
  'ml_ik_jacobian', 'negative damping', @() ml_ik_jacobian(arm2, [1 1], [0.5 0.5], 'damping', -1), inv, 'damping'
- 'ml_ik_jacobian', 'zero max_iter', @() ml_ik_jacobian(arm2, [1 1], [0.5 0.5], 'max_iter', 0), inv, 'max_iter'
+ 'ml_ik_jacobian', 'zero max_iterations', @() ml_ik_jacobian(arm2, [1 1], [0.5 0.5], 'max_iterations', 0), inv, 'max_iterations'
  'ml_ik_halfangle', 'targets three columns', @() ml_ik_halfangle(1, 1, [1 1 1]), inv, 'targets'
  'ml_ik_halfangle', 'base three values', @() ml_ik_halfangle(1, 1, [1 1], 'base', [0 0 0]), inv, 'base'
  'ml_cubic_spline', 't not increasing', @() ml_cubic_spline([0 2 1], [0 0.5 1.2]'), inv, 't'

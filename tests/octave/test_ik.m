@@ -42,9 +42,16 @@ function test_ik()
   a2 = ml_planar_arm([1.2 0.9]);
   q0 = [0.4 0.9]; t = [0.6 1.4];
   J = ml_arm_jacobian(a2, q0); P0 = ml_arm_fk(a2, q0);
-  r = ml_ik_jacobian(a2, t, q0, 'damping', 0, 'max_iter', 1);
+  r = ml_ik_jacobian(a2, t, q0, 'damping', 0, 'max_iterations', 1);
   assert(r.iterations, 1);
   assert(r.q, q0 + (J \ (t - P0(end, :))')', 1e-12);
+  % the old spelling 'max_iter': the same result, with a motionlab:deprecated warning
+  lastwarn('');
+  r_old = ml_ik_jacobian(a2, t, q0, 'damping', 0, 'max_iter', 1);
+  [~, wid] = lastwarn();
+  assert(strcmp(wid, 'motionlab:deprecated'));
+  assert(isequal(r_old.q, r.q) && r_old.iterations == 1);
+  ml_assert_error(@() ml_ik_jacobian(a2, t, q0, 'max_iter', 1, 'max_iterations', 1), id, 'max_iterations');
   % joint limits: |q2| <= 0.5 blocks a target that needs |q2| = 1
   a11 = ml_planar_arm([1 1]);
   rt = sqrt(2 + 2*cos(1));
@@ -63,8 +70,8 @@ function test_ik()
   ml_assert_error(@() ml_ik_jacobian(arm, [150 50], [0 Inf]), id, 'q0');
   ml_assert_error(@() ml_ik_jacobian(arm, [150 50], [0 0], 'tol', 0), id, 'tol');
   ml_assert_error(@() ml_ik_jacobian(arm, [150 50], [0 0], 'tol', -1), id, 'tol');
-  ml_assert_error(@() ml_ik_jacobian(arm, [150 50], [0 0], 'max_iter', 0), id, 'max_iter');
-  ml_assert_error(@() ml_ik_jacobian(arm, [150 50], [0 0], 'max_iter', 2.5), id, 'max_iter');
+  ml_assert_error(@() ml_ik_jacobian(arm, [150 50], [0 0], 'max_iterations', 0), id, 'max_iterations');
+  ml_assert_error(@() ml_ik_jacobian(arm, [150 50], [0 0], 'max_iterations', 2.5), id, 'max_iterations');
   ml_assert_error(@() ml_ik_jacobian(arm, [150 50], [0 0], 'damping', -1), id, 'damping');
   ml_assert_error(@() ml_ik_jacobian(arm, [150 50], [0 0], 'lower', [1 1], 'upper', [0 0]), id, 'lower');
   ml_assert_error(@() ml_ik_jacobian(arm, [150 50], [0 0], 'lower', [0 NaN]), id, 'lower');

@@ -32,12 +32,12 @@ assert(strcmp(r.status, 'no_solution'));
 rand('seed', 4); randn('seed', 4);
 B = randn(6); M = B * B' + 0.5 * eye(6); q = randn(6, 1);
 a = ml_lcp_lemke(M, q);
-b = ml_lcp_pgs(M, q, 'omega', 1.2, 'tol', 1e-13, 'max_iter', 100000);
+b = ml_lcp_pgs(M, q, 'omega', 1.2, 'tol', 1e-13, 'max_iterations', 100000);
 c = ml_lcp_enum(M, q);
 assert(strcmp(b.status, 'solved'));
 assert(a.z, c.z, 1e-9);
 assert(b.z, c.z, 1e-8);
-r = ml_lcp_pgs(M, q, 'max_iter', 1);
+r = ml_lcp_pgs(M, q, 'max_iterations', 1);
 assert(strcmp(r.status, 'max_iterations'));
 
 ml_assert_error(@() ml_lcp_lemke([1 2 3; 4 5 6], [1; 1]), 'motionlab:invalidArgument', 'M');

@@ -1,17 +1,20 @@
 function r = ml_ik_jacobian(arm, target, q0, varargin)
 % ML_IK_JACOBIAN  Iterative IK of a planar arm by damped least squares.
 %   r = ml_ik_jacobian(arm, target, q0)
-%   r = ml_ik_jacobian(arm, target, q0, 'tol', 1e-10, 'max_iter', 200, ...
+%   r = ml_ik_jacobian(arm, target, q0, 'tol', 1e-10, 'max_iterations', 200, ...
 %                      'damping', [], 'lower', lo, 'upper', hi)
 %   Steps q <- q + J' (J J' + lambda^2 I)^-1 e, e = target - fk(q).
 %   'damping' empty (default): adaptive lambda (Levenberg-Marquardt trust
 %   region); a number fixes lambda, 0 = plain pseudo-inverse (with
-%   'max_iter', 1 the textbook single update). 'lower'/'upper': joint limits
+%   'max_iterations', 1 the textbook single update). 'lower'/'upper': joint limits
 %   (n values, -Inf/Inf allowed); the joints are clamped.
 %   r has fields q (1 x n), status ('converged', 'max_iterations',
 %   'unreachable', 'singular'), iterations, error (final |e|), limited (true
 %   when some joint sits on a limit). A target outside the workspace is
 %   always 'unreachable', with the closest configuration found.
+%
+%   'max_iter', the old spelling of 'max_iterations', is still accepted for one
+%   release (warning motionlab:deprecated).
 %
 %   Example:
 %     arm = ml_planar_arm([60 60], [100 0], 0);

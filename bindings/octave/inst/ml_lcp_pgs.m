@@ -1,12 +1,15 @@
 function r = ml_lcp_pgs(M, q, varargin)
 % ML_LCP_PGS  Projected Gauss-Seidel for the linear complementarity problem.
 %   r = ml_lcp_pgs(M, q)
-%   r = ml_lcp_pgs(M, q, 'omega', 1.0, 'tol', 1e-10, 'max_iter', 10000)
+%   r = ml_lcp_pgs(M, q, 'omega', 1.0, 'tol', 1e-10, 'max_iterations', 10000)
 %
 %   Sweeps z(i) <- max(0, z(i) - omega*(M(i,:)*z + q(i))/M(i,i)) until
 %   max(abs(min(z, w))) <= tol. For symmetric positive semidefinite M with a
 %   positive diagonal (a zero diagonal is an error); omega in (0, 2).
 %   Same result struct as ml_lcp_lemke; pivots counts the sweeps.
+%
+%   'max_iter', the old spelling of 'max_iterations', is still accepted for one
+%   release (warning motionlab:deprecated).
 %
 %   Example:
 %     r = ml_lcp_pgs([2 1; 1 2], [-5; -6], 'tol', 1e-12);

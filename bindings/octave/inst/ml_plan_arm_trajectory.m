@@ -3,7 +3,7 @@ function tr = ml_plan_arm_trajectory(arm, f, start, varargin)
 %   tr = ml_plan_arm_trajectory(arm, f, start, 'n_nodes', 10, 'elbow', 'up', 'v_max', 1)
 %   arm: 2-link arm from ml_planar_arm; f: field from ml_potential_field;
 %   start: 1 x 2 start of the end effector. The end effector's path comes
-%   from ml_plan_gradient (its options 'step', 'goal_tol', 'max_iter',
+%   from ml_plan_gradient (its options 'step', 'goal_tol', 'max_iterations',
 %   'escape', 'seed', 'n_walk', 'max_escapes' are accepted too); n_nodes
 %   points along it get half-angle IK on one elbow branch; a clamped cubic
 %   spline per joint runs through them, timed so the fastest joint just
@@ -11,6 +11,9 @@ function tr = ml_plan_arm_trajectory(arm, f, start, varargin)
 %   tr.status is 'ok', 'path_failed' (planner stuck; see tr.path.status) or
 %   'unreachable' (node tr.unreachable_node is outside the workspace).
 %   tr.spline works with ml_spline_eval and with Octave's ppval.
+%
+%   'max_iter', the old spelling of 'max_iterations', is still accepted for one
+%   release (warning motionlab:deprecated).
 %
 %   Example:
 %     arm = ml_planar_arm([60 60], [100 0], 0);

@@ -1,7 +1,7 @@
 function p = ml_plan_gradient(f, start, varargin)
 % ML_PLAN_GRADIENT  Gradient-descent path on a potential field.
 %   p = ml_plan_gradient(f, start)
-%   p = ml_plan_gradient(f, start, 'step', 1, 'goal_tol', 1, 'max_iter', 5000, ...
+%   p = ml_plan_gradient(f, start, 'step', 1, 'goal_tol', 1, 'max_iterations', 5000, ...
 %                        'escape', false, 'seed', 0, 'n_walk', 20, 'max_escapes', 10)
 %
 %   Steps x <- x + step*F/|F| from start until |x - goal| < goal_tol.
@@ -12,6 +12,9 @@ function p = ml_plan_gradient(f, start, varargin)
 %     escapes         random walks made (when 'escape' is true)
 %     final_distance  |last point - goal|
 %     walk_segments   wx2 rows [first last]: path(first:last, :) is a random walk
+%
+%   'max_iter', the old spelling of 'max_iterations', is still accepted for one
+%   release (warning motionlab:deprecated).
 %
 %   Example:
 %     f = ml_potential_field([100 100], [30 10; 30 50; 50 10]);

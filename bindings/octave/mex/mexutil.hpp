@@ -136,6 +136,15 @@ struct Options {
     auto a = get(name);
     return a ? arg_bool(a, name) : dflt;
   }
+  // The option's current spelling `name`, or its old spelling `old` when that
+  // was given (accepted for one release, with a warning motionlab:deprecated;
+  // e.g. 'max_iter' for 'max_iterations', the Python keyword). Both is an error.
+  const char* spelled(const char* name, const char* old) const {
+    if (!get(old)) return name;
+    if (get(name)) motionlab::invalid(name, std::string("given twice (also as '") + old + "')");
+    mexWarnMsgIdAndTxt("motionlab:deprecated", "'%s' is deprecated: use '%s'", old, name);
+    return old;
+  }
   // Options never looked up are an error: a typo must not be silently ignored.
   void check_known(const std::vector<std::string>& known) const {
     for (const auto& kv : values) {

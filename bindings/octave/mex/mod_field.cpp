@@ -39,7 +39,7 @@ GradientOptions gradient_options(const Options& opts) {
   GradientOptions o;
   o.step = opts.scalar("step", o.step);
   o.goal_tol = opts.scalar("goal_tol", o.goal_tol);
-  o.max_iter = int_option(opts, "max_iter", o.max_iter);
+  o.max_iter = int_option(opts, opts.spelled("max_iterations", "max_iter"), o.max_iter);
   o.escape = opts.flag("escape", o.escape);
   const double seed = opts.scalar("seed", 0.0);
   if (seed < 0 || seed != std::floor(seed) || seed > 9007199254740992.0)
@@ -145,12 +145,12 @@ void cmd_field_grid(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) 
   if (nlhs > 2) plhs[2] = Fy; else mxDestroyArray(Fy);
 }
 
-// ml_plan_gradient(f, start, 'step', .., 'goal_tol', .., 'max_iter', .., 'escape', ..,
+// ml_plan_gradient(f, start, 'step', .., 'goal_tol', .., 'max_iterations', .., 'escape', ..,
 //                  'seed', .., 'n_walk', .., 'max_escapes', ..)
 void cmd_plan_gradient(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 2) need_args(nrhs, 2, 2, "plan_gradient");
   Options opts(nrhs, prhs, 2);
-  opts.check_known({"step", "goal_tol", "max_iter", "escape", "seed", "n_walk", "max_escapes"});
+  opts.check_known({"step", "goal_tol", "max_iterations", "max_iter", "escape", "seed", "n_walk", "max_escapes"});
   const PotentialField f = field_from_struct(prhs[0]);
   const Vec2 start = arg_vector(prhs[1], "start", 2);
   plhs[0] = gradient_path_struct(plan_gradient(f, start, gradient_options(opts)));

@@ -10,7 +10,7 @@ namespace {
 mxArray* row(const Eigen::VectorXd& v) { return to_mx(Eigen::MatrixXd(v.transpose())); }
 }  // namespace
 
-// ik_jacobian(arm, target, q0, 'tol', t, 'max_iter', k, 'damping', d, 'lower', lo, 'upper', hi)
+// ik_jacobian(arm, target, q0, 'tol', t, 'max_iterations', k, 'damping', d, 'lower', lo, 'upper', hi)
 // -> struct(q, status, iterations, error, limited). 'damping', [] means adaptive.
 static void cmd_ik_jacobian(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 3) need_args(nrhs, 3, 3, "ik_jacobian");
@@ -18,11 +18,12 @@ static void cmd_ik_jacobian(int, mxArray* plhs[], int nrhs, const mxArray* prhs[
   const auto t = arg_vector(prhs[1], "target", 2);
   const auto q0 = arg_vector(prhs[2], "q0", arm.n());
   const Options opts(nrhs, prhs, 3);
-  opts.check_known({"tol", "max_iter", "damping", "lower", "upper"});
+  opts.check_known({"tol", "max_iterations", "max_iter", "damping", "lower", "upper"});
   motionlab::IKOptions o;
   o.tol = opts.scalar("tol", o.tol);
-  const double k = opts.scalar("max_iter", o.max_iter);
-  if (k != std::floor(k) || k > 1e9) motionlab::invalid("max_iter", "must be a whole number");
+  const char* iters = opts.spelled("max_iterations", "max_iter");
+  const double k = opts.scalar(iters, o.max_iter);
+  if (k != std::floor(k) || k > 1e9) motionlab::invalid(iters, "must be a whole number");
   o.max_iter = static_cast<int>(k);
   if (const mxArray* d = opts.get("damping"); d && !mxIsEmpty(d)) o.damping = arg_scalar(d, "damping");
   if (const mxArray* lo = opts.get("lower")) o.lower = arg_vector(lo, "lower", arm.n(), false);

@@ -41,9 +41,9 @@ static void cmd_lcp_lemke(int, mxArray* plhs[], int nrhs, const mxArray* prhs[])
 static void cmd_lcp_pgs(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 2) need_args(nrhs, 2, 2, "lcp_pgs");
   const Options o(nrhs, prhs, 2);
-  o.check_known({"omega", "tol", "max_iter"});
+  o.check_known({"omega", "tol", "max_iterations", "max_iter"});
   plhs[0] = lcp_struct(lcp_pgs(arg_M(prhs[0]), arg_q(prhs[1]), o.scalar("omega", 1.0), o.scalar("tol", 1e-10),
-                               count_option(o, "max_iter", 10000)));
+                               count_option(o, o.spelled("max_iterations", "max_iter"), 10000)));
 }
 
 static void cmd_lcp_enum(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {

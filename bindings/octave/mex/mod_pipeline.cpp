@@ -11,7 +11,7 @@ using namespace motionlab_mex;
 static void cmd_plan_arm_trajectory(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 3) need_args(nrhs, 3, 3, "plan_arm_trajectory");
   Options opts(nrhs, prhs, 3);
-  opts.check_known({"n_nodes", "elbow", "v_max", "step", "goal_tol", "max_iter", "escape", "seed",
+  opts.check_known({"n_nodes", "elbow", "v_max", "step", "goal_tol", "max_iterations", "max_iter", "escape", "seed",
                     "n_walk", "max_escapes"});
   const PlanarArm arm = arm_from_struct(prhs[0], "arm");
   const PotentialField f = field_from_struct(prhs[1]);
