@@ -14,6 +14,12 @@ PYBIND11_MODULE(_core, m) {
   std::stable_sort(list.begin(), list.end(),
                    [](const auto& a, const auto& b) { return a.priority < b.priority; });
   for (const auto& b : list) b.init(m);
+  // The seed rule of every binding (to_seed, convert.hpp) for the package's
+  // pure-Python entry points (p003.plan_global), so they convert a seed the
+  // same way: one rule, one place.
+  m.def(
+      "_seed", [](pybind11::handle seed) { return motionlab_py::to_seed(seed, "seed"); }, pybind11::arg("seed"),
+      "The uint64 seed that ``seed`` (an int, a numpy.random.Generator or a SeedSequence) stands for.");
   // A core error may quote bytes of a user's file that are not UTF-8; the
   // default translation would then raise UnicodeDecodeError, not ValueError.
   pybind11::register_exception_translator([](std::exception_ptr p) {
