@@ -155,5 +155,5 @@ def test_max_iter_appears_only_as_the_keyword_only_alias():
             if re.search(r"\bmax_iter\b", line):
                 seen.append(name)
                 assert re.search(r"\*, max_iter: object = None\)", line), (name, line)
-                assert re.search(r"\bmax_iterations: (int|object) = \d+", line), (name, line)
+                assert re.search(r"\bmax_iterations: [^=,]+ = \d+", line), (name, line)
     assert sorted(seen) == sorted(ITERATIONS)

@@ -18,7 +18,7 @@ RNG = np.random.default_rng(20261219)
 
 def _grid():
     m = ml.GridMap(np.zeros((30, 40), bool), 0.25, origin=(-1.0, 0.5))
-    m.add_obstacle(rectangle=((2.0, 1.5), (3.0, 5.5)))
+    m.add_obstacle(rectangle=(2.0, 1.5, 3.0, 5.5))
     m.add_obstacle(circle=(6.0, 3.0, 0.6), state="unknown")
     return m
 
