@@ -517,7 +517,7 @@ TEST(Validation, PlannerArguments) {
   }
   o = GradientOptions();
   o.max_iter = -1;
-  EXPECT_TRUE(starts_with(error_of([&] { plan_gradient(f, Vec2(0, 0), o); }), "max_iter"));
+  EXPECT_TRUE(starts_with(error_of([&] { plan_gradient(f, Vec2(0, 0), o); }), "max_iterations:"));
   o = GradientOptions();
   o.n_walk = 0;
   EXPECT_TRUE(starts_with(error_of([&] { plan_gradient(f, Vec2(0, 0), o); }), "n_walk"));

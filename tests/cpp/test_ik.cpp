@@ -277,7 +277,7 @@ TEST(IKJacobian, InvalidInput) {
   expect_invalid([&] { ik_jacobian(arm, t, q0, with([](IKOptions& o) { o.tol = 0.0; })); }, "tol");
   expect_invalid([&] { ik_jacobian(arm, t, q0, with([](IKOptions& o) { o.tol = -1.0; })); }, "tol");
   expect_invalid([&] { ik_jacobian(arm, t, q0, with([](IKOptions& o) { o.tol = kNaN; })); }, "tol");
-  expect_invalid([&] { ik_jacobian(arm, t, q0, with([](IKOptions& o) { o.max_iter = 0; })); }, "max_iter");
+  expect_invalid([&] { ik_jacobian(arm, t, q0, with([](IKOptions& o) { o.max_iter = 0; })); }, "max_iterations");
   expect_invalid([&] { ik_jacobian(arm, t, q0, with([](IKOptions& o) { o.damping = -0.1; })); }, "damping");
   expect_invalid([&] { ik_jacobian(arm, t, q0, with([](IKOptions& o) { o.damping = kNaN; })); }, "damping");
   expect_invalid([&] { ik_jacobian(arm, t, q0, with([](IKOptions& o) { o.lower = vec({0.0}); })); }, "lower");

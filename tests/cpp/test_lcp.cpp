@@ -259,7 +259,7 @@ TEST(Lcp, BadInput) {
   expect_invalid([&] { lcp_pgs(M, q, 2.0); }, "omega");
   expect_invalid([&] { lcp_pgs(M, q, 0.0); }, "omega");
   expect_invalid([&] { lcp_pgs(M, q, 1.0, 0.0); }, "tol");
-  expect_invalid([&] { lcp_pgs(M, q, 1.0, 1e-10, 0); }, "max_iter");
+  expect_invalid([&] { lcp_pgs(M, q, 1.0, 1e-10, 0); }, "max_iterations");
   expect_invalid([&] { lcp_enum(MatX::Identity(13, 13), VecX::Ones(13)); }, "M");
 }
 
