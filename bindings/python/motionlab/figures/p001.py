@@ -446,7 +446,7 @@ def ik_tracking_errors(spacing, iterate=False):
     trk = sc["ik_tracking"]
     s0 = core.ik_halfangle(L1, L2, nodes[0], base=tuple(arm.base), base_angle=arm.base_angle)
     q = np.array(s0.elbow_up if trk["elbow"] == "up" else s0.elbow_down, float)
-    kw = dict(max_iter=200, tol=trk["tol"]) if iterate else dict(max_iter=1, damping=0.0, tol=trk["tol"])
+    kw = dict(max_iterations=200, tol=trk["tol"]) if iterate else dict(max_iterations=1, damping=0.0, tol=trk["tol"])
     mid, last = len(nodes) // 2, len(nodes) - 1
     errs = {}
     for k in range(1, len(nodes)):
