@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 
 #include "axes_common.hpp"
 #include "motionlab/contour.hpp"
@@ -95,45 +96,94 @@ ClipRect Axes2DData::clip() const {
           static_cast<int>(std::lround(w)), static_cast<int>(std::lround(h)), true};
 }
 
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+// One axis' base limits from its mode (see Limits in render.hpp).
+void resolve_axis(Limits mode, double gmin, double gmax, double e0, double e1, double s0, double s1,
+                  double& lo, double& hi) {
+  if (mode == Limits::given) {
+    lo = gmin;
+    hi = gmax;
+  } else if (mode == Limits::angle) {
+    lo = -kPi;
+    hi = kPi;
+  } else if (!(e1 >= e0)) {  // nothing drawn yet
+    lo = 0.0;
+    hi = 1.0;
+  } else if (e1 == e0) {
+    lo = e0 - 0.5;
+    hi = e1 + 0.5;
+  } else {
+    // matplotlib's default margins, but none past a grid's edge (an image
+    // or a contour grid fills its axes, as with sticky edges there).
+    const double m = 0.05 * (e1 - e0);
+    const bool grid = s1 >= s0;
+    lo = grid && e0 >= s0 ? e0 : e0 - m;
+    hi = grid && e1 <= s1 ? e1 : e1 + m;
+  }
+}
+}  // namespace
+
+void Axes2DData::resolve_limits() {
+  resolve_axis(opt.xmode, opt.xmin, opt.xmax, ext.x0, ext.x1, sticky.x0, sticky.x1, bx0, bx1);
+  resolve_axis(opt.ymode, opt.ymin, opt.ymax, ext.y0, ext.y1, sticky.y0, sticky.y1, by0, by1);
+}
+
 void Axes2DData::place(double left_px, double top_px, double width_px, double height_px) {
   x0 = left_px;
   y0 = top_px;
   w = width_px;
   h = height_px;
-  xmin = opt.xmin;
-  xmax = opt.xmax;
-  ymin = opt.ymin;
-  ymax = opt.ymax;
+  xmin = bx0;
+  xmax = bx1;
+  ymin = by0;
+  ymax = by1;
   if (opt.equal_aspect && w > 0 && h > 0) {
-    // Widen whichever range is too short, keeping its centre.
-    const double ux = (opt.xmax - opt.xmin) / w, uy = (opt.ymax - opt.ymin) / h;
+    // Widen whichever range is too short, keeping its centre; an angle
+    // range stays -pi..pi and the box narrows instead.
+    const double ux = (bx1 - bx0) / w, uy = (by1 - by0) / h;
     if (ux > uy) {
-      const double c = 0.5 * (opt.ymin + opt.ymax), half = 0.5 * ux * h;
-      ymin = c - half;
-      ymax = c + half;
+      if (opt.ymode == Limits::angle) {
+        const double nh = std::round((by1 - by0) / ux);
+        y0 = std::round(y0 + 0.5 * (h - nh));
+        h = nh;
+      } else {
+        const double c = 0.5 * (by0 + by1), half = 0.5 * ux * h;
+        ymin = c - half;
+        ymax = c + half;
+      }
     } else {
-      const double c = 0.5 * (opt.xmin + opt.xmax), half = 0.5 * uy * w;
-      xmin = c - half;
-      xmax = c + half;
+      if (opt.xmode == Limits::angle) {
+        const double nw = std::round((bx1 - bx0) / uy);
+        x0 = std::round(x0 + 0.5 * (w - nw));
+        w = nw;
+      } else {
+        const double c = 0.5 * (bx0 + bx1), half = 0.5 * uy * w;
+        xmin = c - half;
+        xmax = c + half;
+      }
     }
   }
+  title_y = y0 - 12;
 }
 
 Axes2DData::Ticks Axes2DData::ticks() const {
   Ticks t;
-  t.x = nice_ticks(xmin, xmax, std::clamp(static_cast<int>(w / 95.0), 3, 10), &t.xstep);
-  t.y = nice_ticks(ymin, ymax, std::clamp(static_cast<int>(h / 70.0), 3, 10), &t.ystep);
+  const int tx = xtarget > 0 ? xtarget : std::clamp(static_cast<int>(w / 95.0), 3, 10);
+  const int ty = std::clamp(static_cast<int>(h / 70.0), 3, 10);
+  t.x = opt.xmode == Limits::angle ? angle_ticks(xmin, xmax, tx, &t.xstep) : nice_ticks(xmin, xmax, tx, &t.xstep);
+  t.y = opt.ymode == Limits::angle ? angle_ticks(ymin, ymax, ty, &t.ystep) : nice_ticks(ymin, ymax, ty, &t.ystep);
   return t;
 }
 
-void Axes2DData::layout(Scene& sc) {
-  const double W = fig_w, H = fig_h;
-  if (opt.rect) {
-    const Rect& r = *opt.rect;
-    place(std::round(r.left * W), std::round((1.0 - r.bottom - r.height) * H), std::round(r.width * W),
-          std::round(r.height * H));
-    return;
-  }
+std::string Axes2DData::xtick(double v, double step, bool umin) const {
+  return opt.xmode == Limits::angle ? format_angle(v, umin) : format_tick(v, step, umin);
+}
+std::string Axes2DData::ytick(double v, double step, bool umin) const {
+  return opt.ymode == Limits::angle ? format_angle(v, umin) : format_tick(v, step, umin);
+}
+
+bool Axes2DData::needed(Scene& sc, std::array<double, 4>& m) const {
   // The margins follow the text drawn in draw(): numbers kTickLength + 4
   // beyond the frame, the x label 14 below them, the y label 12 left of
   // them, the title's baseline 12 above the frame; kPad is air to the edge.
@@ -143,40 +193,78 @@ void Axes2DData::layout(Scene& sc) {
   const double label_cap = sc.font->cap_height(static_cast<int>(kLabelFont));
   const double label_depth = 0.25 * kLabelFont;  // descenders below the baseline
   const double title_cap = sc.font->cap_height(static_cast<int>(kTitleFont));
-  auto needed = [&](std::array<double, 4>& m) {  // left, right, top, bottom
-    const Ticks t = ticks();
-    double xw = 0.0, yw = 0.0;
-    for (double v : t.x) xw = std::max(xw, text_width(sc, format_tick(v, t.xstep, umin), kTickFont));
-    for (double v : t.y) yw = std::max(yw, text_width(sc, format_tick(v, t.ystep, umin), kTickFont));
-    double left = kTickLength + 4 + yw + kPad;
-    if (!opt.ylabel.empty()) left += 12 + label_depth + 1.2 * label_cap;
-    double bottom = kTickLength + 4 + cap + kPad;
-    if (!opt.xlabel.empty()) bottom += 14 + label_cap + label_depth;
-    // A number centred on the frame's corner sticks out by half its size.
-    const double top = opt.title.empty() ? 0.5 * cap + kPad : 12 + 1.2 * title_cap + kPad;
-    const double side = 0.5 * xw + kPad;
-    const std::array<double, 4> want = {std::max(left, side), side, top, bottom};
-    bool grew = false;
-    for (int k = 0; k < 4; ++k)
-      if (std::ceil(want[k]) > m[k]) {
-        m[k] = std::ceil(want[k]);
-        grew = true;
-      }
-    return grew;
-  };
-  // Keep at least a quarter of the figure for the data, whatever the text.
-  auto apply = [&](const std::array<double, 4>& m) {
-    const double sx = std::min(1.0, 0.75 * W / std::max(1.0, m[0] + m[1]));
-    const double sy = std::min(1.0, 0.75 * H / std::max(1.0, m[2] + m[3]));
-    const double l = std::round(m[0] * sx), r = std::round(m[1] * sx);
-    const double t = std::round(m[2] * sy), b = std::round(m[3] * sy);
-    place(l, t, W - l - r, H - t - b);
-  };
+  const Ticks t = ticks();
+  double xw = 0.0, yw = 0.0;
+  for (double v : t.x) xw = std::max(xw, text_width(sc, xtick(v, t.xstep, umin), kTickFont));
+  for (double v : t.y) yw = std::max(yw, text_width(sc, ytick(v, t.ystep, umin), kTickFont));
+  double left = kTickLength + 4 + yw + kPad;
+  if (!opt.ylabel.empty()) left += 12 + label_depth + 1.2 * label_cap;
+  double bottom = kTickLength + 4 + cap + kPad;
+  if (!opt.xlabel.empty()) bottom += 14 + label_cap + label_depth;
+  // A number centred on the frame's corner sticks out by half its size.
+  const double top = opt.title.empty() ? 0.5 * cap + kPad : 12 + 1.2 * title_cap + kPad;
+  const double side = 0.5 * xw + kPad;
+  double right = side;
+  if (colorbar || legend_outside()) {
+    right = kPad;
+    if (colorbar) right += colorbar_width(sc, *colorbar, h);
+    if (legend_outside()) right += outside_legend_width(sc, legend_entries);
+    right = std::max(right, side);
+  }
+  const std::array<double, 4> want = {std::max(left, side), right, top, bottom};
+  bool grew = false;
+  for (int k = 0; k < 4; ++k)
+    if (std::ceil(want[k]) > m[k]) {
+      m[k] = std::ceil(want[k]);
+      grew = true;
+    }
+  return grew;
+}
+
+void Axes2DData::place_in(double l, double t, double r, double b, const std::array<double, 4>& m) {
+  // Keep at least a quarter of the cell for the data, whatever the text.
+  const double W = r - l, H = b - t;
+  const double sx = std::min(1.0, 0.75 * W / std::max(1.0, m[0] + m[1]));
+  const double sy = std::min(1.0, 0.75 * H / std::max(1.0, m[2] + m[3]));
+  const double ml = std::round(m[0] * sx), mr = std::round(m[1] * sx);
+  const double mt = std::round(m[2] * sy), mb = std::round(m[3] * sy);
+  place(std::round(l) + ml, std::round(t) + mt, std::round(r) - std::round(l) - ml - mr,
+        std::round(b) - std::round(t) - mt - mb);
+}
+
+void Axes2DData::layout(Scene& sc) {
+  const double W = fig_w, H = fig_h;
+  resolve_limits();
+  if (opt.rect) {
+    const Rect& r = *opt.rect;
+    place(std::round(r.left * W), std::round((1.0 - r.bottom - r.height) * H), std::round(r.width * W),
+          std::round(r.height * H));
+    return;
+  }
   // The numbers depend on the rectangle (tick count, equal_aspect limits),
   // so measure, place and measure again until the margins stop growing.
   std::array<double, 4> m = {0.0, 0.0, 0.0, 0.0};
   place(0.1 * W, 0.1 * H, 0.8 * W, 0.8 * H);
-  for (int pass = 0; pass < 4 && needed(m); ++pass) apply(m);
+  for (int pass = 0; pass < 4 && needed(sc, m); ++pass) place_in(0, 0, W, H, m);
+  title_size = fit_title(sc, opt.title, 2 * std::min(x0 + 0.5 * w, W - x0 - 0.5 * w) - 8);
+}
+
+void Axes2DData::coverage(Coverage& cov) const {
+  for (const Footprint& f : footprints) {
+    Footprint p{{}, f.connected};
+    p.pts.reserve(f.pts.size());
+    for (const P3& q : f.pts) p.pts.push_back(px(q.x, q.y));
+    cov.add(p);
+  }
+  for (const HeatFootprint& hf : heat) {
+    const size_t nx = hf.ex.size() - 1, ny = hf.ey.size() - 1;
+    for (size_t i = 0; i < ny; ++i)
+      for (size_t j = 0; j < nx; ++j)
+        if (hf.data[i * nx + j]) {
+          const P3 a = px(hf.ex[j], hf.ey[i]), b = px(hf.ex[j + 1], hf.ey[i + 1]);
+          cov.rect(a.x, a.y, b.x - 0.01, b.y + 0.01);
+        }
+  }
 }
 
 void Axes2DData::draw(Scene& sc) const {
@@ -208,11 +296,10 @@ void Axes2DData::draw(Scene& sc) const {
   for (double v : xt) {
     const double X = snap(px(v, 0).x);
     stroke(sc, {{X, B, 0}, {X, B + kTickLength, 0}}, 1.0, kInk);
-    draw_text(sc, format_tick(v, xstep, umin), X, B + kTickLength + 4, kTickFont, kInk,
-              Anchor::center, VAnchor::top);
+    draw_text(sc, xtick(v, xstep, umin), X, B + kTickLength + 4, kTickFont, kInk, Anchor::center, VAnchor::top);
   }
   for (double v : yt) {
-    max_ylabel = std::max(max_ylabel, side_tick(sc, format_tick(v, ystep, umin), L, snap(px(0, v).y), -1));
+    max_ylabel = std::max(max_ylabel, side_tick(sc, ytick(v, ystep, umin), L, snap(px(0, v).y), -1));
   }
   const double cap = sc.font->cap_height(static_cast<int>(kTickFont));
   if (!opt.xlabel.empty())
@@ -221,10 +308,18 @@ void Axes2DData::draw(Scene& sc) const {
   if (!opt.ylabel.empty())
     draw_text(sc, opt.ylabel, L - kTickLength - 4 - max_ylabel - 12, y0 + 0.5 * h, kLabelFont, kInk,
               Anchor::center, VAnchor::bottom, true);
-  draw_title(sc, opt.title, x0 + 0.5 * w, y0 - 12);
+  draw_title(sc, opt.title, x0 + 0.5 * w, title_y, title_size);
 
-  if (colorbar) draw_colorbar(sc, *colorbar, std::round(x0 + w + 18), std::round(y0), std::round(h));
-  draw_legend(sc, x0, y0, w, h);
+  double x_out = x0 + w;
+  if (colorbar) {
+    draw_colorbar(sc, *colorbar, std::round(x0 + w + 18), std::round(y0), std::round(h));
+    x_out += colorbar_width(sc, *colorbar, h);
+  }
+  if (legend && !legend_entries.empty()) {
+    Coverage cov(x0, y0, w, h);
+    if (*legend == LegendLoc::best) coverage(cov);
+    draw_legend(sc, x0, y0, w, h, cov, x_out);
+  }
 }
 
 }  // namespace detail
@@ -237,29 +332,58 @@ Axes2D::Axes2D(std::unique_ptr<Axes2DData> d) : d_(std::move(d)) {}
 Axes2D::~Axes2D() = default;
 
 Rect Axes2D::rect() const {
+  detail::ensure_layout(d_->fig);
   const double W = d_->fig_w, H = d_->fig_h;
   return {d_->x0 / W, (H - d_->y0 - d_->h) / H, d_->w / W, d_->h / H};
 }
 
-std::pair<double, double> Axes2D::xlim() const { return {d_->xmin, d_->xmax}; }
-std::pair<double, double> Axes2D::ylim() const { return {d_->ymin, d_->ymax}; }
+std::pair<double, double> Axes2D::xlim() const {
+  detail::ensure_layout(d_->fig);
+  return {d_->xmin, d_->xmax};
+}
+std::pair<double, double> Axes2D::ylim() const {
+  detail::ensure_layout(d_->fig);
+  return {d_->ymin, d_->ymax};
+}
 Vec2 Axes2D::to_pixel(double x, double y) const {
+  detail::ensure_layout(d_->fig);
   const P3 p = d_->px(x, y);
   return {p.x, p.y};
 }
 
+namespace {
+// Data points as P3 (x, y, 0), growing the extent.
+template <class Points>
+std::vector<P3> data_points(Axes2DData& d, const Points& P) {
+  std::vector<P3> out(static_cast<size_t>(P.rows()));
+  for (Eigen::Index k = 0; k < P.rows(); ++k) {
+    out[static_cast<size_t>(k)] = {P(k, 0), P(k, 1), 0.0};
+    d.ext.add(P(k, 0), P(k, 1));
+  }
+  return out;
+}
+std::vector<P3> px_of(const Axes2DData& d, const std::vector<P3>& pts) {
+  std::vector<P3> out(pts.size());
+  for (size_t k = 0; k < pts.size(); ++k) out[k] = d.px(pts[k].x, pts[k].y);
+  return out;
+}
+}  // namespace
+
+// Items keep data coordinates and go to pixels when drawn: the layout pass
+// (and the data limits) are only known once every item is in.
 void Axes2D::line(const MatX& P, Color color, double width, LineStyle style,
                   const std::string& label) {
   detail::require_points(P, 2, 2, "P");
   require_positive(width, "width");
   make_color(color.r, color.g, color.b, color.a, "color");
-  // The limits are fixed, so points go to pixels once, here.
-  std::vector<P3> pts = detail::to_pixels(*d_, P);
+  std::vector<P3> pts = data_points(*d_, P);
   d_->add_footprint(pts, true);
-  d_->items.push_back([pts = std::move(pts), color, width, style](Scene& sc) {
-    detail::stroke(sc, pts, width, color, style);
+  const Axes2DData* d = d_.get();
+  d_->items.push_back([d, pts = std::move(pts), color, width, style](Scene& sc) {
+    detail::stroke(sc, px_of(*d, pts), width, color, style);
   });
   d_->add_entry(detail::LegendEntry::for_line(label, color, width, style));
+  detail::mark_stale(d_->fig);
 }
 
 void Axes2D::polygon(const MatX& P, std::optional<Color> fill, std::optional<Color> edge,
@@ -268,14 +392,16 @@ void Axes2D::polygon(const MatX& P, std::optional<Color> fill, std::optional<Col
   require_positive(width, "width");
   if (fill) make_color(fill->r, fill->g, fill->b, fill->a, "fill");
   if (edge) make_color(edge->r, edge->g, edge->b, edge->a, "edge");
-  std::vector<P3> pts = detail::to_pixels(*d_, P), ring = pts;
+  std::vector<P3> pts = data_points(*d_, P), ring = pts;
   ring.push_back(pts.front());
   d_->add_footprint(ring, true);
-  d_->items.push_back([pts = std::move(pts), ring = std::move(ring), fill, edge, width](Scene& sc) {
-    if (fill) detail::fill_polygon(sc, pts, *fill);
-    if (edge) detail::stroke(sc, ring, width, *edge);
+  const Axes2DData* d = d_.get();
+  d_->items.push_back([d, pts = std::move(pts), ring = std::move(ring), fill, edge, width](Scene& sc) {
+    if (fill) detail::fill_polygon(sc, px_of(*d, pts), *fill);
+    if (edge) detail::stroke(sc, px_of(*d, ring), width, *edge);
   });
   d_->add_entry(detail::LegendEntry::for_patch(label, fill, edge, width));
+  detail::mark_stale(d_->fig);
 }
 
 void Axes2D::circle(const Vec2& center, double radius, std::optional<Color> fill,
@@ -292,9 +418,11 @@ void Axes2D::circle(const Vec2& center, double radius, std::optional<Color> fill
     if (fill) detail::fill_polygon(sc, detail::circle_points(c, rx, ry, false), *fill);
     if (edge) detail::stroke(sc, detail::circle_points(c, rx, ry, true), width, *edge);
   });
-  const double rx = radius / (d->xmax - d->xmin) * d->w, ry = radius / (d->ymax - d->ymin) * d->h;
-  d_->add_footprint(detail::circle_points(d->px(center.x(), center.y()), rx, ry, true), true);
+  d_->ext.add(center.x() - radius, center.y() - radius);
+  d_->ext.add(center.x() + radius, center.y() + radius);
+  d_->add_footprint(detail::circle_points({center.x(), center.y(), 0.0}, radius, radius, true), true);
   d_->add_entry(detail::LegendEntry::for_patch(label, fill, edge, width));
+  detail::mark_stale(d_->fig);
 }
 
 void Axes2D::markers(const MatX& P, Color color, double size, MarkerShape shape,
@@ -302,12 +430,14 @@ void Axes2D::markers(const MatX& P, Color color, double size, MarkerShape shape,
   detail::require_points(P, 2, 1, "P");
   require_positive(size, "size");
   make_color(color.r, color.g, color.b, color.a, "color");
-  std::vector<P3> pts = detail::to_pixels(*d_, P);
+  std::vector<P3> pts = data_points(*d_, P);
   d_->add_footprint(pts, false);
-  d_->items.push_back([pts = std::move(pts), color, size, shape](Scene& sc) {
-    for (const P3& p : pts) detail::marker(sc, p, size, shape, color);
+  const Axes2DData* d = d_.get();
+  d_->items.push_back([d, pts = std::move(pts), color, size, shape](Scene& sc) {
+    for (const P3& p : pts) detail::marker(sc, d->px(p.x, p.y), size, shape, color);
   });
   d_->add_entry(detail::LegendEntry::for_marker(label, color, size, shape));
+  detail::mark_stale(d_->fig);
 }
 
 void Axes2D::quiver(const MatX& P, const MatX& V, Color color, double scale, double width,
@@ -328,11 +458,14 @@ void Axes2D::quiver(const MatX& P, const MatX& V, Color color, double scale, dou
       detail::arrow(sc, a, b, width, head, color);
     }
   });
-  std::vector<P3> ends = detail::to_pixels(*d, P);  // tails, then tips
-  for (Eigen::Index k = 0; k < P.rows(); ++k)
-    ends.push_back(d->px(P(k, 0) + scale * V(k, 0), P(k, 1) + scale * V(k, 1)));
-  d_->add_footprint(std::move(ends), false);
+  for (Eigen::Index k = 0; k < P.rows(); ++k) {  // each arrow, tail to tip
+    const double tx = P(k, 0) + scale * V(k, 0), ty = P(k, 1) + scale * V(k, 1);
+    d_->ext.add(P(k, 0), P(k, 1));
+    d_->ext.add(tx, ty);
+    d_->add_footprint({{P(k, 0), P(k, 1), 0.0}, {tx, ty, 0.0}}, true);
+  }
   d_->add_entry(detail::LegendEntry::for_arrow(label, color, width));
+  detail::mark_stale(d_->fig);
 }
 
 void Axes2D::contour(const VecX& xs, const VecX& ys, const MatX& Z, int count, Colormap cmap,
@@ -362,7 +495,6 @@ void Axes2D::contour(const VecX& xs, const VecX& ys, const MatX& Z,
   require_positive(width, "width");
   detail::require_range(vmin, vmax, Z);
   // Contours are computed now (the data is fixed), drawn at render time.
-  // Lines go to pixels once, here (the limits are fixed).
   struct Level {
     std::vector<std::vector<P3>> lines;
     Color color;
@@ -373,15 +505,21 @@ void Axes2D::contour(const VecX& xs, const VecX& ys, const MatX& Z,
   for (size_t k = 0; k < levels.size(); ++k) {
     out[k].color = colormap_color(cmap, (levels[k] - *vmin) / (*vmax - *vmin));
     for (const ContourLine& line : lines[k]) {
-      out[k].lines.push_back(detail::to_pixels(*d, line));
+      out[k].lines.push_back(data_points(*d_, line));
       d_->add_footprint(out[k].lines.back(), true);
     }
   }
-  d_->items.push_back([out = std::move(out), width](Scene& sc) {
+  // The grid is the contour's extent (as in matplotlib): lines reach the frame.
+  for (detail::Extent* e : {&d_->ext, &d_->sticky}) {
+    e->add(xs[0], ys[0]);
+    e->add(xs[xs.size() - 1], ys[ys.size() - 1]);
+  }
+  d_->items.push_back([d, out = std::move(out), width](Scene& sc) {
     for (const Level& lv : out)
-      for (const std::vector<P3>& pts : lv.lines) detail::stroke(sc, pts, width, lv.color);
+      for (const std::vector<P3>& pts : lv.lines) detail::stroke(sc, px_of(*d, pts), width, lv.color);
   });
   d_->add_entry(detail::LegendEntry::for_line(label, colormap_color(cmap, 0.5), width));
+  detail::mark_stale(d_->fig);
 }
 
 void Axes2D::heatmap(const VecX& xs, const VecX& ys, const MatX& Z, Colormap cmap,
@@ -406,6 +544,28 @@ void Axes2D::heatmap(const VecX& xs, const VecX& ys, const MatX& Z, Colormap cma
         sc.quad(a, {b.x, a.y, 0}, b, {a.x, b.y, 0}, c);
       }
   });
+  for (detail::Extent* e : {&d_->ext, &d_->sticky}) {
+    e->add(ex.front(), ey.front());
+    e->add(ex.back(), ey.back());
+  }
+  // For the legend: every finite cell that differs from the most common
+  // value (free space of a map, the empty part of a C-space) is data.
+  std::map<double, size_t> freq;
+  for (Eigen::Index k = 0; k < Z.size(); ++k)
+    if (std::isfinite(Z.data()[k])) ++freq[Z.data()[k]];
+  double mode = 0.0;
+  size_t best = 0;
+  for (const auto& [v, n] : freq)
+    if (n > best) {
+      best = n;
+      mode = v;
+    }
+  detail::HeatFootprint hf{ex, ey, std::vector<std::uint8_t>(static_cast<size_t>(Z.size()), 0)};
+  for (Eigen::Index i = 0; i < Z.rows(); ++i)
+    for (Eigen::Index j = 0; j < Z.cols(); ++j)
+      hf.data[static_cast<size_t>(i * Z.cols() + j)] = std::isfinite(Z(i, j)) && Z(i, j) != mode;
+  d_->heat.push_back(std::move(hf));
+  detail::mark_stale(d_->fig);
 }
 
 void Axes2D::text(double x, double y, const std::string& s, double size, Color color, Anchor anchor) {
@@ -420,7 +580,7 @@ void Axes2D::text(double x, double y, const std::string& s, double size, Color c
     const P3 p = d->px(x, y);
     detail::draw_text(sc, s, p.x, p.y, size, color, anchor, detail::VAnchor::center);
   });
-  d_->add_footprint({d->px(x, y)}, false);
+  d_->add_footprint({{x, y, 0.0}}, false);
 }
 
 void Axes2D::colorbar(Colormap cmap, double vmin, double vmax, const std::string& label) {
@@ -428,9 +588,13 @@ void Axes2D::colorbar(Colormap cmap, double vmin, double vmax, const std::string
   require_finite(vmax, "vmax");
   require(vmax > vmin, "vmax", "must be greater than vmin");
   d_->colorbar = detail::Colorbar{cmap, vmin, vmax, label};
+  detail::mark_stale(d_->fig);
 }
 
-void Axes2D::legend(LegendLoc loc) { d_->legend = loc; }
+void Axes2D::legend(LegendLoc loc) {
+  d_->legend = loc;
+  detail::mark_stale(d_->fig);
+}
 
 }  // namespace render
 }  // namespace motionlab

@@ -34,10 +34,10 @@ std::vector<P3> projected(const Axes3DData& d, const MatX& P, double bias) {
 void Axes3DData::setup(int fw, int fh) {
   fig_w = fw;
   fig_h = fh;
-  x0 = std::round(opt.left * fig_w);
-  w = std::round(opt.width * fig_w);
-  y0 = std::round((1.0 - opt.bottom - opt.height) * fig_h);
-  h = std::round(opt.height * fig_h);
+  x0 = std::round(use_cell ? cell_l : opt.left * fig_w);
+  w = std::round(use_cell ? cell_w : opt.width * fig_w);
+  y0 = std::round(use_cell ? cell_t : (1.0 - opt.bottom - opt.height) * fig_h);
+  h = std::round(use_cell ? cell_h : opt.height * fig_h);
   const double az = opt.azim * kDeg, el = opt.elev * kDeg;
   eye[0] = std::cos(el) * std::cos(az);
   eye[1] = std::cos(el) * std::sin(az);
@@ -98,7 +98,7 @@ ClipRect Axes3DData::clip() const {
   return {static_cast<int>(x0), static_cast<int>(y0), static_cast<int>(w), static_cast<int>(h), true};
 }
 
-void Axes3DData::draw(Scene& sc) const {
+void Axes3DData::draw(Scene& sc, bool frame_only) const {
   const bool umin = sc.font->uses_freetype();
   const double lo[3] = {opt.xmin, opt.ymin, opt.zmin}, hi[3] = {opt.xmax, opt.ymax, opt.zmax};
   auto corner = [&](int sx, int sy, int sz) {  // sides -1 / +1
@@ -161,7 +161,7 @@ void Axes3DData::draw(Scene& sc) const {
       stroke(sc, {q0, q1, q2, q3, q0}, 1.0, pane_edge);
     }
 
-  draw_items(sc, true, clip());
+  if (!frame_only) draw_items(sc, true, clip());
 
   sc.flat();
   // Axis edges, ticks and numbers, pushed outwards from the box centre.
@@ -219,12 +219,77 @@ void Axes3DData::draw(Scene& sc) const {
                 kLabelFont, kInk, Anchor::center, VAnchor::center);
     }
   }
-  draw_title(sc, opt.title, x0 + 0.5 * w, y0 + 30);
+  if (frame_only) return;
+  draw_title(sc, opt.title, x0 + 0.5 * w, y0 + 30, title_size);
   if (colorbar) {
     const double bh = std::round(0.7 * h);
     draw_colorbar(sc, *colorbar, std::round(x0 + w - reserve_right + 18), std::round(y0 + 0.5 * (h - bh)), bh);
   }
-  draw_legend(sc, x0, y0, w, h);
+  if (legend && !legend_entries.empty()) {
+    // Inside the rectangle less the title's band and the colour bar.
+    const double top = opt.title.empty() ? 0.0 : 38.0, wl = w - reserve_right;
+    Coverage cov(x0, y0 + top, wl, h - top);
+    for (const Footprint& f : footprints) cov.add(f);
+    draw_legend(sc, x0, y0 + top, wl, h - top, cov,
+                x0 + w - reserve_right + (colorbar ? colorbar_width(sc, *colorbar, 0.7 * h) : 0.0));
+  }
+}
+
+void Axes3DData::refit(Scene& measure) {
+  reserve_right = 0.0;
+  if (colorbar) reserve_right += colorbar_width(measure, *colorbar, h * 0.7);
+  if (legend_outside()) reserve_right += outside_legend_width(measure, legend_entries);
+  setup(fig_w, fig_h);
+  title_size = fit_title(measure, opt.title, w - 8);
+  // setup() guesses the room the tick numbers and labels take; measure what
+  // the frame really draws and fit that into the rectangle (less the
+  // reserve and the title's band). Text keeps its size while the box
+  // scales, so a few rounds settle it.
+  constexpr double kPad = 6.0;
+  const double rx0 = x0 + kPad, rx1 = x0 + w - reserve_right - kPad;
+  const double ry0 = y0 + (opt.title.empty() ? kPad : 38.0), ry1 = y0 + h - kPad;
+  if (rx1 - rx0 > 20 && ry1 - ry0 > 20) {
+    for (int round = 0; round < 4; ++round) {
+      Scene ms;
+      ms.font = measure.font;
+      ms.width = fig_w;
+      ms.height = fig_h;
+      std::vector<VecOp> ops;
+      ms.ops = &ops;
+      draw(ms, true);
+      double bx0 = 1e300, bx1 = -1e300, by0 = 1e300, by1 = -1e300;
+      auto grow = [&](double x, double y) {
+        bx0 = std::min(bx0, x), bx1 = std::max(bx1, x), by0 = std::min(by0, y), by1 = std::max(by1, y);
+      };
+      for (const VecOp& op : ops) {
+        if (op.kind == VecOp::Kind::text) {
+          if (op.vertical) {
+            grow(op.x - 0.76 * op.size, op.y - op.advance);
+            grow(op.x + 0.24 * op.size, op.y);
+          } else {
+            grow(op.x, op.y - 0.76 * op.size);
+            grow(op.x + op.advance, op.y + 0.24 * op.size);
+          }
+        } else {
+          for (const P3& p : op.pts) grow(p.x, p.y);
+        }
+      }
+      if (!(bx1 > bx0 && by1 > by0)) break;
+      const double k = std::min((rx1 - rx0) / (bx1 - bx0), (ry1 - ry0) / (by1 - by0));
+      const double bcx = 0.5 * (bx0 + bx1), bcy = 0.5 * (by0 + by1);
+      const double rcx = 0.5 * (rx0 + rx1), rcy = 0.5 * (ry0 + ry1);
+      if (std::abs(k - 1) < 0.005 && std::abs(bcx - rcx) < 0.5 && std::abs(bcy - rcy) < 0.5) break;
+      scale *= k;
+      cx = rcx - k * (bcx - cx);
+      cy = rcy - k * (bcy - cy);
+    }
+  }
+  const double k = scale / fp_scale;
+  for (auto& f : footprints)
+    for (P3& q : f.pts) q = {cx + k * (q.x - fp_cx), cy + k * (q.y - fp_cy), q.z};
+  fp_scale = scale;
+  fp_cx = cx;
+  fp_cy = cy;
 }
 
 }  // namespace detail
@@ -238,6 +303,7 @@ Axes3D::Axes3D(std::unique_ptr<Axes3DData> d) : d_(std::move(d)) {}
 Axes3D::~Axes3D() = default;
 
 Eigen::Vector3d Axes3D::project(double x, double y, double z) const {
+  detail::ensure_layout(d_->fig);
   const P3 p = d_->project(x, y, z);
   return {p.x, p.y, p.z};
 }
@@ -454,22 +520,16 @@ void Axes3D::colorbar(Colormap cmap, double vmin, double vmax, const std::string
   require_finite(vmin, "vmin");
   require_finite(vmax, "vmax");
   require(vmax > vmin, "vmax", "must be greater than vmin");
-  detail::Axes3DData& d = *d_;
-  d.colorbar = detail::Colorbar{cmap, vmin, vmax, label};
-  // The bar takes its room from the right of the rectangle; the box is
-  // refitted into the rest, and what was already placed follows the same
-  // screen-space map (the projection is cx + scale * view).
-  const double old_scale = d.scale, old_cx = d.cx, old_cy = d.cy;
-  Scene measure;
-  measure.font = &detail::thread_font(Font::env_spec());
-  d.reserve_right = detail::colorbar_width(measure, *d.colorbar, d.h * 0.7);
-  d.setup(d.fig_w, d.fig_h);
-  const double k = d.scale / old_scale;
-  for (auto& f : d.footprints)
-    for (P3& q : f.pts) q = {d.cx + k * (q.x - old_cx), d.cy + k * (q.y - old_cy), q.z};
+  d_->colorbar = detail::Colorbar{cmap, vmin, vmax, label};
+  // The bar takes its room from the right of the rectangle; the layout
+  // refits the box into the rest (Axes3DData::refit).
+  detail::mark_stale(d_->fig);
 }
 
-void Axes3D::legend(LegendLoc loc) { d_->legend = loc; }
+void Axes3D::legend(LegendLoc loc) {
+  d_->legend = loc;
+  detail::mark_stale(d_->fig);
+}
 
 }  // namespace render
 }  // namespace motionlab

@@ -94,9 +94,43 @@ std::string format_tick(double v, double step, bool unicode_minus) {
   return s;
 }
 
-void draw_title(Scene& sc, const std::string& title, double x, double baseline_y) {
-  if (!title.empty())
-    draw_text(sc, title, x, baseline_y, kTitleFont, kInk, Anchor::center, VAnchor::baseline);
+void draw_title(Scene& sc, const std::string& title, double x, double baseline_y, double size) {
+  if (!title.empty()) draw_text(sc, title, x, baseline_y, size, kInk, Anchor::center, VAnchor::baseline);
+}
+
+double fit_title(Scene& sc, const std::string& title, double room) {
+  if (title.empty()) return kTitleFont;
+  const double tw = text_width(sc, title, kTitleFont);
+  if (tw <= room) return kTitleFont;
+  // Glyph advances scale about linearly with the size; one more step for
+  // the rounding of hinted sizes.
+  double size = std::max(10.0, std::floor(kTitleFont * room / tw));
+  while (size > 10.0 && text_width(sc, title, size) > room) size -= 1.0;
+  return size;
+}
+
+std::vector<double> angle_ticks(double lo, double hi, int target, double* step_out) {
+  const double pi = 3.14159265358979323846;
+  double step = (hi - lo) / pi + 1 > target ? pi : 0.5 * pi;
+  std::vector<double> t;
+  for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + 1e-9; k += 1.0) t.push_back(k * step);
+  if (step_out) *step_out = step;
+  return t;
+}
+
+std::string format_angle(double v, bool unicode) {
+  const double pi = 3.14159265358979323846;
+  const long q = std::lround(v / (0.25 * pi));  // quarters of pi
+  if (q == 0) return "0";
+  const std::string p = unicode ? "\xCF\x80" : "pi", minus = unicode ? "\xE2\x88\x92" : "-";
+  long n = std::labs(q), d = 4;
+  while (d > 1 && n % 2 == 0) {
+    n /= 2;
+    d /= 2;
+  }
+  std::string s = (q < 0 ? minus : "") + (n == 1 ? "" : std::to_string(n)) + p;
+  if (d > 1) s += "/" + std::to_string(d);
+  return s;
 }
 
 // The fields in declaration order: kind, label, color, edge, has_fill,
@@ -122,10 +156,12 @@ LegendEntry LegendEntry::for_arrow(const std::string& label, const Color& color,
 }
 
 void AxesCommon::draw_items(Scene& sc, bool depth, const ClipRect& clip) const {
+  sc.role = "data";
   for (const auto& item : items) {
     sc.flat(clip, depth);
     item(sc);
   }
+  sc.role = nullptr;
 }
 
 namespace {
@@ -140,11 +176,87 @@ Box legend_box(Scene& sc, const std::vector<LegendEntry>& entries, LegendLoc loc
   for (const auto& e : entries) tw = std::max(tw, text_width(sc, e.label, kLegendFont));
   const double bw = std::round(kLegendPad + kLegendSample + kLegendGap + tw + kLegendPad);
   const double bh = std::round(kLegendPad * 0.7 * 2 + legend_row() * entries.size());
+  if (loc == LegendLoc::outside) return {std::round(x0), std::round(y0), std::round(x0) + bw, std::round(y0) + bh};
   const bool right = loc == LegendLoc::upper_right || loc == LegendLoc::lower_right;
   const bool upper = loc == LegendLoc::upper_right || loc == LegendLoc::upper_left;
   const double bx = std::round(right ? x0 + w - kLegendInset - bw : x0 + kLegendInset);
   const double by = std::round(upper ? y0 + kLegendInset : y0 + h - kLegendInset - bh);
   return {bx, by, bx + bw, by + bh};
+}
+
+double outside_legend_width(Scene& sc, const std::vector<LegendEntry>& entries) {
+  if (entries.empty()) return 0.0;
+  const Box b = legend_box(sc, entries, LegendLoc::outside, 0, 0, 0, 0);
+  return kOutsideGap + (b.x1 - b.x0);
+}
+
+Coverage::Coverage(double x0, double y0, double w, double h, double cell)
+    : x0_(x0), y0_(y0), cell_(cell), nx_(std::max(1, int(std::ceil(w / cell)))),
+      ny_(std::max(1, int(std::ceil(h / cell)))), mark_(size_t(nx_) * ny_, 0) {}
+
+void Coverage::point(double x, double y) {
+  const double i = std::floor((x - x0_) / cell_), j = std::floor((y - y0_) / cell_);
+  if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return;
+  mark_[size_t(j) * nx_ + size_t(i)] = 1;
+  fresh_ = false;
+}
+
+void Coverage::segment(const P3& a, const P3& b) {
+  // Clip to the raster first, so a long segment far outside costs nothing.
+  double t0 = 0.0, t1 = 1.0;
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {a.x - x0_, x0_ + nx_ * cell_ - a.x, a.y - y0_, y0_ + ny_ * cell_ - a.y};
+  for (int k = 0; k < 4; ++k) {
+    if (p[k] == 0.0) {
+      if (q[k] < 0.0) return;
+    } else {
+      const double t = q[k] / p[k];
+      if (p[k] < 0.0) t0 = std::max(t0, t);
+      else t1 = std::min(t1, t);
+      if (t0 > t1) return;
+    }
+  }
+  const double len = std::hypot(dx, dy) * (t1 - t0);
+  const int n = std::max(1, int(std::ceil(len / (0.5 * cell_))));
+  for (int k = 0; k <= n; ++k) {
+    const double t = t0 + (t1 - t0) * k / n;
+    point(a.x + t * dx, a.y + t * dy);
+  }
+}
+
+void Coverage::rect(double xa, double ya, double xb, double yb) {
+  const int i0 = std::max(0, int(std::floor((std::min(xa, xb) - x0_) / cell_)));
+  const int i1 = std::min(nx_ - 1, int(std::floor((std::max(xa, xb) - x0_) / cell_)));
+  const int j0 = std::max(0, int(std::floor((std::min(ya, yb) - y0_) / cell_)));
+  const int j1 = std::min(ny_ - 1, int(std::floor((std::max(ya, yb) - y0_) / cell_)));
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) mark_[size_t(j) * nx_ + size_t(i)] = 1;
+  fresh_ = false;
+}
+
+void Coverage::add(const Footprint& f) {
+  for (size_t k = 0; k < f.pts.size(); ++k) {
+    if (f.connected && k > 0) segment(f.pts[k - 1], f.pts[k]);
+    else point(f.pts[k].x, f.pts[k].y);
+  }
+}
+
+size_t Coverage::count(const Box& box) {
+  if (!fresh_) {
+    sat_.assign(size_t(nx_ + 1) * (ny_ + 1), 0);
+    for (int j = 0; j < ny_; ++j)
+      for (int i = 0; i < nx_; ++i)
+        sat_[size_t(j + 1) * (nx_ + 1) + i + 1] = mark_[size_t(j) * nx_ + i] + sat_[size_t(j) * (nx_ + 1) + i + 1] +
+                                                  sat_[size_t(j + 1) * (nx_ + 1) + i] - sat_[size_t(j) * (nx_ + 1) + i];
+    fresh_ = true;
+  }
+  auto clampi = [](double v, int hi) { return std::clamp(int(std::lround(v)), 0, hi); };
+  const int i0 = clampi((box.x0 - x0_) / cell_, nx_), i1 = clampi((box.x1 - x0_) / cell_, nx_);
+  const int j0 = clampi((box.y0 - y0_) / cell_, ny_), j1 = clampi((box.y1 - y0_) / cell_, ny_);
+  if (i1 <= i0 || j1 <= j0) return 0;
+  auto at = [&](int i, int j) { return sat_[size_t(j) * (nx_ + 1) + i]; };
+  return at(i1, j1) - at(i0, j1) - at(i1, j0) + at(i0, j0);
 }
 
 namespace {
@@ -184,14 +296,19 @@ size_t covered(const std::vector<Footprint>& footprints, const Box& box) {
   return n;
 }
 
-void AxesCommon::draw_legend(Scene& sc, double x0, double y0, double w, double h) const {
+void AxesCommon::draw_legend(Scene& sc, double x0, double y0, double w, double h, Coverage& cov,
+                             double x_out) const {
   if (!legend || legend_entries.empty()) return;
   LegendLoc loc = *legend;
+  if (loc == LegendLoc::outside) {
+    detail::draw_legend(sc, legend_entries, legend_box(sc, legend_entries, loc, x_out + kOutsideGap, y0, 0, 0));
+    return;
+  }
   if (loc == LegendLoc::best) {
     size_t least = SIZE_MAX;
     for (LegendLoc c : {LegendLoc::upper_right, LegendLoc::upper_left, LegendLoc::lower_left,
                         LegendLoc::lower_right}) {
-      const size_t n = covered(footprints, legend_box(sc, legend_entries, c, x0, y0, w, h));
+      const size_t n = cov.count(legend_box(sc, legend_entries, c, x0, y0, w, h));
       if (n < least) {
         least = n;
         loc = c;
@@ -207,6 +324,7 @@ void draw_legend(Scene& sc, const std::vector<LegendEntry>& entries, const Box& 
                gap = kLegendGap;
   const double bx = box.x0, by = box.y0, bw = box.x1 - box.x0, bh = box.y1 - box.y0;
   sc.flat();
+  sc.role = "legend";
   sc.quad({bx, by, 0}, {bx + bw, by, 0}, {bx + bw, by + bh, 0}, {bx, by + bh, 0}, {1, 1, 1, 0.88});
   stroke(sc, {{bx + 0.5, by + 0.5, 0}, {bx + bw - 0.5, by + 0.5, 0}, {bx + bw - 0.5, by + bh - 0.5, 0},
               {bx + 0.5, by + bh - 0.5, 0}, {bx + 0.5, by + 0.5, 0}},
@@ -237,6 +355,7 @@ void draw_legend(Scene& sc, const std::vector<LegendEntry>& entries, const Box& 
     draw_text(sc, e.label, sx1 + gap, y, fs, kInk, Anchor::left, VAnchor::center);
     y += row;
   }
+  sc.role = nullptr;
 }
 
 namespace {

@@ -254,8 +254,15 @@ LegendLoc parse_legend_loc(const std::string& s, const std::string& arg) {
   if (s == "lower right") return LegendLoc::lower_right;
   if (s == "lower left") return LegendLoc::lower_left;
   if (s == "best") return LegendLoc::best;
-  invalid(arg, "must be 'best', 'upper right', 'upper left', 'lower right' or 'lower left', got '" + s +
-                   "'");
+  if (s == "outside") return LegendLoc::outside;
+  invalid(arg, "must be 'best', 'outside', 'upper right', 'upper left', 'lower right' or 'lower left', got '" +
+                   s + "'");
+}
+
+Layout parse_layout(const std::string& s, const std::string& arg) {
+  if (s == "constrained") return Layout::constrained;
+  if (s == "none") return Layout::none;
+  invalid(arg, "must be 'constrained' or 'none', got '" + s + "'");
 }
 
 }  // namespace render

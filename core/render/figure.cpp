@@ -30,9 +30,150 @@ struct FigureImpl {
     Anchor anchor;
   };
   std::vector<Text> texts;
+  std::string suptitle;
+  Layout layout = Layout::constrained;
+  bool stale = true;
 
   void build(Scene& sc, Font& font, std::vector<VecOp>* ops);
+  // Places every axes (see Layout in render.hpp); runs when stale.
+  void run_layout();
+  double suptitle_band(Scene& measure) const;
 };
+
+void ensure_layout(FigureImpl* fig) {
+  if (fig && fig->stale) fig->run_layout();
+}
+void mark_stale(FigureImpl* fig) {
+  if (fig) fig->stale = true;
+}
+
+double FigureImpl::suptitle_band(Scene& measure) const {
+  if (suptitle.empty()) return 0.0;
+  return std::ceil(10 + 1.3 * measure.font->cap_height(static_cast<int>(kSuptitleFont)) + 4);
+}
+
+void FigureImpl::run_layout() {
+  stale = false;
+  Scene measure;
+  measure.font = &thread_font(font_spec);
+  const double W = width, H = height;
+  const size_t n = axes.size();
+  if (layout == Layout::none) {
+    for (auto& slot : axes) {
+      if (slot.a2) slot.a2->d_->layout(measure);
+      if (slot.a3) {
+        slot.a3->d_->use_cell = false;
+        slot.a3->d_->refit(measure);
+      }
+    }
+    return;
+  }
+  // The rectangles asked for, in pixels (top left origin): an axes without
+  // one asks for the whole figure.
+  struct Cell {
+    double l, t, r, b;
+  };
+  std::vector<Cell> req(n), cell(n);
+  for (size_t i = 0; i < n; ++i) {
+    double left = 0, bottom = 0, w = 1, h = 1;
+    if (axes[i].a2 && axes[i].a2->d_->opt.rect) {
+      const Rect& r = *axes[i].a2->d_->opt.rect;
+      left = r.left, bottom = r.bottom, w = r.width, h = r.height;
+    } else if (axes[i].a3) {
+      const Axes3DOptions& o = axes[i].a3->d_->opt;
+      left = o.left, bottom = o.bottom, w = o.width, h = o.height;
+    }
+    req[i] = {left * W, (1 - bottom - h) * H, (left + w) * W, (1 - bottom) * H};
+  }
+  // Cells: each rectangle grows to the figure's edges (below the figure
+  // title's band) and to the midpoints of the gaps to its neighbours, so a
+  // grid of rects becomes a grid of cells with no blank bands. An axes
+  // inside another one (an inset) keeps its own rectangle.
+  const double top0 = suptitle_band(measure);
+  std::vector<bool> inset(n, false);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j) {
+      if (i == j) continue;
+      const Cell &a = req[i], &b = req[j];
+      const bool within = a.l >= b.l - 1 && a.r <= b.r + 1 && a.t >= b.t - 1 && a.b <= b.b + 1;
+      const bool smaller = (a.r - a.l) * (a.b - a.t) < 0.9 * (b.r - b.l) * (b.b - b.t);
+      if (within && smaller) inset[i] = true;
+    }
+  for (size_t i = 0; i < n; ++i) cell[i] = inset[i] ? req[i] : Cell{0, top0, W, H};
+  const double tolx = 0.02 * W, toly = 0.02 * H;
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j) {
+      if (i == j || inset[i] || inset[j]) continue;
+      const Cell &a = req[i], &b = req[j];
+      const double vov = std::min(a.b, b.b) - std::max(a.t, b.t), hov = std::min(a.r, b.r) - std::max(a.l, b.l);
+      if (vov > 0.2 * std::min(a.b - a.t, b.b - b.t) && a.r <= b.l + tolx && a.l < b.l) {
+        const double mid = std::round(0.5 * (a.r + b.l));
+        cell[i].r = std::min(cell[i].r, mid);
+        cell[j].l = std::max(cell[j].l, mid);
+      }
+      if (hov > 0.2 * std::min(a.r - a.l, b.r - b.l) && a.b <= b.t + toly && a.t < b.t) {
+        const double mid = std::round(0.5 * (a.b + b.t));
+        cell[i].b = std::min(cell[i].b, mid);
+        cell[j].t = std::max(cell[j].t, mid);
+      }
+    }
+  // 3-D axes fit their box into the cell themselves.
+  for (size_t i = 0; i < n; ++i)
+    if (axes[i].a3) {
+      Axes3DData& d = *axes[i].a3->d_;
+      d.use_cell = true;
+      d.cell_l = cell[i].l, d.cell_t = cell[i].t, d.cell_w = cell[i].r - cell[i].l, d.cell_h = cell[i].b - cell[i].t;
+      d.refit(measure);
+    }
+  // 2-D axes: the box is the cell less the margins its text measures; the
+  // text depends on the box (tick count, equal_aspect limits), so measure
+  // and place until the margins stop growing. Rows share top and bottom
+  // margins, columns left and right, so boxes and titles line up.
+  auto same = [](double p, double q) { return std::abs(p - q) < 1.5; };
+  std::vector<std::array<double, 4>> m(n, {0.0, 0.0, 0.0, 0.0});
+  for (size_t i = 0; i < n; ++i)
+    if (axes[i].a2) {
+      Axes2DData& d = *axes[i].a2->d_;
+      d.resolve_limits();
+      const Cell& c = cell[i];
+      const double cw = c.r - c.l, ch = c.b - c.t;
+      d.place(c.l + 0.1 * cw, c.t + 0.1 * ch, 0.8 * cw, 0.8 * ch);
+    }
+  for (int pass = 0; pass < 5; ++pass) {
+    bool grew = false;
+    for (size_t i = 0; i < n; ++i)
+      if (axes[i].a2) grew = axes[i].a2->d_->needed(measure, m[i]) || grew;
+    if (!grew && pass > 0) break;
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = 0; j < n; ++j) {
+        if (i == j || !axes[i].a2 || !axes[j].a2) continue;
+        if (same(cell[i].t, cell[j].t) && same(cell[i].b, cell[j].b))
+          for (int k : {2, 3}) m[i][k] = m[j][k] = std::max(m[i][k], m[j][k]);
+        if (same(cell[i].l, cell[j].l) && same(cell[i].r, cell[j].r))
+          for (int k : {0, 1}) m[i][k] = m[j][k] = std::max(m[i][k], m[j][k]);
+      }
+    for (size_t i = 0; i < n; ++i)
+      if (axes[i].a2) axes[i].a2->d_->place_in(cell[i].l, cell[i].t, cell[i].r, cell[i].b, m[i]);
+  }
+  // A title wider than its cell gets smaller (centred on its box, so the
+  // room is twice the nearer side of the cell).
+  for (size_t i = 0; i < n; ++i)
+    if (axes[i].a2) {
+      Axes2DData& d = *axes[i].a2->d_;
+      const double xc = d.x0 + 0.5 * d.w;
+      d.title_size = fit_title(measure, d.opt.title, 2 * std::min(xc - cell[i].l, cell[i].r - xc) - 8);
+    }
+  // Titles of a row share one baseline (a box narrowed by equal_aspect
+  // would otherwise lower its title).
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j) {
+      if (i == j || !axes[i].a2 || !axes[j].a2) continue;
+      if (same(cell[i].t, cell[j].t) && same(cell[i].b, cell[j].b)) {
+        const double y = std::min(axes[i].a2->d_->title_y, axes[j].a2->d_->title_y);
+        axes[i].a2->d_->title_y = axes[j].a2->d_->title_y = y;
+      }
+    }
+}
 
 }  // namespace detail
 
@@ -85,11 +226,8 @@ Axes2D& Figure::axes(const Axes2DOptions& o) {
   d->opt = o;
   d->fig_w = impl_->width;
   d->fig_h = impl_->height;
-  // The automatic layout measures text with the font renders will use
-  // (same spec, so the same metrics on any thread).
-  detail::Scene measure;
-  measure.font = &detail::thread_font(impl_->font_spec);
-  d->layout(measure);
+  d->fig = impl_.get();
+  impl_->stale = true;  // laid out when drawn or asked for its placement
   detail::FigureImpl::Slot slot;
   slot.a2.reset(new Axes2D(std::move(d)));
   impl_->axes.push_back(std::move(slot));
@@ -105,7 +243,12 @@ Axes3D& Figure::axes3d(const Axes3DOptions& o) {
   require_finite(o.azim, "azim");
   auto d = std::make_unique<detail::Axes3DData>();
   d->opt = o;
+  d->fig = impl_.get();
   d->setup(impl_->width, impl_->height);
+  d->fp_scale = d->scale;
+  d->fp_cx = d->cx;
+  d->fp_cy = d->cy;
+  impl_->stale = true;
   detail::FigureImpl::Slot slot;
   slot.a3.reset(new Axes3D(std::move(d)));
   impl_->axes.push_back(std::move(slot));
@@ -122,10 +265,23 @@ void Figure::text(double x_px, double y_px, const std::string& s, double size, C
   impl_->texts.push_back({x_px, y_px, size, s, color, anchor});
 }
 
+void Figure::suptitle(const std::string& s) {
+  impl_->suptitle = s;
+  impl_->stale = true;
+}
+
+void Figure::set_layout(Layout layout) {
+  impl_->layout = layout;
+  impl_->stale = true;
+}
+
+Layout Figure::layout() const { return impl_->layout; }
+
 namespace detail {
 // Draws every axes and text of the figure into `sc` (GL triangles, and the
 // vector ops when sc.ops is set): the one figure description both backends use.
 void FigureImpl::build(Scene& sc, Font& font, std::vector<VecOp>* ops) {
+  ensure_layout(this);
   sc.clear();
   sc.ops = ops;
   sc.width = width;
@@ -136,6 +292,9 @@ void FigureImpl::build(Scene& sc, Font& font, std::vector<VecOp>* ops) {
     if (slot.a3) slot.a3->d_->draw(sc);
   }
   sc.flat();
+  if (!suptitle.empty())
+    draw_text(sc, suptitle, 0.5 * width, 10 + 1.3 * font.cap_height(static_cast<int>(kSuptitleFont)), kSuptitleFont,
+              kInk, Anchor::center, VAnchor::baseline);
   for (const auto& t : texts)
     draw_text(sc, t.s, t.x, t.y, t.size, t.color, t.anchor, VAnchor::center);
   sc.ops = nullptr;

@@ -67,6 +67,7 @@ struct VecOp {
   double x = 0.0, y = 0.0, size = 0.0, advance = 0.0;
   bool vertical = false;       // text reads upwards, rotated about (x, y)
   ClipRect clip;
+  const char* role = nullptr;  // SVG class: "data" (series in axes), "legend", or none
   bool depth = false;          // drawn depth-tested in GL: painter-sorted in vector output
   double z = 0.0;              // mean depth (NDC, smaller is nearer)
 };
@@ -81,6 +82,7 @@ struct Scene {
   Mode mode = Mode::flat;
   bool depth_test = false, depth_write = false;
   ClipRect clip;
+  const char* role = nullptr;  // stamped on the vector ops recorded next
 
   // Vector recording: when `ops` is set, outermost primitives are appended
   // there too. `nest` counts primitives being tessellated inside another.
@@ -103,6 +105,7 @@ struct Scene {
     VecOp& op = ops->back();
     op.kind = kind;
     op.clip = clip;
+    op.role = role;
     op.depth = depth_test;
     return op;
   }
@@ -112,6 +115,7 @@ struct Scene {
     batches.clear();
     npending = 0;
     nest = 0;
+    role = nullptr;
     flat();
   }
   // Flat colour, clipped to `c`, depth tested and written only if `depth`.

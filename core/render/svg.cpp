@@ -127,9 +127,11 @@ std::string base64(const std::vector<std::uint8_t>& in) {
 }
 
 void write_op(std::ostringstream& o, const VecOp& op, const std::string& family) {
+  // The role lets readers (and the layout tests) tell data from decoration.
+  const std::string cls = op.role ? std::string(" class=\"") + op.role + "\"" : std::string();
   switch (op.kind) {
     case VecOp::Kind::path: {
-      o << "<path";
+      o << "<path" << cls;
       path_data(o, op.pts, op.closed);
       if (op.fill) paint(o, "fill", *op.fill);
       else o << " fill=\"none\"";
@@ -150,7 +152,7 @@ void write_op(std::ostringstream& o, const VecOp& op, const std::string& family)
       break;
     }
     case VecOp::Kind::triangle: {
-      o << "<path";
+      o << "<path" << cls;
       path_data(o, op.pts, true);
       paint(o, "fill", *op.fill);
       // A hairline of the same colour closes the anti-aliasing seams between
@@ -163,14 +165,14 @@ void write_op(std::ostringstream& o, const VecOp& op, const std::string& family)
       const P3& a = op.pts[0];
       const P3& b = op.pts[1];
       const std::vector<std::uint8_t> png = encode_png_rgba(op.image_w, op.image_h, op.rgba);
-      o << "<image x=\"" << num(std::min(a.x, b.x)) << "\" y=\"" << num(std::min(a.y, b.y)) << "\" width=\""
+      o << "<image" << cls << " x=\"" << num(std::min(a.x, b.x)) << "\" y=\"" << num(std::min(a.y, b.y)) << "\" width=\""
         << num(std::abs(b.x - a.x)) << "\" height=\"" << num(std::abs(b.y - a.y))
         << "\" preserveAspectRatio=\"none\" style=\"image-rendering:pixelated\" xlink:href=\"data:image/png;base64,"
         << base64(png) << "\"/>\n";
       break;
     }
     case VecOp::Kind::text: {
-      o << "<text";
+      o << "<text" << cls;
       if (op.vertical)
         o << " transform=\"translate(" << num(op.x) << ' ' << num(op.y) << ") rotate(-90)\"";
       else

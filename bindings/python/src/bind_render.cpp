@@ -50,6 +50,19 @@ std::pair<double, double> to_lim(py::handle obj, const char* name) {
   return {v[0], v[1]};
 }
 
+// None: the data's extent; "angle": -pi..pi; else a (lo, hi) pair.
+mr::Limits to_limits(py::handle obj, const char* name, double& lo, double& hi) {
+  if (obj.is_none()) return mr::Limits::data;
+  if (py::isinstance<py::str>(obj)) {
+    const std::string s = obj.cast<std::string>();
+    if (s == "angle") return mr::Limits::angle;
+    throw py::value_error(std::string(name) + ": expected (lo, hi), None (the data's extent) or 'angle' (-pi..pi), got '" +
+                          s + "'");
+  }
+  std::tie(lo, hi) = to_lim(obj, name);
+  return mr::Limits::given;
+}
+
 std::array<double, 4> to_rect(py::handle obj) {
   const Eigen::VectorXd v = to_vector(obj, "rect", 4);
   return {v[0], v[1], v[2], v[3]};
@@ -260,23 +273,30 @@ NaN samples are skipped.
       .def("colorbar", [](mr::Axes2D& a, py::handle colormap, double vmin, double vmax, const std::string& label) {
         a.colorbar(to_cmap(colormap), vmin, vmax, label);
       }, py::arg("colormap") = "viridis", py::arg("vmin") = 0.0, py::arg("vmax") = 1.0, py::arg("label") = "",
-         R"doc(Vertical colour bar with numbered ticks, to the right of the axes (leave room in rect).
+         R"doc(Vertical colour bar with numbered ticks, to the right of the axes.
+
+The constrained layout makes room for it (with layout='none' leave room in rect).
 
 >>> import motionlab.render as mr
->>> mr.Figure(64, 64).axes(rect=(0.1, 0.1, 0.6, 0.8)).colorbar("plasma", 0.0, 5.0, label="U")
+>>> mr.Figure(64, 64).axes().colorbar("plasma", 0.0, 5.0, label="U")
 )doc")
       .def("legend", [](mr::Axes2D& a, const std::string& loc) { a.legend(mr::parse_legend_loc(loc, "loc")); },
-           py::arg("loc") = "upper right",
-           R"doc(Legend of every labelled item; loc 'upper right', 'upper left', 'lower right', 'lower left' or 'best'.
+           py::arg("loc") = "best",
+           R"doc(Legend of every labelled item; loc 'best' (the default), 'outside', 'upper right', 'upper left', 'lower right' or 'lower left'.
 
-'best' takes the corner whose box covers the fewest drawn points and line
-vertices (and line segments passing through), as matplotlib does.
+'best' takes the corner whose box hides the least drawn data, as
+matplotlib does: the lines, outlines, arrows and markers under it and the
+heatmap cells that differ from the map's most common value (its
+background), counted as area on a raster of 4-pixel cells. 'outside'
+puts the legend right of the axes (and of its colour bar); the
+constrained layout makes room for it.
 
 >>> import motionlab.render as mr
->>> ax = mr.Figure(64, 64).axes()
+>>> ax = mr.Figure(160, 120).axes()
 >>> ax.line([[0, 0], [1, 1]], label="path")
 >>> ax.legend("lower right")
->>> ax.legend("best")
+>>> ax.legend()                      # best: the diagonal leaves the upper left and lower right free
+>>> ax.legend("outside")
 )doc")
       .def("__repr__", [](const mr::Axes2D& a) {
         std::ostringstream s;
@@ -371,8 +391,8 @@ Give the surface's colormap and value range so the bar reads its colours.
 >>> ax.colorbar("viridis", 0, 2, label="$U$")
 )doc")
       .def("legend", [](mr::Axes3D& a, const std::string& loc) { a.legend(mr::parse_legend_loc(loc, "loc")); },
-           py::arg("loc") = "upper right",
-           R"doc(Legend of the labelled lines and markers; loc as for Axes.legend ('best' avoids drawn points).
+           py::arg("loc") = "best",
+           R"doc(Legend of the labelled lines and markers; loc as for Axes.legend ('best' avoids drawn data, 'outside' goes right of the box).
 
 >>> import motionlab.render as mr
 >>> ax = mr.Figure(64, 64).axes3d()
@@ -408,13 +428,42 @@ A figure belongs to one thread at a time.
 >>> img.shape, img.dtype.name
 ((240, 320, 3), 'uint8')
 )doc")
-      .def(py::init([](int width, int height, py::handle background, int samples, py::handle backend) {
+      .def(py::init([](int width, int height, py::handle background, int samples, py::handle backend,
+                       const std::string& layout) {
              const std::string b = backend.is_none() ? std::string() : py::str(backend).cast<std::string>();
              const mr::Color bg = to_color(background, "background");
-             return std::make_unique<mr::Figure>(width, height, bg, samples, b);
+             const mr::Layout lay = mr::parse_layout(layout, "layout");
+             auto f = std::make_unique<mr::Figure>(width, height, bg, samples, b);
+             f->set_layout(lay);
+             return f;
            }),
            py::arg("width") = 1024, py::arg("height") = 768, py::arg("background") = py::make_tuple(1.0, 1.0, 1.0),
-           py::arg("samples") = 4, py::arg("backend") = py::none())
+           py::arg("samples") = 4, py::arg("backend") = py::none(), py::arg("layout") = "constrained")
+      .def_property_readonly("layout", [](const mr::Figure& f) {
+        return std::string(f.layout() == mr::Layout::constrained ? "constrained" : "none");
+      }, R"doc(The layout pass: 'constrained' (the default) or 'none'.
+
+'constrained' lays the figure out when it is drawn (or an axes is asked
+for its rect): every axes gets a cell, its rect grown to its neighbours
+and the figure's edges, and its box is the cell less the room its tick
+numbers, labels, title, colour bar and outside legend measure; boxes of a
+row share top and bottom, boxes of a column left and right. 'none' uses
+the rects as given.
+
+>>> import motionlab.render as mr
+>>> mr.Figure(200, 100).layout, mr.Figure(200, 100, layout="none").layout
+('constrained', 'none')
+)doc")
+      .def("suptitle", [](mr::Figure& f, const std::string& s) { f.suptitle(s); }, py::arg("s"),
+           R"doc(A figure title centred above every axes; the constrained layout keeps a band for it.
+
+>>> import motionlab.render as mr
+>>> fig = mr.Figure(400, 200)
+>>> fig.suptitle("two panels")
+>>> a, b = fig.axes(rect=(0, 0, 0.5, 1), title="left"), fig.axes(rect=(0.5, 0, 0.5, 1), title="right")
+>>> a.to_pixel(0, 1)[1] == b.to_pixel(0, 1)[1]      # one row: the boxes share their top
+True
+)doc")
       .def_property_readonly("backend", &mr::Figure::backend, "The GL backend in use: 'osmesa' or 'egl'.")
       .def_property_readonly("width", &mr::Figure::width, "Width in pixels.")
       .def_property_readonly("height", &mr::Figure::height, "Height in pixels.")
@@ -426,27 +475,41 @@ A figure belongs to one thread at a time.
           const auto r = to_rect(rect);
           o.rect = mr::Rect{r[0], r[1], r[2], r[3]};
         }
-        std::tie(o.xmin, o.xmax) = to_lim(xlim, "xlim");
-        std::tie(o.ymin, o.ymax) = to_lim(ylim, "ylim");
+        o.xmode = to_limits(xlim, "xlim", o.xmin, o.xmax);
+        o.ymode = to_limits(ylim, "ylim", o.ymin, o.ymax);
         o.title = title; o.xlabel = xlabel; o.ylabel = ylabel;
         o.equal_aspect = equal_aspect; o.grid = grid;
         return f.axes(o);
       }, py::return_value_policy::reference_internal,
-         py::arg("rect") = py::none(), py::arg("xlim") = py::make_tuple(0.0, 1.0),
-         py::arg("ylim") = py::make_tuple(0.0, 1.0), py::arg("title") = "", py::arg("xlabel") = "",
+         py::arg("rect") = py::none(), py::arg("xlim") = py::none(),
+         py::arg("ylim") = py::none(), py::arg("title") = "", py::arg("xlabel") = "",
          py::arg("ylabel") = "", py::arg("equal_aspect") = false, py::arg("grid") = false,
          R"doc(New 2-D axes; rect = (left, bottom, width, height) as figure fractions (origin bottom left).
 
-Without rect the axes fill the figure less margins in pixels sized to the
-tick numbers, axis labels and title, so the text fits at any figure size
-(a colour bar needs a rect that leaves room on the right).
+With the figure's default layout='constrained', rect is the axes' cell in
+a grid (grown to meet its neighbours and the figure's edges) and the box
+shrinks inside it to fit the tick numbers, labels, title, colour bar and
+an outside legend; without rect the cell is the whole figure. With
+layout='none' rect is the box itself.
+
+xlim / ylim: (lo, hi); None (the default): the extent of what is drawn
+plus 5 % each side (none past a heatmap's or contour grid's edge);
+'angle': exactly -pi..pi with ticks at multiples of pi/2, which
+equal_aspect never widens (the box narrows instead).
 
 >>> import motionlab.render as mr
->>> ax = mr.Figure(200, 100).axes(rect=(0.1, 0.1, 0.8, 0.8), xlim=(0, 4), ylim=(0, 1), equal_aspect=True)
+>>> fig = mr.Figure(200, 100, layout="none")
+>>> ax = fig.axes(rect=(0.1, 0.1, 0.8, 0.8), xlim=(0, 4), ylim=(0, 1), equal_aspect=True)
 >>> ax.xlim
 (0.0, 4.0)
 >>> ax.rect
 (0.1, 0.1, 0.8, 0.8)
+>>> auto = mr.Figure(200, 100).axes()
+>>> auto.line([[0, 0], [10, 2]])
+>>> auto.xlim
+(-0.5, 10.5)
+>>> mr.Figure(200, 200).axes(xlim="angle", ylim="angle").xlim == (-3.141592653589793, 3.141592653589793)
+True
 )doc")
       .def("axes3d", [](mr::Figure& f, py::handle rect, py::handle xlim, py::handle ylim, py::handle zlim, double elev,
                         double azim, const std::string& title, const std::string& xlabel, const std::string& ylabel,

@@ -58,15 +58,31 @@ Color colormap_color(Colormap cmap, double t);
 enum class LineStyle { solid, dashed, dotted };
 enum class MarkerShape { circle, square, triangle, cross, plus, star };  // o s ^ x + *
 enum class Anchor { left, center, right };
-// best: the corner whose legend box covers the fewest drawn points and
-// line vertices (ties in the order upper right, upper left, lower left,
-// lower right).
-enum class LegendLoc { upper_right, upper_left, lower_right, lower_left, best };
+// best: the corner whose legend box covers the least drawn data (the area
+// of the lines, markers, outlines and non-background heatmap cells under
+// it, counted on a raster of 4-pixel cells; ties in the order upper right,
+// upper left, lower left, lower right). outside: right of the axes (and of
+// its colour bar), top aligned; the constrained layout makes room for it.
+enum class LegendLoc { upper_right, upper_left, lower_right, lower_left, best, outside };
+// How an axis gets its limits: given (xmin/xmax as set), data (the extent of
+// what is drawn plus 5 % each side; none beyond a heatmap's or contour grid's
+// edge; resolved when the figure is laid out) or angle (exactly -pi..pi,
+// ticks at multiples of pi/2, never widened by equal_aspect: the box narrows
+// instead).
+enum class Limits { given, data, angle };
+// constrained: the figure is laid out when drawn: every axes gets a cell
+// (its rect, grown to meet its neighbours and the figure's edges), and its
+// box is that cell less the room its ticks, labels, title, colour bar and
+// outside legend measure; boxes of a row share top and bottom, of a column
+// left and right. none: rects are used as given (an axes without one fills
+// the figure less its own margins).
+enum class Layout { constrained, none };
 
 LineStyle parse_line_style(const std::string& s, const std::string& arg = "style");
 MarkerShape parse_marker(const std::string& s, const std::string& arg = "shape");
 Anchor parse_anchor(const std::string& s, const std::string& arg = "anchor");
 LegendLoc parse_legend_loc(const std::string& s, const std::string& arg = "loc");
+Layout parse_layout(const std::string& s, const std::string& arg = "layout");
 
 // ---- images and PNG ---------------------------------------------------------
 struct Image {
@@ -106,8 +122,11 @@ struct Axes2DOptions {
   // a colour bar needs an explicit rect that leaves room on the right).
   std::optional<Rect> rect;
   double xmin = 0.0, xmax = 1.0, ymin = 0.0, ymax = 1.0;
+  Limits xmode = Limits::given, ymode = Limits::given;
   std::string title, xlabel, ylabel;
-  bool equal_aspect = false;  // widen one range so x and y units have equal pixel size
+  // Equal pixel size of x and y units: widens the shorter non-angle range
+  // (or narrows the box when that range is an angle axis).
+  bool equal_aspect = false;
   bool grid = false;
 };
 
@@ -150,11 +169,12 @@ class Axes2D {
             Anchor anchor = Anchor::left);
   // A vertical colour bar to the right of the axes.
   void colorbar(Colormap cmap, double vmin, double vmax, const std::string& label = "");
-  void legend(LegendLoc loc = LegendLoc::upper_right);
+  void legend(LegendLoc loc = LegendLoc::best);
 
-  // The placement actually used (the automatic one when none was given).
+  // The placement actually used (after the layout pass; the automatic one
+  // when none was given). Asking lays the figure out as it stands.
   Rect rect() const;
-  // The limits actually used (after equal_aspect widening).
+  // The limits actually used (data extent resolved, after equal_aspect widening).
   std::pair<double, double> xlim() const;
   std::pair<double, double> ylim() const;
   // Pixel position (x right, y down, origin top left of the figure) of a data point.
@@ -196,7 +216,7 @@ class Axes3D {
   // A vertical colour bar right of the box; the box is refitted into the
   // rest of the rectangle (items already drawn move with it).
   void colorbar(Colormap cmap, double vmin, double vmax, const std::string& label = "");
-  void legend(LegendLoc loc = LegendLoc::upper_right);
+  void legend(LegendLoc loc = LegendLoc::best);
 
   // Pixel position and depth (-1 near .. 1 far) of a data point.
   Eigen::Vector3d project(double x, double y, double z) const;
@@ -230,6 +250,10 @@ class Figure {
   // Text at figure pixels (origin top left), vertically centred on y_px.
   void text(double x_px, double y_px, const std::string& s, double size = 16.0, Color color = {},
             Anchor anchor = Anchor::left);
+  // A figure title centred above every axes (the layout keeps a band for it).
+  void suptitle(const std::string& s);
+  void set_layout(Layout layout);
+  Layout layout() const;
 
   // scale > 1 draws at print resolution: the image is scale times wider and
   // taller, with lines, markers and text scaled alike (the layout is that of
