@@ -183,7 +183,7 @@ std::string Axes2DData::ytick(double v, double step, bool umin) const {
   return opt.ymode == Limits::angle ? format_angle(v, umin) : format_tick(v, step, umin);
 }
 
-bool Axes2DData::needed(Scene& sc, std::array<double, 4>& m) const {
+bool Axes2DData::needed(Scene& sc, std::array<double, 4>& m) {
   // The margins follow the text drawn in draw(): numbers kTickLength + 4
   // beyond the frame, the x label 14 below them, the y label 12 left of
   // them, the title's baseline 12 above the frame; kPad is air to the edge.
@@ -193,17 +193,44 @@ bool Axes2DData::needed(Scene& sc, std::array<double, 4>& m) const {
   const double label_cap = sc.font->cap_height(static_cast<int>(kLabelFont));
   const double label_depth = 0.25 * kLabelFont;  // descenders below the baseline
   const double title_cap = sc.font->cap_height(static_cast<int>(kTitleFont));
-  const Ticks t = ticks();
+  // Fewer x ticks while neighbouring numbers would come closer than 8 px.
+  Ticks t = ticks();
+  for (int guard = 0; guard < 8 && t.x.size() > 2; ++guard) {
+    bool crowded = false;
+    for (size_t k = 1; k < t.x.size() && !crowded; ++k) {
+      const double gap = px(t.x[k], 0).x - px(t.x[k - 1], 0).x;
+      const double half = 0.5 * (text_width(sc, xtick(t.x[k], t.xstep, umin), kTickFont) +
+                                 text_width(sc, xtick(t.x[k - 1], t.xstep, umin), kTickFont));
+      crowded = gap - half < 8.0;
+    }
+    if (!crowded) break;
+    xtarget = std::max(2, static_cast<int>(t.x.size()) - 1);
+    const size_t before = t.x.size();
+    t = ticks();
+    if (t.x.size() >= before && xtarget == 2) break;
+  }
   double xw = 0.0, yw = 0.0;
   for (double v : t.x) xw = std::max(xw, text_width(sc, xtick(v, t.xstep, umin), kTickFont));
   for (double v : t.y) yw = std::max(yw, text_width(sc, ytick(v, t.ystep, umin), kTickFont));
   double left = kTickLength + 4 + yw + kPad;
   if (!opt.ylabel.empty()) left += 12 + label_depth + 1.2 * label_cap;
+  // Titles and x labels fit the room their cell leaves about the box's centre.
+  const double xc = x0 + 0.5 * w, cl = cell_l < 0 ? 0.0 : cell_l, cr = cell_r < 0 ? double(fig_w) : cell_r;
+  const double room = 2 * std::min(xc - cl, cr - xc) - 8;
+  xlabel_fit = fit_title_lines(sc, opt.xlabel, room, kLabelFont);
   double bottom = kTickLength + 4 + cap + kPad;
-  if (!opt.xlabel.empty()) bottom += 14 + label_cap + label_depth;
-  // A number centred on the frame's corner sticks out by half its size.
-  const double top = opt.title.empty() ? 0.5 * cap + kPad : 12 + 1.2 * title_cap + kPad;
-  const double side = 0.5 * xw + kPad;
+  if (!opt.xlabel.empty())
+    bottom += 14 + (label_cap + label_depth) * xlabel_fit.size / kLabelFont +
+              1.2 * xlabel_fit.size * (xlabel_fit.lines.size() - 1.0);
+  title_fit = fit_title_lines(sc, opt.title, room);
+  const double tsize = title_fit.size, tcap = title_cap * tsize / kTitleFont;
+  const double top = opt.title.empty() ? 0.5 * cap + kPad
+                                       : 12 + 1.2 * tcap + 1.2 * tsize * (title_fit.lines.size() - 1.0) + kPad;
+  // A number centred on the frame's corner sticks out by half its size; an
+  // x label wider than the box by half the excess.
+  double xlw = 0.0;
+  for (const std::string& line : xlabel_fit.lines) xlw = std::max(xlw, text_width(sc, line, xlabel_fit.size));
+  const double side = std::max(0.5 * xw, 0.5 * (xlw - w)) + kPad;
   double right = side;
   if (colorbar || legend_outside()) {
     right = kPad;
@@ -246,10 +273,15 @@ void Axes2DData::layout(Scene& sc) {
   std::array<double, 4> m = {0.0, 0.0, 0.0, 0.0};
   place(0.1 * W, 0.1 * H, 0.8 * W, 0.8 * H);
   for (int pass = 0; pass < 4 && needed(sc, m); ++pass) place_in(0, 0, W, H, m);
-  title_size = fit_title(sc, opt.title, 2 * std::min(x0 + 0.5 * w, W - x0 - 0.5 * w) - 8);
+  needed(sc, m);  // the title's fit for the final box
 }
 
 void Axes2DData::coverage(Coverage& cov) const {
+  for (const auto& [pts, size] : marker_footprints)  // markers hide their square
+    for (const P3& q : pts) {
+      const P3 c = px(q.x, q.y);
+      cov.rect(c.x - 0.5 * size, c.y - 0.5 * size, c.x + 0.5 * size, c.y + 0.5 * size);
+    }
   for (const Footprint& f : footprints) {
     Footprint p{{}, f.connected};
     p.pts.reserve(f.pts.size());
@@ -302,13 +334,13 @@ void Axes2DData::draw(Scene& sc) const {
     max_ylabel = std::max(max_ylabel, side_tick(sc, ytick(v, ystep, umin), L, snap(px(0, v).y), -1));
   }
   const double cap = sc.font->cap_height(static_cast<int>(kTickFont));
-  if (!opt.xlabel.empty())
-    draw_text(sc, opt.xlabel, x0 + 0.5 * w, B + kTickLength + 4 + cap + 14, kLabelFont, kInk,
-              Anchor::center, VAnchor::top);
+  for (size_t k = 0; k < xlabel_fit.lines.size(); ++k)
+    draw_text(sc, xlabel_fit.lines[k], x0 + 0.5 * w, B + kTickLength + 4 + cap + 14 + 1.2 * xlabel_fit.size * k,
+              xlabel_fit.size, kInk, Anchor::center, VAnchor::top);
   if (!opt.ylabel.empty())
     draw_text(sc, opt.ylabel, L - kTickLength - 4 - max_ylabel - 12, y0 + 0.5 * h, kLabelFont, kInk,
               Anchor::center, VAnchor::bottom, true);
-  draw_title(sc, opt.title, x0 + 0.5 * w, title_y, title_size);
+  draw_title_lines(sc, title_fit, x0 + 0.5 * w, title_y);
 
   double x_out = x0 + w;
   if (colorbar) {
@@ -431,7 +463,7 @@ void Axes2D::markers(const MatX& P, Color color, double size, MarkerShape shape,
   require_positive(size, "size");
   make_color(color.r, color.g, color.b, color.a, "color");
   std::vector<P3> pts = data_points(*d_, P);
-  d_->add_footprint(pts, false);
+  d_->marker_footprints.emplace_back(pts, size);
   const Axes2DData* d = d_.get();
   d_->items.push_back([d, pts = std::move(pts), color, size, shape](Scene& sc) {
     for (const P3& p : pts) detail::marker(sc, d->px(p.x, p.y), size, shape, color);

@@ -98,20 +98,21 @@ void draw_title(Scene& sc, const std::string& title, double x, double baseline_y
   if (!title.empty()) draw_text(sc, title, x, baseline_y, size, kInk, Anchor::center, VAnchor::baseline);
 }
 
-double fit_title(Scene& sc, const std::string& title, double room) {
-  if (title.empty()) return kTitleFont;
-  const double tw = text_width(sc, title, kTitleFont);
-  if (tw <= room) return kTitleFont;
+double fit_title(Scene& sc, const std::string& title, double room, double base) {
+  if (title.empty()) return base;
+  const double tw = text_width(sc, title, base);
+  if (tw <= room) return base;
   // Glyph advances scale about linearly with the size; one more step for
   // the rounding of hinted sizes.
-  double size = std::max(10.0, std::floor(kTitleFont * room / tw));
+  double size = std::max(10.0, std::floor(base * room / tw));
   while (size > 10.0 && text_width(sc, title, size) > room) size -= 1.0;
   return size;
 }
 
 std::vector<double> angle_ticks(double lo, double hi, int target, double* step_out) {
   const double pi = 3.14159265358979323846;
-  double step = (hi - lo) / pi + 1 > target ? pi : 0.5 * pi;
+  // Half-pi steps when they are no more than the ticks asked for.
+  double step = 2 * (hi - lo) / pi + 1 > target + 0.5 ? pi : 0.5 * pi;
   std::vector<double> t;
   for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + 1e-9; k += 1.0) t.push_back(k * step);
   if (step_out) *step_out = step;
@@ -131,6 +132,33 @@ std::string format_angle(double v, bool unicode) {
   std::string s = (q < 0 ? minus : "") + (n == 1 ? "" : std::to_string(n)) + p;
   if (d > 1) s += "/" + std::to_string(d);
   return s;
+}
+
+TitleFit fit_title_lines(Scene& sc, const std::string& title, double room, double base) {
+  TitleFit t;
+  t.size = base;
+  if (title.empty()) return t;
+  t.lines = {title};
+  t.size = fit_title(sc, title, room, base);
+  if (t.size >= 0.8 * base) return t;
+  size_t best = std::string::npos;
+  for (size_t k = title.find(' '); k != std::string::npos; k = title.find(' ', k + 1))
+    if (best == std::string::npos || std::abs(double(k) - 0.5 * title.size()) < std::abs(double(best) - 0.5 * title.size()))
+      best = k;
+  if (best == std::string::npos) return t;
+  const std::string a = title.substr(0, best), b = title.substr(best + 1);
+  const double size = std::min(fit_title(sc, a, room, base), fit_title(sc, b, room, base));
+  if (size > t.size) {
+    t.lines = {a, b};
+    t.size = size;
+  }
+  return t;
+}
+
+void draw_title_lines(Scene& sc, const TitleFit& t, double x, double baseline_y) {
+  const double n = double(t.lines.size());
+  for (size_t k = 0; k < t.lines.size(); ++k)
+    draw_title(sc, t.lines[k], x, baseline_y - (n - 1 - double(k)) * 1.2 * t.size, t.size);
 }
 
 // The fields in declaration order: kind, label, color, edge, has_fill,

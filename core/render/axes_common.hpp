@@ -48,7 +48,16 @@ std::string format_tick(double v, double step, bool unicode_minus);
 // A title centred on x with its baseline at y.
 void draw_title(Scene& sc, const std::string& title, double x, double baseline_y, double size = kTitleFont);
 // The title size that fits `room` pixels (kTitleFont, or smaller down to 10).
-double fit_title(Scene& sc, const std::string& title, double room);
+double fit_title(Scene& sc, const std::string& title, double room, double base = kTitleFont);
+// A title laid out into `room` pixels: one line at the full size when it
+// fits, else two lines split at the space nearest the middle, else smaller.
+struct TitleFit {
+  std::vector<std::string> lines;
+  double size = kTitleFont;
+};
+TitleFit fit_title_lines(Scene& sc, const std::string& title, double room, double base = kTitleFont);
+// Draws the lines with the last baseline at y.
+void draw_title_lines(Scene& sc, const TitleFit& t, double x, double baseline_y);
 // Ticks of an angle axis (-pi..pi): multiples of pi/2, or of pi when fewer fit.
 std::vector<double> angle_ticks(double lo, double hi, int target, double* step);
 // "−π/2", "π", "0" for a multiple of pi/4 (plain "pi" without FreeType).
@@ -192,8 +201,11 @@ struct Axes2DData : AxesCommon {
   Extent ext;     // everything drawn
   Extent sticky;  // heatmap and contour grids: no margin past their edges
   std::vector<HeatFootprint> heat;
+  std::vector<std::pair<std::vector<P3>, double>> marker_footprints;  // data points, size in px
   double title_y = 0;  // title baseline (a row of the constrained layout shares it)
-  double title_size = kTitleFont;  // shrunk when the title is wider than its room
+  TitleFit title_fit;              // lines and size of the title in its room
+  TitleFit xlabel_fit;             // the same for the x label
+  double cell_l = -1, cell_r = -1; // the layout cell's sides (-1: the figure's)
   int xtarget = 0;     // tick count asked for on x (0: from the width)
 
   // Resolves the base limits from opt and the extent.
@@ -203,7 +215,7 @@ struct Axes2DData : AxesCommon {
   void place(double left_px, double top_px, double width_px, double height_px);
   // Margins (left, right, top, bottom) the text around the current box
   // needs, grown into m; true when any grew.
-  bool needed(Scene& sc, std::array<double, 4>& m) const;
+  bool needed(Scene& sc, std::array<double, 4>& m);
   // Places the axes inside the pixel cell less the margins m (each scaled
   // down so at least a quarter of the cell stays for the data).
   void place_in(double l, double t, double r, double b, const std::array<double, 4>& m);

@@ -60,7 +60,11 @@ void FigureImpl::run_layout() {
   const size_t n = axes.size();
   if (layout == Layout::none) {
     for (auto& slot : axes) {
-      if (slot.a2) slot.a2->d_->layout(measure);
+      if (slot.a2) {
+        slot.a2->d_->cell_l = slot.a2->d_->cell_r = -1;
+        slot.a2->d_->xtarget = 0;
+        slot.a2->d_->layout(measure);
+      }
       if (slot.a3) {
         slot.a3->d_->use_cell = false;
         slot.a3->d_->refit(measure);
@@ -135,7 +139,10 @@ void FigureImpl::run_layout() {
     if (axes[i].a2) {
       Axes2DData& d = *axes[i].a2->d_;
       d.resolve_limits();
+      d.xtarget = 0;
       const Cell& c = cell[i];
+      d.cell_l = c.l;
+      d.cell_r = c.r;
       const double cw = c.r - c.l, ch = c.b - c.t;
       d.place(c.l + 0.1 * cw, c.t + 0.1 * ch, 0.8 * cw, 0.8 * ch);
     }
@@ -155,14 +162,8 @@ void FigureImpl::run_layout() {
     for (size_t i = 0; i < n; ++i)
       if (axes[i].a2) axes[i].a2->d_->place_in(cell[i].l, cell[i].t, cell[i].r, cell[i].b, m[i]);
   }
-  // A title wider than its cell gets smaller (centred on its box, so the
-  // room is twice the nearer side of the cell).
-  for (size_t i = 0; i < n; ++i)
-    if (axes[i].a2) {
-      Axes2DData& d = *axes[i].a2->d_;
-      const double xc = d.x0 + 0.5 * d.w;
-      d.title_size = fit_title(measure, d.opt.title, 2 * std::min(xc - cell[i].l, cell[i].r - xc) - 8);
-    }
+  for (size_t i = 0; i < n; ++i)  // the titles' fit for the final boxes
+    if (axes[i].a2) axes[i].a2->d_->needed(measure, m[i]);
   // Titles of a row share one baseline (a box narrowed by equal_aspect
   // would otherwise lower its title).
   for (size_t i = 0; i < n; ++i)

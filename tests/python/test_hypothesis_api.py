@@ -426,10 +426,14 @@ add("level_expansion", target=f(ml.level_expansion),
     nonfinite=("*",), weight=0.5)
 # ---- renderer
 add("render.Figure", target=f(mr.Figure), args=dict(width=ints(1, 64), height=ints(1, 64), background=COLOR,
-                                                    samples=ints(0, 4), backend=maybe(choice("osmesa", "egl", "zz"))))
+                                                    samples=ints(0, 4), backend=maybe(choice("osmesa", "egl", "zz")),
+                                                    layout=choice("constrained", "none", "zz")))
 add("render.Figure.axes", target=m("axes"), make=figure,
-    args=dict(rect=maybe(st.tuples(pos(0, 0.3), pos(0, 0.3), pos(0.3, 0.7), pos(0.3, 0.7))), xlim=point(-1, 1),
-              ylim=point(-1, 1), title=choice("", "t"), equal_aspect=st.booleans(), grid=st.booleans()))
+    args=dict(rect=maybe(st.tuples(pos(0, 0.3), pos(0, 0.3), pos(0.3, 0.7), pos(0.3, 0.7))),
+              xlim=st.one_of(point(-1, 1), st.none(), choice("angle", "zz")),
+              ylim=st.one_of(point(-1, 1), st.none(), choice("angle", "zz")), title=choice("", "t"),
+              equal_aspect=st.booleans(), grid=st.booleans()))
+add("render.Figure.suptitle", target=m("suptitle"), make=figure, args=dict(s=choice("", "a title")))
 add("render.Figure.axes3d", target=m("axes3d"), make=figure,
     args=dict(xlim=point(-1, 1), ylim=point(-1, 1), zlim=point(-1, 1), elev=num(-90, 90), azim=num(-360, 360)))
 add("render.Figure.text", target=m("text"), make=figure, args=dict(x_px=num(0, 48), y_px=num(0, 36), s=choice("a", ""),
@@ -467,7 +471,8 @@ add("render.Axes.text", target=m("text"), make=axes, args=dict(x=num(0, 1), y=nu
                                                                size=pos(1, 20), color=COLOR))
 add("render.Axes.colorbar", target=m("colorbar"), make=axes, args=dict(colormap=choice("viridis", "zz"),
                                                                        vmin=num(-2, -1), vmax=num(1, 2)))
-add("render.Axes.legend", target=m("legend"), make=axes, args=dict(loc=choice("upper right", "lower left", "zz")))
+add("render.Axes.legend", target=m("legend"), make=axes,
+    args=dict(loc=choice("upper right", "lower left", "best", "outside", "zz")))
 _PLOT3 = mat(st.integers(0, 5), 3, -1, 1)
 add("render.Axes3D.surface", target=m("surface"), make=axes3d,
     args=dict(xs=st.just(np.linspace(0, 1, 5)), ys=st.just(np.linspace(0, 1, 4)), Z=mat(4, 5, -1, 1),

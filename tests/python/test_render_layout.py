@@ -90,11 +90,12 @@ def _samples(run, step=2.0):
     return np.concatenate(out)
 
 
-def legend_checks(svg):
+def legend_checks(svg, cell=4.0):
     """For every legend inside an axes: (data it hides, data under each other
-    corner box of the same size), data = area in pixels of the axes' data
-    paths (sampled every 2 px, each sample 4 px^2) and of its heatmap images'
-    pixels that differ from the image's most common colour."""
+    corner box of the same size, the box's area in cells). Data = the cells of
+    a 4-px raster over the axes that the axes' data paths pass through
+    (outlines sampled every 2 px) or that its heatmap images' pixels cover
+    where they differ from the image's most common colour."""
     from PIL import Image
 
     root = ET.fromstring(svg)
@@ -102,53 +103,64 @@ def legend_checks(svg):
     for cp in root.iter(SVG + "clipPath"):
         r = cp.find(SVG + "rect")
         clips[cp.get("id")] = tuple(float(r.get(k)) for k in ("x", "y", "width", "height"))
-    data = {}  # clip id -> (sample points, image pixel centres)
+    marks = {}
     for g in root.iter(SVG + "g"):
         cid = re.search(r"#(clip\d+)", g.get("clip-path", ""))
         if not cid:
             continue
-        pts, pix = data.setdefault(cid.group(1), ([], []))
+        x, y, w, h = clips[cid.group(1)]
+        nx, ny = int(np.ceil(w / cell)), int(np.ceil(h / cell))
+        grid = marks.setdefault(cid.group(1), np.zeros((ny, nx), bool))
+
+        def mark(P):
+            i, j = np.floor((P[:, 0] - x) / cell).astype(int), np.floor((P[:, 1] - y) / cell).astype(int)
+            ok = (i >= 0) & (j >= 0) & (i < nx) & (j < ny)
+            grid[j[ok], i[ok]] = True
+
         for el in g:
             if el.get("class") != "data":
                 continue
             if el.tag == SVG + "path":
-                pts.extend(_samples(r) for r in _path_points(el.get("d")))
+                for run in _path_points(el.get("d")):
+                    mark(_samples(run))
             elif el.tag == SVG + "image":
                 raw = base64.b64decode(el.get(XLINK + "href").split(",", 1)[1])
                 im = np.asarray(Image.open(io.BytesIO(raw)).convert("RGBA"))
-                flat = im.reshape(-1, 4)
-                keys, counts = np.unique(flat, axis=0, return_counts=True)
+                keys, counts = np.unique(im.reshape(-1, 4), axis=0, return_counts=True)
                 mask = (im != keys[np.argmax(counts)]).any(axis=2) & (im[..., 3] > 0)
-                x, y, w, h = (float(el.get(k)) for k in ("x", "y", "width", "height"))
+                ix0, iy0, iw, ih = (float(el.get(k)) for k in ("x", "y", "width", "height"))
+                cw, ch = iw / im.shape[1], ih / im.shape[0]
+                # Sample each pixel at its centre and corners (pixels span cells).
                 iy, ix = np.nonzero(mask)
-                cw, ch = w / im.shape[1], h / im.shape[0]
-                pix.append((np.c_[x + (ix + 0.5) * cw, y + (iy + 0.5) * ch], cw * ch))
+                for fx in (0.02, 0.5, 0.98):
+                    for fy in (0.02, 0.5, 0.98):
+                        mark(np.c_[ix0 + (ix + fx) * cw, iy0 + (iy + fy) * ch])
     out = []
     for el in root.iter(SVG + "path"):
         # The legend's frame: its one grey outline.
         if el.get("class") != "legend" or el.get("fill") != "none" or el.get("stroke") != "#c7c7c7":
             continue
         (box,) = _path_points(el.get("d"))
-        lx0, ly0 = box.min(axis=0)
-        lx1, ly1 = box.max(axis=0)
+        lx0, ly0 = box.min(axis=0) - 0.5
+        lx1, ly1 = box.max(axis=0) + 0.5
         bw, bh = lx1 - lx0, ly1 - ly0
         owner = [c for c, (x, y, w, h) in clips.items() if x <= lx0 and lx1 <= x + w and y <= ly0 and ly1 <= y + h]
         if not owner:
             continue  # an outside legend
         x, y, w, h = clips[owner[0]]
-        pts, pix = data.get(owner[0], ([], []))
-        P = np.concatenate(pts) if pts else np.zeros((0, 2))
+        grid = marks.get(owner[0], np.zeros((1, 1), bool))
 
         def hidden(x0, y0):
-            inside = lambda Q: ((Q[:, 0] >= x0) & (Q[:, 0] <= x0 + bw) & (Q[:, 1] >= y0) & (Q[:, 1] <= y0 + bh))
-            return 4.0 * inside(P).sum() + sum(area * inside(Q).sum() for Q, area in pix)
+            i0, i1 = int(round((x0 - x) / cell)), int(round((x0 + bw - x) / cell))
+            j0, j1 = int(round((y0 - y) / cell)), int(round((y0 + bh - y) / cell))
+            return int(grid[max(0, j0):max(0, j1), max(0, i0):max(0, i1)].sum())
 
         inset = 10
         corners = [(x + w - inset - bw, y + inset), (x + inset, y + inset), (x + inset, y + h - inset - bh),
                    (x + w - inset - bw, y + h - inset - bh)]
         mine = hidden(lx0, ly0)
         others = [hidden(cx, cy) for cx, cy in corners if abs(cx - lx0) > 2 or abs(cy - ly0) > 2]
-        out.append((mine, others, bw * bh))
+        out.append((mine, others, bw * bh / cell ** 2))
     return out
 
 
@@ -194,8 +206,8 @@ def test_figures_legends_hide_the_least_data(figures):
     for name, _, svg, _ in figures:
         for mine, others, area in legend_checks(svg):
             checked += 1
-            # Near ties may go either way between the two counts (2-px samples
-            # here, 4-px cells in the renderer): 2 % of the box's area.
+            # The two rasters may differ by a cell along each outline: near
+            # ties (2 % of the box's cells) may go either way.
             assert mine <= min(others) + 0.02 * area, (name, mine, others)
     assert checked >= 5
 

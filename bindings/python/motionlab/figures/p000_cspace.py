@@ -51,8 +51,8 @@ def _draw_arm(ax, arm, q, color, label=None, style="solid"):
 def _cspace_axes(fig, corner, title, width=0.38):
     """Square axes over [-pi, pi)^2 (q1 across, q2 up) with its lower left corner at `corner`."""
     w_px = width * fig.width
-    return fig.axes(rect=(corner[0], corner[1], width, w_px / fig.height), xlim=(-np.pi, np.pi),
-                    ylim=(-np.pi, np.pi), title=title, xlabel="q1 [rad]", ylabel="q2 [rad]")
+    return fig.axes(rect=(corner[0], corner[1], width, w_px / fig.height), xlim="angle",
+                    ylim="angle", title=title, xlabel="q1 [rad]", ylabel="q2 [rad]")
 
 
 def _free(arm, q, segments, circles):
@@ -85,7 +85,10 @@ def fig01_line_field_surface(quick=False):
     xs, ys = np.linspace(x0, x1, n), np.linspace(y0, y1, n)
     Z = f.grid(xs, ys)
     zmax = float(np.ceil(Z.max()))
-    fig = _figure(quick)
+    from .. import render
+
+    w, h = _size(quick)
+    fig = render.Figure(width=w, height=round(0.8 * h))  # the box beside its legend is wider than tall
     ax = fig.axes3d(rect=(0.0, 0.0, 1.0, 1.0), xlim=(x0, x1), ylim=(y0, y1), zlim=(0.0, zmax),
                     elev=30.0, azim=-130.0, title="P = |x - goal| + Po (one line obstacle)",
                     xlabel="x", ylabel="y", zlabel="P")
@@ -96,7 +99,7 @@ def fig01_line_field_surface(quick=False):
     ax.line(np.c_[pts, f.potential(pts) + 0.2], color="r", width=3.0, label="segment (3, 7)-(7, 3)")
     g = np.asarray(sc["goal"], float)
     ax.markers(np.array([[g[0], g[1], 0.0]]), color="C1", size=14, shape="*", label="goal (10, 10)")
-    ax.legend(loc="upper right")
+    ax.legend(loc="outside")
     notes = (f"docs/models/p000.md reconstruction of the paper's eq. 1-2 with s = {f.s:g}, r = {f.r:g}, beta = {f.beta:g}, "
              f"m = {f.m:g} (our choices); Po on the segment is beta (s - r) + m r = {f.contact_value:g}, "
              f"P ranges over [0, {Z.max():.2f}] on this {n} x {n} grid.")
@@ -124,12 +127,12 @@ def fig02_arm_cspace(quick=False):
     _draw_arm(a, arm, ik.elbow_up, "C0", "elbow up")
     _draw_arm(a, arm, ik.elbow_down, "C1", "elbow down", style="dashed")
     a.markers(np.asarray([sc["goal"]]), color="C3", size=13, shape="*", label="goal")
-    a.legend(loc="upper left")
+    a.legend()
     b = _cspace_axes(fig, (0.57, 0.17), "(b) C-space obstacle")
     b.heatmap(q, q, np.where(M, 0.2, 0.96), colormap="gray", vmin=0.0, vmax=1.0)
     b.markers(np.array([ik.elbow_up]), color="C0", size=11, shape="o", label="elbow up")
     b.markers(np.array([ik.elbow_down]), color="C1", size=11, shape="s", label="elbow down")
-    b.legend(loc="upper right")
+    b.legend()
     notes = (f"Two links of length 1 at the origin (docs/models/p000.md choice). The obstacle is the notes' vertical segment "
              f"moved down to ({segs[0, 0]:g}, {segs[0, 1]:g})-({segs[0, 2]:g}, {segs[0, 3]:g}): the notes' "
              f"{tuple(sc['spec_segment'])} crosses the elbow-down solution for the goal (1.7, 0.5). "
@@ -161,7 +164,7 @@ def fig03_potential_workspace_cspace(quick=False):
     th = np.linspace(-np.pi, np.pi, 200)
     a.line(np.c_[arm.reach * np.cos(th), arm.reach * np.sin(th)], color="gray", width=1.0, style="dotted",
            label="reach")
-    a.legend(loc="upper left")
+    a.legend()
     b = _cspace_axes(fig, (0.52, 0.17), "(b) largest Po along the links")
     b.heatmap(q, q, C, colormap="viridis", vmin=0.0, vmax=vmax)
     b.colorbar(colormap="viridis", vmin=0.0, vmax=vmax, label="Po")
@@ -215,7 +218,7 @@ def fig04_fitness_space(quick=False):
     ax.contour(fs.q1, fs.q2, fs.F, levels=[0.3, 0.5, 0.7, 0.9], colormap="gray", width=1.0, vmin=0.0, vmax=1.0)
     ax.markers(np.array([ik.elbow_up, ik.elbow_down]), color="w", size=14, shape="o", label="half-angle IK")
     ax.markers(top, color="r", size=18, shape="+", label="two highest maxima")
-    ax.legend(loc="lower left")
+    ax.legend()
     ax.colorbar(colormap="viridis", vmin=0.0, vmax=1.0, label="fitness")
     rest = [m[2] for m in fs.maxima[2:]]
     rest_po = [float(fs.Po[i2, i1]) for i1, i2 in fs.maxima_index[2:]]
@@ -255,7 +258,7 @@ def fig05_cspace_3dof(quick=False):
              if _free(arm, q_, sc["segments"], sc["circles"])][:3]
     for k, (qq, col) in enumerate(zip(poses, ("C0", "C1", "C2"))):
         _draw_arm(a, arm, qq, col, "arm (free poses)" if k == 0 else None)
-    a.legend(loc="upper left")
+    a.legend()
     b = fig.axes3d(rect=(0.46, 0.0, 0.54, 1.0), xlim=(-np.pi, np.pi), ylim=(-np.pi, np.pi), zlim=(-np.pi, np.pi),
                    elev=25.0, azim=-60.0, title="(b) C-space obstacles", xlabel="q1", ylabel="q2", zlabel="q3")
     colours = [(0.85, 0.3, 0.25), (0.25, 0.55, 0.85), (0.3, 0.7, 0.35)]

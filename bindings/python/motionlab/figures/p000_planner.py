@@ -93,7 +93,7 @@ def fig12_planner_step(quick=False):
     ax.line(Pn, color="C2", width=2.5, label="A: after fuzzy correction")
     ax.markers(np.asarray([case.goal_a]), color="C0", size=14, shape="*", label="goal of A")
     ax.markers(np.asarray([case.goal_b]), color="C1", size=14, shape="*", label="goal of B (reached)")
-    ax.legend(loc="lower left")
+    ax.legend()
     # Right: zoom on the links the units corrected; arrows from the GA's joint
     # positions to the corrected ones, each joint's correction in degrees.
     pts = np.vstack([Pg[1:], Pn[1:]])
@@ -111,7 +111,7 @@ def fig12_planner_step(quick=False):
     for j in range(arm.n):  # at each joint: its correction
         x, y = Pn[j]
         ax2.text(float(x), float(y), f"  dq{j + 1} {d(r.dq_fuzzy_a[k][j]):+.1f} deg", size=12, color="C2")
-    ax2.legend(loc="lower left")
+    ax2.legend()
     notes = (f"Paper variant (GA on eq. 4 plus the fuzzy units), 3-dof static case II, seed {seed}: the run "
              f"with the median segment count ({r.segments}) of the reached seeds of table 3; segment {k}, the one "
              f"with the largest fuzzy correction. GA increment {np.round(d(r.dq_ga_a[k]), 2).tolist()} deg, "
@@ -142,7 +142,7 @@ def fig13_static_case_III(quick=False):
     ax.line(case.cell.arm_b.fk(r.q_b[0]), color="C1", width=3.0, label="arm B (frozen)")
     ax.line(_tip_path(case.cell.arm_a, r.q_a), color="C3", width=2.0, label="tip path")
     ax.markers(np.asarray([case.goal_a]), color="C3", size=14, shape="*", label="goal")
-    ax.legend(loc="upper left")
+    ax.legend()
     tr = r.trajectory(dt=0.05)
     qdeg = np.degrees(tr.q[:, :7])
     ax2 = fig.axes(rect=(0.6, 0.1, 0.37, 0.8), xlim=(0, float(tr.times[-1])),
@@ -182,7 +182,7 @@ def fig14_dynamic_case_I(quick=False):
         ax.markers(np.asarray([case.goal_a]), color="C0", size=12, shape="*")
         ax.markers(np.asarray([case.goal_b]), color="C1", size=12, shape="*")
         if j == 0:
-            ax.legend(loc="upper left")
+            ax.legend()
     notes = (f"Seed 0: {r.status.name} after {n} segments (paper 71); smallest link-link distance "
              f"{r.min_distance.min():.3f} (r = {r.r:g}). Stars: the goals (A blue, B orange).")
     return fig, notes

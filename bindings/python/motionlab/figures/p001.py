@@ -205,7 +205,7 @@ def fig04_arm_poses(quick=False):
     th = np.linspace(0, np.pi, 200)
     ax.line(np.c_[arm.base[0] + arm.reach * np.cos(th), arm.base[1] + arm.reach * np.sin(th)],
             color="gray", width=1.0, style="dotted", label="reach")
-    ax.legend(loc="upper left")
+    ax.legend()
     notes = (f"Arm of our choice (the paper gives no link lengths): L1 = L2 = {L1:g}, base at "
              f"({arm.base[0]:g}, {arm.base[1]:g}). Targets: the path's start, middle point "
              f"({targets[1, 0]:.2f}, {targets[1, 1]:.2f}) and end.")
@@ -222,7 +222,7 @@ def fig05_potential_mesh(quick=False):
     xs, ys, U, _, _ = _grid(f, sc, 41 if quick else 121)
     Z = np.minimum(U, U_CAP)
     w, h = _size(quick)
-    fig = render.Figure(width=w, height=h)
+    fig = render.Figure(width=w, height=round(0.94 * h))  # the box beside its legend is wider than tall
     x0, x1, y0, y1 = sc["domain"]
     ax = fig.axes3d(rect=(0.0, 0.0, 1.0, 1.0), xlim=(x0, x1), ylim=(y0, y1), zlim=(0, U_CAP),
                     elev=35.0, azim=-125.0, title="Potential U = U_att + U_rep (clipped at %g)" % U_CAP,
@@ -240,7 +240,7 @@ def fig05_potential_mesh(quick=False):
     ax.markers(np.asarray([[start[0], start[1], min(f.potential(start), U_CAP)]]), color="C2", size=11,
                label="start")
     ax.markers(np.asarray([[g[0], g[1], 0.0]]), color="C1", size=14, shape="*", label="goal")
-    ax.legend(loc="upper right")
+    ax.legend(loc="outside")
     return fig, f"Gains are our choice: zeta={f.zeta:g}, d={f.d:g}, eta={f.eta:g}, rho0={f.rho0:g}."
 
 
@@ -260,7 +260,7 @@ def contour_figure(quick=False, width=None, height=None):
     levels = np.linspace(50.0, U_CAP, 30)
     ax.contour(xs, ys, np.minimum(U, U_CAP), levels=levels, colormap="viridis", width=1.2, vmin=0, vmax=U_CAP)
     _mark_scene(ax, sc, path)
-    ax.legend(loc="lower right")
+    ax.legend()
     ax.colorbar(colormap="viridis", vmin=0.0, vmax=U_CAP, label="U")
     return fig, path
 
@@ -303,7 +303,7 @@ def fig07_force_quiver(quick=False):
                   title="Force field F = -grad U (unit arrows)", xlabel="x", ylabel="y", equal_aspect=True)
     ax.quiver(P[ok], V[ok], color="C0", scale=0.8 * spacing, width=1.2, head=0.35)
     _mark_scene(ax, sc, None)
-    ax.legend(loc="lower right")
+    ax.legend()
     return fig, "Arrows have a common length and show the force's direction; the force grows without bound at a point obstacle."
 
 
