@@ -30,7 +30,9 @@ def backend(request):
 
 
 def pixel_axes(fig):
-    """Axes over the whole figure with one data unit per pixel (y up)."""
+    """Axes over the whole figure with one data unit per pixel (y up): the
+    rect as given (layout "none"), no room made for tick numbers."""
+    fig.layout = "none"
     return fig.axes(rect=(0, 0, 1, 1), xlim=(0, fig.width), ylim=(0, fig.height))
 
 

@@ -439,9 +439,10 @@ A figure belongs to one thread at a time.
            }),
            py::arg("width") = 1024, py::arg("height") = 768, py::arg("background") = py::make_tuple(1.0, 1.0, 1.0),
            py::arg("samples") = 4, py::arg("backend") = py::none(), py::arg("layout") = "constrained")
-      .def_property_readonly("layout", [](const mr::Figure& f) {
+      .def_property("layout", [](const mr::Figure& f) {
         return std::string(f.layout() == mr::Layout::constrained ? "constrained" : "none");
-      }, R"doc(The layout pass: 'constrained' (the default) or 'none'.
+      }, [](mr::Figure& f, const std::string& layout) { f.set_layout(mr::parse_layout(layout, "layout")); },
+      R"doc(The layout pass: 'constrained' (the default) or 'none'.
 
 'constrained' lays the figure out when it is drawn (or an axes is asked
 for its rect): every axes gets a cell, its rect grown to its neighbours
@@ -453,6 +454,10 @@ the rects as given.
 >>> import motionlab.render as mr
 >>> mr.Figure(200, 100).layout, mr.Figure(200, 100, layout="none").layout
 ('constrained', 'none')
+>>> fig = mr.Figure(200, 100)
+>>> fig.layout = "none"                  # settable until the figure is drawn (and after)
+>>> fig.axes(rect=(0, 0, 1, 1)).rect
+(0.0, 0.0, 1.0, 1.0)
 )doc")
       .def("suptitle", [](mr::Figure& f, const std::string& s) { f.suptitle(s); }, py::arg("s"),
            R"doc(A figure title centred above every axes; the constrained layout keeps a band for it.

@@ -154,14 +154,14 @@ def fig05_arm_cspace_path(quick=False):
 
     ex, r = _example2_run()
     w, h = _size(quick)
-    fig = render.Figure(width=round(0.8 * w), height=h)  # a square C-space and its labels, no blank bands
+    fig = render.Figure(width=w, height=round(0.82 * h))  # the square C-space and its legend fill the canvas
     # a square plot area, so equal aspect fills it with exactly [-pi, pi]^2
     side = 0.78 * h / w
     ax = fig.axes(rect=(0.5 - side / 2 + 0.03, 0.12, side, 0.78), xlim="angle", ylim="angle",
                   title="Example 2: C-space and the level-expansion path",
                   xlabel="q1 [rad]", ylabel="q2 [rad]", equal_aspect=True, grid=True)
     _draw_cspace(ax, ex, r, 91 if quick else 301)
-    ax.legend()
+    ax.legend(loc="outside")  # beside the square C-space, where the canvas has room
     wS, wG = free_width(ex["start"][:2]), free_width(ex["goal"][:2])
     notes = (f"Obstacle circles (x, y, R) = {ex['circles'].tolist()} are our choice, placed so that the free "
              f"C-space has two narrow passages joined by the large free region on the left: the start sits at the "
