@@ -266,6 +266,8 @@ void Axes2DData::layout(Scene& sc) {
     const Rect& r = *opt.rect;
     place(std::round(r.left * W), std::round((1.0 - r.bottom - r.height) * H), std::round(r.width * W),
           std::round(r.height * H));
+    std::array<double, 4> unused = {0.0, 0.0, 0.0, 0.0};
+    needed(sc, unused);  // the title's and x label's fit, the x ticks' thinning
     return;
   }
   // The numbers depend on the rectangle (tick count, equal_aspect limits),

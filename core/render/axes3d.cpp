@@ -248,7 +248,7 @@ void Axes3DData::refit(Scene& measure) {
   constexpr double kPad = 6.0;
   const double rx0 = x0 + kPad, rx1 = x0 + w - reserve_right - kPad;
   const double ry0 = y0 + (opt.title.empty() ? kPad : 38.0), ry1 = y0 + h - kPad;
-  if (rx1 - rx0 > 20 && ry1 - ry0 > 20) {
+  if (use_cell && rx1 - rx0 > 20 && ry1 - ry0 > 20) {  // layout none keeps setup()'s fit
     for (int round = 0; round < 4; ++round) {
       Scene ms;
       ms.font = measure.font;

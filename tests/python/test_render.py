@@ -242,7 +242,8 @@ def _dark(img):
 
 
 def _label_figure(backend, rect, xlabel):
-    fig = mr.Figure(480, 400, backend=backend)
+    # With a rect: that rect as the box (layout "none"), to compare boxes.
+    fig = mr.Figure(480, 400, backend=backend, layout="constrained" if rect is None else "none")
     ax = fig.axes(rect=rect, xlim=(0, 250), ylim=(-100, 150), title="Potential along the path",
                   xlabel=xlabel)
     ax.line([[0, 0], [100, 120], [250, -80]])
@@ -284,7 +285,7 @@ def test_default_layout_fits_axis_label_at_small_size(backend):
 
 
 def test_explicit_rect_is_used_as_given():
-    fig = mr.Figure(400, 300)
+    fig = mr.Figure(400, 300, layout="none")
     ax = fig.axes(rect=(0.25, 0.2, 0.5, 0.6), xlim=(0, 1), ylim=(0, 1), xlabel="x", title="t")
     assert ax.rect == pytest.approx((0.25, 0.2, 0.5, 0.6))
     assert ax.to_pixel(0, 0) == pytest.approx((100.0, 240.0))
@@ -431,7 +432,7 @@ def test_contour_lines_circle_and_errors():
 
 
 def test_repr_and_properties():
-    fig = mr.Figure(100, 50, samples=1)
+    fig = mr.Figure(100, 50, samples=1, layout="none")
     assert fig.width == 100 and fig.height == 50 and fig.samples == 1
     assert "backend=" in repr(fig)
     ax = fig.axes(rect=(0, 0, 1, 1), xlim=(0, 1), ylim=(0, 1), equal_aspect=True)

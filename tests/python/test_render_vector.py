@@ -29,8 +29,9 @@ def backend(request):
 
 
 def composite(backend=None, w=480, h=360):
-    """Lines, markers, polygon, circle, quiver, contour, legend, text and a 3-D surface."""
-    fig = mr.Figure(w, h, backend=backend)
+    """Lines, markers, polygon, circle, quiver, contour, legend, text and a 3-D surface
+    (rects as given: the checks compare pixel positions asked for while building)."""
+    fig = mr.Figure(w, h, backend=backend, layout="none")
     ax = fig.axes(rect=(0.14, 0.2, 0.44, 0.68), xlim=(0, 10), ylim=(0, 10), title="series & <text>",
                   xlabel="x (m)", ylabel="y (m)", grid=True)
     x = np.linspace(0, 10, 30)
@@ -79,7 +80,7 @@ def test_svg_is_xml_with_every_text_and_series(backend):
 
 
 def test_svg_paths_are_where_the_raster_draws_them(backend):
-    fig = mr.Figure(200, 100, backend=backend)
+    fig = mr.Figure(200, 100, backend=backend, layout="none")  # one data unit per pixel
     ax = fig.axes(rect=(0, 0, 1, 1), xlim=(0, 200), ylim=(0, 100))
     ax.line([[20, 29.5], [180, 29.5]], color="k", width=3.0)
     img = fig.render()
@@ -172,7 +173,7 @@ def test_bad_arguments_name_themselves(tmp_path):
 
 @needs_tools
 def test_uniform_heatmap_is_one_image_and_draws_like_the_png(tmp_path, backend):
-    fig = mr.Figure(320, 240, backend=backend)
+    fig = mr.Figure(320, 240, backend=backend, layout="none")
     ax = fig.axes(rect=(0, 0, 1, 1), xlim=(-1, 1), ylim=(-1, 1))
     x = np.linspace(-0.99, 0.99, 200)
     y = np.linspace(-0.99, 0.99, 150)

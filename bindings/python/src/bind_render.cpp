@@ -180,7 +180,7 @@ clipped to the axes rectangle.
       }, py::arg("x"), py::arg("y"), R"doc(Figure pixel (x right, y down) of a data point.
 
 >>> import motionlab.render as mr
->>> ax = mr.Figure(100, 100).axes(rect=(0, 0, 1, 1))
+>>> ax = mr.Figure(100, 100, layout="none").axes(rect=(0, 0, 1, 1))
 >>> ax.to_pixel(0.5, 0.5)
 (50.0, 50.0)
 )doc")
@@ -405,8 +405,8 @@ Give the surface's colormap and value range so the bar reads its colours.
       }, py::arg("x"), py::arg("y"), py::arg("z"), R"doc(Pixel (x, y) and depth (-1 near .. 1 far) of a data point.
 
 >>> import motionlab.render as mr
->>> ax = mr.Figure(100, 100).axes3d(elev=90.0, azim=-90.0)
->>> x_px, y_px, depth = ax.project(0.5, 0.5, 0.5)
+>>> ax = mr.Figure(100, 100, layout="none").axes3d(elev=90.0, azim=-90.0)
+>>> x_px, y_px, depth = ax.project(0.5, 0.5, 0.5)      # seen from above: the box centre
 >>> round(x_px)
 50
 )doc")
