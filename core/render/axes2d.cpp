@@ -582,22 +582,29 @@ void Axes2D::heatmap(const VecX& xs, const VecX& ys, const MatX& Z, Colormap cma
     e->add(ex.front(), ey.front());
     e->add(ex.back(), ey.back());
   }
-  // For the legend: every finite cell that differs from the most common
-  // value (free space of a map, the empty part of a C-space) is data.
-  std::map<double, size_t> freq;
-  for (Eigen::Index k = 0; k < Z.size(); ++k)
-    if (std::isfinite(Z.data()[k])) ++freq[Z.data()[k]];
-  double mode = 0.0;
+  // For the legend: every finite cell whose colour (8 bits a channel, as
+  // drawn) differs from the most common one (free space of a map, the
+  // empty part of a C-space, a plateau of a field) is data.
+  std::vector<std::uint32_t> key(static_cast<size_t>(Z.size()), 0);
+  std::map<std::uint32_t, size_t> freq;
+  for (Eigen::Index i = 0; i < Z.rows(); ++i)
+    for (Eigen::Index j = 0; j < Z.cols(); ++j) {
+      if (!std::isfinite(Z(i, j))) continue;
+      const Color c = colormap_color(cmap, (Z(i, j) - lo) / (hi - lo));
+      auto q = [](double v) { return std::uint32_t(std::lround(std::clamp(v, 0.0, 1.0) * 255)); };
+      const std::uint32_t k = (q(c.r) << 24) | (q(c.g) << 16) | (q(c.b) << 8) | q(c.a) | 0u;
+      key[static_cast<size_t>(i * Z.cols() + j)] = k + 1;  // 0: not drawn
+      ++freq[k + 1];
+    }
+  std::uint32_t mode = 0;
   size_t best = 0;
-  for (const auto& [v, n] : freq)
+  for (const auto& [k, n] : freq)
     if (n > best) {
       best = n;
-      mode = v;
+      mode = k;
     }
   detail::HeatFootprint hf{ex, ey, std::vector<std::uint8_t>(static_cast<size_t>(Z.size()), 0)};
-  for (Eigen::Index i = 0; i < Z.rows(); ++i)
-    for (Eigen::Index j = 0; j < Z.cols(); ++j)
-      hf.data[static_cast<size_t>(i * Z.cols() + j)] = std::isfinite(Z(i, j)) && Z(i, j) != mode;
+  for (size_t k = 0; k < key.size(); ++k) hf.data[k] = key[k] != 0 && key[k] != mode;
   d_->heat.push_back(std::move(hf));
   detail::mark_stale(d_->fig);
 }

@@ -121,8 +121,15 @@ def legend_checks(svg, cell=4.0):
             if el.get("class") != "data":
                 continue
             if el.tag == SVG + "path":
-                for run in _path_points(el.get("d")):
+                runs = _path_points(el.get("d"))
+                for run in runs:
                     mark(_samples(run))
+                allp = np.concatenate(runs) if runs else np.zeros((0, 2))
+                lo, hi = (allp.min(axis=0), allp.max(axis=0)) if len(allp) else (0, 0)
+                if el.get("fill", "none") != "none" and len(allp) and (hi - lo).max() <= 32:
+                    # A marker hides its whole square (the renderer counts it so).
+                    gx, gy = np.meshgrid(np.arange(lo[0], hi[0] + 1, 1.0), np.arange(lo[1], hi[1] + 1, 1.0))
+                    mark(np.c_[gx.ravel(), gy.ravel()])
             elif el.tag == SVG + "image":
                 raw = base64.b64decode(el.get(XLINK + "href").split(",", 1)[1])
                 im = np.asarray(Image.open(io.BytesIO(raw)).convert("RGBA"))
@@ -151,8 +158,9 @@ def legend_checks(svg, cell=4.0):
         grid = marks.get(owner[0], np.zeros((1, 1), bool))
 
         def hidden(x0, y0):
-            i0, i1 = int(round((x0 - x) / cell)), int(round((x0 + bw - x) / cell))
-            j0, j1 = int(round((y0 - y) / cell)), int(round((y0 + bh - y) / cell))
+            # A cell in from each side: the two rasters need not align.
+            i0, i1 = int(np.ceil((x0 - x) / cell)) + 1, int(np.floor((x0 + bw - x) / cell)) - 1
+            j0, j1 = int(np.ceil((y0 - y) / cell)) + 1, int(np.floor((y0 + bh - y) / cell)) - 1
             return int(grid[max(0, j0):max(0, j1), max(0, i0):max(0, i1)].sum())
 
         inset = 10
@@ -206,9 +214,9 @@ def test_figures_legends_hide_the_least_data(figures):
     for name, _, svg, _ in figures:
         for mine, others, area in legend_checks(svg):
             checked += 1
-            # The two rasters may differ by a cell along each outline: near
-            # ties (2 % of the box's cells) may go either way.
-            assert mine <= min(others) + 0.02 * area, (name, mine, others)
+            # The two rasters differ by about a cell along each outline and
+            # marker edge: near ties (4 % of the box's cells) may go either way.
+            assert mine <= min(others) + 0.04 * area, (name, mine, others)
     assert checked >= 5
 
 
