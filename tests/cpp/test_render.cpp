@@ -80,6 +80,7 @@ TEST(RenderBackends, BothBackendsWorkOnThisMachine) {
 
 TEST_P(Backend, FilledPolygonCoversExpectedPixels) {
   Figure fig(200, 100, {1, 1, 1, 1}, 4, GetParam());
+  fig.set_layout(Layout::none);  // rects as given: pixel-exact checks
   EXPECT_EQ(fig.backend(), GetParam());
   Axes2D& ax = pixel_axes(fig);
   MatX sq(4, 2);
@@ -100,6 +101,7 @@ TEST_P(Backend, FilledPolygonCoversExpectedPixels) {
 
 TEST_P(Backend, ConcavePolygonLeavesItsNotchEmpty) {
   Figure fig(200, 200, {1, 1, 1, 1}, 4, GetParam());
+  fig.set_layout(Layout::none);  // rects as given: pixel-exact checks
   Axes2D& ax = pixel_axes(fig);
   // An L: the square 20..180 minus its top-right quarter 100..180 x 100..180.
   MatX L(6, 2);
@@ -115,6 +117,7 @@ TEST_P(Backend, ConcavePolygonLeavesItsNotchEmpty) {
 
 TEST_P(Backend, HorizontalLineAtExpectedRow) {
   Figure fig(200, 100, {1, 1, 1, 1}, 4, GetParam());
+  fig.set_layout(Layout::none);  // rects as given: pixel-exact checks
   Axes2D& ax = pixel_axes(fig);
   MatX P(2, 2);
   P << 20, 29.5, 180, 29.5;  // y = 29.5 -> pixel y = 70.5, the centre of row 70
@@ -133,6 +136,7 @@ TEST_P(Backend, HorizontalLineAtExpectedRow) {
 
 TEST_P(Backend, DashedLineHasGaps) {
   Figure fig(200, 60, {1, 1, 1, 1}, 4, GetParam());
+  fig.set_layout(Layout::none);  // rects as given: pixel-exact checks
   Axes2D& ax = pixel_axes(fig);
   MatX P(2, 2);
   P << 10, 30, 190, 30;
@@ -157,6 +161,7 @@ TEST_P(Backend, TextDrawsDarkPixelsInsideItsBox) {
     SCOPED_TRACE(font);
     if (*font) setenv("MOTIONLAB_FONT", font, 1);
     Figure fig(240, 100, {1, 1, 1, 1}, 4, GetParam());
+    fig.set_layout(Layout::none);  // rects as given: pixel-exact checks
     unsetenv("MOTIONLAB_FONT");
     fig.text(20, 50, "Hello 123", 20, Color{0, 0, 0, 1});
     const Image im = fig.render();
@@ -175,6 +180,7 @@ TEST_P(Backend, TextDrawsDarkPixelsInsideItsBox) {
 
 TEST_P(Backend, MarkersAreCentredAndSized) {
   Figure fig(100, 100, {1, 1, 1, 1}, 4, GetParam());
+  fig.set_layout(Layout::none);  // rects as given: pixel-exact checks
   Axes2D& ax = pixel_axes(fig);
   MatX P(1, 2);
   P << 50, 50;
@@ -188,6 +194,7 @@ TEST_P(Backend, MarkersAreCentredAndSized) {
 
 TEST_P(Backend, HeatmapCellsUseColormap) {
   Figure fig(100, 100, {1, 1, 1, 1}, 1, GetParam());
+  fig.set_layout(Layout::none);  // rects as given: pixel-exact checks
   const Axes2DOptions o = placed({0, 0, 1, 1}, -0.5, 1.5, -0.5, 1.5);
   Axes2D& ax = fig.axes(o);
   VecX c(2);
@@ -202,6 +209,7 @@ TEST_P(Backend, HeatmapCellsUseColormap) {
   EXPECT_TRUE(near(px(im, 25, 25), 64, 64, 64));
   // The NaN cell is left empty: background shows (draw on grey to see it).
   Figure fig2(100, 100, {0.5, 0.5, 0.5, 1}, 1, GetParam());
+  fig2.set_layout(Layout::none);  // rects as given: pixel-exact checks
   fig2.axes(o).heatmap(c, c, Z, Colormap::gray, 0.0, 1.0);
   EXPECT_TRUE(near(px(fig2.render(), 25, 75), 128, 128, 128));
 }
@@ -210,6 +218,7 @@ TEST_P(Backend, DepthTestNearerQuadOccludesFartherOne) {
   for (bool near_first : {true, false}) {
     SCOPED_TRACE(near_first ? "near drawn first" : "far drawn first");
     Figure fig(160, 160, {1, 1, 1, 1}, 4, GetParam());
+    fig.set_layout(Layout::none);  // rects as given: pixel-exact checks
     Axes3D& ax = top_view(fig, false);
     VecX big(2), small(2);
     big << 0.0, 1.0;
@@ -237,6 +246,7 @@ TEST_P(Backend, ShadedSurfaceDarkensTiltedFaces) {
   // A roof seen from above: both slopes tilt away from the view direction,
   // so Lambert shading makes them darker than the flat colour.
   Figure fig(160, 160, {1, 1, 1, 1}, 4, GetParam());
+  fig.set_layout(Layout::none);  // rects as given: pixel-exact checks
   Axes3D& ax = top_view(fig);
   VecX xs(3), ys(2);
   xs << 0, 0.5, 1;
@@ -253,6 +263,7 @@ TEST_P(Backend, ShadedSurfaceDarkensTiltedFaces) {
 
 TEST_P(Backend, VoxelsDrawOnlyOccupiedCells) {
   Figure fig(160, 160, {1, 1, 1, 1}, 4, GetParam());
+  fig.set_layout(Layout::none);  // rects as given: pixel-exact checks
   Axes3D& ax = top_view(fig);
   VecX c(2);
   c << 0.25, 0.75;
@@ -269,6 +280,7 @@ TEST_P(Backend, VoxelsDrawOnlyOccupiedCells) {
 
 TEST_P(Backend, PngRoundTripKeepsPixels) {
   Figure fig(120, 80, {0.9, 0.95, 1.0, 1}, 4, GetParam());
+  fig.set_layout(Layout::none);  // rects as given: pixel-exact checks
   Axes2DOptions o;
   o.title = "round trip";
   Axes2D& ax = fig.axes(o);
@@ -296,12 +308,14 @@ TEST_P(Backend, PngRoundTripKeepsPixels) {
 TEST_P(Backend, EnvironmentVariableForcesBackend) {
   setenv("MOTIONLAB_GL_BACKEND", GetParam().c_str(), 1);
   Figure fig(16, 16);
+  fig.set_layout(Layout::none);  // rects as given: pixel-exact checks
   unsetenv("MOTIONLAB_GL_BACKEND");
   EXPECT_EQ(fig.backend(), GetParam());
 }
 
 TEST_P(Backend, SingleSampleAndRepeatedRendersAgree) {
   Figure fig(64, 64, {1, 1, 1, 1}, 1, GetParam());
+  fig.set_layout(Layout::none);  // rects as given: pixel-exact checks
   EXPECT_EQ(fig.samples(), 1);
   Axes2D& ax = pixel_axes(fig);
   MatX sq(4, 2);
@@ -349,6 +363,7 @@ Image sample_figure(const std::string& backend) { return build_sample(backend)->
 // glyphs grow the thread's atlas) and no multisampling.
 Image text_figure(const std::string& backend) {
   Figure fig(200, 90, {0.9, 0.9, 1.0, 1.0}, 1, backend);
+  fig.set_layout(Layout::none);  // rects as given: pixel-exact checks
   fig.text(10, 45, "Qwjz 0.25 \xe2\x88\x92" "7", 23, Color{0.5, 0, 0, 1});
   Axes2D& ax = pixel_axes(fig);
   MatX P(2, 2);
@@ -510,6 +525,7 @@ TEST_P(Backend, LegendBestTakesTheLeastCoveredCorner) {
   // box) and two markers sit in the lower left: only the lower right is free.
   auto draw = [&](LegendLoc loc) {
     Figure fig(300, 240, {1, 1, 1, 1}, 4, GetParam());
+    fig.set_layout(Layout::none);  // rects as given: pixel-exact checks
     Axes2D& ax = pixel_axes(fig);
     MatX line(2, 2), dots(2, 2);
     line << 0, 200, 300, 200;
@@ -529,6 +545,7 @@ TEST_P(Backend, LegendBestTakesTheLeastCoveredCorner) {
 
 TEST_P(Backend, AutomaticRectKeepsTextInsideTheFigure) {
   Figure fig(480, 400, {1, 1, 1, 1}, 4, GetParam());
+  fig.set_layout(Layout::none);  // rects as given: pixel-exact checks
   Axes2DOptions o;
   o.title = "title";
   o.xlabel = "x label";
@@ -555,6 +572,7 @@ TEST(RenderValidation, RejectsBadArguments) {
   expect_invalid([] { Figure f(10, 10, {1, 1, 1, 1}, 0); }, "samples");
   expect_invalid([] { Figure f(10, 10, {1, 1, 1, 1}, 4, "vulkan"); }, "backend");
   Figure fig(50, 50);
+  fig.set_layout(Layout::none);  // rects as given: pixel-exact checks
   Axes2DOptions bad;
   bad.xmin = 1;
   bad.xmax = 0;
@@ -593,6 +611,7 @@ int count(const std::string& s, const std::string& what) {
 
 TEST_P(Backend, SvgHoldsThePrimitivesAndEscapedText) {
   Figure fig(200, 100, {1, 1, 1, 1}, 4, GetParam());
+  fig.set_layout(Layout::none);  // rects as given: pixel-exact checks
   Axes2D& ax = pixel_axes(fig);
   MatX P(2, 2);
   P << 20, 29.5, 180, 29.5;
@@ -622,6 +641,7 @@ TEST_P(Backend, SvgHoldsThePrimitivesAndEscapedText) {
 
 TEST_P(Backend, SvgClipsAxesContentToTheAxes) {
   Figure fig(200, 100, {1, 1, 1, 1}, 4, GetParam());
+  fig.set_layout(Layout::none);  // rects as given: pixel-exact checks
   Axes2DOptions o = placed({0.25, 0.25, 0.5, 0.5}, 0, 1, 0, 1);
   Axes2D& ax = fig.axes(o);
   MatX P(2, 2);
@@ -636,6 +656,7 @@ TEST_P(Backend, SvgClipsAxesContentToTheAxes) {
 
 TEST_P(Backend, ScaledRenderIsTheSamePictureLarger) {
   Figure fig(120, 80, {1, 1, 1, 1}, 4, GetParam());
+  fig.set_layout(Layout::none);  // rects as given: pixel-exact checks
   Axes2D& ax = pixel_axes(fig);
   MatX Q(4, 2);
   Q << 30, 20, 90, 20, 90, 60, 30, 60;
