@@ -248,7 +248,18 @@ void Axes3DData::refit(Scene& measure) {
   constexpr double kPad = 6.0;
   const double rx0 = x0 + kPad, rx1 = x0 + w - reserve_right - kPad;
   const double ry0 = y0 + (opt.title.empty() ? kPad : 38.0), ry1 = y0 + h - kPad;
-  if (use_cell && rx1 - rx0 > 20 && ry1 - ry0 > 20) {  // layout none keeps setup()'s fit
+  aspect[2] = 0.75;
+  double last_h = 0.0;
+  if (use_cell && rx1 - rx0 > 20 && ry1 - ry0 > 20)  // layout none keeps setup()'s fit
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    if (attempt == 1) {
+      // Width-bound with height to spare: a taller box (z side up to 1.0
+      // of the 4:4:3 box's 0.75) fills the cell instead of leaving bands.
+      const double spare = (ry1 - ry0) / std::max(1.0, last_h);
+      if (spare < 1.04) break;
+      aspect[2] = std::min(1.0, 0.75 * spare);
+      setup(fig_w, fig_h);
+    }
     for (int round = 0; round < 4; ++round) {
       Scene ms;
       ms.font = measure.font;
@@ -276,6 +287,7 @@ void Axes3DData::refit(Scene& measure) {
       }
       if (!(bx1 > bx0 && by1 > by0)) break;
       const double k = std::min((rx1 - rx0) / (bx1 - bx0), (ry1 - ry0) / (by1 - by0));
+      last_h = (by1 - by0) * k;
       const double bcx = 0.5 * (bx0 + bx1), bcy = 0.5 * (by0 + by1);
       const double rcx = 0.5 * (rx0 + rx1), rcy = 0.5 * (ry0 + ry1);
       if (std::abs(k - 1) < 0.005 && std::abs(bcx - rcx) < 0.5 && std::abs(bcy - rcy) < 0.5) break;

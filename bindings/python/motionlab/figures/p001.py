@@ -222,7 +222,7 @@ def fig05_potential_mesh(quick=False):
     xs, ys, U, _, _ = _grid(f, sc, 41 if quick else 121)
     Z = np.minimum(U, U_CAP)
     w, h = _size(quick)
-    fig = render.Figure(width=w, height=round(0.94 * h))  # the box beside its legend is wider than tall
+    fig = render.Figure(width=w, height=h)
     x0, x1, y0, y1 = sc["domain"]
     ax = fig.axes3d(rect=(0.0, 0.0, 1.0, 1.0), xlim=(x0, x1), ylim=(y0, y1), zlim=(0, U_CAP),
                     elev=35.0, azim=-125.0, title="Potential U = U_att + U_rep (clipped at %g)" % U_CAP,
