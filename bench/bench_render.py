@@ -101,6 +101,9 @@ def mpl_composite():
     import matplotlib.colors as mc
 
     fig.colorbar(cm.ScalarMappable(mc.Normalize(0, 12.5), "viridis"), ax=axs[0, 1], label="potential U")
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    FigureCanvasAgg(fig)
     fig.canvas.draw()
     np.asarray(fig.canvas.buffer_rgba())
 
