@@ -52,8 +52,8 @@ def _draw_arm(ax, arm, q, color, label=None, style="solid"):
 def _cspace_axes(fig, corner, title, width=0.38):
     """Square axes over [-pi, pi)^2 (q1 across, q2 up) with its lower left corner at `corner`."""
     w_px = width * fig.width
-    return fig.axes(rect=(corner[0], corner[1], width, w_px / fig.height), xlim=(-np.pi, np.pi),
-                    ylim=(-np.pi, np.pi), title=title, xlabel="q1 [rad]", ylabel="q2 [rad]")
+    return fig.axes(rect=(corner[0], corner[1], width, w_px / fig.height), xlim="angle",
+                    ylim="angle", title=title, xlabel="q1 [rad]", ylabel="q2 [rad]")
 
 
 def _free(arm, q, segments, circles):
@@ -132,7 +132,7 @@ def fig01_line_field_surface(quick=False):
     ax.line(np.c_[pts, f.potential(pts) + 0.2], color="r", width=3.0, label="segment (3, 7)-(7, 3)")
     g = np.asarray(sc["goal"], float)
     mark_goal(ax, [g[0], g[1], 0.0], label="goal (10, 10)")
-    ax.legend(loc="upper right")
+    ax.legend(loc="outside")
     notes = (f"docs/models/p000.md reconstruction of the paper's eq. 1-2 with s = {f.s:g}, r = {f.r:g}, beta = {f.beta:g}, "
              f"m = {f.m:g} (our choices); Po on the segment is beta (s - r) + m r = {f.contact_value:g}, "
              f"P ranges over [0, {Z.max():.2f}] on this {n} grid: {RIDGE_H[quick]:g} apart round the segment "
@@ -162,12 +162,12 @@ def fig02_arm_cspace(quick=False):
     _draw_arm(a, arm, ik.elbow_up, "C0", "elbow up")
     _draw_arm(a, arm, ik.elbow_down, "C1", "elbow down", style="dashed")
     mark_goal(a, sc["goal"])
-    a.legend(loc="upper left")
+    a.legend()
     b = _cspace_axes(fig, (0.57, 0.17), "(b) C-space obstacle")
     b.heatmap(q, q, np.where(M, 0.2, 0.96), colormap="gray", vmin=0.0, vmax=1.0)
     b.markers(np.array([ik.elbow_up]), color="C0", size=11, shape="o", label="elbow up")
     b.markers(np.array([ik.elbow_down]), color="C1", size=11, shape="s", label="elbow down")
-    b.legend(loc="upper right")
+    b.legend()
     notes = (f"Two links of length 1 at the origin (docs/models/p000.md choice). The obstacle is the notes' vertical segment "
              f"moved down to ({segs[0, 0]:g}, {segs[0, 1]:g})-({segs[0, 2]:g}, {segs[0, 3]:g}): the notes' "
              f"{tuple(sc['spec_segment'])} crosses the elbow-down solution for the goal (1.7, 0.5). "
@@ -199,7 +199,7 @@ def fig03_potential_workspace_cspace(quick=False):
     th = np.linspace(-np.pi, np.pi, 200)
     a.line(np.c_[arm.reach * np.cos(th), arm.reach * np.sin(th)], color="gray", width=1.0, style="dotted",
            label="reach")
-    a.legend(loc="upper left")
+    a.legend()
     b = _cspace_axes(fig, (0.52, 0.17), "(b) largest Po along the links")
     b.heatmap(q, q, C, colormap="viridis", vmin=0.0, vmax=vmax)
     b.colorbar(colormap="viridis", vmin=0.0, vmax=vmax, label="Po")
@@ -304,7 +304,7 @@ def fig04_fitness_space(quick=False):
     ax.markers(top, color="r", size=24, shape="+", label="two highest maxima")
     ax.markers(np.array([ik.elbow_up, ik.elbow_down]), color="k", size=12, shape="o")
     ax.markers(np.array([ik.elbow_up, ik.elbow_down]), color="w", size=8, shape="o", label="half-angle IK")
-    ax.legend(loc="lower left")
+    ax.legend()
     ax.colorbar(colormap="viridis", vmin=0.0, vmax=1.0, label="fitness")
     rest = [m[2] for m in fs.maxima[2:]]
     rest_po = [float(fs.Po[i2, i1]) for i1, i2 in fs.maxima_index[2:]]
@@ -349,7 +349,7 @@ def fig05_cspace_3dof(quick=False):
              if _free(arm, q_, sc["segments"], sc["circles"])][:3]
     for k, (qq, col) in enumerate(zip(poses, ("C4", "C5", "C7"))):  # colours no region uses
         _draw_arm(a, arm, qq, col, "free poses" if k == 0 else None)
-    a.legend(loc="lower left")
+    a.legend()
     b = fig.axes3d(rect=(0.46, 0.0, 0.54, 1.0), xlim=(-np.pi, np.pi), ylim=(-np.pi, np.pi), zlim=(-np.pi, np.pi),
                    elev=25.0, azim=-60.0, title="(b) C-space obstacles", xlabel="q1", ylabel="q2", zlabel="q3")
     parts = [dict(segments=sc["segments"][k:k + 1]) for k in range(len(sc["segments"]))]

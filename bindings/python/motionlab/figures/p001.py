@@ -236,7 +236,7 @@ def fig04_arm_poses(quick=False):
     th = np.linspace(0, np.pi, 200)
     ax.line(np.c_[arm.base[0] + arm.reach * np.cos(th), arm.base[1] + arm.reach * np.sin(th)],
             color="gray", width=1.0, style="dotted", label="reach")
-    ax.legend(loc="upper left")
+    ax.legend()
     notes = (f"Arm of our choice (the paper gives no link lengths): L1 = L2 = {L1:g}, base at "
              f"({arm.base[0]:g}, {arm.base[1]:g}). Targets: the path's start, middle point "
              f"({targets[1, 0]:.2f}, {targets[1, 1]:.2f}) and end.")
@@ -275,7 +275,7 @@ def fig05_potential_mesh(quick=False):
     g = np.asarray(sc["goal"], float)
     mark_start(ax, [start[0], start[1], min(f.potential(start), U_CAP) + 30.0])
     mark_goal(ax, [g[0], g[1], 0.0])
-    ax.legend(loc="upper right")
+    ax.legend(loc="outside")
     return fig, (f"Gains are our choice: zeta={f.zeta:g}, d={f.d:g}, eta={f.eta:g}, rho0={f.rho0:g}. "
                  f"{len(xs)} x {len(ys)} nodes, through the obstacle points, so each peak is sampled on its "
                  f"top: peaks {', '.join(f'{v:.0f}' for v in peaks)} (U is unbounded at a point obstacle; "
@@ -315,7 +315,7 @@ def contour_figure(quick=False, width=None, height=None):
     levels = np.linspace(50.0, U_CAP, 30)
     ax.contour(xs, ys, np.minimum(U, U_CAP), levels=levels, colormap="viridis", width=1.2, vmin=0, vmax=U_CAP)
     _mark_scene(ax, sc, path)
-    ax.legend(loc="lower right")  # the corner the path and the obstacles leave free
+    ax.legend()
     ax.colorbar(colormap="viridis", vmin=0.0, vmax=U_CAP, label="U")
     return fig, path
 
@@ -363,7 +363,7 @@ def fig07_force_quiver(quick=False):
                   title="Force field F = -grad U (unit arrows)", xlabel="x", ylabel="y", equal_aspect=True)
     ax.quiver(P[ok] - 0.5 * length * V[ok], V[ok], color="C0", scale=length, width=1.2, head=0.35)
     _mark_scene(ax, sc, None)
-    ax.legend(loc="best")
+    ax.legend()
     return fig, (f"{n} x {n} arrows at the cell centres, each centred on its point; arrows have a common length "
                  "and show the force's direction; the force grows without bound at a point obstacle.")
 

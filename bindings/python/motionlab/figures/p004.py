@@ -160,11 +160,11 @@ def fig05_arm_cspace_path(quick=False):
     fig = render.Figure(width=w, height=h)
     # a square plot area, so equal aspect fills it with exactly [-pi, pi]^2
     side = 0.78 * h / w
-    ax = fig.axes(rect=(0.5 - side / 2 + 0.03, 0.12, side, 0.78), xlim=(-np.pi, np.pi), ylim=(-np.pi, np.pi),
+    ax = fig.axes(rect=(0.5 - side / 2 + 0.03, 0.12, side, 0.78), xlim="angle", ylim="angle",
                   title="Example 2: C-space and the level-expansion path",
                   xlabel="q1 [rad]", ylabel="q2 [rad]", equal_aspect=True, grid=True)
     _draw_cspace(ax, ex, r, 91 if quick else 301)
-    ax.legend(loc="lower left")  # the empty corner of this C-space
+    ax.legend(loc="outside")  # beside the square C-space, where the canvas has room
     wS, wG = free_width(ex["start"][:2]), free_width(ex["goal"][:2])
     notes = (f"Obstacle circles (x, y, R) = {ex['circles'].tolist()} are our choice, placed so that the free "
              f"C-space has two narrow passages joined by the large free region on the left: the start sits at the "
@@ -265,8 +265,8 @@ def _snapshots(quick, part):
     for k, i in enumerate(sel):
         _draw_arm(ws, ex, r.path[i, :2], cols[k % len(cols)], label=f"t = {r.path_t[i]:.2f} s")
     ws.legend(loc="best")
-    cs = fig.axes(rect=(0.56, 0.12, sw, sh), xlim=(-np.pi, np.pi), ylim=(-np.pi, np.pi),
-                  title="the same in C-space", xlabel="q1 [rad]", ylabel="q2 [rad]",
+    cs = fig.axes(rect=(0.56, 0.12, sw, sh), xlim="angle", ylim="angle",
+                  title="the same configurations in C-space", xlabel="q1 [rad]", ylabel="q2 [rad]",
                   equal_aspect=True, grid=True)
     _draw_cspace(cs, ex, r, 61 if quick else 181, mark_rows=sel, mark_colors=cols)
     notes = (f"Snapshots at t = {', '.join(f'{r.path_t[i]:.2f}' for i in sel)} s of the level-expansion path "
