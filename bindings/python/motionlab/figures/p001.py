@@ -271,7 +271,7 @@ def fig05_potential_mesh(quick=False):
     # oblique view a farther top sits higher on screen, so the eye needs them to compare
     for k, (o, zp) in enumerate(zip(obs, peaks)):
         ax.line(np.array([[o[0], o[1], zp], [o[0], y1, zp]]), color=(0.35, 0.35, 0.35), width=1.2,
-                label="peak height, carried to the back wall" if k == 0 else None)
+                label=None)  # explained in the notes: a legend entry would squeeze the box
     g = np.asarray(sc["goal"], float)
     mark_start(ax, [start[0], start[1], min(f.potential(start), U_CAP) + 30.0])
     mark_goal(ax, [g[0], g[1], 0.0])
