@@ -38,7 +38,9 @@ def test_quick_figures_are_written_at_the_quick_size(outputs):
     assert sorted(outputs) == sorted(EXPECTED)
     for o in outputs.values():
         assert o.path.is_file()
-        assert _png_size(o.path) == (512, 384)
+        # 512 wide; a figure whose content is wider than 4:3 may take a shorter canvas (fig 1)
+        w, h = _png_size(o.path)
+        assert w == 512 and 256 <= h <= 384, (o.item.name, w, h)
         assert o.notes
 
 

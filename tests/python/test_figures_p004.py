@@ -28,7 +28,9 @@ def test_every_item_is_produced(tmp_path):
         out = mf.produce(it, tmp_path, quick=True)
         assert out.path.is_file(), it.name
         if it.kind == "fig":
-            assert _png_size(out.path) == (512, 384), it.name
+            # 512 wide; a figure whose content is wider than 4:3 may take a shorter canvas (fig 5)
+            w, h = _png_size(out.path)
+            assert w == 512 and 256 <= h <= 384, (it.name, w, h)
             assert out.notes, it.name
 
 

@@ -21,11 +21,10 @@ XLINK = "{http://www.w3.org/1999/xlink}"
 # text set at 1.5 line spacing do not count as touching.
 ASCENT, DESCENT = 0.72, 0.2
 MAX_BLANK = 0.06
-# Two figures whose 512 x 384 quick size the paper tests fix hold one box of
-# fixed shape: a 3-D box (4:4:3, its z side grown to 1.0 at most) and a
-# square C-space beside its outside legend. The canvas's aspect leaves them
-# these bands (measured); a canvas of their content's aspect removes them.
-BLANK_EXCEPTIONS = {"p000_fig01_line_field_surface": 0.10, "p004_fig05_arm_cspace_path": 0.12}
+# No figure is excused: the two whose one box has a fixed shape (p000 fig 1,
+# a 3-D box; p004 fig 5, a square C-space beside its legend) take a canvas
+# of their content's aspect instead (add a name here only with its reason).
+BLANK_EXCEPTIONS: dict = {}
 
 
 # ----------------------------------------------------------------- measures

@@ -121,7 +121,10 @@ def fig01_line_field_surface(quick=False):
     n = f"{len(xs)} x {len(ys)}"
     Z = f.grid(xs, ys)
     zmax = float(np.ceil(Z.max()))
-    fig = _figure(quick)
+    from .. import render
+
+    w, h = _size(quick)
+    fig = render.Figure(width=w, height=round(0.84 * h))  # the box beside its legend is wider than tall
     ax = fig.axes3d(rect=(0.0, 0.0, 1.0, 1.0), xlim=(x0, x1), ylim=(y0, y1), zlim=(0.0, zmax),
                     elev=30.0, azim=-130.0, title="P = |x - goal| + Po (one line obstacle)",
                     xlabel="x", ylabel="y", zlabel="P")

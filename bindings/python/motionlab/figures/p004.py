@@ -157,7 +157,7 @@ def fig05_arm_cspace_path(quick=False):
 
     ex, r = _example2_run()
     w, h = _size(quick)
-    fig = render.Figure(width=w, height=h)
+    fig = render.Figure(width=w, height=round(0.82 * h))  # the square C-space and its legend fill the canvas
     # a square plot area, so equal aspect fills it with exactly [-pi, pi]^2
     side = 0.78 * h / w
     ax = fig.axes(rect=(0.5 - side / 2 + 0.03, 0.12, side, 0.78), xlim="angle", ylim="angle",
