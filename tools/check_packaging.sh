@@ -3,7 +3,8 @@
 # built by scikit-build-core from the same CMakeLists), outside the checkout:
 # in a clean virtual environment that gets only the wheel and its declared
 # dependencies, it runs the README's Python and sweep examples, the figure
-# command of one paper (--quick) and lesson 04's sweep cell. A module the
+# command of one paper (--quick), lesson 04's sweep cell and the whole of
+# lesson 00 through nbclient. A module the
 # package imports but does not declare fails here.
 #   bash tools/check_packaging.sh
 # MOTIONLAB_PYTHON: the interpreter that builds the wheel (default .venv's).
@@ -88,4 +89,25 @@ exec(compile(cell, "lesson 04, sweep cell", "exec"), scope)
 assert shown and len(scope["df"]) > 0, "the lesson cell drew nothing"
 print(f"[packaging] lesson 04 sweep cell: {len(scope['df'])} runs, {len(shown)} figure")
 PY
-say "lesson 04 sweep cell ran ($((SECONDS - t)) s); total $((SECONDS - t0)) s"
+say "lesson 04 sweep cell ran ($((SECONDS - t)) s)"
+
+# A whole lesson executed with nbclient, its kernel this environment's
+# interpreter: what a student's Jupyter does after `pip install .`
+# (nbclient/ipykernel are what the `lessons` extra's Jupyter runs on).
+t=$SECONDS
+"$VPY" -m pip install -q nbclient nbformat ipykernel
+cp "$here/lessons/00_getting_started.ipynb" "$tmp/run/"
+PATH="$tmp/venv/bin:$PATH" MOTIONLAB_LESSON_QUICK=1 "$VPY" - "$tmp/run/00_getting_started.ipynb" <<'PY'
+import sys
+import nbclient, nbformat
+nb = nbformat.read(sys.argv[1], as_version=4)
+nbclient.NotebookClient(nb, timeout=600, kernel_name="python3",
+                        resources={"metadata": {"path": "."}}).execute()
+errors = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", []) if o.get("output_type") == "error"]
+assert not errors, errors
+n = sum(c.cell_type == "code" for c in nb.cells)
+images = sum("image/png" in o.get("data", {}) for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", []))
+assert images > 0, "the lesson showed no figure"
+print(f"[packaging] lesson 00 executed with nbclient: {n} code cells, {images} figures")
+PY
+say "lesson 00 ran with nbclient ($((SECONDS - t)) s); total $((SECONDS - t0)) s"
