@@ -123,31 +123,53 @@ def fmt_time(s: float) -> str:
     return f"{s:.2f} s"
 
 
-def row(res: dict, case: str, tool: str, seconds: float | None = None, **extra) -> dict:
-    """One table row; `seconds` is the median time of one unit of work."""
+def row(res: dict, case: str, tool: str, seconds=None, **extra) -> dict:
+    """One table row. `seconds` is the time of one unit of work: either one
+    number, or the samples of :func:`alternate` (one per interleaved round),
+    of which the row keeps the median and states the spread (interquartile
+    range) and which :func:`ratios` pairs round by round."""
     r = {"case": case, "tool": tool}
     if seconds is not None:
-        r["median"] = fmt_time(seconds)
-        r["median_s"] = float(seconds)
+        xs = np.atleast_1d(np.asarray(seconds, float))
+        med = float(np.median(xs))
+        r["median"] = fmt_time(med)
+        r["median_s"] = med
+        if xs.size > 1:
+            q1, q3 = iqr(xs)
+            r["spread"] = f"{fmt_time(q1)} – {fmt_time(q3)}"
+            r["rounds"] = str(xs.size)
+            r["_samples"] = xs.tolist()
     r.update(extra)
     res["rows"].append(r)
     tail = "  ".join(f"{k} {v}" for k, v in extra.items())
-    print(f"  {case:34s} {tool:28s} {r.get('median', ''):>11s}  {tail}")
+    print(f"  {case:34s} {tool:28s} {r.get('median', ''):>11s}  {r.get('spread', '')}  {tail}")
     return r
 
 
 def ratios(res: dict, baseline_tool_prefix: str = "motionlab") -> None:
-    """Adds 'ratio' = time / time of our row of the same case (>1: slower than ours)."""
+    """Adds 'ratio' = time / time of our row of the same case (> 1: slower
+    than ours). When both rows carry samples of the same interleaved rounds,
+    the ratio is the median of the per-round ratios and 'ratio spread' their
+    interquartile range, so that one noisy round cannot decide it; otherwise
+    it is the ratio of the medians."""
     base = {}
     for r in res["rows"]:
         if r["tool"].startswith(baseline_tool_prefix) and "median_s" in r:
-            base.setdefault(r["case"], (r["median_s"], r["tool"]))
+            base.setdefault(r["case"], r)
     for r in res["rows"]:
         b = base.get(r["case"])
-        if b and "median_s" in r and b[0] > 0:
-            r["ratio"] = f"{r['median_s'] / b[0]:.3g}"
-            if r["tool"] != b[1]:
-                print(f"  ratio {r['case']}: {r['tool']} / {b[1]} = {r['ratio']}")
+        if not b or "median_s" not in r or b["median_s"] <= 0:
+            continue
+        a, o = r.get("_samples"), b.get("_samples")
+        if a is not None and o is not None and len(a) == len(o) and r is not b:
+            per = np.asarray(a) / np.asarray(o)
+            r["ratio"] = f"{float(np.median(per)):.3g}"
+            q1, q3 = iqr(per)
+            r["ratio spread"] = f"{q1:.3g} – {q3:.3g}"
+        else:
+            r["ratio"] = f"{r['median_s'] / b['median_s']:.3g}"
+        if r is not b:
+            print(f"  ratio {r['case']}: {r['tool']} / {b['tool']} = {r['ratio']} {r.get('ratio spread', '')}")
 
 
 def note(res: dict, text: str) -> None:

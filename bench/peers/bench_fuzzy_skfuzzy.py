@@ -127,8 +127,8 @@ def run(quick=False):
 
     reps = 5 if quick else 15
     t = C.alternate({"ours": ours_single, "sk": sk_single}, reps, inner=10)
-    C.row(res, "one evaluation", "motionlab (dict in/out)", C.median(t["ours"]))
-    C.row(res, "one evaluation", "scikit-fuzzy", C.median(t["sk"]))
+    C.row(res, "one evaluation", "motionlab (dict in/out)", t["ours"])
+    C.row(res, "one evaluation", "scikit-fuzzy", t["sk"])
 
     def ours_batch():
         f.evaluate(X, defuzzifier="centroid")
@@ -139,8 +139,8 @@ def run(quick=False):
             _sk_batch(batch_sim, Xs)
 
     t = C.alternate({"ours": ours_batch, "sk": sk_batch}, 3 if quick else 7)
-    C.row(res, "batch, per evaluation", f"motionlab (batch of {n_ours})", C.median(t["ours"]) / n_ours)
-    C.row(res, "batch, per evaluation", f"scikit-fuzzy (array of {n_sk})", C.median(t["sk"]) / n_sk)
+    C.row(res, "batch, per evaluation", f"motionlab (batch of {n_ours})", np.asarray(t["ours"]) / n_ours)
+    C.row(res, "batch, per evaluation", f"scikit-fuzzy (array of {n_sk})", np.asarray(t["sk"]) / n_sk)
     C.ratios(res)
     C.note(res, "ratio = peer time / our time for the same case (> 1: the peer is slower).")
     C.note(res, f"skfuzzy is timed on {n_sk} inputs, ours on {n_ours}; both are per evaluation. "

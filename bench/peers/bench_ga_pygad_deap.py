@@ -225,7 +225,7 @@ def compare(res, case, tools_, seeds):
     for n in names:
         cs = out[n]["cost"]
         q1, q3 = C.iqr(cs)
-        C.row(res, case, n, C.median(out[n]["time"]), evaluations=str(int(np.median(evals[n]))) if n in evals else "native",
+        C.row(res, case, n, out[n]["time"], evaluations=str(int(np.median(evals[n]))) if n in evals else "native",
               median_cost=f"{C.median(cs):.4g}", IQR=f"{q1:.4g} – {q3:.4g}", best=f"{min(cs):.4g}")
 
 

@@ -104,7 +104,7 @@ def run(quick=False):
                     ok[k] += np.linalg.norm(arm.end_effector(q) - targets[i]) <= check
                     iters[k] += it
         for k in labels:
-            C.row(res, f"{case}, {n} targets", labels[k], C.median(chunk_times[k]),
+            C.row(res, f"{case}, {n} targets", labels[k], chunk_times[k],
                   success=f"{100.0 * ok[k] / n:.1f} %", mean_iterations=f"{iters[k] / n:.1f}")
     C.ratios(res)
     C.note(res, "Times are per solve called from Python for all three (one call per target); median over "

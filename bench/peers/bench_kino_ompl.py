@@ -210,7 +210,7 @@ def run(quick=False):
     for n in names:
         ok = np.array(out[n]["ok"])
         t = np.array(out[n]["time"])
-        C.row(res, case, n, C.median(t[ok]) if ok.any() else None,
+        C.row(res, case, n, t[ok] if ok.any() else None,
               success=f"{ok.sum()}/{len(ok)}", median_time_all_runs=C.fmt_time(C.median(t)),
               median_propagations=f"{np.median(out[n]['props']):.0f}")
     C.ratios(res, baseline_tool_prefix="motionlab KinoRRT basic")

@@ -52,8 +52,8 @@ def run(quick=False):
         reps = (5 if quick else 21) if big else (21 if quick else 101)
         t = C.alternate({"ours": lambda: ml.lcp_lemke(M, q), "qe": lambda: qe.lcp_lemke(M, q)}, reps,
                         inner=1 if big else 10)
-        C.row(res, label, "motionlab", C.median(t["ours"]), pivots=str(a.pivots))
-        C.row(res, label, "quantecon (numba)", C.median(t["qe"]), pivots=str(getattr(b, "num_iter", "?")))
+        C.row(res, label, "motionlab", t["ours"], pivots=str(a.pivots))
+        C.row(res, label, "quantecon (numba)", t["qe"], pivots=str(getattr(b, "num_iter", "?")))
     C.ratios(res)
     C.note(res, "Both called from Python on the same NumPy arrays; quantecon compiled before timing.")
     return res

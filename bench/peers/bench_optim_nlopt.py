@@ -97,7 +97,7 @@ def run(quick=False):
     for n in names:
         cs = out[n]["cost"]
         q1, q3 = C.iqr(cs)
-        C.row(res, case, n, C.median(out[n]["time"]), evaluations=f"{int(np.median(out[n]['evals']))}",
+        C.row(res, case, n, out[n]["time"], evaluations=f"{int(np.median(out[n]['evals']))}",
               median_cost=f"{C.median(cs):.3f}", IQR=f"{q1:.3f} – {q3:.3f}", best=f"{min(cs):.3f}",
               collision_free=f"{sum(c < c_coll for c in cs)}/{len(cs)}")
     C.ratios(res, baseline_tool_prefix="motionlab EMCOA")

@@ -138,8 +138,8 @@ def run(quick=False):
             fns["mpl"] = lambda n=n: mpl_fig(n)
             t = C.alternate(fns, reps)
             for be in backends:
-                C.row(res, f"fig {n}", f"motionlab/{be}", C.median(t[be]))
-            C.row(res, f"fig {n}", "matplotlib Agg", C.median(t["mpl"]))
+                C.row(res, f"fig {n}", f"motionlab/{be}", t[be])
+            C.row(res, f"fig {n}", "matplotlib Agg", t["mpl"])
     finally:
         if old is None:
             os.environ.pop("MOTIONLAB_GL_BACKEND", None)

@@ -56,12 +56,12 @@ def run(quick=False):
         reps = 5 if quick else (15 if n >= 10_000 else 51)
         inner = 1 if n >= 10_000 else 20
         tb = C.alternate(build, reps, inner=inner)
-        C.row(res, f"build, N = {n}, {JOINTS} joints", "motionlab", C.median(tb["ours"]))
-        C.row(res, f"build, N = {n}, {JOINTS} joints", "scipy", C.median(tb["scipy"]))
+        C.row(res, f"build, N = {n}, {JOINTS} joints", "motionlab", tb["ours"])
+        C.row(res, f"build, N = {n}, {JOINTS} joints", "scipy", tb["scipy"])
         ev = {"ours": lambda: ours(te), "scipy": lambda: theirs(te)}
         tv = C.alternate(ev, reps, inner=5)
-        C.row(res, f"evaluate 10 000 times, N = {n}", "motionlab", C.median(tv["ours"]))
-        C.row(res, f"evaluate 10 000 times, N = {n}", "scipy", C.median(tv["scipy"]))
+        C.row(res, f"evaluate 10 000 times, N = {n}", "motionlab", tv["ours"])
+        C.row(res, f"evaluate 10 000 times, N = {n}", "scipy", tv["scipy"])
     C.ratios(res)
     C.note(res, "Same knots, values and end velocities in both; both return all joints at once.")
     return res

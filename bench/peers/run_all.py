@@ -82,12 +82,14 @@ def table(rows: list) -> list:
     cols = []
     for r in rows:
         for k in r:
-            if k != "median_s" and k not in cols:
+            if k != "median_s" and not k.startswith("_") and k not in cols:
                 cols.append(k)
-    # ratio right after the median
-    if "ratio" in cols and "median" in cols:
-        cols.remove("ratio")
-        cols.insert(cols.index("median") + 1, "ratio")
+    # spread, ratio and its spread right after the median
+    if "median" in cols:
+        for k in reversed(("spread", "ratio", "ratio spread")):
+            if k in cols:
+                cols.remove(k)
+                cols.insert(cols.index("median") + 1, k)
     out = ["| " + " | ".join(c.replace("_", " ") for c in cols) + " |",
            "| " + " | ".join("---" for _ in cols) + " |"]
     for r in rows:
