@@ -20,7 +20,11 @@ t0=$SECONDS
 # The wheel is built by .venv's pip with build isolation off (its build
 # requirements are already there), then installed with its runtime
 # dependencies into a clean virtual environment.
-"$PY" -m pip wheel -q --no-build-isolation --no-deps \
+# With ccache (tools/setup.sh builds build/ through it) the wheel's objects are
+# the ones build/ compiled: the core is compiled once per test run, then linked.
+launcher=()
+if command -v ccache >/dev/null; then launcher=(-Ccmake.define.CMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+"$PY" -m pip wheel -q --no-build-isolation --no-deps "${launcher[@]}" \
   -Cbuild-dir="$here/build/wheel" -w "$tmp/wheels" "$here"
 python3 -m venv "$tmp/venv"
 "$tmp/venv/bin/python" -m pip install -q "$tmp"/wheels/motionlab-*.whl

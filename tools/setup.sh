@@ -9,7 +9,7 @@ cd "$here"
 say() { printf '\033[1m[setup]\033[0m %s\n' "$*"; }
 fail() { printf '[setup] FAILED: %s\n' "$*" >&2; exit 1; }
 
-APT_PACKAGES=(build-essential cmake ninja-build pkg-config git
+APT_PACKAGES=(build-essential cmake ninja-build pkg-config git ccache
   libeigen3-dev libnlopt-dev libnlopt-cxx-dev
   libosmesa6-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   libpng-dev libfreetype-dev fonts-dejavu-core
@@ -64,7 +64,11 @@ fi
 # at bindings/python and puts the extension there; ctest uses the same tree.
 say "building (build/)"
 mkdir -p build
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release \
+# Through ccache when it is there: the wheel of tools/check_packaging.sh compiles
+# the same sources with the same flags, and then only links.
+launcher=()
+if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" \
   -DPython_EXECUTABLE="$PY" -DMOTIONLAB_INPLACE=ON >build/configure.log 2>&1 \
   || { cat build/configure.log; fail "cmake configure (log: build/configure.log)"; }
 cmake --build build -j"$(nproc)" || fail "cmake --build build"
