@@ -15,6 +15,7 @@ APT_PACKAGES=(build-essential cmake ninja-build pkg-config git ccache
   libpng-dev libfreetype-dev fonts-dejavu-core
   libgtest-dev octave liboctave-dev clang-14 libclang-rt-14-dev llvm-14
   librsvg2-bin poppler-utils
+  gnuplot-nox fonts-freefont-otf   # Octave's own offscreen plots (octave-cli: figure('visible','off'), print -dpngcairo)
   chromium)   # headless browser check of the documentation site (tests/python/test_docs_site.py)
 
 if [ "${MOTIONLAB_SKIP_APT:-0}" != 1 ]; then
