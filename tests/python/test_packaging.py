@@ -80,7 +80,8 @@ def _declared_by(dists, declared):
 # The only modules the package may import without declaring them as
 # dependencies: optional ones, imported where they are used, each with the
 # extra that installs it.
-OPTIONAL = {"distributed": "dask"}  # experiments.run(client=...) on a Dask cluster
+OPTIONAL = {"distributed": "dask",   # experiments.run(client=...) on a Dask cluster
+            "ipywidgets": "lessons", "IPython": "lessons"}  # motionlab.explore, in a notebook
 
 
 def test_runtime_imports_are_dependencies():
@@ -104,7 +105,7 @@ def test_test_imports_are_in_the_test_extra():
 def test_requirements_txt_is_the_build_requirements_dependencies_and_extras():
     want = {_name(r) for r in PROJECT["build-system"]["requires"]}
     want |= {_name(r) for r in PROJECT["project"]["dependencies"]}
-    for e in ("dask", "test", "lessons", "docs"):
+    for e in ("dask", "test", "lessons", "docs", "wheel"):
         want |= _extra(e)
     have = {_name(r) for r in _lines(ROOT / "tools" / "requirements.txt")}
     assert have == want, (f"only in tools/requirements.txt: {sorted(have - want)}; "
