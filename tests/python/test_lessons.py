@@ -14,6 +14,11 @@ EXECUTED = ROOT / "build" / "lessons-executed"
 NOTEBOOKS = sorted((ROOT / "lessons").glob("*.ipynb"))
 
 
+DRIVE_EXPLORERS = "import motionlab.explore as _mx\nprint('\\n'.join(_mx._drive_all()))"
+# The lessons with an interactive explorer (issue 20 asks one per lesson).
+LESSONS_WITH_EXPLORERS = ("01_",)
+
+
 def test_there_are_lessons():
     assert any(nb.name.startswith("01_") for nb in NOTEBOOKS)
 
@@ -37,12 +42,21 @@ def test_lesson_executes(nb_path, monkeypatch):
     monkeypatch.setenv("MPLBACKEND", "Agg")
     monkeypatch.setenv("MOTIONLAB_LESSON_QUICK", "1")
     nb = nbformat.read(str(nb_path), as_version=4)
+    # A last cell, for the test only, moves every control of the lesson's
+    # explorers (motionlab.explore) and reports whether the picture changed.
+    nb.cells.append(nbformat.v4.new_code_cell(DRIVE_EXPLORERS))
     client = nbclient.NotebookClient(nb, timeout=600, kernel_name="python3",
                                      resources={"metadata": {"path": str(nb_path.parent)}})
     client.execute()
     errors = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", [])
               if o.get("output_type") == "error"]
     assert not errors
+    drive = nb.cells.pop()
+    lines = "".join(o.get("text", "") for o in drive.outputs if o.get("output_type") == "stream").split("\n")
+    moved = [ln for ln in lines if ": " in ln]
+    assert not [ln for ln in moved if ln.endswith("UNCHANGED")], moved
+    if nb_path.name.startswith(LESSONS_WITH_EXPLORERS):
+        assert moved, f"{nb_path.name}: no explorer control was found to move"
     nb.metadata["motionlab"] = {"quick": True}
     EXECUTED.mkdir(parents=True, exist_ok=True)
     tmp = EXECUTED / (nb_path.name + ".tmp")
