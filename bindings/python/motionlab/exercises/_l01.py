@@ -1,108 +1,24 @@
-"""Short exercises for the lessons, each with a checker that explains what is
-right or wrong in a student's answer.
-
->>> import motionlab as ml
->>> fb = ml.exercises.check("01.1", (190.0, 51.96))
->>> fb.correct
-True
->>> ml.exercises.list_exercises("01")[0][0]
-'01.1'
-
-The checkers compute the expected answer with motionlab itself *or* from the
-closed form named in the task, so a student can also use them to test their
-own implementation.
-"""
+"""Lesson 01 (paper 001, the two-link arm): kinematics, IK, splines, fields."""
 from __future__ import annotations
 
-import dataclasses
 import math
-from typing import Callable, Dict, List, Tuple
 
 import numpy as np
 
-
-@dataclasses.dataclass
-class Feedback:
-    exercise: str
-    correct: bool
-    message: str
-
-    def __bool__(self) -> bool:
-        return self.correct
-
-    def __repr__(self) -> str:
-        mark = "correct" if self.correct else "not yet"
-        return f"[{self.exercise}] {mark}: {self.message}"
-
-    def _repr_markdown_(self) -> str:
-        mark = "✅ **correct**" if self.correct else "❌ **not yet**"
-        return f"{mark} — {self.message}"
-
-
-@dataclasses.dataclass
-class Exercise:
-    key: str
-    task: str
-    checker: Callable[[object], Tuple[bool, str]]
-    hint: str = ""
-
-
-_EXERCISES: Dict[str, Exercise] = {}
-
-
-def _exercise(key: str, task: str, hint: str = ""):
-    def deco(fn):
-        _EXERCISES[key] = Exercise(key, task, fn, hint)
-        return fn
-
-    return deco
-
-
-def list_exercises(lesson: str = "") -> List[Tuple[str, str]]:
-    """(key, task) of every exercise, optionally of one lesson ("01")."""
-    return [(k, e.task) for k, e in sorted(_EXERCISES.items()) if k.startswith(lesson)]
-
-
-def task(key: str) -> str:
-    """The text of one exercise."""
-    return _get(key).task
-
-
-def hint(key: str) -> str:
-    return _get(key).hint or "No hint for this one: re-read the lesson section it follows."
-
-
-def _get(key: str) -> Exercise:
-    if key not in _EXERCISES:
-        raise ValueError(f"exercise: unknown exercise {key!r}; known: {', '.join(sorted(_EXERCISES))}")
-    return _EXERCISES[key]
-
-
-def check(key: str, answer) -> Feedback:
-    """Checks a student's answer to exercise ``key`` and explains the verdict."""
-    ex = _get(key)
-    if answer is None or answer is Ellipsis:
-        # The notebooks' answer cells start out as ``answer = None``.
-        return Feedback(key, False, f"could not read the answer (nothing given yet). {ex.task}")
-    try:
-        ok, msg = ex.checker(answer)
-    except (TypeError, ValueError, IndexError) as err:
-        ok, msg = False, f"could not read the answer ({err}). {ex.task}"
-    return Feedback(key, bool(ok), msg)
+from ._registry import exercise as _exercise
+from ._registry import Malformed, floats, mat, num, vec
 
 
 def _vec(answer, n, what):
-    a = np.asarray(answer, dtype=float).ravel()
-    if a.size != n:
-        raise ValueError(f"expected {n} numbers for {what}, got {a.size}")
-    return a
+    return vec(answer, n, what)
 
 
 # ---------------------------------------------------------------- lesson 01
 @_exercise("01.1",
            "Arm L1 = L2 = 60 with its base at (100, 0), joint angles q = (pi/3, -pi/3). "
            "Where is the end effector? Answer (x, y).",
-           "x = x0 + L1 cos q1 + L2 cos(q1 + q2); the second angle is relative to the first link.")
+           "x = x0 + L1 cos q1 + L2 cos(q1 + q2); the second angle is relative to the first link.",
+           expects="two numbers (x, y)")
 def _ex01_1(answer):
     x, y = _vec(answer, 2, "(x, y)")
     q1, q2 = math.pi / 3, -math.pi / 3
@@ -122,9 +38,10 @@ def _ex01_1(answer):
 @_exercise("01.2",
            "The 2-link Jacobian loses rank at some elbow angles q2. Give all q2 in [0, 2*pi) "
            "where det J = 0 (a list of numbers, radians).",
-           "Compute det J symbolically: it only depends on q2.")
+           "Compute det J symbolically: it only depends on q2.",
+           expects="a list of angles in radians")
 def _ex01_2(answer):
-    vals = sorted(float(v) % (2 * math.pi) for v in np.atleast_1d(np.asarray(answer, float)))
+    vals = sorted(float(v) % (2 * math.pi) for v in np.atleast_1d(floats(answer, 'a list of angles in radians')))
     want = [0.0, math.pi]
     if len(vals) != 2:
         return False, f"det J = L1 L2 sin(q2) has exactly two zeros in [0, 2 pi); you gave {len(vals)} values."
@@ -137,9 +54,10 @@ def _ex01_2(answer):
 @_exercise("01.3",
            "Arm L1 = 1, L2 = 0.5 at the origin. Give both IK solutions for the target (1.2, 0.4) as "
            "[[q1_up, q2_up], [q1_down, q2_down]] with q2_up < 0.",
-           "Use the half-angle formula; check yourself with ml.ik_halfangle and the arm's fk.")
+           "Use the half-angle formula; check yourself with ml.ik_halfangle and the arm's fk.",
+           expects="a 2x2 array [[q1_up, q2_up], [q1_down, q2_down]] in radians")
 def _ex01_3(answer):
-    a = np.asarray(answer, float).reshape(2, 2)
+    a = mat(answer, (2, 2), "[[q1_up, q2_up], [q1_down, q2_down]]")
     L1, L2, tx, ty = 1.0, 0.5, 1.2, 0.4
 
     def fk(q):
@@ -161,13 +79,14 @@ def _ex01_3(answer):
            "Two cubics through p0 = 0, p1 = 1, p2 = 1.5 with v0 = v2 = 0 and equal node spacing ts. "
            "What is the smallest ts (seconds) for which |q'(t)| <= 2 rad/s everywhere?",
            "With zero end velocities every velocity scales as 1/ts: solve once with ts = 1 and rescale. "
-           "The maximum can be inside a segment, not only at the nodes.")
+           "The maximum can be inside a segment, not only at the nodes.",
+           expects="one positive number (seconds)")
 def _ex01_4(answer):
-    from . import _core
+    from .. import _core
 
-    ts = float(np.asarray(answer, float).ravel()[0])
+    ts = num(answer, "one node spacing in seconds")
     if not math.isfinite(ts) or ts <= 0:
-        raise ValueError(f"expected a positive node spacing in seconds, got {ts}")
+        raise Malformed(f"expected a positive node spacing in seconds, got {ts}")
     want = _core.min_node_spacing(0.0, 0.0, 1.0, 1.5, 0.0, 2.0)
     via_only = abs(_core.two_cubic(0.0, 0.0, 1.0, 1.5, 0.0, 1.0).via_velocity) / 2.0
     if abs(ts - want) <= 1e-3 * want:
@@ -182,9 +101,10 @@ def _ex01_4(answer):
 @_exercise("01.5",
            "Place ONE point obstacle (x, y) so that plain gradient descent from (0, 0) to (100, 100) "
            "(zeta=1, d=20, eta=2e4, rho0=15) does not reach the goal. Answer (x, y).",
-           "Where do the attractive and repulsive forces point in exactly opposite directions?")
+           "Where do the attractive and repulsive forces point in exactly opposite directions?",
+           expects="two numbers (x, y)")
 def _ex01_5(answer):
-    from . import _core
+    from .. import _core
 
     ox, oy = _vec(answer, 2, "(x, y)")
     if math.hypot(ox, oy) < 1e-9 or math.hypot(ox - 100, oy - 100) < 1e-9:
@@ -200,11 +120,12 @@ def _ex01_5(answer):
            "One joint moves rest to rest from 0 to 1.5 rad along a single cubic. Limits: |q'| <= 2 rad/s, "
            "|q''| <= 1 rad/s^2, |q'''| <= 5 rad/s^3. What is the shortest duration T (seconds)?",
            "Write the cubic as q = D (3 s^2 - 2 s^3) with s = t / T. Its peak speed is 1.5 D / T, its peak "
-           "acceleration 6 D / T^2 and its (constant) jerk 12 D / T^3: each limit is a lower bound on T.")
+           "acceleration 6 D / T^2 and its (constant) jerk 12 D / T^3: each limit is a lower bound on T.",
+           expects="one positive number (seconds)")
 def _ex01_6(answer):
-    T = float(np.asarray(answer, float).ravel()[0])
+    T = num(answer, "one duration in seconds")
     if not math.isfinite(T) or T <= 0:
-        raise ValueError(f"expected a positive duration in seconds, got {T}")
+        raise Malformed(f"expected a positive duration in seconds, got {T}")
     D, vmax, amax, jmax = 1.5, 2.0, 1.0, 5.0
     bounds = {"velocity": 1.5 * D / vmax, "acceleration": math.sqrt(6 * D / amax),
               "jerk": (12 * D / jmax) ** (1 / 3)}
@@ -227,7 +148,8 @@ def _ex01_6(answer):
            "Attractive field only, zeta = 1 and d = 20, goal (100, 100). Which force (Fx, Fy) acts on the "
            "end effector at (0, 0)? Answer (Fx, Fy).",
            "Is (0, 0) inside the parabolic bowl (distance <= d) or on the cone? On the cone the force has "
-           "the constant magnitude d * zeta and points toward the goal.")
+           "the constant magnitude d * zeta and points toward the goal.",
+           expects="two numbers (Fx, Fy)")
 def _ex01_7(answer):
     got = _vec(answer, 2, "(Fx, Fy)")
     zeta, d = 1.0, 20.0
@@ -252,11 +174,12 @@ def _ex01_7(answer):
            "Table 1's error is what ONE Jacobian update leaves when the arm moves from one node to the next, "
            "a distance h along the path. It grows like h^p. What is p? Answer a number.",
            "The update solves the linearised problem exactly. Expand the forward kinematics around the "
-           "current pose: which term of the Taylor series does the linearisation leave out?")
+           "current pose: which term of the Taylor series does the linearisation leave out?",
+           expects="one number (the exponent p)")
 def _ex01_8(answer):
-    p = float(np.asarray(answer, float).ravel()[0])
+    p = num(answer, "one exponent")
     if not math.isfinite(p):
-        raise ValueError(f"expected a finite exponent, got {p}")
+        raise Malformed(f"expected a finite exponent, got {p}")
     if abs(p - 2.0) <= 0.25:
         return True, ("p = 2: fk(q + dq) = fk(q) + J dq + O(|dq|^2), and the update makes the first two terms "
                       "hit the target, so the error is the quadratic remainder; dq is proportional to h. "
