@@ -44,7 +44,7 @@ def _ex01_2(answer):
     vals = sorted(float(v) % (2 * math.pi) for v in np.atleast_1d(floats(answer, 'a list of angles in radians')))
     want = [0.0, math.pi]
     if len(vals) != 2:
-        return False, f"det J = L1 L2 sin(q2) has exactly two zeros in [0, 2 pi); you gave {len(vals)} values."
+        return False, f"det J = L1 L2 sin(q2) has exactly two zeros in [0, 2 pi); you gave {len(vals)} values, expected two angles."
     ok = all(min(abs(v - w), abs(v - w - 2 * math.pi)) < 1e-3 for v, w in zip(vals, want))
     if ok:
         return True, "det J = L1 L2 sin q2: the arm is singular when stretched out (0) or folded back (pi)."
