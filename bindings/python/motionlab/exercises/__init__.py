@@ -37,16 +37,32 @@ def list_exercises(lesson: str = "") -> List[Tuple[str, str]]:
 
 
 def lessons() -> List[str]:
-    """The lessons that have exercises ("01", "02", ...)."""
+    """The lessons that have exercises.
+
+    >>> import motionlab as ml
+    >>> ml.exercises.lessons()
+    ['01', '02', '03', '04', '05']
+    """
     return sorted({k.split(".")[0] for k in _EXERCISES})
 
 
 def task(key: str) -> str:
-    """The text of one exercise."""
+    """The text of one exercise.
+
+    >>> import motionlab as ml
+    >>> ml.exercises.task("05.1").startswith("Solve the LCP")
+    True
+    """
     return _get(key).task
 
 
 def hint(key: str) -> str:
+    """A hint for one exercise.
+
+    >>> import motionlab as ml
+    >>> "det J" in ml.exercises.hint("01.2")
+    True
+    """
     return _get(key).hint or "No hint for this one: re-read the lesson section it follows."
 
 
