@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 
-from ._registry import close, exercise, mat, num, rel_close, wrap
+from ._registry import exercise, mat, num, rel_close, wrap
 
 _MID = np.array([5.0, 5.0])                 # midpoint of the segment (3, 7)-(7, 3)
 _NORMAL = np.array([1.0, 1.0]) / math.sqrt(2.0)

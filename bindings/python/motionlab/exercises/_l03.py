@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 
-from ._registry import Malformed, close, exercise, num, rel_close, vec
+from ._registry import close, exercise, num, rel_close, vec
 
 _BITS = [1, 0, 1, 1, 1]
 _Q = (0.3, 0.6, 0.9)
