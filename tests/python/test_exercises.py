@@ -406,3 +406,18 @@ def test_05_4_euler_step():
     assert ml.exercises.check("05.4", lo).correct
     _hint("05.4", 0.05, "reaches the wall")
     _hint("05.4", 0.06, "psi - eps")
+
+
+def test_03_5_centre_of_sets():
+    w, c = [0.2, 0.3, 0.6], [-1.0, 0.0, 1.0]
+    assert ml.exercises.check("03.5", sum(a * b for a, b in zip(w, c)) / sum(w)).correct
+    _hint("03.5", sum(a * b for a, b in zip(w, c)), "weighted sum")
+    _hint("03.5", 1.0, "strongest rule")
+
+
+def test_04_5_median_over_successful_runs():
+    runs = [("reached", 14.2), ("collision", 9.8), ("reached", 13.1), ("reached", 15.6), ("collision", 8.9)]
+    ok = sorted(length for status, length in runs if status == "reached")
+    assert ml.exercises.check("04.5", ok[len(ok) // 2]).correct
+    _hint("04.5", sorted(length for _, length in runs)[2], "colliding runs")
+    _hint("04.5", sum(ok) / len(ok), "mean of the successful")

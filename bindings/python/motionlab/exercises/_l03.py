@@ -127,3 +127,30 @@ def _ex03_4(answer):
     if close(v, _propagate(_OWN, 1.0), 1e-4):
         return False, "that is kappa = 1 (the paper variant's setting); here kappa = 0.5."
     return False, f"not {np.round(v, 4).tolist()}: joint 3 gets 0.8; joint 2 gets its own 0 plus 0.5 x 0.8; ..."
+
+
+_CENTRES = (-1.0, 0.0, 1.0)
+_STRENGTHS = (0.2, 0.3, 0.6)
+
+
+@exercise("03.5",
+          "Centre-of-sets defuzzification, as in the correction units: three rules fire with strengths "
+          "0.2, 0.3 and 0.6, and their output sets have the centres -1, 0 and 1. What is the crisp "
+          "correction? Answer one number.",
+          "Each fired rule votes for its set's centre with its strength as the weight; a weighted average "
+          "divides by the sum of the weights.",
+          expects="one number (the crisp correction)")
+def _ex03_5(answer):
+    v = num(answer, "one number (the crisp correction)")
+    w, c = np.array(_STRENGTHS), np.array(_CENTRES)
+    want = float(w @ c / w.sum())
+    if rel_close(v, want, 1e-3):
+        return True, (f"sum(w c) / sum(w) = {w @ c:g} / {w.sum():g} = {want:.4f}: a weighted average of the "
+                      f"centres, so it stays inside [-1, 1] whatever the strengths.")
+    if rel_close(v, float(w @ c), 1e-3):
+        return False, (f"that is the weighted sum; divide by the sum of the strengths ({w.sum():g}) to get "
+                       f"the weighted average.")
+    if rel_close(v, float(c[np.argmax(w)]), 1e-3):
+        return False, ("that is the centre of the strongest rule only (mean of maxima); centre of sets "
+                       "averages every fired rule's centre.")
+    return False, f"not {v:g}: weight each centre by its rule's strength and average."

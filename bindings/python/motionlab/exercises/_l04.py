@@ -105,3 +105,30 @@ def _ex04_4(answer):
     if v in (16, 8):
         return False, "the start and the goal are given, not searched: only the via points move."
     return False, f"not {v:g}: count the coordinates the optimiser may change."
+
+
+_RUNS = [("reached", 14.2), ("collision", 9.8), ("reached", 13.1), ("reached", 15.6), ("collision", 8.9)]
+
+
+@exercise("04.5",
+          "Five seeds of a planner on one map end with (status, path length in m): (reached, 14.2), "
+          "(collision, 9.8), (reached, 13.1), (reached, 15.6), (collision, 8.9). Which median length does "
+          "an honest table report next to the success rate 3/5? Answer one number.",
+          "A colliding path is not a path the robot can drive; its length says nothing about the "
+          "planner's good runs.",
+          expects="one number (a length in metres)")
+def _ex04_5(answer):
+    v = num(answer, "one number (a length in metres)")
+    ok = [length for status, length in _RUNS if status == "reached"]
+    want = float(np.median(ok))
+    if rel_close(v, want, 1e-6):
+        return True, (f"{want:g} m, the median of the three successful runs; the two collisions count in the "
+                      f"success rate only.")
+    if rel_close(v, float(np.median([length for _, length in _RUNS])), 1e-6):
+        return False, ("that median includes the two colliding runs, whose short paths cut through walls; "
+                       "take it over the successful runs only.")
+    if rel_close(v, float(np.mean(ok)), 1e-6):
+        return False, "that is the mean of the successful runs; the question asks for their median."
+    if rel_close(v, float(np.mean([length for _, length in _RUNS])), 1e-6):
+        return False, "that is the mean over every run, failures included; take the median of the successful ones."
+    return False, f"not {v:g}: keep the runs that reached, then take the middle value."
