@@ -1,13 +1,15 @@
 // The one MEX entry point: motionlab_mex(command, args...). C++ exceptions
 // are caught here and turned into Octave/MATLAB errors with an identifier;
 // the error is raised only after the try block so no C++ object is skipped
-// by the non-local exit of the error call.
+// by the non-local exit of the error call. Element indices in the message
+// are shifted to Octave's 1-based counting here, once (one_based.hpp).
 #include <cstring>
 #include <exception>
 #include <new>
 #include <string>
 
 #include "mexutil.hpp"
+#include "one_based.hpp"
 
 void mexFunction(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   std::string id, msg;
@@ -41,9 +43,17 @@ void mexFunction(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
     id = "motionlab:runtimeError";
     msg = "unknown error";
   }
+  // The core counts from 0 ("lengths[1]" is the second link); Octave users
+  // count from 1: "lengths(2)". A failure of the translation itself (no
+  // memory) leaves the core's text.
+  try {
+    msg = motionlab_mex::one_based_message(msg);
+  } catch (...) {
+  }
   // Raised through the interpreter's own error(struct) so the message is
-  // exactly the core's ("lengths: must ..."), as in Python, without the
-  // "motionlab_mex: " prefix that mexErrMsgIdAndTxt adds. It does not return.
+  // the core's ("lengths: must ..."), as in Python apart from the indices,
+  // without the "motionlab_mex: " prefix that mexErrMsgIdAndTxt adds. It
+  // does not return.
   const char* fields[] = {"message", "identifier"};
   mxArray* err = mxCreateStructMatrix(1, 1, 2, fields);
   mxSetField(err, 0, "message", mxCreateString(msg.c_str()));

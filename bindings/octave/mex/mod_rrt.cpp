@@ -117,7 +117,7 @@ mxArray* result_struct(const RRTResult& r) {
                       {"nodes", to_mx(r.nodes)},
                       {"parents", to_mx(int_column(r.parents, 1))},
                       {"depth", to_mx(int_column(r.depth, 0))},
-                      {"input_index", to_mx(int_column(r.input_index, 0))},
+                      {"input_index", to_mx(int_column(r.input_index, 1))},
                       {"edge_u", to_mx(r.edge_u)},
                       {"edge_duration", to_mx(MatX(r.edge_duration))},
                       {"edge_steps", to_mx(int_column(r.edge_steps, 0))},
