@@ -155,9 +155,56 @@ def test_inventory_counts():
 
 # ---- the same message in Python and Octave --------------------------------
 # Each pair is one invalid call written in both languages; Octave's message must
-# be Python's ValueError text exactly (both are the C++ std::invalid_argument).
-# The one difference allowed is an element index inside the argument's name,
-# written in each language's own syntax (Python polygons[0], Octave polygons{1}).
+# be Python's ValueError text (both are the C++ std::invalid_argument) after
+# the gateway's shift of element indices to 1-based counting (one_based below,
+# the rule of bindings/octave/mex/one_based.hpp and docs/octave.md). One more
+# difference is allowed: an element of a cell array argument, written in each
+# language's own syntax (Python polygons[0], Octave polygons{1}).
+_INDEX_WORDS = r"circle|obstacle|segment|vertex|entry|coordinate|row"
+
+
+def one_based(message: str) -> str:
+    """Python's 0-based message as Octave words it: lengths[1] -> lengths(2),
+    M[0, 0] -> M(1, 1), cell (3, 4) -> cell (4, 5), row 0 -> row 1; text in
+    single quotes and tokens holding a path separator stay as they are."""
+    def span(s):
+        while True:
+            t = re.sub(r"(?<=[A-Za-z0-9_)\]])\[(\d+(?:, ?\d+)*)\]",
+                       lambda m: "(" + ", ".join(str(int(k) + 1) for k in m.group(1).split(",")) + ")", s, count=1)
+            if t == s:
+                break
+            s = t
+        s = re.sub(r"\bcell(:?) \((-?\d+), (-?\d+)\)",
+                   lambda m: f"cell{m.group(1)} ({int(m.group(2)) + 1}, {int(m.group(3)) + 1})", s)
+        return re.sub(rf"\b({_INDEX_WORDS}) (\d+)\b(?!\.\d)", lambda m: f"{m.group(1)} {int(m.group(2)) + 1}", s)
+    parts = re.split(r"('[^']*'?|(?:(?<=\s)|^)[^\s']*[/\\][^\s']*(?=\s|$))", message)
+    return "".join(p if i % 2 else span(p) for i, p in enumerate(parts))
+
+
+@pytest.mark.parametrize("python, octave", [
+    ("lengths: every link length must be positive (lengths[1] = 0)",
+     "lengths: every link length must be positive (lengths(2) = 0)"),
+    ("M: needs a positive diagonal (M[0, 0] = 0)", "M: needs a positive diagonal (M(1, 1) = 0)"),
+    ("a: a[0][2].x", "a: a(1)(3).x"),
+    ("goal: lies in an occupied (or unknown) cell (30, 40) of the searched map",
+     "goal: lies in an occupied (or unknown) cell (31, 41) of the searched map"),
+    ("start: lies outside the map (cell (-1, 0))", "start: lies outside the map (cell (0, 1))"),
+    ("cell: (2, 3) is outside the map", "cell: (3, 4) is outside the map"),
+    ("apf: must be finite (row 0 is nan)", "apf: must be finite (row 1 is nan)"),
+    ("goal: lies on obstacle segment 1", "goal: lies on obstacle segment 2"),
+    ("circles: radius of circle 0 must be positive (got -1)", "circles: radius of circle 1 must be positive (got -1)"),
+    # values, shapes, counts and line numbers are not indices
+    ("Q: expected shape (3, 2), got (2, 2)", "Q: expected shape (3, 2), got (2, 2)"),
+    ("rules: line 2: unknown term", "rules: line 2: unknown term"),
+    ("k: must lie in 0..10000 (got 0)", "k: must lie in 0..10000 (got 0)"),
+    # quoted text and file paths are the user's own
+    ("variant: unknown A* variant 'x[1]' (use 'costmap')", "variant: unknown A* variant 'x[1]' (use 'costmap')"),
+    ("resolution: must be positive (in /tmp/run[1]/map.yaml)", "resolution: must be positive (in /tmp/run[1]/map.yaml)"),
+])
+def test_one_based_rule(python, octave):
+    assert one_based(python) == octave
+
+
 MESSAGE_PAIRS = [
     (lambda: ml.PlanarArm([1.0, 1.0]).fk([0, 0, 0]), "ml_arm_fk(ml_planar_arm([1 1]), [0 0 0])"),
     (lambda: ml.PlanarArm([1.0, -1.0]), "ml_planar_arm([1 -1])"),
@@ -218,6 +265,14 @@ MESSAGE_PAIRS = [
      "ml_plan_arm_trajectory(ml_planar_arm([60 60], [100 0]), ml_potential_field([100 100], []), [0 0], 'n_nodes', 1)"),
     (lambda: ml.fitness_space(ml.PlanarArm([1.0, 1.0, 1.0]), ml.LineObstacleField([], [1, 1]), [1, 1]),
      "ml_fitness_space(ml_planar_arm([1 1 1]), ml_line_obstacle_field([], [1 1]), [1 1])"),
+    # element indices: name[k], name[i, j], cell (r, c) and index words
+    (lambda: ml.lcp_pgs([[0, 1], [1, 2]], [1, 1]), "ml_lcp_pgs([0 1; 1 2], [1; 1])"),
+    (lambda: ml.ik_jacobian(ml.PlanarArm([1.0, 1.0]), [1, 1], [0.5, 0.5], lower=[1, 1], upper=[0, 0]),
+     "ml_ik_jacobian(ml_planar_arm([1 1]), [1 1], [0.5 0.5], 'lower', [1 1], 'upper', [0 0])"),
+    (lambda: ml.LineObstacleField([[0, 0, 1, 1], [2, 2, 3, 3]], [2.5, 2.5]),
+     "ml_line_obstacle_field([0 0 1 1; 2 2 3 3], [2.5 2.5])"),
+    (lambda: ml.astar(ml.GridMap(np.eye(6, dtype=bool)[::-1].copy(), 1.0), [0.5, 1.5], [4.5, 1.5]),
+     "ml_astar(ml_grid_map(flipud(eye(6)) > 0, 1), [0.5 1.5], [4.5 1.5])"),
 ]
 
 
@@ -233,7 +288,10 @@ def test_octave_messages_equal_python(tmp_path):
     for call, _, *index in MESSAGE_PAIRS:
         with pytest.raises(ValueError) as e:
             call()
-        want.append(str(e.value).replace(*index[0]) if index else str(e.value))
+        want.append(one_based(str(e.value).replace(*index[0]) if index else str(e.value)))
+    # The translation is not idle: several of these messages carry indices.
+    raw = [str(pytest.raises(ValueError, call).value) for call, *_ in MESSAGE_PAIRS]
+    assert sum(one_based(r) != r for r in raw) >= 6
     lines = [f"addpath('{ROOT / 'bindings' / 'octave' / 'inst'}'); addpath('{mex}');"]
     for _, expr, *_ in MESSAGE_PAIRS:
         lines.append(f"try, {expr}; printf('NO ERROR\\n'); catch e, printf('%s|%s\\n', e.identifier, e.message); end")
