@@ -119,11 +119,13 @@ function cases = hostile_mutations(fn, args, spec, opts, nreq, takes_options)
     end
   end
 
-  % Too few arguments: Octave's own "'x' undefined" names the missing one;
-  % print_usage (Octave:invalid-fun-call) must name the wrapper itself, not
-  % a function that happens to share an argument's name (lower, path, ...).
-  few = {inv, 'Octave:undefined-function', 'Octave:invalid-fun-call'};
-  fewmsg = {'', '~undefined', ['~' func2str(fn)]};
+  % Too few arguments: the wrapper's nargin check (Octave:invalid-fun-call)
+  % names the wrapper itself, not an argument that is then 'undefined' or a
+  % function that happens to share an argument's name (lower, path, ...).
+  % A wrapper with several forms (ml_fuzzy_system) may leave a short form
+  % to the gateway (motionlab:invalidArgument).
+  few = {inv, 'Octave:invalid-fun-call'};
+  fewmsg = {'', ['~' func2str(fn) ': not enough input arguments']};
   if nreq > 0
     cases(end + 1, :) = {'no arguments', @() fn(), few, fewmsg};
     a = args(1:nreq - 1);

@@ -450,15 +450,16 @@ E = {
  'ml_lcp_pgs', 'q empty', @() ml_lcp_pgs([2 1; 1 2], []), inv, 'q'
 };
 
-% ---- exact messages: the core's text, unchanged (the Python ValueError is the same)
+% ---- exact messages: the core's text (the Python ValueError is the same) with
+% element indices counted from 1 (lengths(2) is Python's lengths[1])
 X = {
  @() ml_arm_fk(arm2, [0 0 0]), 'q: expected 2 values, got 3'
  @() ml_arm_fk(arm2, [NaN 0]), 'q: must contain only finite values (found NaN or inf)'
- @() ml_planar_arm([1 -1]), 'lengths: every link length must be positive (lengths[1] = -1)'
+ @() ml_planar_arm([1 -1]), 'lengths: every link length must be positive (lengths(2) = -1)'
  @() ml_lcp_lemke([1 2 3; 4 5 6], [1; 1]), 'M: must be square, got (2, 3)'
  @() ml_lcp_lemke([2 1; 1 2], [1; 1; 1]), 'q: expected 2 values, got 3'
  @() ml_grid_map_load('/nonexistent/x.yaml'), 'path: cannot open map YAML ''/nonexistent/x.yaml'''
- @() ml_cubic_spline([0 2 1], [0 0.5 1.2]'), 't_nodes: must be strictly increasing (entry 2)'
+ @() ml_cubic_spline([0 2 1], [0 0.5 1.2]'), 't_nodes: must be strictly increasing (entry 3)'
  @() ml_fuzzy_from_fll('hello world'), 'fll: line 1: expected ''key: value'', got ''hello world'''
 };
 

@@ -19,7 +19,7 @@ assert(isequal(arm, e2.robot));
 r = ml_level_expansion(e1.robot, e1.start, e1.goal, 'dt', e1.duration, 'max_levels', 1, ...
                        'Kp', e1.Kp, 'Kd', e1.Kd);
 assert(strcmp(r.status, 'reached') && r.levels == 1 && r.n_nodes == 2);
-assert(r.input_index(r.goal_node) == 0);
+assert(r.input_index(r.goal_node) == 1 && r.input_index(1) == 0);  % 1 = the PD input, 0 = the root
 last = r.path(end, :);
 assert(norm(last(1:2) - e1.goal(1:2)) <= e1.goal_tol && norm(last(3:4)) <= e1.goal_vel_tol);
 assert(isequal(r.path(1, :), e1.start));
@@ -36,7 +36,7 @@ assert(strcmp(e2.input_set, 'one_sign') && strcmp(e2.stuck_rule, 'reject') && is
 r2 = ml_level_expansion(e2.robot, e2.start, e2.goal, 'Kp', e2.Kp, 'Kd', e2.Kd, 'dt', e2.dt, ...
                         'input_signs', e2.input_signs);
 assert(strcmp(r2.status, 'reached'));
-assert(r2.levels == 3 && r2.n_nodes <= 27 && max(r2.input_index) <= 2);
+assert(r2.levels == 3 && r2.n_nodes <= 27 && max(r2.input_index) <= 3);
 r5 = ml_level_expansion(e2.robot, e2.start, e2.goal, 'Kp', e2.Kp, 'Kd', e2.Kd, 'input_set', 'both_signs', ...
                         'stuck_rule', 'truncate');
 assert(r5.n_nodes > r2.n_nodes);

@@ -9,6 +9,9 @@ function p = ml_arm_end_effector(arm, q)
 %     ml_arm_end_effector(arm, [0 pi/2])   % [160 60]
 %
 %   See also ml_arm_fk, ml_arm_segments.
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_arm_end_effector: not enough input arguments (%d given, 2 needed); usage: p = ml_arm_end_effector(arm, q)', nargin);
+  end
   p = motionlab_mex('arm_end_effector', arm, q);
 end
 
@@ -20,3 +23,4 @@ end
 %! assert (ml_arm_end_effector (arm, q), [100 0] + 60 * [cos(0.3) + cos(-0.8), sin(0.3) + sin(-0.8)], 1e-12);
 %!error id=motionlab:invalidArgument ml_arm_end_effector (ml_planar_arm ([1 1]), [NaN 0])
 %!error <^q:> ml_arm_end_effector (ml_planar_arm ([1 1]), [NaN 0])
+%!error <ml_arm_end_effector: not enough input arguments> ml_arm_end_effector ()

@@ -10,6 +10,9 @@ function P = ml_arm_fk_batch(arm, Q)
 %     squeeze(P(:, end, :))          % [2 0; -2 0]
 %
 %   See also ml_arm_fk.
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_arm_fk_batch: not enough input arguments (%d given, 2 needed); usage: P = ml_arm_fk_batch(arm, Q)', nargin);
+  end
   P = motionlab_mex('arm_fk_batch', arm, Q);
 end
 
@@ -21,3 +24,4 @@ end
 %! assert (squeeze (P(3, :, :)), [0 0; 0 1; -1 1], 1e-12);
 %!error id=motionlab:invalidArgument ml_arm_fk_batch (ml_planar_arm ([1 1]), [0 0 0])
 %!error <^Q:> ml_arm_fk_batch (ml_planar_arm ([1 1]), [0 0 0])
+%!error <ml_arm_fk_batch: not enough input arguments> ml_arm_fk_batch ()

@@ -8,6 +8,9 @@ function J = ml_arm_jacobian(arm, q)
 %     ml_arm_jacobian(arm, [0 0])    % [0 0; 2 1]
 %
 %   See also ml_arm_fk, ml_ik_jacobian.
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_arm_jacobian: not enough input arguments (%d given, 2 needed); usage: J = ml_arm_jacobian(arm, q)', nargin);
+  end
   J = motionlab_mex('arm_jacobian', arm, q);
 end
 
@@ -22,3 +25,4 @@ end
 %! assert (ml_arm_jacobian (arm, q), J, 1e-12);
 %!error id=motionlab:invalidArgument ml_arm_jacobian (ml_planar_arm ([1 1]), [0 Inf])
 %!error <^q:> ml_arm_jacobian (ml_planar_arm ([1 1]), [0 Inf])
+%!error <ml_arm_jacobian: not enough input arguments> ml_arm_jacobian ()

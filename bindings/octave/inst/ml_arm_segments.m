@@ -9,6 +9,9 @@ function S = ml_arm_segments(arm, q)
 %     ml_arm_segments(arm, [0 pi/2])   % [0 0 1 0; 1 0 1 1]
 %
 %   See also ml_arm_fk.
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_arm_segments: not enough input arguments (%d given, 2 needed); usage: S = ml_arm_segments(arm, q)', nargin);
+  end
   S = motionlab_mex('arm_segments', arm, q);
 end
 
@@ -17,3 +20,4 @@ end
 %! assert (ml_arm_segments (arm, [0 pi/2]), [0 0 1 0; 1 0 1 1], 1e-12);
 %!error id=motionlab:invalidArgument ml_arm_segments (ml_planar_arm ([1 1]), 0)
 %!error <^q:> ml_arm_segments (ml_planar_arm ([1 1]), 0)
+%!error <ml_arm_segments: not enough input arguments> ml_arm_segments ()

@@ -27,6 +27,9 @@ function r = ml_astar(m, start, goal, varargin)
 %     r.length   % 2*sqrt(2) + 2
 %     c = ml_astar(m, [0.5 0.5], [4.5 2.5], 'variant', 'costmap');
 %     c.cost >= c.length   % the clearance term is never negative
+  if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_astar: not enough input arguments (%d given, 3 needed); usage: r = ml_astar(m, start, goal)', nargin);
+  end
   r = motionlab_mex('astar', m, start, goal, varargin{:});
 end
 
@@ -46,3 +49,4 @@ end
 %! assert (r.status, 'no_path');
 %!error id=motionlab:invalidArgument ml_astar (ml_grid_map (logical ([1 0]), 1), [0.5 0.5], [1.5 0.5])
 %!error <^start:> ml_astar (ml_grid_map (logical ([1 0]), 1), [0.5 0.5], [1.5 0.5])
+%!error <ml_astar: not enough input arguments> ml_astar ()

@@ -22,8 +22,8 @@ function r = ml_coa(cost, lower, upper, varargin)
 %   Example:
 %     r = ml_coa(@(X) sum(X.^2, 1), -5 * ones(1, 3), 5 * ones(1, 3));
 %     r.best_cost    % close to 0
-  if nargin < 3  % a missing argument would call the function of that name
-    print_usage();
+  if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_coa: not enough input arguments (%d given, 3 needed); usage: r = ml_coa(cost, lower, upper)', nargin);
   end
   r = motionlab_mex('coa', cost, lower, upper, varargin{:});
 end
@@ -47,3 +47,4 @@ end
 %! assert (r.best_cost >= 0);
 %!error id=motionlab:invalidArgument ml_coa ('sphere', [1 1], [0 0])
 %!error <^lower:> ml_coa ('sphere', [1 1], [0 0])
+%!error <ml_coa: not enough input arguments> ml_coa ()

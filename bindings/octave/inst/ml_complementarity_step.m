@@ -16,6 +16,9 @@ function r = ml_complementarity_step(robot, q, v, varargin)
 %     robot = ml_point_robot({[-9 -1; 9 -1; 9 0; -9 0]}, []);
 %     r = ml_complementarity_step(robot, [0 0.015], [0 -1]);
 %     disp(r.p)   % 0.5
+  if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_complementarity_step: not enough input arguments (%d given, 3 needed); usage: r = ml_complementarity_step(robot, q, v)', nargin);
+  end
   r = motionlab_mex('complementarity_step', robot, q, v, varargin{:});
 end
 
@@ -35,3 +38,4 @@ end
 %! assert (r.q(:)', [0.0101 5], 1e-12);
 %!error id=motionlab:invalidArgument ml_complementarity_step (ml_point_robot ({}, []), [0 0], [0 0], 'h', 0)
 %!error <^h:> ml_complementarity_step (ml_point_robot ({}, []), [0 0], [0 0], 'h', 0)
+%!error <ml_complementarity_step: not enough input arguments> ml_complementarity_step ()

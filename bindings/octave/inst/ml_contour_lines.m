@@ -13,6 +13,9 @@ function C = ml_contour_lines(xs, ys, Z, level)
 %     max(abs(hypot(C{1}(:,1), C{1}(:,2)) - 1))      % small
 %
 %   See also ml_field_grid.
+  if nargin < 4  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_contour_lines: not enough input arguments (%d given, 4 needed); usage: C = ml_contour_lines(xs, ys, Z, level)', nargin);
+  end
   C = motionlab_mex('contour_lines', xs, ys, Z, level);
 end
 
@@ -33,3 +36,4 @@ end
 %! assert (sort (C{1}(:, 2))', [0 0.5 1], 1e-12);
 %!error id=motionlab:invalidArgument ml_contour_lines ([0 1], [0 1], zeros (3), 0)
 %!error <^Z:> ml_contour_lines ([0 1], [0 1], zeros (3), 0)
+%!error <ml_contour_lines: not enough input arguments> ml_contour_lines ()

@@ -8,6 +8,9 @@ function f = ml_cost_evaluate(c, X)
 %   Example:
 %     c = ml_via_point_cost(ml_grid_map(false(20), 0.5), [1 1], [9 1], 'k', 1, 'r_o', 0);
 %     ml_cost_evaluate(c, [5 1; 5 4])   % [8; 10]
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_cost_evaluate: not enough input arguments (%d given, 2 needed); usage: f = ml_cost_evaluate(c, X)', nargin);
+  end
   f = motionlab_mex('cost_evaluate', c, X);
 end
 
@@ -18,3 +21,4 @@ end
 %! assert (ml_cost_evaluate (c, [NaN 1]), Inf);
 %!error id=motionlab:invalidArgument ml_cost_evaluate (ml_via_point_cost (ml_grid_map (false (20), 0.5), [1 1], [9 1], 'k', 1), [1 2 3])
 %!error <^X:> ml_cost_evaluate (ml_via_point_cost (ml_grid_map (false (20), 0.5), [1 1], [9 1], 'k', 1), [1 2 3])
+%!error <ml_cost_evaluate: not enough input arguments> ml_cost_evaluate ()

@@ -21,3 +21,4 @@ end
 %! assert (q, [-2*pi/3 0 2*pi/3], 1e-12);
 %!error id=motionlab:invalidArgument ml_cspace_axis (0)
 %!error <^resolution:> ml_cspace_axis (0)
+%!error <called with too many inputs> ml_cspace_axis (8, 1)

@@ -15,6 +15,9 @@ function [M, q] = ml_cspace_map(arm, segments, circles, varargin)
 %     arm = ml_planar_arm([1 1]);
 %     [M, q] = ml_cspace_map(arm, [1.2 -1.0 1.2 -0.4], [], 'resolution', 128);
 %     imagesc(q, q, M); axis xy;
+  if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_cspace_map: not enough input arguments (%d given, 3 needed); usage: [M, q] = ml_cspace_map(arm, segments, circles)', nargin);
+  end
   [M, q] = motionlab_mex('cspace_map', arm, segments, circles, varargin{:});
 end
 
@@ -33,3 +36,4 @@ end
 %! assert (size (ml_cspace_map (ml_planar_arm ([1 1 1]), [], [10 10 1], 'resolution', 5)), [5 5 5]);
 %!error id=motionlab:invalidArgument ml_cspace_map (ml_planar_arm ([1 1]), [1 2 3], [])
 %!error <^segments:> ml_cspace_map (ml_planar_arm ([1 1]), [1 2 3], [])
+%!error <ml_cspace_map: not enough input arguments> ml_cspace_map ()

@@ -14,6 +14,9 @@ function [P, q] = ml_cspace_potential(arm, f, varargin)
 %     f = ml_line_obstacle_field([1.2 -1.0 1.2 -0.4], [1.7 0.5], 's', 0.25, 'r', 0.05, 'beta', 4, 'm', 40);
 %     [P, q] = ml_cspace_potential(arm, f, 'resolution', 128);
 %     imagesc(q, q, P); axis xy;
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_cspace_potential: not enough input arguments (%d given, 2 needed); usage: [P, q] = ml_cspace_potential(arm, f)', nargin);
+  end
   [P, q] = motionlab_mex('cspace_potential', arm, f, varargin{:});
 end
 
@@ -30,3 +33,4 @@ end
 %! assert (ml_cspace_potential (arm, g, 'resolution', 16), zeros (16));
 %!error id=motionlab:invalidArgument ml_cspace_potential (ml_planar_arm ([1 1]), ml_line_obstacle_field ([], [0 0]), 'resolution', -2)
 %!error <^resolution:> ml_cspace_potential (ml_planar_arm ([1 1]), ml_line_obstacle_field ([], [0 0]), 'resolution', -2)
+%!error <ml_cspace_potential: not enough input arguments> ml_cspace_potential ()

@@ -14,6 +14,9 @@ function s = ml_cubic_spline(t, Q, v_start, v_end)
 %     s = ml_cubic_spline([0 1 2], [0 0.5 1.2]');
 %     q = ml_spline_eval(s, linspace(0, 2, 5));
 %     v = ml_spline_eval(s, 1, 1)       % 0.9
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_cubic_spline: not enough input arguments (%d given, 2 needed); usage: s = ml_cubic_spline(t, Q)', nargin);
+  end
   if nargin < 3
     s = motionlab_mex('cubic_spline', t, Q);
   elseif nargin < 4
@@ -38,3 +41,4 @@ end
 %! assert (s.max_velocity, 26, 1e-10);
 %!error id=motionlab:invalidArgument ml_cubic_spline ([0 1 1], [0 1 2]')
 %!error <^t_nodes:> ml_cubic_spline ([0 1 1], [0 1 2]')
+%!error <ml_cubic_spline: not enough input arguments> ml_cubic_spline ()

@@ -12,8 +12,8 @@ function r = ml_emcoa(cost, lower, upper, varargin)
 %   Example:
 %     r = ml_emcoa(@(X) sum(X.^2, 1), -5 * ones(1, 4), 5 * ones(1, 4), 'b', 1.5);
 %     [r.best_cost, r.evaluations]
-  if nargin < 3  % a missing argument would call the function of that name
-    print_usage();
+  if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_emcoa: not enough input arguments (%d given, 3 needed); usage: r = ml_emcoa(cost, lower, upper)', nargin);
   end
   r = motionlab_mex('emcoa', cost, lower, upper, varargin{:});
 end
@@ -37,3 +37,4 @@ end
 %! assert (r.best_cost >= 0);
 %!error id=motionlab:invalidArgument ml_emcoa ('sphere', [1 1], [0 0])
 %!error <^lower:> ml_emcoa ('sphere', [1 1], [0 0])
+%!error <ml_emcoa: not enough input arguments> ml_emcoa ()

@@ -9,6 +9,9 @@ function mc = ml_emcoa_motion_coefficient(U, b, inside, cap)
 %   Example:
 %     [ml_emcoa_motion_coefficient(0.5, 1, true), ml_emcoa_motion_coefficient(0.5, 1, false)]
 %     % 0.5  4
+  if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_emcoa_motion_coefficient: not enough input arguments (%d given, 3 needed); usage: mc = ml_emcoa_motion_coefficient(U, b, inside)', nargin);
+  end
   if nargin < 4
     mc = motionlab_mex('emcoa_motion_coefficient', U, b, inside);
   else
@@ -25,3 +28,4 @@ end
 %! assert (ml_emcoa_motion_coefficient (0.3, 2, true), (1 - 0.15)^2, 1e-12);
 %!error id=motionlab:invalidArgument ml_emcoa_motion_coefficient (1.5, 1, true)
 %!error <^U:> ml_emcoa_motion_coefficient (1.5, 1, true)
+%!error <ml_emcoa_motion_coefficient: not enough input arguments> ml_emcoa_motion_coefficient ()

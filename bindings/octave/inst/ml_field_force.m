@@ -9,6 +9,9 @@ function F = ml_field_force(f, P, varargin)
 %   Example:
 %     f = ml_potential_field([0 0], []);
 %     ml_field_force(f, [3 4])   % [-3 -4]
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_field_force: not enough input arguments (%d given, 2 needed); usage: F = ml_field_force(f, P)', nargin);
+  end
   F = motionlab_mex('field_force', f, P, varargin{:});
 end
 
@@ -27,3 +30,4 @@ end
 %! assert (F, -[dUx dUy], 1e-5 * max (1, max (abs (F(:)))));
 %!error id=motionlab:invalidArgument ml_field_force (ml_potential_field ([0 0], []), [1 2 3])
 %!error <^P:> ml_field_force (ml_potential_field ([0 0], []), [1 2 3])
+%!error <ml_field_force: not enough input arguments> ml_field_force ()

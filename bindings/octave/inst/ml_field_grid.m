@@ -11,6 +11,9 @@ function [U, Fx, Fy] = ml_field_grid(f, xs, ys)
 %     xs = linspace(-10, 110, 121);
 %     [U, Fx, Fy] = ml_field_grid(f, xs, xs);
 %     contour(xs, xs, min(U, 5000), 40);
+  if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_field_grid: not enough input arguments (%d given, 3 needed); usage: [U, Fx, Fy] = ml_field_grid(f, xs, ys)', nargin);
+  end
   [U, Fx, Fy] = motionlab_mex('field_grid', f, xs, ys);
 end
 
@@ -23,3 +26,4 @@ end
 %! assert (Fy, -[0 0 0; 1 1 1], 1e-12);
 %!error id=motionlab:invalidArgument ml_field_grid (ml_potential_field ([0 0], []), [0 NaN], [0 1])
 %!error <^xs:> ml_field_grid (ml_potential_field ([0 0], []), [0 NaN], [0 1])
+%!error <ml_field_grid: not enough input arguments> ml_field_grid ()

@@ -9,6 +9,9 @@ function U = ml_field_potential(f, P, varargin)
 %   Example:
 %     f = ml_potential_field([0 0], []);
 %     ml_field_potential(f, [3 4; 0 0])   % [12.5; 0]
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_field_potential: not enough input arguments (%d given, 2 needed); usage: U = ml_field_potential(f, P)', nargin);
+  end
   U = motionlab_mex('field_potential', f, P, varargin{:});
 end
 
@@ -26,3 +29,4 @@ end
 %! assert (ml_field_potential (g, [10 10]), Inf);
 %!error id=motionlab:invalidArgument ml_field_potential (ml_potential_field ([0 0], []), [1 2], 'part', 'both')
 %!error <^part:> ml_field_potential (ml_potential_field ([0 0], []), [1 2], 'part', 'both')
+%!error <ml_field_potential: not enough input arguments> ml_field_potential ()

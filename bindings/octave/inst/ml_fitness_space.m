@@ -15,6 +15,9 @@ function fs = ml_fitness_space(arm, f, goal, varargin)
 %     f = ml_line_obstacle_field([], [0 0]);
 %     fs = ml_fitness_space(arm, f, [1.7 0.5]);
 %     fs.maxima(:, 1:2)     % close to ml_ik_halfangle(1, 1, [1.7 0.5])
+  if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_fitness_space: not enough input arguments (%d given, 3 needed); usage: fs = ml_fitness_space(arm, f, goal)', nargin);
+  end
   fs = motionlab_mex('fitness_space', arm, f, goal, varargin{:});
 end
 
@@ -33,3 +36,4 @@ end
 %! end
 %!error id=motionlab:invalidArgument ml_fitness_space (ml_planar_arm ([1 1]), ml_line_obstacle_field ([], [0 0]), [1 NaN])
 %!error <^goal:> ml_fitness_space (ml_planar_arm ([1 1]), ml_line_obstacle_field ([], [0 0]), [1 NaN])
+%!error <ml_fitness_space: not enough input arguments> ml_fitness_space ()

@@ -13,8 +13,8 @@ function r = ml_follow_path(path, varargin)
 %     r.time                 % 10.6 s: 0.6 s up, 9.4 s cruise, 0.6 s down
 %
 %   See also ml_mecanum_inverse.
-  if nargin < 1  % a missing argument would call the function of that name
-    print_usage();
+  if nargin < 1  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_follow_path: not enough input arguments (%d given, 1 needed); usage: r = ml_follow_path(path)', nargin);
   end
   r = motionlab_mex('follow_path', path, varargin{:});
 end
@@ -28,3 +28,4 @@ end
 %! assert (max (hypot (r.velocity(:, 1), r.velocity(:, 2))) <= 0.3 + 1e-12);
 %!error id=motionlab:invalidArgument ml_follow_path ([0 0; 3 0], 'v_max', 0)
 %!error <^v_max:> ml_follow_path ([0 0; 3 0], 'v_max', 0)
+%!error <ml_follow_path: not enough input arguments> ml_follow_path ()

@@ -1,5 +1,6 @@
 function [dq, inputs] = ml_fugatp_correction(arm, q, goal, start_error, other, q_other, varargin)
 % ML_FUGATP_CORRECTION  Fuzzy correction of an arm at its proposed pose.
+%   [dq, inputs] = ml_fugatp_correction(arm, q, goal, start_error, other, q_other)
 %   [dq, inputs] = ml_fugatp_correction(arm, q, goal, start_error, other, q_other, 'name', value, ...)
 %   dq is the correction in radians after distal propagation; inputs is
 %   n x 3 with each unit's inputs (side, apf, error).
@@ -10,6 +11,9 @@ function [dq, inputs] = ml_fugatp_correction(arm, q, goal, start_error, other, q
 %     dq(1) > 0      % A lies just above B: turned further up
 %
 %   See also ml_fugatp_link_apf, ml_plan_fugatp.
+  if nargin < 6  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_fugatp_correction: not enough input arguments (%d given, 6 needed); usage: [dq, inputs] = ml_fugatp_correction(arm, q, goal, start_error, other, q_other)', nargin);
+  end
   [dq, inputs] = motionlab_mex('fugatp_correction', arm, q, goal, start_error, other, q_other, varargin{:});
 end
 
@@ -32,3 +36,4 @@ end
 %!   msg = e.message;
 %! end
 %! assert (strncmp (msg, 'start_error:', 12));
+%!error <ml_fugatp_correction: not enough input arguments> ml_fugatp_correction ()

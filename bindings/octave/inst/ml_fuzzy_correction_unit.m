@@ -25,3 +25,4 @@ end
 %! fs = ml_fuzzy_correction_unit();
 %! assert (ml_fuzzy_evaluate (fs, [1 0.3 0.5]), -ml_fuzzy_evaluate (fs, [-1 0.3 0.5]), 1e-12);
 %!error <called with too many inputs> ml_fuzzy_correction_unit (1)
+%!error <called with too many inputs> ml_fuzzy_correction_unit (1)

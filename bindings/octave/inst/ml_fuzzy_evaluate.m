@@ -15,6 +15,9 @@ function [Y, fired, activations] = ml_fuzzy_evaluate(fs, X, varargin)
 %   Example:
 %     fs = ml_fuzzy_correction_unit();
 %     Y = ml_fuzzy_evaluate(fs, [1 0.8 0.5; 0 0.5 0.5])   % [0.85; 0]
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_fuzzy_evaluate: not enough input arguments (%d given, 2 needed); usage: Y = ml_fuzzy_evaluate(fs, X)', nargin);
+  end
   [Y, fired, activations] = motionlab_mex('fuzzy_evaluate', fs, X, varargin{:});
 end
 
@@ -40,3 +43,4 @@ end
 %! assert (ml_fuzzy_evaluate (fs, 0.4, 'defuzzifier', 'centroid'), 5, 1e-9);
 %!error id=motionlab:invalidArgument ml_fuzzy_evaluate (ml_fuzzy_correction_unit (), [1 2])
 %!error <^X:> ml_fuzzy_evaluate (ml_fuzzy_correction_unit (), [1 2])
+%!error <ml_fuzzy_evaluate: not enough input arguments> ml_fuzzy_evaluate ()

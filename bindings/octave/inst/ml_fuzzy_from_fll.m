@@ -10,8 +10,8 @@ function fs = ml_fuzzy_from_fll(text)
 %   Example:
 %     fs = ml_fuzzy_from_fll(fileread('data/p000/correction_unit.fll'));
 %     ml_fuzzy_evaluate(fs, [1 0.8 0.5])   % 0.85
-  if nargin < 1  % a missing argument would call the function of that name
-    print_usage();
+  if nargin < 1  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_fuzzy_from_fll: not enough input arguments (%d given, 1 needed); usage: fs = ml_fuzzy_from_fll(text)', nargin);
   end
   fs = motionlab_mex('fuzzy_system', text);
 end
@@ -33,3 +33,4 @@ end
 %! assert (ml_fuzzy_evaluate (fs, [7.5; 10; 2.5]), [25; 25; 5], 1e-12);
 %!error id=motionlab:invalidArgument ml_fuzzy_from_fll (strrep (fll, 'Ramp 5 0', 'Blob 5 0'))
 %!error <^fll: line 5:> ml_fuzzy_from_fll (strrep (fll, 'Ramp 5 0', 'Blob 5 0'))
+%!error <ml_fuzzy_from_fll: not enough input arguments> ml_fuzzy_from_fll ()

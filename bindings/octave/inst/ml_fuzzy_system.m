@@ -26,6 +26,9 @@ function fs = ml_fuzzy_system(varargin)
 %                  'terms', {{'low', 'triangle', [0 5 10]; 'high', 'triangle', [20 25 30]}});
 %     fs = ml_fuzzy_system(in, out, sprintf('if service is poor then tip is low\nif service is good then tip is high'));
 %     ml_fuzzy_evaluate(fs, 7.5)   % 25: only 'good' (0.5) fires
+  if nargin < 1  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_fuzzy_system: not enough input arguments (%d given, 1 needed); usage: fs = ml_fuzzy_system(fll_text)', nargin);
+  end
   fs = motionlab_mex('fuzzy_system', varargin{:});
 end
 
@@ -46,3 +49,4 @@ end
 %! assert (fired, false);
 %!error id=motionlab:invalidArgument ml_fuzzy_system (struct ('name', 'service', 'range', [0 10], 'terms', {{'poor', 'left_shoulder', [0 5]}}), struct ('name', 'tip', 'range', [0 30], 'terms', {{'low', 'triangle', [0 5 10]}}), 'if service is great then tip is low')
 %!error <^rules:> ml_fuzzy_system (struct ('name', 'service', 'range', [0 10], 'terms', {{'poor', 'left_shoulder', [0 5]}}), struct ('name', 'tip', 'range', [0 30], 'terms', {{'low', 'triangle', [0 5 10]}}), 'if service is great then tip is low')
+%!error <ml_fuzzy_system: not enough input arguments> ml_fuzzy_system ()

@@ -8,6 +8,9 @@ function text = ml_fuzzy_to_fll(fs)
 %   Example:
 %     text = ml_fuzzy_to_fll(ml_fuzzy_correction_unit());
 %     disp(text(1:23))   % Engine: correction_unit
+  if nargin < 1  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_fuzzy_to_fll: not enough input arguments (%d given, 1 needed); usage: text = ml_fuzzy_to_fll(fs)', nargin);
+  end
   text = motionlab_mex('fuzzy_to_fll', fs);
 end
 
@@ -22,3 +25,4 @@ end
 %! assert (ml_fuzzy_evaluate (back, X), ml_fuzzy_evaluate (fs, X), 1e-12);
 %!error id=motionlab:invalidArgument ml_fuzzy_to_fll (struct ('name', 'x'))
 %!error <^fs:> ml_fuzzy_to_fll (struct ('name', 'x'))
+%!error <ml_fuzzy_to_fll: not enough input arguments> ml_fuzzy_to_fll ()

@@ -20,8 +20,8 @@ function r = ml_ga(cost, lower, upper, varargin)
 %   Example:
 %     r = ml_ga('sphere', -5 * ones(1, 3), 5 * ones(1, 3), 'generations', 60);
 %     r.evaluations   % 30 + 60*29 = 1770
-  if nargin < 3  % a missing argument would call the function of that name
-    print_usage();
+  if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_ga: not enough input arguments (%d given, 3 needed); usage: r = ml_ga(cost, lower, upper)', nargin);
   end
   r = motionlab_mex('ga', cost, lower, upper, varargin{:});
 end
@@ -40,3 +40,4 @@ end
 %! assert (r.best_cost, sum (abs (r.best(:) - [1; 2])), 1e-12);
 %!error id=motionlab:invalidArgument ml_ga ('sphere', [0 0], [1 1], 'population', 0)
 %!error <^population:> ml_ga ('sphere', [0 0], [1 1], 'population', 0)
+%!error <ml_ga: not enough input arguments> ml_ga ()

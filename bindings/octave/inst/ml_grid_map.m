@@ -16,6 +16,9 @@ function m = ml_grid_map(occupied, resolution, origin)
 %     occ = false(4, 6); occ(1, 6) = true;
 %     m = ml_grid_map(occ, 0.5, [-1 2]);
 %     ml_map_is_occupied(m, [1.9 2.1])   % true: lowest row, last column
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_grid_map: not enough input arguments (%d given, 2 needed); usage: m = ml_grid_map(occupied, resolution)', nargin);
+  end
   if nargin < 3
     m = motionlab_mex('grid_map', occupied, resolution);
   else
@@ -32,3 +35,4 @@ end
 %! assert (ml_map_is_occupied (m, [1.9 2.1; 1.4 2.1; 1.9 2.6]), [true; false; false]);
 %!error id=motionlab:invalidArgument ml_grid_map (false (3), 0)
 %!error <^resolution:> ml_grid_map (false (3), 0)
+%!error <ml_grid_map: not enough input arguments> ml_grid_map ()

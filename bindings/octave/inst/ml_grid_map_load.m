@@ -11,6 +11,9 @@ function m = ml_grid_map_load(yaml_path)
 %   Example:
 %     m = ml_grid_map_load('data/p003/u_shape.yaml');
 %     imagesc(flipud(m.occupied)); axis image;
+  if nargin < 1  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_grid_map_load: not enough input arguments (%d given, 1 needed); usage: m = ml_grid_map_load(yaml_path)', nargin);
+  end
   m = motionlab_mex('grid_map_load', yaml_path);
 end
 
@@ -27,3 +30,4 @@ end
 %! assert ([m.resolution m.origin], [0.25 1 -2]);
 %!error id=motionlab:invalidArgument ml_grid_map_load (fullfile (tempdir (), 'no such map.yaml'))
 %!error <^path:> ml_grid_map_load (fullfile (tempdir (), 'no such map.yaml'))
+%!error <ml_grid_map_load: not enough input arguments> ml_grid_map_load ()

@@ -13,6 +13,9 @@ function s = ml_ik_halfangle(L1, L2, targets, varargin)
 %     s.reachable'                   % [1 0]
 %
 %   See also ml_ik_jacobian.
+  if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_ik_halfangle: not enough input arguments (%d given, 3 needed); usage: s = ml_ik_halfangle(L1, L2, targets)', nargin);
+  end
   s = motionlab_mex('ik_halfangle', L1, L2, targets, varargin{:});
 end
 
@@ -32,3 +35,4 @@ end
 %! end
 %!error id=motionlab:invalidArgument ml_ik_halfangle (-1, 1, [1 1])
 %!error <^L1:> ml_ik_halfangle (-1, 1, [1 1])
+%!error <ml_ik_halfangle: not enough input arguments> ml_ik_halfangle ()

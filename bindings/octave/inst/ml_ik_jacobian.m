@@ -22,6 +22,9 @@ function r = ml_ik_jacobian(arm, target, q0, varargin)
 %     r.status                       % 'converged'
 %
 %   See also ml_ik_halfangle, ml_arm_jacobian.
+  if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_ik_jacobian: not enough input arguments (%d given, 3 needed); usage: r = ml_ik_jacobian(arm, target, q0)', nargin);
+  end
   r = motionlab_mex('ik_jacobian', arm, target, q0, varargin{:});
 end
 
@@ -38,3 +41,4 @@ end
 %! assert (r.status, 'unreachable');
 %!error id=motionlab:invalidArgument ml_ik_jacobian (ml_planar_arm ([1 1]), [1 1], [0 0], 'tol', -1)
 %!error <^tol:> ml_ik_jacobian (ml_planar_arm ([1 1]), [1 1], [0 0], 'tol', -1)
+%!error <ml_ik_jacobian: not enough input arguments> ml_ik_jacobian ()

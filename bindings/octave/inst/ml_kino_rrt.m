@@ -22,19 +22,25 @@ function r = ml_kino_rrt(robot, start, goal, varargin)
 %   segment that got stuck, blocked or infeasible; 'truncate' keeps it up to
 %   where it stopped if it moved. The result struct has fields
 %     status          'reached' or 'max_iterations'
-%     nodes           n x 2dof tree states (row 1 = start); parents (0 = root),
-%                     depth, input_index (0 = PD, then the coordinate inputs, last = random),
+%     nodes           n x 2dof tree states (row 1 = start); parents (rows
+%                     of nodes, 0 for the root), depth, input_index (1 = PD,
+%                     then the coordinate inputs, last = random; 0 for the root),
 %                     edge_u, edge_duration, edge_steps, segments (cell)
 %     path, path_t    dense solution states every h and their times
 %     inputs          struct applied / contact / final (impulses per step)
-%     path_nodes, path_node_rows, goal_node (1-based), n_nodes, levels,
-%     iterations, propagations, rejected
+%     path_nodes, path_node_rows, goal_node (rows, 0 when no goal node),
+%     n_nodes, levels, iterations, propagations, rejected
+%   Indices count from 1 (Python's are 0-based: its input_index 0 is the PD
+%   input, its root is -1; see docs/octave.md).
 %
 %   Example:
 %     ex = ml_p004_example(2);
 %     r = ml_kino_rrt(ex.robot, ex.start, ex.goal, 'Kp', ex.Kp, 'Kd', ex.Kd, ...
 %                     'lower', ex.lower, 'upper', ex.upper, 'seed', 1);
 %     disp(r.status); plot(r.path(:, 1), r.path(:, 2));
+  if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_kino_rrt: not enough input arguments (%d given, 3 needed); usage: r = ml_kino_rrt(robot, start, goal)', nargin);
+  end
   r = motionlab_mex('kino_rrt', robot, start, goal, varargin{:});
 end
 
@@ -52,3 +58,4 @@ end
 %! assert (all (r.parents(2:end) >= 1 & r.parents(2:end) < (2:r.n_nodes)'));
 %!error id=motionlab:invalidArgument ml_kino_rrt (ml_point_robot ({}, []), [0 0 0 0], [1 0 0 0], 'max_nodes', 0)
 %!error <^max_nodes:> ml_kino_rrt (ml_point_robot ({}, []), [0 0 0 0], [1 0 0 0], 'max_nodes', 0)
+%!error <ml_kino_rrt: not enough input arguments> ml_kino_rrt ()

@@ -10,6 +10,9 @@ function r = ml_lcp_enum(M, q)
 %   Example:
 %     r = ml_lcp_enum([1 -1; -1 1], [-1; -1]);
 %     disp(r.status)   % no_solution
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_lcp_enum: not enough input arguments (%d given, 2 needed); usage: r = ml_lcp_enum(M, q)', nargin);
+  end
   r = motionlab_mex('lcp_enum', M, q);
 end
 
@@ -26,3 +29,4 @@ end
 %! assert ([t.z t.w], [0 1; 0 2; 0 3]);
 %!error id=motionlab:invalidArgument ml_lcp_enum (eye (13), ones (13, 1))
 %!error <^M:> ml_lcp_enum (eye (13), ones (13, 1))
+%!error <ml_lcp_enum: not enough input arguments> ml_lcp_enum ()

@@ -16,6 +16,9 @@ function r = ml_lcp_lemke(M, q, varargin)
 %   Example:
 %     r = ml_lcp_lemke([2 1; 1 2], [-5; -6]);
 %     disp(r.z')      % 1.3333 2.3333
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_lcp_lemke: not enough input arguments (%d given, 2 needed); usage: r = ml_lcp_lemke(M, q)', nargin);
+  end
   r = motionlab_mex('lcp_lemke', M, q, varargin{:});
 end
 
@@ -36,3 +39,4 @@ end
 %! assert (r.status, 'ray_termination');
 %!error id=motionlab:invalidArgument ml_lcp_lemke ([2 1; 1 2], [-5; -6; 1])
 %!error <^q:> ml_lcp_lemke ([2 1; 1 2], [-5; -6; 1])
+%!error <ml_lcp_lemke: not enough input arguments> ml_lcp_lemke ()

@@ -14,6 +14,9 @@ function r = ml_lcp_pgs(M, q, varargin)
 %   Example:
 %     r = ml_lcp_pgs([2 1; 1 2], [-5; -6], 'tol', 1e-12);
 %     disp(r.status)   % solved
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_lcp_pgs: not enough input arguments (%d given, 2 needed); usage: r = ml_lcp_pgs(M, q)', nargin);
+  end
   r = motionlab_mex('lcp_pgs', M, q, varargin{:});
 end
 
@@ -27,3 +30,4 @@ end
 %!error id=motionlab:invalidArgument ml_lcp_pgs ([0 1; 1 2], [-1; -1])
 %!error <^M:> ml_lcp_pgs ([0 1; 1 2], [-1; -1])
 %!error <^omega:> ml_lcp_pgs ([2 1; 1 2], [-5; -6], 'omega', 2)
+%!error <ml_lcp_pgs: not enough input arguments> ml_lcp_pgs ()

@@ -20,6 +20,9 @@ function r = ml_level_expansion(robot, start, goal, varargin)
 %     r = ml_level_expansion(ex.robot, ex.start, ex.goal, 'Kp', ex.Kp, 'Kd', ex.Kd, ...
 %                            'input_signs', ex.input_signs);
 %     printf('%s in %d levels, %d nodes\n', r.status, r.levels, r.n_nodes);
+  if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_level_expansion: not enough input arguments (%d given, 3 needed); usage: r = ml_level_expansion(robot, start, goal)', nargin);
+  end
   r = motionlab_mex('level_expansion', robot, start, goal, varargin{:});
 end
 
@@ -42,3 +45,4 @@ end
 %! end
 %!error id=motionlab:invalidArgument ml_level_expansion (ml_point_robot ({}, []), [0 0 0 0], [1 0 0])
 %!error <^goal:> ml_level_expansion (ml_point_robot ({}, []), [0 0 0 0], [1 0 0])
+%!error <ml_level_expansion: not enough input arguments> ml_level_expansion ()

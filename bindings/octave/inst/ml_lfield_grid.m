@@ -10,6 +10,9 @@ function V = ml_lfield_grid(f, xs, ys, varargin)
 %     f = ml_line_obstacle_field([3 7 7 3], [10 10]);
 %     xs = linspace(0, 12, 121);
 %     surf(xs, xs, ml_lfield_grid(f, xs, xs));
+  if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_lfield_grid: not enough input arguments (%d given, 3 needed); usage: V = ml_lfield_grid(f, xs, ys)', nargin);
+  end
   V = motionlab_mex('lfield_grid', f, xs, ys, varargin{:});
 end
 
@@ -22,3 +25,4 @@ end
 %! assert (T(1, 1), hypot (10, 10), 1e-12);
 %!error id=motionlab:invalidArgument ml_lfield_grid (ml_line_obstacle_field ([], [0 0]), [0 1], [0 Inf])
 %!error <^ys:> ml_lfield_grid (ml_line_obstacle_field ([], [0 0]), [0 1], [0 Inf])
+%!error <ml_lfield_grid: not enough input arguments> ml_lfield_grid ()

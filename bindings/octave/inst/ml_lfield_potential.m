@@ -13,6 +13,9 @@ function [V, G, W] = ml_lfield_potential(f, P, varargin)
 %   Example:
 %     f = ml_line_obstacle_field([0 0 0 4], [1 5]);
 %     [V, G] = ml_lfield_potential(f, [1 2])   % V = 3 + 2 (attraction + Po), G = [-2 -1]
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_lfield_potential: not enough input arguments (%d given, 2 needed); usage: V = ml_lfield_potential(f, P)', nargin);
+  end
   if nargout > 2
     [V, G, W] = motionlab_mex('lfield_potential', f, P, varargin{:});
   elseif nargout > 1
@@ -38,3 +41,4 @@ end
 %! assert (W, [2 0], 1e-12);
 %!error id=motionlab:invalidArgument ml_lfield_potential (ml_line_obstacle_field ([], [0 0]), [1 2], 'part', 'x')
 %!error <^part:> ml_lfield_potential (ml_line_obstacle_field ([], [0 0]), [1 2], 'part', 'x')
+%!error <ml_lfield_potential: not enough input arguments> ml_lfield_potential ()

@@ -22,3 +22,4 @@ end
 %! assert (ml_lidar ('fov', pi, 'step', pi/10).beams, 11);
 %!error id=motionlab:invalidArgument ml_lidar ('range_min', 3, 'range_max', 2)
 %!error <^range_max:> ml_lidar ('range_min', 3, 'range_max', 2)
+%!error <^options:> ml_lidar ('range_min')

@@ -15,6 +15,9 @@ function s = ml_lidar_scan(lidar, m, pose)
 %     s.ranges(342)                                       % about 1.0
 %
 %   See also ml_lidar, ml_navigate.
+  if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_lidar_scan: not enough input arguments (%d given, 3 needed); usage: s = ml_lidar_scan(lidar, m, pose)', nargin);
+  end
   s = motionlab_mex('lidar_scan', lidar, m, pose);
 end
 
@@ -29,3 +32,4 @@ end
 %! assert (rows (s.points), nnz (s.hit));
 %!error id=motionlab:invalidArgument ml_lidar_scan (ml_lidar (), ml_grid_map (false (4), 1), [1 1])
 %!error <^pose:> ml_lidar_scan (ml_lidar (), ml_grid_map (false (4), 1), [1 1])
+%!error <ml_lidar_scan: not enough input arguments> ml_lidar_scan ()

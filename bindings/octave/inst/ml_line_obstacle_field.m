@@ -16,6 +16,9 @@ function f = ml_line_obstacle_field(segments, goal, varargin)
 %   Example:
 %     f = ml_line_obstacle_field([3 7 7 3], [10 10]);
 %     ml_lfield_potential(f, [5 5], 'part', 'repulsive')   % 6.4 = 2*(2-0.3) + 10*0.3
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_line_obstacle_field: not enough input arguments (%d given, 2 needed); usage: f = ml_line_obstacle_field(segments, goal)', nargin);
+  end
   f = motionlab_mex('line_obstacle_field', segments, goal, varargin{:});
 end
 
@@ -26,3 +29,4 @@ end
 %! assert ([f.s f.r f.beta f.m], [2 0.3 2 10]);
 %!error id=motionlab:invalidArgument ml_line_obstacle_field ([0 0 1 1], [5 5], 's', 1, 'r', 2)
 %!error <^r:> ml_line_obstacle_field ([0 0 1 1], [5 5], 's', 1, 'r', 2)
+%!error <ml_line_obstacle_field: not enough input arguments> ml_line_obstacle_field ()

@@ -8,6 +8,9 @@ function D = ml_map_clearance(m)
 %
 %   Example:
 %     ml_map_clearance(ml_grid_map([true false false false], 0.5))   % [0 0.5 1 1.5]
+  if nargin < 1  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_map_clearance: not enough input arguments (%d given, 1 needed); usage: D = ml_map_clearance(m)', nargin);
+  end
   D = motionlab_mex('map_clearance', m);
 end
 
@@ -19,3 +22,4 @@ end
 %! assert (ml_map_clearance (ml_grid_map (false (2), 1)), Inf (2));
 %!error id=motionlab:invalidArgument ml_map_clearance (struct ('occupied', true))
 %!error <^m> ml_map_clearance (struct ('occupied', true))
+%!error <ml_map_clearance: not enough input arguments> ml_map_clearance ()

@@ -8,6 +8,9 @@ function m2 = ml_map_inflate(m, radius)
 %   Example:
 %     occ = false(5); occ(3, 3) = true;
 %     nnz(ml_map_inflate(ml_grid_map(occ, 1), 1.5).occupied)   % 9
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_map_inflate: not enough input arguments (%d given, 2 needed); usage: m2 = ml_map_inflate(m, radius)', nargin);
+  end
   m2 = motionlab_mex('map_inflate', m, radius);
 end
 
@@ -21,3 +24,4 @@ end
 %! assert (ml_map_inflate (m, 0).occupied, occ);
 %!error id=motionlab:invalidArgument ml_map_inflate (ml_grid_map (false (2), 1), -1)
 %!error <^radius:> ml_map_inflate (ml_grid_map (false (2), 1), -1)
+%!error <ml_map_inflate: not enough input arguments> ml_map_inflate ()

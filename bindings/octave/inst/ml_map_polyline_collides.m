@@ -9,6 +9,9 @@ function b = ml_map_polyline_collides(m, P)
 %   Example:
 %     m = ml_grid_map(logical([0 0 0; 0 1 0; 0 0 0]), 1);
 %     ml_map_polyline_collides(m, [0.5 0.5; 2.5 0.5; 2.5 2.5])   % false
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_map_polyline_collides: not enough input arguments (%d given, 2 needed); usage: b = ml_map_polyline_collides(m, P)', nargin);
+  end
   b = motionlab_mex('map_polyline_collides', m, P);
 end
 
@@ -20,3 +23,4 @@ end
 %! assert (ml_map_polyline_collides (m, [0.5 0.5; 0.5 4]), true);
 %!error id=motionlab:invalidArgument ml_map_polyline_collides (ml_grid_map (false (3), 1), [0 0 0])
 %!error <^P:> ml_map_polyline_collides (ml_grid_map (false (3), 1), [0 0 0])
+%!error <ml_map_polyline_collides: not enough input arguments> ml_map_polyline_collides ()

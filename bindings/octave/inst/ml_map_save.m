@@ -8,6 +8,9 @@ function ml_map_save(m, yaml_path)
 %   Example:
 %     m = ml_grid_map(eye(3) > 0, 0.1);
 %     ml_map_save(m, [tempdir '/eye.yaml']);
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_map_save: not enough input arguments (%d given, 2 needed); usage: ml_map_save(m, yaml_path)', nargin);
+  end
   motionlab_mex('map_save', m, yaml_path);
 end
 
@@ -25,3 +28,4 @@ end
 %! assert ([m.resolution m.origin], [0.1 2 3], 1e-12);
 %!error id=motionlab:invalidArgument ml_map_save (ml_grid_map (false (2), 1), fullfile (tempname (), 'missing_dir', 'm.yaml'))
 %!error <^path:> ml_map_save (ml_grid_map (false (2), 1), fullfile (tempname (), 'missing_dir', 'm.yaml'))
+%!error <ml_map_save: not enough input arguments> ml_map_save ()

@@ -9,6 +9,9 @@ function C = ml_map_to_cell(m, P)
 %   Example:
 %     m = ml_grid_map(false(2, 3), 0.5, [-1 0]);
 %     ml_map_to_cell(m, [-1 0; 0.49 0.99])   % [1 1; 2 3]
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_map_to_cell: not enough input arguments (%d given, 2 needed); usage: C = ml_map_to_cell(m, P)', nargin);
+  end
   C = motionlab_mex('map_to_cell', m, P);
 end
 
@@ -18,3 +21,4 @@ end
 %! assert (ml_map_to_cell (m, [-1 0; 0.49 0.99; -0.6 0.2]), [1 1; 2 3; 1 1]);
 %!error id=motionlab:invalidArgument ml_map_to_cell (ml_grid_map (false (2), 1), [Inf 0])
 %!error <^P:> ml_map_to_cell (ml_grid_map (false (2), 1), [Inf 0])
+%!error <ml_map_to_cell: not enough input arguments> ml_map_to_cell ()

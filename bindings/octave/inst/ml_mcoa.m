@@ -12,8 +12,8 @@ function r = ml_mcoa(cost, lower, upper, varargin)
 %   Example:
 %     r = ml_mcoa('rastrigin', -5.12 * ones(1, 10), 5.12 * ones(1, 10), 'seed', 3);
 %     semilogy(r.history); xlabel('iteration'); ylabel('best cost')
-  if nargin < 3  % a missing argument would call the function of that name
-    print_usage();
+  if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_mcoa: not enough input arguments (%d given, 3 needed); usage: r = ml_mcoa(cost, lower, upper)', nargin);
   end
   r = motionlab_mex('mcoa', cost, lower, upper, varargin{:});
 end
@@ -37,3 +37,4 @@ end
 %! assert (r.best_cost >= 0);
 %!error id=motionlab:invalidArgument ml_mcoa ('sphere', [1 1], [0 0])
 %!error <^lower:> ml_mcoa ('sphere', [1 1], [0 0])
+%!error <ml_mcoa: not enough input arguments> ml_mcoa ()

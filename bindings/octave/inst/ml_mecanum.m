@@ -31,3 +31,4 @@ end
 %! assert ([b.r b.half_wheelbase b.half_track], [0.05 0.2 0.1]);
 %!error id=motionlab:invalidArgument ml_mecanum (0)
 %!error <^r:> ml_mecanum (0)
+%!error <called with too many inputs> ml_mecanum (1, 2, 3, 4)

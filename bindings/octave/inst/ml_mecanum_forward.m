@@ -8,6 +8,9 @@ function twist = ml_mecanum_forward(base, wheels)
 %     ml_mecanum_forward(ml_mecanum(0.05), [2 2 2 2])   % [0.1 0 0]
 %
 %   See also ml_mecanum, ml_mecanum_inverse.
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_mecanum_forward: not enough input arguments (%d given, 2 needed); usage: twist = ml_mecanum_forward(base, wheels)', nargin);
+  end
   twist = motionlab_mex('mecanum_forward', base, wheels);
 end
 
@@ -19,3 +22,4 @@ end
 %! assert (ml_mecanum_forward (base, ml_mecanum_inverse (base, t)), t, 1e-12);
 %!error id=motionlab:invalidArgument ml_mecanum_forward (ml_mecanum (), [1 2 3])
 %!error <^wheels:> ml_mecanum_forward (ml_mecanum (), [1 2 3])
+%!error <ml_mecanum_forward: not enough input arguments> ml_mecanum_forward ()

@@ -10,6 +10,9 @@ function w = ml_mecanum_inverse(base, twist)
 %     ml_mecanum_inverse(ml_mecanum(), [0 0.2 0]) * 0.0475   % [-0.2 0.2 0.2 -0.2]
 %
 %   See also ml_mecanum, ml_mecanum_forward.
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_mecanum_inverse: not enough input arguments (%d given, 2 needed); usage: w = ml_mecanum_inverse(base, twist)', nargin);
+  end
   w = motionlab_mex('mecanum_inverse', base, twist);
 end
 
@@ -24,3 +27,4 @@ end
 %! assert (ml_mecanum_inverse (base, [t; 2*t]), [w; 2*w], 1e-12);
 %!error id=motionlab:invalidArgument ml_mecanum_inverse (ml_mecanum (), [1 2])
 %!error <^twist:> ml_mecanum_inverse (ml_mecanum (), [1 2])
+%!error <ml_mecanum_inverse: not enough input arguments> ml_mecanum_inverse ()

@@ -8,6 +8,9 @@ function ts = ml_min_node_spacing(p0, v0, p1, p2, v2, v_max)
 %
 %   Example:
 %     ts = ml_min_node_spacing(0, 0, 0.5, 1.2, 0, 1.0)   % 0.96
+  if nargin < 6  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_min_node_spacing: not enough input arguments (%d given, 6 needed); usage: ts = ml_min_node_spacing(p0, v0, p1, p2, v2, v_max)', nargin);
+  end
   ts = motionlab_mex('min_node_spacing', p0, v0, p1, p2, v2, v_max);
 end
 
@@ -21,3 +24,4 @@ end
 %! assert (max (abs (ml_spline_eval (c2, linspace(0, 1.98 * ts, 2001), 1))) > 1);
 %!error id=motionlab:invalidArgument ml_min_node_spacing (0, 2, 0.5, 1.2, 0, 1.0)
 %!error <^v0:> ml_min_node_spacing (0, 2, 0.5, 1.2, 0, 1.0)
+%!error <ml_min_node_spacing: not enough input arguments> ml_min_node_spacing ()

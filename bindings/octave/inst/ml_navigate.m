@@ -19,6 +19,9 @@ function r = ml_navigate(world_map, known_map, start, goal, varargin)
 %     r.status, r.length     % 'reached', about 4 (A* runs along cell centres)
 %
 %   See also ml_lidar, ml_follow_path, ml_astar.
+  if nargin < 4  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_navigate: not enough input arguments (%d given, 4 needed); usage: r = ml_navigate(world_map, known_map, start, goal)', nargin);
+  end
   r = motionlab_mex('navigate', world_map, known_map, start, goal, varargin{:});
 end
 
@@ -32,3 +35,4 @@ end
 %! assert (norm (r.trajectory(end, 2:3) - [4.5 1]) <= 0.1 + 1e-9);
 %!error id=motionlab:invalidArgument ml_navigate (ml_grid_map (false (40, 100), 0.05), ml_grid_map (false (40, 100), 0.05), [0.5 1], [4.5 1], 'planner', 'dijkstra')
 %!error <^planner:> ml_navigate (ml_grid_map (false (40, 100), 0.05), ml_grid_map (false (40, 100), 0.05), [0.5 1], [4.5 1], 'planner', 'dijkstra')
+%!error <ml_navigate: not enough input arguments> ml_navigate ()

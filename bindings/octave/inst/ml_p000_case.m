@@ -13,6 +13,9 @@ function c = ml_p000_case(dof, mode, name)
 %     r = ml_plan_fugatp(c.cell, c);
 %
 %   See also ml_plan_fugatp.
+  if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_p000_case: not enough input arguments (%d given, 3 needed); usage: c = ml_p000_case(dof, mode, name)', nargin);
+  end
   % dof mode name | start_a (deg) | goal_a | start_b (deg) | goal_b | paper: segments seconds per_segment
   T = {
     '3dof', 'static',  'I',   [90 0 0],                 [0 -2],        [0 0 0],                 [1.5 0],     [63 9 0.14]
@@ -28,9 +31,6 @@ function c = ml_p000_case(dof, mode, name)
     '7dof', 'dynamic', 'III', [90 0 0 0 0 0 0],         [3.8 -0.5],    [90 0 0 0 0 0 0],        [2 0.5],     [138 27 0.20]
   };
   % Same checks and messages as Python's scenarios.p000.case.
-  if nargin < 3
-    print_usage();
-  end
   if isnumeric(dof) && isscalar(dof) && any(dof == [3 7])
     dof = sprintf('%ddof', dof);
   end
@@ -77,3 +77,4 @@ end
 %!error id=motionlab:invalidArgument ml_p000_case ('5dof', 'static', 'I')
 %!error <^dof:> ml_p000_case ('5dof', 'static', 'I')
 %!error <^case:> ml_p000_case ('3dof', 'static', 'IX')
+%!error <ml_p000_case: not enough input arguments> ml_p000_case ()

@@ -14,6 +14,9 @@ function ex = ml_p004_example(n, variant)
 %     ex = ml_p004_example(1);
 %     r = ml_level_expansion(ex.robot, ex.start, ex.goal, 'dt', ex.duration, 'max_levels', 1);
 %     plot(r.path(:, 1), r.path(:, 2));   % the PD pull slides along the teeth
+  if nargin < 1  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_p004_example: not enough input arguments (%d given, 1 needed); usage: ex = ml_p004_example(n)', nargin);
+  end
   if nargin < 2
     ex = motionlab_mex('p004_example', n);
   else
@@ -36,3 +39,4 @@ end
 %! assert (all (ex2.lower < ex2.upper));
 %!error id=motionlab:invalidArgument ml_p004_example (3)
 %!error <^n:> ml_p004_example (3)
+%!error <ml_p004_example: not enough input arguments> ml_p004_example ()

@@ -1,5 +1,6 @@
 function tr = ml_plan_arm_trajectory(arm, f, start, varargin)
 % ML_PLAN_ARM_TRAJECTORY  Paper 001's pipeline: field path -> IK -> joint splines.
+%   tr = ml_plan_arm_trajectory(arm, f, start)
 %   tr = ml_plan_arm_trajectory(arm, f, start, 'n_nodes', 10, 'elbow', 'up', 'v_max', 1)
 %   arm: 2-link arm from ml_planar_arm; f: field from ml_potential_field;
 %   start: 1 x 2 start of the end effector. The end effector's path comes
@@ -22,6 +23,9 @@ function tr = ml_plan_arm_trajectory(arm, f, start, varargin)
 %     q = ml_spline_eval(tr.spline, tr.t_nodes);   % equals tr.q_nodes
 %
 %   See also ml_plan_gradient, ml_ik_halfangle, ml_cubic_spline.
+  if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_plan_arm_trajectory: not enough input arguments (%d given, 3 needed); usage: tr = ml_plan_arm_trajectory(arm, f, start)', nargin);
+  end
   tr = motionlab_mex('plan_arm_trajectory', arm, f, start, varargin{:});
 end
 
@@ -43,3 +47,4 @@ end
 %! assert (max (abs (v(:))), 1, 1e-4);
 %!error id=motionlab:invalidArgument ml_plan_arm_trajectory (ml_planar_arm ([60 60], [100 0], 0), ml_potential_field ([100 100], []), [0 0], 'n_nodes', 1)
 %!error <^n_nodes:> ml_plan_arm_trajectory (ml_planar_arm ([60 60], [100 0], 0), ml_potential_field ([100 100], []), [0 0], 'n_nodes', 1)
+%!error <ml_plan_arm_trajectory: not enough input arguments> ml_plan_arm_trajectory ()

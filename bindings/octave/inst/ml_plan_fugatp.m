@@ -27,8 +27,8 @@ function r = ml_plan_fugatp(cell, case_, varargin)
 %     p = ml_plan_fugatp(c.cell, c, 'seed', 1, 'variant', 'paper');
 %
 %   See also ml_p000_case, ml_two_arm_cell.
-  if nargin < 2  % a missing argument would call the function of that name
-    print_usage();
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_plan_fugatp: not enough input arguments (%d given, 2 needed); usage: r = ml_plan_fugatp(cell, case)', nargin);
   end
   r = motionlab_mex('plan_fugatp', cell, case_, varargin{:});
 end
@@ -48,3 +48,4 @@ end
 %! assert (r.q_b, repmat (c.start_b, rows (r.q_b), 1), 1e-12);
 %!error id=motionlab:invalidArgument ml_plan_fugatp (ml_p000_case ('3dof', 'static', 'I').cell, ml_p000_case ('3dof', 'static', 'I'), 'seed', -1)
 %!error <^seed:> ml_plan_fugatp (ml_p000_case ('3dof', 'static', 'I').cell, ml_p000_case ('3dof', 'static', 'I'), 'seed', -1)
+%!error <ml_plan_fugatp: not enough input arguments> ml_plan_fugatp ()

@@ -20,6 +20,9 @@ function p = ml_plan_gradient(f, start, varargin)
 %     f = ml_potential_field([100 100], [30 10; 30 50; 50 10]);
 %     p = ml_plan_gradient(f, [0 0]);
 %     plot(p.path(:, 1), p.path(:, 2)); disp(p.status)   % reached
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_plan_gradient: not enough input arguments (%d given, 2 needed); usage: p = ml_plan_gradient(f, start)', nargin);
+  end
   p = motionlab_mex('plan_gradient', f, start, varargin{:});
 end
 
@@ -38,3 +41,4 @@ end
 %! assert (p.final_distance > 1);
 %!error id=motionlab:invalidArgument ml_plan_gradient (ml_potential_field ([10 0], []), [0 0], 'step', 0)
 %!error <^step:> ml_plan_gradient (ml_potential_field ([10 0], []), [0 0], 'step', 0)
+%!error <ml_plan_gradient: not enough input arguments> ml_plan_gradient ()

@@ -12,6 +12,9 @@ function arm = ml_planar_arm(lengths, base, base_angle)
 %     ml_arm_fk(arm, [0 0])     % [100 0; 160 0; 220 0]
 %
 %   See also ml_arm_fk, ml_arm_jacobian, ml_ik_jacobian.
+  if nargin < 1  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_planar_arm: not enough input arguments (%d given, 1 needed); usage: arm = ml_planar_arm(lengths)', nargin);
+  end
   if nargin < 2
     arm = motionlab_mex('planar_arm', lengths);
   elseif nargin < 3
@@ -33,3 +36,4 @@ end
 %! assert (arm.base_angle, 0);
 %!error id=motionlab:invalidArgument ml_planar_arm ([1 0])
 %!error <^lengths:> ml_planar_arm ([1 0])
+%!error <ml_planar_arm: not enough input arguments> ml_planar_arm ()

@@ -10,6 +10,9 @@ function d = ml_point_polygon_distance(p, vertices)
 %     d.distance      % 1
 %
 %   See also ml_point_robot, ml_complementarity_step.
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_point_polygon_distance: not enough input arguments (%d given, 2 needed); usage: d = ml_point_polygon_distance(p, vertices)', nargin);
+  end
   d = motionlab_mex('point_polygon_distance', p, vertices);
 end
 
@@ -24,3 +27,4 @@ end
 %! assert (d.normal(:)', [0 -1], 1e-12);
 %!error id=motionlab:invalidArgument ml_point_polygon_distance ([2 0.5], [0 0; 2 0; 1 0.2; 2 2; 0 2])
 %!error <^vertices:> ml_point_polygon_distance ([2 0.5], [0 0; 2 0; 1 0.2; 2 2; 0 2])
+%!error <ml_point_polygon_distance: not enough input arguments> ml_point_polygon_distance ()

@@ -14,6 +14,9 @@ function robot = ml_point_robot(polygons, circles, varargin)
 %     robot = ml_point_robot({floor}, [2 1 0.5]);
 %     r = ml_complementarity_step(robot, [0 0.015], [0 -1]);
 %     disp(r.q')   % 0 0.0100
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_point_robot: not enough input arguments (%d given, 2 needed); usage: robot = ml_point_robot(polygons, circles)', nargin);
+  end
   robot = motionlab_mex('point_robot', polygons, circles, varargin{:});
 end
 
@@ -28,3 +31,4 @@ end
 %! assert (robot.circles, [2 1 0.5]);
 %!error id=motionlab:invalidArgument ml_point_robot ({}, [2 1 -0.5])
 %!error <^circles:> ml_point_robot ({}, [2 1 -0.5])
+%!error <ml_point_robot: not enough input arguments> ml_point_robot ()

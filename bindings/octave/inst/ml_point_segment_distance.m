@@ -10,6 +10,9 @@ function r = ml_point_segment_distance(p, a, b)
 %     r.distance      % 1
 %
 %   See also ml_segment_segment_distance, ml_segments_intersect.
+  if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_point_segment_distance: not enough input arguments (%d given, 3 needed); usage: r = ml_point_segment_distance(p, a, b)', nargin);
+  end
   r = motionlab_mex('point_segment_distance', p, a, b);
 end
 
@@ -23,3 +26,4 @@ end
 %! assert ([r.distance r.t], [sqrt(2) 1], 1e-12);
 %!error id=motionlab:invalidArgument ml_point_segment_distance ([1 NaN], [0 0], [2 0])
 %!error <^p:> ml_point_segment_distance ([1 NaN], [0 0], [2 0])
+%!error <ml_point_segment_distance: not enough input arguments> ml_point_segment_distance ()

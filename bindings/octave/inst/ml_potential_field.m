@@ -15,6 +15,9 @@ function f = ml_potential_field(goal, obstacles, varargin)
 %   Example:
 %     f = ml_potential_field([100 100], [30 10; 30 50; 50 10]);
 %     ml_field_potential(f, [103 104])   % 12.5 = 0.5*zeta*5^2
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_potential_field: not enough input arguments (%d given, 2 needed); usage: f = ml_potential_field(goal, obstacles)', nargin);
+  end
   f = motionlab_mex('potential_field', goal, obstacles, varargin{:});
 end
 
@@ -26,3 +29,4 @@ end
 %! assert (size (f.obstacles), [3 2]);
 %!error id=motionlab:invalidArgument ml_potential_field ([30 10], [30 10 5])
 %!error <^goal:> ml_potential_field ([30 10], [30 10 5])
+%!error <ml_potential_field: not enough input arguments> ml_potential_field ()

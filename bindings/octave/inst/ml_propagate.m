@@ -1,5 +1,6 @@
 function p = ml_propagate(robot, q0, v0, varargin)
 % ML_PROPAGATE  Apply one input for a duration: complementarity or Euler steps.
+%   p = ml_propagate(robot, q0, v0)
 %   p = ml_propagate(robot, q0, v0, 'duration', 1)
 %   p = ml_propagate(robot, q0, v0, 'q_goal', qg, 'Kp', Kp, 'Kd', Kd, 'duration', 2)
 %   p = ml_propagate(..., 'method', 'euler', 'collision_margin', 0)
@@ -17,6 +18,9 @@ function p = ml_propagate(robot, q0, v0, varargin)
 %     wall = ml_point_robot({[1 -5; 2 -5; 2 5; 1 5]}, []);
 %     p = ml_propagate(wall, [0 0], [0 0], 'q_goal', [3 1], 'duration', 10);
 %     plot(p.q(:, 1), p.q(:, 2));   % slides along the wall at x = 0.99
+  if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_propagate: not enough input arguments (%d given, 3 needed); usage: p = ml_propagate(robot, q0, v0)', nargin);
+  end
   p = motionlab_mex('propagate', robot, q0, v0, varargin{:});
 end
 
@@ -36,3 +40,4 @@ end
 %! assert (p.min_clearance >= 0);
 %!error id=motionlab:invalidArgument ml_propagate (ml_point_robot ({}, []), [0 0], [0 0], 'duration', -1)
 %!error <^duration:> ml_propagate (ml_point_robot ({}, []), [0 0], [0 0], 'duration', -1)
+%!error <ml_propagate: not enough input arguments> ml_propagate ()

@@ -7,6 +7,9 @@ function x = ml_segment_intersection(p0, p1, q0, q1)
 %     ml_segment_intersection([0 0], [2 2], [0 2], [2 0])   % [1; 1]
 %
 %   See also ml_segments_intersect, ml_segment_segment_distance.
+  if nargin < 4  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_segment_intersection: not enough input arguments (%d given, 4 needed); usage: x = ml_segment_intersection(p0, p1, q0, q1)', nargin);
+  end
   x = motionlab_mex('segment_intersection', p0, p1, q0, q1);
 end
 
@@ -17,3 +20,4 @@ end
 %! assert (isempty (ml_segment_intersection ([0 0], [1 1], [2 2], [3 0])));
 %!error id=motionlab:invalidArgument ml_segment_intersection ([0 0], [1 1], [0 1], [1 Inf])
 %!error <^q1:> ml_segment_intersection ([0 0], [1 1], [0 1], [1 Inf])
+%!error <ml_segment_intersection: not enough input arguments> ml_segment_intersection ()

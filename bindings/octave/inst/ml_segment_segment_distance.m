@@ -10,6 +10,9 @@ function r = ml_segment_segment_distance(p0, p1, q0, q1)
 %     r.distance      % 1
 %
 %   See also ml_point_segment_distance.
+  if nargin < 4  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_segment_segment_distance: not enough input arguments (%d given, 4 needed); usage: r = ml_segment_segment_distance(p0, p1, q0, q1)', nargin);
+  end
   r = motionlab_mex('segment_segment_distance', p0, p1, q0, q1);
 end
 
@@ -23,3 +26,4 @@ end
 %! assert (ml_segment_segment_distance ([0 0], [2 2], [0 2], [2 0]).distance, 0, 1e-12);
 %!error id=motionlab:invalidArgument ml_segment_segment_distance ([0 0], [1 1 1], [0 1], [1 1])
 %!error <^p1:> ml_segment_segment_distance ([0 0], [1 1 1], [0 1], [1 1])
+%!error <ml_segment_segment_distance: not enough input arguments> ml_segment_segment_distance ()

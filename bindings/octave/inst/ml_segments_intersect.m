@@ -6,6 +6,9 @@ function tf = ml_segments_intersect(p0, p1, q0, q1)
 %     ml_segments_intersect([0 0], [2 2], [0 2], [2 0])   % true
 %
 %   See also ml_segment_segment_distance.
+  if nargin < 4  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_segments_intersect: not enough input arguments (%d given, 4 needed); usage: tf = ml_segments_intersect(p0, p1, q0, q1)', nargin);
+  end
   tf = motionlab_mex('segments_intersect', p0, p1, q0, q1);
 end
 
@@ -16,3 +19,4 @@ end
 %! assert (ml_segments_intersect ([0 0], [1 0], [1 0], [1 1]), true);
 %!error id=motionlab:invalidArgument ml_segments_intersect ([0 0], [1 1], [0 1], [NaN 1])
 %!error <^q1:> ml_segments_intersect ([0 0], [1 1], [0 1], [NaN 1])
+%!error <ml_segments_intersect: not enough input arguments> ml_segments_intersect ()

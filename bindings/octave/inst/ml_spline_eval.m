@@ -9,6 +9,9 @@ function y = ml_spline_eval(s, t, k)
 %   Example:
 %     c = ml_two_cubic(0, 0, 0.5, 1.2, 0, 1);
 %     a = ml_spline_eval(c, [0 0.5 1.5], 2);
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_spline_eval: not enough input arguments (%d given, 2 needed); usage: y = ml_spline_eval(s, t)', nargin);
+  end
   if nargin < 3
     y = motionlab_mex('spline_eval', s, t);
   else
@@ -29,3 +32,4 @@ end
 %! assert (ml_spline_eval (s, 0.25), [0.25 0.5], 1e-12);
 %!error id=motionlab:invalidArgument ml_spline_eval (ml_cubic_spline ([0 1 2], [0 1 2]'), 1, 4)
 %!error <^derivative:> ml_spline_eval (ml_cubic_spline ([0 1 2], [0 1 2]'), 1, 4)
+%!error <ml_spline_eval: not enough input arguments> ml_spline_eval ()

@@ -16,6 +16,9 @@ function r = ml_time_optimal_spline(Q, v_max, a_max, j_max, varargin)
 %     r = ml_time_optimal_spline([0 0; 1 0.5; 1.5 2], 1, 2, 10);
 %     r.total_time
 %     v = ml_spline_eval(r.spline, linspace(0, r.total_time, 50), 1);
+  if nargin < 4  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_time_optimal_spline: not enough input arguments (%d given, 4 needed); usage: r = ml_time_optimal_spline(Q, v_max, a_max, j_max)', nargin);
+  end
   r = motionlab_mex('time_optimal_spline', Q, v_max, a_max, j_max, varargin{:});
 end
 
@@ -34,3 +37,4 @@ end
 %! assert (max ([v, a / 2, j / 10]), 1, 1e-3);
 %!error id=motionlab:invalidArgument ml_time_optimal_spline ([0; 1; 2], -1, 2, 10)
 %!error <^v_max:> ml_time_optimal_spline ([0; 1; 2], -1, 2, 10)
+%!error <ml_time_optimal_spline: not enough input arguments> ml_time_optimal_spline ()

@@ -11,6 +11,9 @@ function cell = ml_two_arm_cell(arm_a, arm_b)
 %     cell = ml_two_arm_cell(a, b);
 %
 %   See also ml_plan_fugatp, ml_p000_case, ml_planar_arm.
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_two_arm_cell: not enough input arguments (%d given, 2 needed); usage: cell = ml_two_arm_cell(arm_a, arm_b)', nargin);
+  end
   cell = motionlab_mex('two_arm_cell', arm_a, arm_b);
 end
 
@@ -23,3 +26,4 @@ end
 %! assert (cell.arm_b.base_angle, pi);
 %!error id=motionlab:invalidArgument ml_two_arm_cell (ml_planar_arm ([1 1]), struct ('lengths', [1 -1]))
 %!error <^arm_b> ml_two_arm_cell (ml_planar_arm ([1 1]), struct ('lengths', [1 -1]))
+%!error <ml_two_arm_cell: not enough input arguments> ml_two_arm_cell ()

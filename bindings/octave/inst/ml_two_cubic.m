@@ -13,6 +13,9 @@ function c = ml_two_cubic(p0, v0, p1, p2, v2, ts, t0)
 %     c = ml_two_cubic(0, 0, 0.5, 1.2, 0, 1);
 %     c.via_velocity                  % 0.9
 %     v = ml_spline_eval(c, 0:0.5:2, 1);
+  if nargin < 6  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_two_cubic: not enough input arguments (%d given, 6 needed); usage: c = ml_two_cubic(p0, v0, p1, p2, v2, ts)', nargin);
+  end
   if nargin < 7
     c = motionlab_mex('two_cubic', p0, v0, p1, p2, v2, ts);
   else
@@ -34,3 +37,4 @@ end
 %! assert (c.max_velocity, 2, 1e-12);
 %!error id=motionlab:invalidArgument ml_two_cubic (0, 0, 0.5, 1.2, 0, 0)
 %!error <^ts:> ml_two_cubic (0, 0, 0.5, 1.2, 0, 0)
+%!error <ml_two_cubic: not enough input arguments> ml_two_cubic ()

@@ -15,6 +15,9 @@ function arm = ml_two_link_dynamics(circles, varargin)
 %     p = ml_propagate(arm, [0.2 0.3], [0 0], 'q_goal', [2.5 -0.5], ...
 %                      'Kp', 3*eye(2), 'Kd', 4*eye(2), 'duration', 2);
 %     plot(p.t, p.q);
+  if nargin < 1  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_two_link_dynamics: not enough input arguments (%d given, 1 needed); usage: arm = ml_two_link_dynamics(circles)', nargin);
+  end
   arm = motionlab_mex('two_link_dynamics', circles, varargin{:});
 end
 
@@ -32,3 +35,4 @@ end
 %! assert (r.q(:)', [0.2 0.3], 1e-12);
 %!error id=motionlab:invalidArgument ml_two_link_dynamics ([1.2 0.9 0.3], 'm1', -1)
 %!error <^m1:> ml_two_link_dynamics ([1.2 0.9 0.3], 'm1', -1)
+%!error <ml_two_link_dynamics: not enough input arguments> ml_two_link_dynamics ()

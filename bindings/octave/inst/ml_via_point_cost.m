@@ -15,6 +15,9 @@ function c = ml_via_point_cost(m, start, goal, varargin)
 %     occ = false(10); occ(1:8, 6) = true;
 %     c = ml_via_point_cost(ml_grid_map(occ, 1), [1.5 1.5], [8.5 1.5], 'k', 1, 'r_o', 0, 'inflate', 0);
 %     ml_cost_evaluate(c, [5.5 1.5])   % 1007: 7 m plus one sample in the wall
+  if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_via_point_cost: not enough input arguments (%d given, 3 needed); usage: c = ml_via_point_cost(m, start, goal)', nargin);
+  end
   c = motionlab_mex('via_point_cost', m, start, goal, varargin{:});
 end
 
@@ -34,3 +37,4 @@ end
 %! assert (ml_cost_evaluate (c, [5.5 9.5]), hypot (4, 8) + hypot (3, 8), 1e-9);
 %!error id=motionlab:invalidArgument ml_via_point_cost (ml_grid_map (false (4), 1), [1 1], [3 3], 'r_o', -1)
 %!error <^r_o:> ml_via_point_cost (ml_grid_map (false (4), 1), [1 1], [3 3], 'r_o', -1)
+%!error <ml_via_point_cost: not enough input arguments> ml_via_point_cost ()
