@@ -1,5 +1,6 @@
 function ex = ml_p004_example(n, variant)
 % ML_P004_EXAMPLE  The two simulation examples of paper 004.
+%   ex = ml_p004_example(n)   % n = 1 or 2:
 %   ex = ml_p004_example(1)   % point robot in the sawtooth passage
 %   ex = ml_p004_example(2)   % 2R arm among three circles, two narrow passages
 %   ex = ml_p004_example(2, 'open')   % the earlier scene without the passages
