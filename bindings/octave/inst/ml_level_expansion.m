@@ -13,7 +13,8 @@ function r = ml_level_expansion(robot, start, goal, varargin)
 %   'stuck_rule' 'reject' (default) an input whose propagation gets stuck
 %   (state unchanged over two steps), blocked or infeasible is rejected. status is 'reached',
 %   'max_iterations' (level or node budget spent) or 'no_path'; levels is
-%   the depth of the goal node. Other fields as in ml_kino_rrt.
+%   the depth of the goal node. Other fields as in ml_kino_rrt (indices
+%   count from 1: parents, input_index, path_nodes, goal_node).
 %
 %   Example:
 %     ex = ml_p004_example(2);

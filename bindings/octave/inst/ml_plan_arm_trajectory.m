@@ -11,6 +11,9 @@ function tr = ml_plan_arm_trajectory(arm, f, start, varargin)
 %   reaches v_max.
 %   tr.status is 'ok', 'path_failed' (planner stuck; see tr.path.status) or
 %   'unreachable' (node tr.unreachable_node is outside the workspace).
+%   tr.nodes are the points tr.path.path(tr.node_index, :); node_index and
+%   unreachable_node count from 1 (unreachable_node is 0 when all are
+%   reachable; Python's are 0-based, -1 for none).
 %   tr.spline works with ml_spline_eval and with Octave's ppval.
 %
 %   'max_iter', the old spelling of 'max_iterations', is still accepted for one

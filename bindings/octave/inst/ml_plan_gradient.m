@@ -11,7 +11,8 @@ function p = ml_plan_gradient(f, start, varargin)
 %     iterations      steps taken (random-walk steps included)
 %     escapes         random walks made (when 'escape' is true)
 %     final_distance  |last point - goal|
-%     walk_segments   wx2 rows [first last]: path(first:last, :) is a random walk
+%     walk_segments   wx2 rows [first last] (1-based, inclusive): path(first:last, :)
+%                     is a random walk
 %
 %   'max_iter', the old spelling of 'max_iterations', is still accepted for one
 %   release (warning motionlab:deprecated).
