@@ -39,6 +39,15 @@ assert(strcmp(msg, 'circles: radius of circle 2 must be positive (got -1)'), msg
 msg = message_of(@() ml_astar(ml_grid_map(false(3), 1), [0.5 0.5], [2.5 2.5], 'variant', 'v[1]'));
 assert(~isempty(strfind(msg, '''v[1]''')), msg);
 
+% an error of the user's own cost function is Octave's text: never shifted
+try
+  ml_emcoa(@(X) error('my:id', 'x[1] and row 0 of mine'), [0 0], [1 1], 'max_iterations', 1);
+  error('no error');
+catch err
+  assert(strcmp(err.identifier, 'motionlab:runtimeError'), err.identifier);
+  assert(~isempty(strfind(err.message, 'x[1] and row 0 of mine')), err.message);
+end
+
 % ---- cells: A* and the map's own conversions agree, 1-based
 occ = false(50, 60);
 occ(31, 41) = true;             % the cell of the world point (40.5, 30.5)

@@ -13,6 +13,7 @@
 
 void mexFunction(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   std::string id, msg;
+  bool translate = false;  // the core's validation text; a runtime error carries Octave's own
   try {
     if (nrhs < 1 || !mxIsChar(prhs[0]))
       throw std::invalid_argument("command: first argument must be the command name");
@@ -33,6 +34,7 @@ void mexFunction(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   } catch (const std::invalid_argument& e) {
     id = "motionlab:invalidArgument";
     msg = e.what();
+    translate = true;
   } catch (const std::bad_alloc&) {
     id = "motionlab:outOfMemory";
     msg = "out of memory";
@@ -46,9 +48,11 @@ void mexFunction(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   // The core counts from 0 ("lengths[1]" is the second link); Octave users
   // count from 1: "lengths(2)". A failure of the translation itself (no
   // memory) leaves the core's text.
-  try {
-    msg = motionlab_mex::one_based_message(msg);
-  } catch (...) {
+  if (translate) {
+    try {
+      msg = motionlab_mex::one_based_message(msg);
+    } catch (...) {
+    }
   }
   // Raised through the interpreter's own error(struct) so the message is
   // the core's ("lengths: must ..."), as in Python apart from the indices,

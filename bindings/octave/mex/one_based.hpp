@@ -1,7 +1,8 @@
 // Octave counts from 1, the core (and Python) from 0. The core's messages
-// name elements 0-based; the gateway's error path passes every message
-// through one_based_message() so an Octave user reads the index they would
-// type. The rule (docs/octave.md, "Indices count from 1"):
+// name elements 0-based; the gateway's error path passes every
+// motionlab:invalidArgument message through one_based_message() so an Octave
+// user reads the index they would type (a runtime error carries the text of
+// the user's own cost function and is left alone). The rule (docs/octave.md, "Indices count from 1"):
 //   name[k]          -> name(k+1)          lengths[1] = 0  -> lengths(2) = 0
 //   name[i, j]       -> name(i+1, j+1)     M[2, 2]         -> M(3, 3)
 //   cell (r, c)      -> cell (r+1, c+1)    also "cell: (r, c)"
