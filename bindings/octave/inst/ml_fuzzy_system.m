@@ -26,7 +26,7 @@ function fs = ml_fuzzy_system(varargin)
 %                  'terms', {{'low', 'triangle', [0 5 10]; 'high', 'triangle', [20 25 30]}});
 %     fs = ml_fuzzy_system(in, out, sprintf('if service is poor then tip is low\nif service is good then tip is high'));
 %     ml_fuzzy_evaluate(fs, 7.5)   % 25: only 'good' (0.5) fires
-  if nargin < 1  % else a missing argument is 'undefined', or calls a function of its name
+  if nargin < 1  % else a missing argument reaches the gateway, which cannot name this wrapper
     error ('Octave:invalid-fun-call', 'ml_fuzzy_system: not enough input arguments (%d given, 1 needed); usage: fs = ml_fuzzy_system(fll_text)', nargin);
   end
   fs = motionlab_mex('fuzzy_system', varargin{:});
