@@ -13,13 +13,17 @@ function r = ml_level_expansion(robot, start, goal, varargin)
 %   'stuck_rule' 'reject' (default) an input whose propagation gets stuck
 %   (state unchanged over two steps), blocked or infeasible is rejected. status is 'reached',
 %   'max_iterations' (level or node budget spent) or 'no_path'; levels is
-%   the depth of the goal node. Other fields as in ml_kino_rrt.
+%   the depth of the goal node. Other fields as in ml_kino_rrt (indices
+%   count from 1: parents, input_index, path_nodes, goal_node).
 %
 %   Example:
 %     ex = ml_p004_example(2);
 %     r = ml_level_expansion(ex.robot, ex.start, ex.goal, 'Kp', ex.Kp, 'Kd', ex.Kd, ...
 %                            'input_signs', ex.input_signs);
 %     printf('%s in %d levels, %d nodes\n', r.status, r.levels, r.n_nodes);
+  if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_level_expansion: not enough input arguments (%d given, 3 needed); usage: r = ml_level_expansion(robot, start, goal)', nargin);
+  end
   r = motionlab_mex('level_expansion', robot, start, goal, varargin{:});
 end
 
@@ -42,3 +46,4 @@ end
 %! end
 %!error id=motionlab:invalidArgument ml_level_expansion (ml_point_robot ({}, []), [0 0 0 0], [1 0 0])
 %!error <^goal:> ml_level_expansion (ml_point_robot ({}, []), [0 0 0 0], [1 0 0])
+%!error <ml_level_expansion: not enough input arguments> ml_level_expansion ()
