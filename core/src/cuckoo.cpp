@@ -40,6 +40,14 @@ CuckooImmigration parse_cuckoo_immigration(const std::string& name) {
 
 const char* to_string(CuckooImmigration m) { return m == CuckooImmigration::eq3 ? "eq3" : "direct"; }
 
+const char* to_string(CuckooStatus s) {
+  switch (s) {
+    case CuckooStatus::completed: return "completed";
+    case CuckooStatus::converged: return "converged";
+    default: return "target_reached";
+  }
+}
+
 namespace {
 inline double immigrate_kernel(double x, double best, double lo, double hi, double mc, double u, bool eq3) {
   // eq. 3's factor: the distance to the nearer face of the box.
@@ -214,7 +222,7 @@ const CuckooResult& CuckooOptimizer::run(const Objective& cost, std::uint64_t se
   const bool eq3 = opt_.immigration == CuckooImmigration::eq3;
   rnd::NormalPairs normal;
   CuckooResult& R = result_;
-  R.status = CuckooStatus::max_iterations;
+  R.status = CuckooStatus::completed;
   R.history.clear();
   R.mc_history.clear();
   R.evaluations = 0;

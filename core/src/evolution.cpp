@@ -7,6 +7,8 @@
 
 namespace motionlab {
 
+const char* to_string(GAStatus s) { return s == GAStatus::completed ? "completed" : "target_reached"; }
+
 FunctionObjective::FunctionObjective(Eigen::Index dim, Function f) : dim_(dim), f_(std::move(f)) {
   require(dim >= 1, "dim", "must be at least 1 (got " + fmt(dim) + ")");
   require(static_cast<bool>(f_), "f", "must be a callable");
@@ -340,7 +342,7 @@ const GAResult& GeneticAlgorithm::run(const Objective& cost, std::uint64_t seed)
   R.history.clear();
   R.evaluations = 0;
   R.generations = 0;
-  R.status = GAStatus::max_generations;
+  R.status = GAStatus::completed;
 
   // Initial population: uniform random bits or uniform in the box.
   if (packed) {

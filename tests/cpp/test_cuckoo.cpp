@@ -181,7 +181,7 @@ TEST(Cuckoo, HistoriesAndStops) {
       // Mean of per-coordinate coefficients, each in [0, cap].
       if (v == CuckooVariant::emcoa) EXPECT_TRUE(mc > 0.0 && mc <= 10.0) << mc;
     }
-    if (r.status == CuckooStatus::max_iterations) EXPECT_EQ(r.iterations, 100);
+    if (r.status == CuckooStatus::completed) EXPECT_EQ(r.iterations, 100);
   }
   // The fixed coefficient is an option.
   CuckooOptions opt;

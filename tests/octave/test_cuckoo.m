@@ -38,7 +38,7 @@ for k = 1:3
   assert(all(diff(a.history) <= 0));
   assert(numel(a.history) == a.iterations + 1);
   assert(numel(a.mc_history) == a.iterations);
-  assert(any(strcmp(a.status, {'max_iterations', 'converged', 'target_reached'})));
+  assert(any(strcmp(a.status, {'completed', 'converged', 'target_reached'})));
   c = f('sphere', lo, hi, 'seed', 6, 'max_iterations', 30);
   assert(!isequal(c.history, b.history));
   % bounds: the cost errors on any candidate outside the box
@@ -69,7 +69,7 @@ assert(g.evaluations == 30 + 40 * 29);
 assert(numel(g.history) == 41 && all(diff(g.history) <= 0));
 h = ml_ga(@(X) sum(X .^ 2, 1), lo, hi, 'generations', 40, 'seed', 2);
 assert(isequal(h.history, g.history));
-assert(strcmp(g.status, 'max_generations'));
+assert(strcmp(g.status, 'completed'));
 t = ml_ga('sphere', lo, hi, 'generations', 500, 'target_cost', 1);
 assert(strcmp(t.status, 'target_reached') && t.best_cost <= 1 && t.generations < 500);
 

@@ -154,3 +154,12 @@ def test_eq3_immigration_hand_example():
         assert cls([0], [1], immigration="eq3").options["immigration"] == "eq3"
         with pytest.raises(ValueError, match="^immigration"):
             cls([0], [1], immigration="sideways")
+
+
+def test_a_run_that_uses_its_budget_reports_completed():
+    # The normal end of a run without a stopping test is "completed", not a
+    # failure-sounding "max_iterations" (issue 20).
+    r = ml.EMCOA([-5.12] * 3, [5.12] * 3, max_iterations=5, population=8).run(ml.Rastrigin(3), seed=2)
+    assert r.status == ml.CuckooStatus.completed and r.status.name == "completed" and r.iterations == 5
+    assert "status=completed" in repr(r)
+    assert not hasattr(ml.CuckooStatus, "max_iterations")

@@ -185,3 +185,9 @@ def test_population_bound_is_an_argument_error():
     # 1e9 individuals used to be accepted (and allocated on run)
     with pytest.raises(ValueError, match="^population: must be at most"):
         ml.GA.real([0], [1], population=10 ** 9)
+
+
+def test_a_run_that_uses_all_generations_reports_completed():
+    r = ml.GA.real([-1, -1], [1, 1], population=10, generations=4).run(ml.Sphere(2), seed=1)
+    assert r.status == ml.GAStatus.completed and r.status.name == "completed" and r.generations == 4
+    assert not hasattr(ml.GAStatus, "max_generations")

@@ -15,7 +15,7 @@ function r = ml_ga(cost, lower, upper, varargin)
 %   Result struct: best (dim x 1), best_cost, history (best cost of each
 %   generation, generations+1 x 1), evaluations (= population +
 %   generations*(population - elites)), generations, status
-%   ('max_generations' or 'target_reached').
+%   ('completed': all generations ran, the normal end; or 'target_reached').
 %
 %   Example:
 %     r = ml_ga('sphere', -5 * ones(1, 3), 5 * ones(1, 3), 'generations', 60);

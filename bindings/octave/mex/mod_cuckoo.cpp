@@ -83,11 +83,6 @@ mxArray* vec_mx(const std::vector<double>& v) {
   return to_mx(MatX(Eigen::Map<const VecX>(v.data(), static_cast<Eigen::Index>(v.size()))));
 }
 
-const char* status_name(CuckooStatus s) {
-  return s == CuckooStatus::max_iterations ? "max_iterations"
-         : s == CuckooStatus::converged    ? "converged"
-                                           : "target_reached";
-}
 
 void run_cuckoo(CuckooVariant variant, const char* cmd, int nlhs, mxArray* plhs[], int nrhs,
                 const mxArray* prhs[]) {
@@ -135,7 +130,7 @@ void run_cuckoo(CuckooVariant variant, const char* cmd, int nlhs, mxArray* plhs[
                          {"iterations", to_mx(static_cast<double>(r.iterations))},
                          {"history", vec_mx(r.history)},
                          {"mc_history", vec_mx(r.mc_history)},
-                         {"status", to_mx(std::string(status_name(r.status)))}});
+                         {"status", to_mx(std::string(to_string(r.status)))}});
 }
 
 void cmd_coa(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
@@ -191,8 +186,7 @@ void cmd_ga(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
        {"history", vec_mx(r.history)},
        {"evaluations", to_mx(static_cast<double>(r.evaluations))},
        {"generations", to_mx(static_cast<double>(r.generations))},
-       {"status", to_mx(std::string(r.status == GAStatus::max_generations ? "max_generations"
-                                                                          : "target_reached"))}});
+       {"status", to_mx(std::string(to_string(r.status)))}});
 }
 
 void cmd_emcoa_mc(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {

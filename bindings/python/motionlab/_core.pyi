@@ -451,7 +451,7 @@ class Ackley(Objective):
     def bound(self) -> float: ...
 
 class GAStatus(_Pybind11Enum):
-    max_generations: GAStatus
+    completed: GAStatus
     target_reached: GAStatus
     @property
     def name(self) -> str: ...
@@ -501,7 +501,7 @@ class GA:
 
 # ---- cuckoo ----------------------------------------------------------------
 class CuckooStatus(_Pybind11Enum):
-    max_iterations: CuckooStatus
+    completed: CuckooStatus
     converged: CuckooStatus
     target_reached: CuckooStatus
     @property

@@ -31,13 +31,6 @@ struct EMCOA : CuckooOptimizer {
   using CuckooOptimizer::CuckooOptimizer;
 };
 
-const char* to_string(CuckooStatus s) {
-  switch (s) {
-    case CuckooStatus::max_iterations: return "max_iterations";
-    case CuckooStatus::converged: return "converged";
-    default: return "target_reached";
-  }
-}
 const char* to_string(CuckooVariant v) {
   return v == CuckooVariant::coa ? "COA" : v == CuckooVariant::mcoa ? "MCOA" : "EMCOA";
 }
@@ -167,14 +160,15 @@ True
 
 static void init_cuckoo(py::module_& m) {
   py::enum_<CuckooStatus>(m, "CuckooStatus", R"doc(
-Why a cuckoo run stopped: ``max_iterations``, ``converged`` (the habitats'
+Why a cuckoo run stopped: ``completed`` (it used its ``max_iterations``
+budget: the normal end, not a failure), ``converged`` (the habitats'
 variance fell below ``variance_tol``) or ``target_reached``.
 
 >>> import motionlab as ml
 >>> ml.CuckooStatus.converged.name
 'converged'
 )doc")
-      .value("max_iterations", CuckooStatus::max_iterations)
+      .value("completed", CuckooStatus::completed)
       .value("converged", CuckooStatus::converged)
       .value("target_reached", CuckooStatus::target_reached);
 

@@ -127,9 +127,6 @@ const char* to_string(Selection s) { return s == Selection::tournament ? "tourna
 const char* to_string(Crossover c) {
   return c == Crossover::single_point ? "single_point" : c == Crossover::uniform ? "uniform" : "blend";
 }
-const char* to_string(GAStatus s) {
-  return s == GAStatus::max_generations ? "max_generations" : "target_reached";
-}
 
 GAOptions ga_options(const py::kwargs& kw, GAOptions o) {
   for (auto item : kw) {
@@ -296,14 +293,15 @@ True
 )doc");
 
   py::enum_<GAStatus>(m, "GAStatus", R"doc(
-Why a GA run stopped: ``max_generations`` or ``target_reached`` (the best
-cost fell to ``target_cost``).
+Why a GA run stopped: ``completed`` (all generations ran: the normal end,
+not a failure) or ``target_reached`` (the best cost fell to
+``target_cost``).
 
 >>> import motionlab as ml
 >>> ml.GAStatus.target_reached.name
 'target_reached'
 )doc")
-      .value("max_generations", GAStatus::max_generations)
+      .value("completed", GAStatus::completed)
       .value("target_reached", GAStatus::target_reached);
 
   py::class_<GAResult>(m, "GAResult", R"doc(
@@ -321,7 +319,7 @@ initial population), ``evaluations`` (exactly
       .def_property_readonly("status", [](const GAResult& r) { return r.status; },
                              "Why the run stopped.\n\n>>> import motionlab as ml\n>>> "
                              "ml.GA.real([0], [1], generations=1).run(ml.Sphere(1)).status.name\n"
-                             "'max_generations'")
+                             "'completed'")
       .def_property_readonly("best", [](const GAResult& r) { return to_numpy(r.best); },
                              "Best individual (dim,).\n\n>>> import motionlab as ml\n>>> "
                              "ml.GA.real([2, 2], [2, 2]).run(ml.Sphere(2)).best.tolist()\n[2.0, 2.0]")

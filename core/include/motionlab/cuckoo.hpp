@@ -57,8 +57,12 @@
 namespace motionlab {
 
 enum class CuckooVariant { coa, mcoa, emcoa };
-// Why a run stopped.
-enum class CuckooStatus { max_iterations, converged, target_reached };
+// Why a run stopped: completed = it used its iteration budget, the normal end
+// of an optimiser that has no stopping test of its own; converged = the
+// habitats' variance fell below variance_tol; target_reached = the best cost
+// fell to target_cost.
+enum class CuckooStatus { completed, converged, target_reached };
+const char* to_string(CuckooStatus s);
 // Form of the immigration step 6 (see above).
 enum class CuckooImmigration { eq3, direct };
 
@@ -92,7 +96,7 @@ struct CuckooOptions {
 void validate(const CuckooOptions& opt);
 
 struct CuckooResult {
-  CuckooStatus status = CuckooStatus::max_iterations;
+  CuckooStatus status = CuckooStatus::completed;
   VecX best;
   double best_cost = std::numeric_limits<double>::infinity();
   std::int64_t evaluations = 0;

@@ -96,11 +96,14 @@ struct GAOptions {
 // Throws std::invalid_argument naming the offending field ("population", ...).
 void validate(const GAOptions& opt, Coding coding);
 
-// Why a run stopped.
-enum class GAStatus { max_generations, target_reached };
+// Why a run stopped: completed = all generations ran (the normal end: a GA
+// has no convergence test), target_reached = the best cost fell to
+// target_cost.
+enum class GAStatus { completed, target_reached };
+const char* to_string(GAStatus s);
 
 struct GAResult {
-  GAStatus status = GAStatus::max_generations;
+  GAStatus status = GAStatus::completed;
   // Best individual ever evaluated (decoded for binary) and its cost.
   VecX best;
   double best_cost = std::numeric_limits<double>::infinity();
