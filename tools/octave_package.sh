@@ -24,21 +24,19 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 name="motionlab-$version"
 pk="$tmp/$name"
-mkdir -p "$pk/inst" "$pk/src/mex" "$pk/src/core/include/motionlab" "$pk/src/core/src"
+mkdir -p "$pk/inst" "$pk/src/mex" "$pk/src/core/include/motionlab" "$pk/src/core/src" "$pk/src/core/render"
 
 sed -e "s/@VERSION@/$version/" -e "s/@DATE@/$date/" "$oct/package/DESCRIPTION.in" >"$pk/DESCRIPTION"
 cp "$here/LICENSE" "$pk/COPYING"
 cp "$oct"/inst/ml_*.m "$pk/inst/"
 cp "$oct/package/Makefile" "$pk/src/Makefile"
-# The MEX needs the core only: the renderer's sources stay out, as in the
-# CMake build of the gateway.
-for f in "$oct"/mex/*; do
-  case "$(basename "$f")" in *render*) ;; *) cp "$f" "$pk/src/mex/" ;; esac
-done
-for f in "$here"/core/include/motionlab/*.hpp; do
-  case "$(basename "$f")" in render.hpp) ;; *) cp "$f" "$pk/src/core/include/motionlab/" ;; esac
-done
+# The MEX links the core and the offscreen renderer (mod_render.cpp: the
+# ml_plot_* figures); the Makefile leaves the renderer out where libpng is
+# missing, as the CMake build does without MOTIONLAB_RENDERER.
+cp "$oct"/mex/* "$pk/src/mex/"
+cp "$here"/core/include/motionlab/*.hpp "$pk/src/core/include/motionlab/"
 cp "$here"/core/src/*.cpp "$here"/core/src/*.hpp "$pk/src/core/src/"
+cp "$here"/core/render/*.cpp "$here"/core/render/*.hpp "$pk/src/core/render/"
 
 # INDEX: each wrapper goes under the module of the gateway command it calls
 # (the mod_<module>.cpp that registers it), so a new wrapper needs no entry
@@ -52,12 +50,12 @@ declare -A title=(
   [astar]="Grid search" [pathcost]="Via-point path cost (paper 003)"
   [mobile]="Mobile base, LiDAR and navigation (paper 003)" [geometry]="Geometry"
   [lcp]="Linear complementarity" [timestep]="Complementarity time stepping (paper 004)"
-  [rrt]="Kinodynamic planning (paper 004)")
+  [rrt]="Kinodynamic planning (paper 004)" [render]="Figures (motionlab's renderer)")
 # Wrappers written in Octave alone (no gateway command of their own).
 declare -A module_of=([ml_p000_case]=fugatp)
 declare -A members=()
 order=(kinematics ik spline field line_field contour cspace pipeline fuzzy fugatp cuckoo
-       grid astar pathcost mobile geometry lcp timestep rrt)
+       grid astar pathcost mobile geometry lcp timestep rrt render)
 for f in "$oct"/inst/ml_*.m; do
   fn="$(basename "$f" .m)"
   mod="${module_of[$fn]:-}"
