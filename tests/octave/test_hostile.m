@@ -144,6 +144,16 @@ T = {
  'ml_plan_gradient', {fld, [0 0], 'max_iterations', 50}, {'struct:f', 'num:start', '', ''}, ...
    {'step', 'pos'; 'goal_tol', 'pos'; 'max_iterations', 'posint'; 'escape', 'bool'; 'seed', 'posint'; 'n_walk', 'posint'; 'max_escapes', 'posint'}, 2
  'ml_planar_arm', {[1 1], [0 0], 0}, {'pos:lengths', 'num:base', 'num:base_angle'}, {}, 1
+ 'ml_plot_arm', {arm2, [0 0; 1 1; 0.5 0.5], 'size', [64 48]}, {'', 'mat:Q', '', ''}, ...
+   {'target', 'num0'; 'segments', 'num0'; 'title', 'text'; 'size', 'num'; 'xlim', 'num'; 'legend', 'str'; 'dpi', 'pos'; 'grid', 'bool'}, 2
+ 'ml_plot_field', {fld, 'size', [64 48], 'n', 11}, {'struct:f', '', '', '', ''}, ...
+   {'start', 'num0'; 'n', 'posint'; 'cap', 'num'; 'colormap', 'str'; 'colorbar', 'bool'; 'title', 'text'; 'size', 'num'; 'xlim', 'num'; 'legend', 'str'; 'dpi', 'pos'; 'grid', 'bool'}, 1
+ 'ml_plot_map', {m5, 'size', [64 48]}, {'struct:m', '', ''}, ...
+   {'start', 'num0'; 'goal', 'num0'; 'inflate', 'num'; 'title', 'text'; 'size', 'num'; 'xlim', 'num'; 'legend', 'str'; 'dpi', 'pos'; 'grid', 'bool'}, 1
+ 'ml_plot_path', {[0 0; 1 1; 2 0], 'size', [64 48]}, {'', '', ''}, ...
+   {'start', 'num0'; 'goal', 'num0'; 'inflate', 'num'; 'title', 'text'; 'size', 'num'; 'xlim', 'num'; 'legend', 'str'; 'dpi', 'pos'; 'grid', 'bool'}, 1
+ 'ml_plot_quiver', {fld, 'size', [64 48], 'n', 5}, {'struct:f', '', '', '', ''}, ...
+   {'start', 'num0'; 'n', 'posint'; 'normalize', 'bool'; 'color', 'str'; 'title', 'text'; 'size', 'num'; 'xlim', 'num'; 'legend', 'str'; 'dpi', 'pos'; 'grid', 'bool'}, 1
  'ml_point_polygon_distance', {[2 0.5], [0 0; 1 0; 1 1; 0 1]}, {'num:p', 'mat:vertices'}, {}, 2
  'ml_point_robot', {{floor_poly}, [2 1 0.5]}, {'', 'num0:circles'}, {'mass', 'pos'}, 2
  'ml_point_segment_distance', {[1 1], [0 0], [2 0]}, {'num:p', 'num:a', 'num:b'}, {}, 3
@@ -448,6 +458,37 @@ E = {
  'ml_lcp_lemke', 'M 3-D', @() ml_lcp_lemke(ones(2, 2, 2), [1; 1]), inv, 'M'
  'ml_lcp_lemke', 'M logical', @() ml_lcp_lemke(true(2), [1; 1]), inv, 'M'
  'ml_lcp_pgs', 'q empty', @() ml_lcp_pgs([2 1; 1 2], []), inv, 'q'
+ 'ml_plot_path', 'P empty', @() ml_plot_path([]), inv, 'P'
+ 'ml_plot_path', 'P three columns', @() ml_plot_path([0 0 0; 1 1 1]), inv, 'P'
+ 'ml_plot_path', 'P cell with a bad path', @() ml_plot_path({[0 0; 1 1], [1 2 3]}), inv, 'P{2}'
+ 'ml_plot_path', 'P struct without path', @() ml_plot_path(struct('x', 1)), inv, 'P'
+ 'ml_plot_path', 'P.path NaN', @() ml_plot_path(struct('path', [0 0; NaN 1])), inv, 'P.path'
+ 'ml_plot_path', 'field and map', @() ml_plot_path([0 0; 1 1], 'field', fld, 'map', m5), inv, 'map'
+ 'ml_plot_path', 'field not a field', @() ml_plot_path([0 0; 1 1], 'field', 5), inv, 'field'
+ 'ml_plot_path', 'map not a map', @() ml_plot_path([0 0; 1 1], 'map', struct('a', 1)), inv, 'map'
+ 'ml_plot_path', 'labels count', @() ml_plot_path([0 0; 1 1], 'labels', {'a', 'b'}), inv, 'labels'
+ 'ml_plot_path', 'file in a missing folder', @() ml_plot_path([0 0; 1 1], fullfile(d, 'no', 'x.png')), inv, 'file'
+ 'ml_plot_arm', 'arm a string', @() ml_plot_arm('abc', [0 0]), inv, 'arm'
+ 'ml_plot_arm', 'arm struct missing lengths', @() ml_plot_arm(rmfield(arm2, 'lengths'), [0 0]), inv, 'arm'
+ 'ml_plot_arm', 'arm negative length', @() ml_plot_arm([1 -1], [0 0]), inv, 'lengths'
+ 'ml_plot_arm', 'Q empty', @() ml_plot_arm(arm2, zeros(0, 2)), inv, 'Q'
+ 'ml_plot_arm', 'obstacles four columns', @() ml_plot_arm(arm2, [0 0], 'obstacles', [1 1 1 1]), inv, 'obstacles'
+ 'ml_plot_arm', 'obstacles negative radius', @() ml_plot_arm(arm2, [0 0], 'obstacles', [1 1 -1]), inv, 'obstacles'
+ 'ml_plot_arm', 'obstacles NaN', @() ml_plot_arm(arm2, [0 0], 'obstacles', [1 NaN]), inv, 'obstacles'
+ 'ml_plot_field', 'file wrong suffix', @() ml_plot_field(fld, 'x.jpg'), inv, 'file'
+ 'ml_plot_field', 'file a number', @() ml_plot_field(fld, 5), inv, 'file'
+ 'ml_plot_field', 'file in a missing folder', @() ml_plot_field(fld, fullfile(d, 'no', 'x.svg')), inv, 'file'
+ 'ml_plot_field', 'levels NaN', @() ml_plot_field(fld, 'levels', [1 NaN]), inv, 'levels'
+ 'ml_plot_field', 'levels zero', @() ml_plot_field(fld, 'levels', 0), inv, 'levels'
+ 'ml_plot_field', 'cap below the field', @() ml_plot_field(fld, 'cap', -1), inv, 'cap'
+ 'ml_plot_field', 'dpi with SVG', @() ml_plot_field(fld, fullfile(d, 'x.svg'), 'dpi', 200), inv, 'dpi'
+ 'ml_plot_field', 'size fractional', @() ml_plot_field(fld, 'size', [64.5 48]), inv, 'size'
+ 'ml_plot_field', 'xlim crossed', @() ml_plot_field(fld, 'xlim', [5 1]), inv, 'xlim'
+ 'ml_plot_field', 'path cell with a bad path', @() ml_plot_field(fld, 'path', {[0 0; 1 1], 5}), inv, 'path{2}'
+ 'ml_plot_field', 'line field missing s', @() ml_plot_field(rmfield(lf, 's')), inv, 'f'
+ 'ml_plot_quiver', 'option name as file', @() ml_plot_quiver(fld, 'title'), inv, 'options'
+ 'ml_plot_map', 'path three columns', @() ml_plot_map(m5, 'path', [1 2 3]), inv, 'path'
+ 'ml_plot_map', 'labels without paths', @() ml_plot_map(m5, 'labels', 'a'), inv, 'labels'
 };
 
 % ---- exact messages: the core's text, unchanged (the Python ValueError is the same)

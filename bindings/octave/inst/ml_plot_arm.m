@@ -12,8 +12,8 @@ function out = ml_plot_arm(arm, Q, varargin)
 %   disc at the base and every joint and a square at the end effector. Up
 %   to 10 poses take the colours C0, C1, ... and a legend entry each; more
 %   poses shade from viridis violet (first) to yellow (last), with the
-%   first and last in the legend. The axes cover the reach disc about the
-%   base (so poses of one arm share a frame) and every target and obstacle.
+%   first and last in the legend. The axes cover every joint of every pose,
+%   target and obstacle, 10 % wider.
 %
 %   Options: 'target' k x 2 (black stars); 'obstacles' k x 2 points (black
 %   crosses) or k x 3 circles [x y r] (grey discs); 'segments' k x 4

@@ -70,7 +70,8 @@ Call split_call(int nrhs, const mxArray* prhs[], int npos, const char* cmd,
       file = arg_string(a, "file");
       // an option name without its value, not a file
       if (std::find(known.begin(), known.end(), file) != known.end())
-        invalid("options", "expected name/value pairs ('" + file + "' has no value)");
+        invalid("options", "expected name/value pairs (a file name ending in .png or .svg may come first), got an odd "
+                           "number of arguments starting with '" + file + "'");
       if (file.empty()) invalid("file", "must be a file name ending in .png or .svg (or '' for the image)");
       const std::string ext = lower(file.substr(file.size() >= 4 ? file.size() - 4 : 0));
       if (ext != ".png" && ext != ".svg") invalid("file", "must end in .png or .svg, got '" + file + "'");
@@ -238,9 +239,28 @@ Plot make_plot(const Call& c, const std::string& title, const std::string& xlabe
   return p;
 }
 
+void add_legend(Plot& p) {
+  if (p.legend != "none") p.ax->legend(mr::parse_legend_loc(p.legend, "legend"));
+}
+
+// Draws with build(lim) over the domain lim; when equal aspect widened the
+// axes beyond it (and no limits were given), draws again over the widened
+// limits, so contours and arrows reach the frame instead of leaving bands.
+template <class Build>
+Plot fill_axes(const Options& o, double lim[4], Build build) {
+  Plot p = build(lim);
+  if (o.get("xlim") || o.get("ylim")) return p;
+  const auto xl = p.ax->xlim(), yl = p.ax->ylim();
+  const double tol = 1e-9 * std::max(lim[1] - lim[0], lim[3] - lim[2]);
+  if (xl.first < lim[0] - tol || xl.second > lim[1] + tol || yl.first < lim[2] - tol || yl.second > lim[3] + tol) {
+    lim[0] = xl.first; lim[1] = xl.second; lim[2] = yl.first; lim[3] = yl.second;
+    p = build(lim);
+  }
+  return p;
+}
+
 // Writes the file (returning its name) or returns the pixels.
-mxArray* finish(Plot& p, const Call& c, bool any_label) {
-  if (any_label && p.legend != "none") p.ax->legend(mr::parse_legend_loc(p.legend, "legend"));
+mxArray* finish(Plot& p, const Call& c) {
   if (!c.file.empty()) {
     const std::string ext = lower(c.file);
     try {
@@ -442,13 +462,18 @@ void cmd_plot_field(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   for (const auto& p : paths) extra.push_back(&p.first);
   double lim[4];
   field_domain(f, extra, c.opts, lim);
-  Plot p = make_plot(c, "potential field", "x", "y", lim[0], lim[1], lim[2], lim[3], false);
-  draw_field_contours(*p.ax, f, lim, c.opts);
-  for (size_t i = 0; i < paths.size(); ++i) p.ax->line(paths[i].first, path_color(i), 2.5, mr::LineStyle::solid, paths[i].second);
-  f.draw_obstacles(*p.ax);
-  if (has_start) mark_start(*p.ax, start);
-  mark_goal(*p.ax, f.goal());
-  plhs[0] = finish(p, c, true);
+  Plot p = fill_axes(c.opts, lim, [&](const double L[4]) {
+    Plot q = make_plot(c, "potential field", "x", "y", L[0], L[1], L[2], L[3], false);
+    draw_field_contours(*q.ax, f, L, c.opts);
+    for (size_t i = 0; i < paths.size(); ++i)
+      q.ax->line(paths[i].first, path_color(i), 2.5, mr::LineStyle::solid, paths[i].second);
+    f.draw_obstacles(*q.ax);
+    if (has_start) mark_start(*q.ax, start);
+    mark_goal(*q.ax, f.goal());
+    add_legend(q);
+    return q;
+  });
+  plhs[0] = finish(p, c);
 }
 
 // plot_quiver(f, [file], 'n', n, 'normalize', tf, 'start', s, 'path', P, + common)
@@ -467,44 +492,48 @@ void cmd_plot_quiver(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   const int n = opt_count(c.opts, "n", 20, 2, 200);
   const bool unit = c.opts.flag("normalize", true);
   const mr::Color color = mr::parse_color(opt_string(c.opts, "color", "C0"), "color");
-  // Arrows at the centres of n x n cells, each centred on its point, so none
-  // sticks out of the axes (as Python's paper 001 figure 7).
-  const double hx = (lim[1] - lim[0]) / n, hy = (lim[3] - lim[2]) / n;
-  VecX X(n * n), Y(n * n), U, Fx, Fy;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) { X(i * n + j) = lim[0] + (j + 0.5) * hx; Y(i * n + j) = lim[2] + (i + 0.5) * hy; }
-  f.eval(X, Y, U, &Fx, &Fy);
-  double mmax = 0.0;
-  for (Eigen::Index k = 0; k < X.size(); ++k) {
-    const double m = std::hypot(Fx(k), Fy(k));
-    if (std::isfinite(m)) mmax = std::max(mmax, m);
-  }
-  const double length = 0.8 * std::min(hx, hy);
-  std::vector<Eigen::Index> keep;
-  for (Eigen::Index k = 0; k < X.size(); ++k) {
-    const double m = std::hypot(Fx(k), Fy(k));
-    if (std::isfinite(m) && m > 0.0) keep.push_back(k);
-  }
-  MatX P(keep.size(), 2), V(keep.size(), 2);
-  for (size_t r = 0; r < keep.size(); ++r) {
-    const Eigen::Index k = keep[r];
-    const double m = std::hypot(Fx(k), Fy(k));
-    // unit: a common length shows the direction (the magnitude spans orders
-    // of magnitude near obstacles); otherwise length relative to the largest.
-    const double s = unit ? length / m : length / mmax;
-    V(r, 0) = Fx(k) * s;
-    V(r, 1) = Fy(k) * s;
-    P(r, 0) = X(k) - 0.5 * V(r, 0);
-    P(r, 1) = Y(k) - 0.5 * V(r, 1);
-  }
-  Plot p = make_plot(c, unit ? "force F = -grad U (unit arrows)" : "force F = -grad U", "x", "y", lim[0], lim[1],
-                     lim[2], lim[3], false);
-  if (P.rows() > 0) p.ax->quiver(P, V, color, 1.0, 1.2, 0.35);
-  for (size_t i = 0; i < paths.size(); ++i) p.ax->line(paths[i].first, path_color(i), 2.5, mr::LineStyle::solid, paths[i].second);
-  f.draw_obstacles(*p.ax);
-  if (has_start) mark_start(*p.ax, start);
-  mark_goal(*p.ax, f.goal());
-  plhs[0] = finish(p, c, true);
+  Plot p = fill_axes(c.opts, lim, [&](const double L[4]) {
+    // Square cells, n across the shorter side, one arrow centred on each
+    // cell's centre, so none sticks out of the axes (as Python's paper 001
+    // figure 7 does on its square domain).
+    const double h = std::min(L[1] - L[0], L[3] - L[2]) / n;
+    const int nx = std::max(1, static_cast<int>(std::floor((L[1] - L[0]) / h + 1e-9)));
+    const int ny = std::max(1, static_cast<int>(std::floor((L[3] - L[2]) / h + 1e-9)));
+    const double x0 = 0.5 * (L[0] + L[1]) - 0.5 * nx * h, y0 = 0.5 * (L[2] + L[3]) - 0.5 * ny * h;
+    VecX X(nx * ny), Y(nx * ny), U, Fx, Fy;
+    for (int i = 0; i < ny; ++i)
+      for (int j = 0; j < nx; ++j) { X(i * nx + j) = x0 + (j + 0.5) * h; Y(i * nx + j) = y0 + (i + 0.5) * h; }
+    f.eval(X, Y, U, &Fx, &Fy);
+    double mmax = 0.0;
+    std::vector<Eigen::Index> keep;
+    for (Eigen::Index k = 0; k < X.size(); ++k) {
+      const double m = std::hypot(Fx(k), Fy(k));
+      if (std::isfinite(m) && m > 0.0) { keep.push_back(k); mmax = std::max(mmax, m); }
+    }
+    const double length = 0.8 * h;
+    MatX P(keep.size(), 2), V(keep.size(), 2);
+    for (size_t r = 0; r < keep.size(); ++r) {
+      const Eigen::Index k = keep[r];
+      // unit: a common length shows the direction (the magnitude spans orders
+      // of magnitude near obstacles); otherwise lengths relative to the largest.
+      const double sc = unit ? length / std::hypot(Fx(k), Fy(k)) : length / mmax;
+      V(r, 0) = Fx(k) * sc;
+      V(r, 1) = Fy(k) * sc;
+      P(r, 0) = X(k) - 0.5 * V(r, 0);
+      P(r, 1) = Y(k) - 0.5 * V(r, 1);
+    }
+    Plot q = make_plot(c, unit ? "force F = -grad U (unit arrows)" : "force F = -grad U", "x", "y", L[0], L[1], L[2],
+                       L[3], false);
+    if (P.rows() > 0) q.ax->quiver(P, V, color, 1.0, 1.2, 0.35);
+    for (size_t i = 0; i < paths.size(); ++i)
+      q.ax->line(paths[i].first, path_color(i), 2.5, mr::LineStyle::solid, paths[i].second);
+    f.draw_obstacles(*q.ax);
+    if (has_start) mark_start(*q.ax, start);
+    mark_goal(*q.ax, f.goal());
+    add_legend(q);
+    return q;
+  });
+  plhs[0] = finish(p, c);
 }
 
 // Grey levels of a map (Python's p003 map_image): free 1, inflated margin
@@ -544,6 +573,13 @@ void cmd_plot_path(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   opt_point(c.opts, "goal", goal);
   const double inflate = c.opts.scalar("inflate", 0.0);
   if (inflate < 0.0) invalid("inflate", "must be >= 0");
+  auto draw_paths = [&](Plot& q) {
+    for (size_t i = 0; i < paths.size(); ++i)
+      q.ax->line(paths[i].first, path_color(i), 2.5, mr::LineStyle::solid, labels[i]);
+    mark_start(*q.ax, start);
+    mark_goal(*q.ax, goal);
+    add_legend(q);
+  };
   Plot p;
   if (const mxArray* fa = c.opts.get("field")) {
     const AnyField f = field_arg(fa, "field");
@@ -553,21 +589,23 @@ void cmd_plot_path(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
     for (const auto& q : paths) extra.push_back(&q.first);
     double lim[4];
     field_domain(f, extra, c.opts, lim);
-    p = make_plot(c, "path", "x", "y", lim[0], lim[1], lim[2], lim[3], false);
-    draw_field_contours(*p.ax, f, lim, c.opts);
-    f.draw_obstacles(*p.ax);
+    p = fill_axes(c.opts, lim, [&](const double L[4]) {
+      Plot q = make_plot(c, "path", "x", "y", L[0], L[1], L[2], L[3], false);
+      draw_field_contours(*q.ax, f, L, c.opts);
+      f.draw_obstacles(*q.ax);
+      draw_paths(q);
+      return q;
+    });
   } else if (const mxArray* ma = c.opts.get("map")) {
     const GridMap m = map_from_struct(ma, "map");
     p = make_plot(c, "path", "x [m]", "y [m]", m.lower().x(), m.upper().x(), m.lower().y(), m.upper().y(), false);
     draw_map(*p.ax, m, inflate);
+    draw_paths(p);
   } else {
     p = make_plot(c, "path", "x", "y", kNaN, kNaN, kNaN, kNaN, true);
+    draw_paths(p);
   }
-  for (size_t i = 0; i < paths.size(); ++i)
-    p.ax->line(paths[i].first, path_color(i), 2.5, mr::LineStyle::solid, labels[i]);
-  mark_start(*p.ax, start);
-  mark_goal(*p.ax, goal);
-  plhs[0] = finish(p, c, true);
+  plhs[0] = finish(p, c);
 }
 
 // plot_map(m, [file], 'path', P, 'start', s, 'goal', g, 'inflate', r, 'labels', L, + common)
@@ -594,7 +632,8 @@ void cmd_plot_map(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
     p.ax->line(paths[i].first, path_color(i), 2.5, mr::LineStyle::solid, labels[i]);
   if (has_start) mark_start(*p.ax, start);
   if (has_goal) mark_goal(*p.ax, goal);
-  plhs[0] = finish(p, c, has_start || has_goal || !paths.empty());
+  if (has_start || has_goal || !paths.empty()) add_legend(p);
+  plhs[0] = finish(p, c);
 }
 
 // plot_arm(arm, Q, [file], 'target', T, 'obstacles', O, 'segments', S, 'labels', L, + common)
@@ -619,24 +658,27 @@ void cmd_plot_arm(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
     if (obs.cols() != 2 && obs.cols() != 3) invalid("obstacles", "must be k x 2 points or k x 3 circles [x y r]");
     if (obs.cols() == 3 && (obs.col(2).array() < 0).any()) invalid("obstacles", "circle radii must be >= 0");
   }
-  // Limits: the reach disc about the base (so poses of one arm share a frame),
-  // widened to every drawn item.
-  const double reach = arm.lengths().sum();
-  double lim[4] = {arm.base().x() - reach, arm.base().x() + reach, arm.base().y() - reach, arm.base().y() + reach};
+  // Limits: every joint of every pose, target and obstacle, 10 % wider.
+  std::vector<MatX> joints;
+  for (Eigen::Index k = 0; k < m; ++k) joints.push_back(arm.fk(Q.row(k).transpose()));
+  double lim[4] = {arm.base().x(), arm.base().x(), arm.base().y(), arm.base().y()};
   auto grow = [&](double x, double y, double r) {
     lim[0] = std::min(lim[0], x - r); lim[1] = std::max(lim[1], x + r);
     lim[2] = std::min(lim[2], y - r); lim[3] = std::max(lim[3], y + r);
   };
+  for (const MatX& J : joints)
+    for (Eigen::Index i = 0; i < J.rows(); ++i) grow(J(i, 0), J(i, 1), 0);
   for (Eigen::Index i = 0; i < targets.rows(); ++i) grow(targets(i, 0), targets(i, 1), 0);
   for (Eigen::Index i = 0; i < obs.rows(); ++i) grow(obs(i, 0), obs(i, 1), obs.cols() == 3 ? obs(i, 2) : 0);
   for (Eigen::Index i = 0; i < segs.rows(); ++i) { grow(segs(i, 0), segs(i, 1), 0); grow(segs(i, 2), segs(i, 3), 0); }
-  const double pad = 0.05 * std::max(lim[1] - lim[0], lim[3] - lim[2]);
+  double pad = 0.1 * std::max(lim[1] - lim[0], lim[3] - lim[2]);
+  if (!(pad > 0.0)) pad = 0.1 * arm.lengths().sum();
   Plot p = make_plot(c, m == 1 ? "planar arm" : "planar arm poses", "x", "y", lim[0] - pad, lim[1] + pad,
                      lim[2] - pad, lim[3] + pad, true);
   draw_segments(*p.ax, segs);
   draw_obstacles(*p.ax, obs);
   for (Eigen::Index k = 0; k < m; ++k) {
-    const MatX J = arm.fk(Q.row(k).transpose());
+    const MatX& J = joints[k];
     // up to 10 poses: the colour cycle, each in the legend; more: viridis
     // from the first pose to the last, only those two in the legend
     const bool many = m > 10;
@@ -649,7 +691,8 @@ void cmd_plot_arm(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   }
   for (Eigen::Index i = 0; i < targets.rows(); ++i)
     mark(*p.ax, targets.row(i).transpose(), mr::MarkerShape::star, 17.0, i == 0 ? "target" : "");
-  plhs[0] = finish(p, c, true);
+  add_legend(p);
+  plhs[0] = finish(p, c);
 }
 
 }  // namespace
