@@ -145,15 +145,15 @@ T = {
    {'step', 'pos'; 'goal_tol', 'pos'; 'max_iterations', 'posint'; 'escape', 'bool'; 'seed', 'posint'; 'n_walk', 'posint'; 'max_escapes', 'posint'}, 2
  'ml_planar_arm', {[1 1], [0 0], 0}, {'pos:lengths', 'num:base', 'num:base_angle'}, {}, 1
  'ml_plot_arm', {arm2, [0 0; 1 1; 0.5 0.5], 'size', [64 48]}, {'', 'mat:Q', '', ''}, ...
-   {'target', 'num0'; 'segments', 'num0'; 'title', 'text'; 'size', 'num'; 'xlim', 'num'; 'legend', 'str'; 'dpi', 'pos'; 'grid', 'bool'}, 2
+   {'target', 'num0'; 'segments', 'num0'; 'title', 'text'; 'size', 'num'; 'xlim', 'num0'; 'legend', 'str'; 'dpi', 'pos'; 'grid', 'bool'}, 2
  'ml_plot_field', {fld, 'size', [64 48], 'n', 11}, {'struct:f', '', '', '', ''}, ...
-   {'start', 'num0'; 'n', 'posint'; 'cap', 'num'; 'colormap', 'str'; 'colorbar', 'bool'; 'title', 'text'; 'size', 'num'; 'xlim', 'num'; 'legend', 'str'; 'dpi', 'pos'; 'grid', 'bool'}, 1
+   {'start', 'num0'; 'n', 'posint'; 'cap', 'num'; 'colormap', 'str'; 'colorbar', 'bool'; 'title', 'text'; 'size', 'num'; 'xlim', 'num0'; 'legend', 'str'; 'dpi', 'pos'; 'grid', 'bool'}, 1
  'ml_plot_map', {m5, 'size', [64 48]}, {'struct:m', '', ''}, ...
-   {'start', 'num0'; 'goal', 'num0'; 'inflate', 'num'; 'title', 'text'; 'size', 'num'; 'xlim', 'num'; 'legend', 'str'; 'dpi', 'pos'; 'grid', 'bool'}, 1
+   {'start', 'num0'; 'goal', 'num0'; 'inflate', 'num'; 'title', 'text'; 'size', 'num'; 'xlim', 'num0'; 'legend', 'str'; 'dpi', 'pos'; 'grid', 'bool'}, 1
  'ml_plot_path', {[0 0; 1 1; 2 0], 'size', [64 48]}, {'', '', ''}, ...
-   {'start', 'num0'; 'goal', 'num0'; 'inflate', 'num'; 'title', 'text'; 'size', 'num'; 'xlim', 'num'; 'legend', 'str'; 'dpi', 'pos'; 'grid', 'bool'}, 1
+   {'start', 'num0'; 'goal', 'num0'; 'inflate', 'num'; 'title', 'text'; 'size', 'num'; 'xlim', 'num0'; 'legend', 'str'; 'dpi', 'pos'; 'grid', 'bool'}, 1
  'ml_plot_quiver', {fld, 'size', [64 48], 'n', 5}, {'struct:f', '', '', '', ''}, ...
-   {'start', 'num0'; 'n', 'posint'; 'normalize', 'bool'; 'color', 'str'; 'title', 'text'; 'size', 'num'; 'xlim', 'num'; 'legend', 'str'; 'dpi', 'pos'; 'grid', 'bool'}, 1
+   {'start', 'num0'; 'n', 'posint'; 'normalize', 'bool'; 'color', 'str'; 'title', 'text'; 'size', 'num'; 'xlim', 'num0'; 'legend', 'str'; 'dpi', 'pos'; 'grid', 'bool'}, 1
  'ml_point_polygon_distance', {[2 0.5], [0 0; 1 0; 1 1; 0 1]}, {'num:p', 'mat:vertices'}, {}, 2
  'ml_point_robot', {{floor_poly}, [2 1 0.5]}, {'', 'num0:circles'}, {'mass', 'pos'}, 2
  'ml_point_segment_distance', {[1 1], [0 0], [2 0]}, {'num:p', 'num:a', 'num:b'}, {}, 3

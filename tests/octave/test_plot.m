@@ -36,6 +36,9 @@ end
 % ---- Octave's own toolkit -----------------------------------------------
 tk = available_graphics_toolkits();
 if any(strcmp(tk, 'gnuplot'))
+  % gnuplot is "discouraged" and print misses ghostscript for other
+  % formats: both warnings are expected here
+  saved = warning('off', 'all');
   graphics_toolkit('gnuplot');
   f = figure('visible', 'off');
   xs = linspace(-10, 110, 41);
@@ -46,6 +49,7 @@ if any(strcmp(tk, 'gnuplot'))
   own = fullfile(d, 'octave_own.png');
   print(f, own, '-dpngcairo', '-r50');
   close(f);
+  warning(saved);
   assert(exist(own, 'file') == 2);
   [w, h] = png_size(own);
   assert(w > 50 && h > 50);

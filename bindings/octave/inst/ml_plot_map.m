@@ -39,15 +39,17 @@ end
 %! fid = fopen (file, 'r'); b = fread (fid, 24, 'uint8')'; fclose (fid); delete (file);
 %! assert ([b(17:20); b(21:24)] * 256 .^ (3:-1:0)', [300; 200]);
 %!test
-%! % grey levels: occupied 0.25 (64), the inflated margin 0.82 (209) only with 'inflate'
+%! % grey levels: occupied 0.25 (64); the inflated margin 0.82 (209) only
+%! % with 'inflate' (without it, 209 is only the blend along the block's edge)
 %! occ = false(20, 30); occ(5:15, 12:14) = true;
 %! m = ml_grid_map(occ, 0.1);
 %! grey = @(I, v) nnz (all (abs (double (I) - v) <= 2, 3));
 %! plain = ml_plot_map (m, 'size', [320 240]);
 %! assert (size (plain), [240 320 3]);
 %! assert (grey (plain, 64) > 200);
-%! assert (grey (plain, 209), 0);
-%! assert (grey (ml_plot_map (m, 'size', [320 240], 'inflate', 0.2), 209) > 200);
+%! inflated = ml_plot_map (m, 'size', [320 240], 'inflate', 0.2);
+%! assert (grey (inflated, 209) > grey (plain, 209) + 500);
+%! assert (grey (inflated, 64), grey (plain, 64), 10);
 %!error <Invalid call> ml_plot_map ()
 %!error id=motionlab:invalidArgument ml_plot_map (ml_grid_map (false (3), 1), 'inflate', -1)
 %!error <^inflate:> ml_plot_map (ml_grid_map (false (3), 1), 'inflate', -1)

@@ -52,7 +52,7 @@ end
 %! % over a map and over a field
 %! m = ml_grid_map(false(20, 30), 0.1); m.occupied(5:15, 12:14) = true;
 %! r = ml_astar(m, [0.25 1.05], [2.75 1.05]);
-%! img = ml_plot_path (r, 'map', m, 'size', [300 200]);
+%! img = ml_plot_path (r, 'map', m, 'size', [300 200], 'legend', 'none');
 %! assert (size (img), [200 300 3]);
 %! assert (nnz (all (abs (double (img) - 64) <= 2, 3)) > 100);   % occupied cells: grey 0.25
 %! f = ml_potential_field([100 100], [30 10; 30 50; 50 10]);
