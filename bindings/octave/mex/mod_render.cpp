@@ -404,7 +404,7 @@ VecX linspace(double a, double b, int n) { return VecX::LinSpaced(n, a, b); }
 // Contours of the field over lim (n x n nodes) on ax, with the colour bar.
 // Returns nothing; options 'levels', 'cap', 'colormap', 'colorbar', 'n'.
 void draw_field_contours(mr::Axes2D& ax, const AnyField& f, const double lim[4], const Options& o) {
-  const int n = opt_count(o, "n", 121, 2, 2000);
+  const int n = opt_count(o, "n", 121, 2, 1000);
   const VecX xs = linspace(lim[0], lim[1], n), ys = linspace(lim[2], lim[3], n);
   VecX X(n * n), Y(n * n);
   for (int i = 0; i < n; ++i)
