@@ -14,7 +14,8 @@ function [M, q] = ml_cspace_map(arm, segments, circles, varargin)
 %   Example:
 %     arm = ml_planar_arm([1 1]);
 %     [M, q] = ml_cspace_map(arm, [1.2 -1.0 1.2 -0.4], [], 'resolution', 128);
-%     imagesc(q, q, M); axis xy;
+%     graphics_toolkit('gnuplot'); h = figure('visible', 'off');
+%     imagesc(q, q, M); axis xy; print(h, 'cspace.png', '-dpngcairo');
   if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
     error ('Octave:invalid-fun-call', 'ml_cspace_map: not enough input arguments (%d given, 3 needed); usage: [M, q] = ml_cspace_map(arm, segments, circles)', nargin);
   end

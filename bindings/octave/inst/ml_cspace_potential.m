@@ -13,7 +13,8 @@ function [P, q] = ml_cspace_potential(arm, f, varargin)
 %     arm = ml_planar_arm([1 1]);
 %     f = ml_line_obstacle_field([1.2 -1.0 1.2 -0.4], [1.7 0.5], 's', 0.25, 'r', 0.05, 'beta', 4, 'm', 40);
 %     [P, q] = ml_cspace_potential(arm, f, 'resolution', 128);
-%     imagesc(q, q, P); axis xy;
+%     graphics_toolkit('gnuplot'); h = figure('visible', 'off');
+%     imagesc(q, q, P); axis xy; print(h, 'cspace_potential.png', '-dpngcairo');
   if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
     error ('Octave:invalid-fun-call', 'ml_cspace_potential: not enough input arguments (%d given, 2 needed); usage: [P, q] = ml_cspace_potential(arm, f)', nargin);
   end

@@ -10,7 +10,7 @@ function [U, Fx, Fy] = ml_field_grid(f, xs, ys)
 %     f = ml_potential_field([100 100], [30 10; 30 50; 50 10]);
 %     xs = linspace(-10, 110, 121);
 %     [U, Fx, Fy] = ml_field_grid(f, xs, xs);
-%     contour(xs, xs, min(U, 5000), 40);
+%     ml_plot_field(f, 'field.png', 'levels', 40);   % or contour(xs, xs, min(U, 5000), 40)
   if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
     error ('Octave:invalid-fun-call', 'ml_field_grid: not enough input arguments (%d given, 3 needed); usage: [U, Fx, Fy] = ml_field_grid(f, xs, ys)', nargin);
   end

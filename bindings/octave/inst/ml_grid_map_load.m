@@ -10,7 +10,7 @@ function m = ml_grid_map_load(yaml_path)
 %
 %   Example:
 %     m = ml_grid_map_load('data/p003/u_shape.yaml');
-%     imagesc(flipud(m.occupied)); axis image;
+%     ml_plot_map(m, 'map.png', 'inflate', 0.2);
   if nargin < 1  % else a missing argument is 'undefined', or calls a function of its name
     error ('Octave:invalid-fun-call', 'ml_grid_map_load: not enough input arguments (%d given, 1 needed); usage: m = ml_grid_map_load(yaml_path)', nargin);
   end

@@ -37,7 +37,7 @@ function r = ml_kino_rrt(robot, start, goal, varargin)
 %     ex = ml_p004_example(2);
 %     r = ml_kino_rrt(ex.robot, ex.start, ex.goal, 'Kp', ex.Kp, 'Kd', ex.Kd, ...
 %                     'lower', ex.lower, 'upper', ex.upper, 'seed', 1);
-%     disp(r.status); plot(r.path(:, 1), r.path(:, 2));
+%     disp(r.status); ml_plot_path(r.path(:, 1:2), 'rrt.png');
   if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
     error ('Octave:invalid-fun-call', 'ml_kino_rrt: not enough input arguments (%d given, 3 needed); usage: r = ml_kino_rrt(robot, start, goal)', nargin);
   end

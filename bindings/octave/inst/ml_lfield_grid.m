@@ -9,7 +9,7 @@ function V = ml_lfield_grid(f, xs, ys, varargin)
 %   Example:
 %     f = ml_line_obstacle_field([3 7 7 3], [10 10]);
 %     xs = linspace(0, 12, 121);
-%     surf(xs, xs, ml_lfield_grid(f, xs, xs));
+%     ml_plot_field(f, 'lfield.png');   % or surf(xs, xs, ml_lfield_grid(f, xs, xs))
   if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
     error ('Octave:invalid-fun-call', 'ml_lfield_grid: not enough input arguments (%d given, 3 needed); usage: V = ml_lfield_grid(f, xs, ys)', nargin);
   end

@@ -14,7 +14,7 @@ function ex = ml_p004_example(n, variant)
 %   Example:
 %     ex = ml_p004_example(1);
 %     r = ml_level_expansion(ex.robot, ex.start, ex.goal, 'dt', ex.duration, 'max_levels', 1);
-%     plot(r.path(:, 1), r.path(:, 2));   % the PD pull slides along the teeth
+%     ml_plot_path(r.path(:, 1:2), 'p004.png');   % the PD pull slides along the teeth
   if nargin < 1  % else a missing argument is 'undefined', or calls a function of its name
     error ('Octave:invalid-fun-call', 'ml_p004_example: not enough input arguments (%d given, 1 needed); usage: ex = ml_p004_example(n)', nargin);
   end

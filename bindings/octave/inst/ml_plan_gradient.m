@@ -20,7 +20,7 @@ function p = ml_plan_gradient(f, start, varargin)
 %   Example:
 %     f = ml_potential_field([100 100], [30 10; 30 50; 50 10]);
 %     p = ml_plan_gradient(f, [0 0]);
-%     plot(p.path(:, 1), p.path(:, 2)); disp(p.status)   % reached
+%     ml_plot_path(p, 'path.png', 'field', f); disp(p.status)   % reached
   if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
     error ('Octave:invalid-fun-call', 'ml_plan_gradient: not enough input arguments (%d given, 2 needed); usage: p = ml_plan_gradient(f, start)', nargin);
   end

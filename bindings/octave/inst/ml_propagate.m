@@ -17,7 +17,7 @@ function p = ml_propagate(robot, q0, v0, varargin)
 %   Example:
 %     wall = ml_point_robot({[1 -5; 2 -5; 2 5; 1 5]}, []);
 %     p = ml_propagate(wall, [0 0], [0 0], 'q_goal', [3 1], 'duration', 10);
-%     plot(p.q(:, 1), p.q(:, 2));   % slides along the wall at x = 0.99
+%     ml_plot_path(p.q, 'slide.png');   % slides along the wall at x = 0.99
   if nargin < 3  % else a missing argument is 'undefined', or calls a function of its name
     error ('Octave:invalid-fun-call', 'ml_propagate: not enough input arguments (%d given, 3 needed); usage: p = ml_propagate(robot, q0, v0)', nargin);
   end

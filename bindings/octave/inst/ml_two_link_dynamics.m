@@ -14,7 +14,7 @@ function arm = ml_two_link_dynamics(circles, varargin)
 %     arm = ml_two_link_dynamics([1.2 0.9 0.3; -0.5 1.0 0.25]);
 %     p = ml_propagate(arm, [0.2 0.3], [0 0], 'q_goal', [2.5 -0.5], ...
 %                      'Kp', 3*eye(2), 'Kd', 4*eye(2), 'duration', 2);
-%     plot(p.t, p.q);
+%     ml_plot_path(p.q, 'q.png', 'xlabel', 'q1 [rad]', 'ylabel', 'q2 [rad]');   % the joint-space path
   if nargin < 1  % else a missing argument is 'undefined', or calls a function of its name
     error ('Octave:invalid-fun-call', 'ml_two_link_dynamics: not enough input arguments (%d given, 1 needed); usage: arm = ml_two_link_dynamics(circles)', nargin);
   end
