@@ -5,10 +5,12 @@
 # with `pkg load motionlab` in a fresh Octave, checks that every ml_*
 # wrapper and the MEX come from that prefix, and runs every wrapper's %!
 # test blocks; any failure fails the check.
-# The core is not compiled again: build/ (or $MOTIONLAB_BUILD_DIR) is
-# installed into build/octave-package/prefix and the package's Makefile links its
-# static core (MOTIONLAB_PREFIX); only the MEX gateway is compiled, through
-# ccache when it is there. A plain `pkg install` compiles the core too.
+# Nothing is compiled again: build/ (or $MOTIONLAB_BUILD_DIR) is installed
+# into build/octave-package/prefix, and the package's Makefile links its
+# static core (MOTIONLAB_PREFIX) and the gateway objects build/ compiled from
+# the same sources (MOTIONLAB_MEX_OBJECTS). MOTIONLAB_OCTAVE_PACKAGE_COMPILE=1
+# makes the Makefile compile the gateway itself (through ccache when it is
+# there); a plain `pkg install` compiles the core too.
 #   bash tools/check_octave_package.sh
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -32,6 +34,19 @@ if command -v ccache >/dev/null && [ -z "${CXX:-}" ]; then
   export CXX="ccache $(mkoctfile -p CXX)"
 fi
 export MOTIONLAB_PREFIX="$prefix"
+objdir="$build/CMakeFiles/motionlab_mex.dir/bindings/octave/mex"
+if [ "${MOTIONLAB_OCTAVE_PACKAGE_COMPILE:-0}" != 1 ] && [ -d "$objdir" ]; then
+  # Only when every gateway source of the package has its object in build/.
+  objs=()
+  for f in "$here"/bindings/octave/mex/*.cpp; do
+    o="$objdir/$(basename "$f").o"
+    [ "$o" -nt "$f" ] || { objs=(); break; }
+    objs+=("$o")
+  done
+  if [ ${#objs[@]} -gt 0 ]; then export MOTIONLAB_MEX_OBJECTS="${objs[*]}"; fi
+fi
+how="gateway compiled"
+[ -n "${MOTIONLAB_MEX_OBJECTS:-}" ] && how="gateway objects of build/ linked"
 # --no-history: octave writes its history file at exit, and where that
 # file's folder does not exist it prints "error: ignoring const
 # execution_exception& while preparing to exit".
@@ -43,7 +58,7 @@ setup="pkg('local_list', '$tmp/octave_packages'); pkg('global_list', '$tmp/globa
 start=$(date +%s)
 "${octave[@]}" --eval "$setup pkg('install', '-local', '-verbose', '$tarball');" >"$tmp/pkg_install.log" 2>&1 \
   || { tail -n 60 "$tmp/pkg_install.log"; fail "pkg install"; }
-say "pkg install (gateway compiled, core linked from build/) took $(( $(date +%s) - start )) s"
+say "pkg install ($how, core linked from build/) took $(( $(date +%s) - start )) s"
 
 start=$(date +%s)
 cat >"$tmp/run_tests.m" <<EOF

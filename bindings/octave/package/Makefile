@@ -86,6 +86,17 @@ else
   endif
 endif
 
+# MOTIONLAB_MEX_OBJECTS (with MOTIONLAB_PREFIX): the gateway's objects
+# compiled elsewhere from these same sources (the CMake build's motionlab_mex
+# target); they are linked as they are and nothing is compiled.
+# tools/check_octave_package.sh uses it to reuse build/.
+ifneq ($(strip $(MOTIONLAB_MEX_OBJECTS)),)
+  ifeq ($(strip $(MOTIONLAB_PREFIX)),)
+    $(error MOTIONLAB_MEX_OBJECTS needs MOTIONLAB_PREFIX, the core the objects were compiled against)
+  endif
+  MEX_OBJ := $(if $(filter 1,$(ML_RENDERER)),$(MOTIONLAB_MEX_OBJECTS),$(filter-out %mod_render.cpp.o,$(MOTIONLAB_MEX_OBJECTS)))
+endif
+
 all: motionlab_mex.mex
 
 motionlab_mex.mex: $(MEX_OBJ) $(CORE_OBJ) $(RENDER_OBJ)
