@@ -106,6 +106,94 @@ inline double damping_for_radius(const Normal2& d, double radius) {
   return mu;
 }
 
+// A start is singular for the reshape when sigma_min^2 <= this * sigma_max^2.
+constexpr double kSingularStart = 1e-6;
+
+inline double wrap_pi(double a) { return std::remainder(a, 2.0 * 3.14159265358979323846); }
+
+// The uniform curl q = (theta, delta, ..., delta) of the chain whose end
+// effector lies at distance `dist` from the base: in the first link's frame
+// the end effector is S(delta) = sum_k L_k exp(i k delta), so delta solves
+// |S(delta)|^2 = dist^2 (safeguarded Newton, |S| falls from the reach at
+// delta = 0) and theta turns arg S onto the target's bearing. Of +-delta
+// (mirror images) the curl nearer q0 is written into q, each joint within
+// pi of q0's.
+void curl_start(const PlanarArm& arm, const Vec2& target, const VecX& q0, VecX& q) {
+  const Eigen::Index n = arm.n();
+  const VecX& L = arm.lengths();
+  const double d2 = (target - arm.base()).squaredNorm();
+  // f(delta) = |S|^2 and f'(delta) = 2 Re(conj(S) S'), S' = i sum k L_k z^k.
+  auto eval = [&](double delta, double& f, double& df, double& argS) {
+    const double c = std::cos(delta), s = std::sin(delta);
+    double zr = 1.0, zi = 0.0, Sr = 0.0, Si = 0.0, Dr = 0.0, Di = 0.0;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      Sr += L[k] * zr;
+      Si += L[k] * zi;
+      Dr -= static_cast<double>(k) * L[k] * zi;
+      Di += static_cast<double>(k) * L[k] * zr;
+      const double t = zr * c - zi * s;
+      zi = zr * s + zi * c;
+      zr = t;
+    }
+    f = Sr * Sr + Si * Si;
+    df = 2.0 * (Sr * Dr + Si * Di);
+    argS = std::atan2(Si, Sr);
+  };
+  const double pi = 3.14159265358979323846;
+  double f, df, argS;
+  // Bracket [lo, hi] with f(lo) >= d2 >= f(hi); for equal links the first
+  // zero of |S| is at 2 pi / n.
+  double lo = 0.0, hi = 2.0 * pi / static_cast<double>(n);
+  eval(hi, f, df, argS);
+  // A target nearer the base than every curl: keep the tightest curl short
+  // of pi (at delta = pi the chain is folded flat, singular again).
+  double delta = hi, f_best = hi < pi ? f : kInf;
+  while (f > d2 && hi < pi) {
+    hi = std::min(pi, 1.5 * hi);
+    eval(hi, f, df, argS);
+    if (hi < pi && f < f_best) {
+      f_best = f;
+      delta = hi;
+    }
+  }
+  if (f <= d2) {
+    // Start from the small-angle form f ~ R^2 - V delta^2, V = sum_jk L_j L_k (j-k)^2 / 2.
+    double R = L.sum(), V = 0.0;
+    for (Eigen::Index j = 0; j < n; ++j)
+      for (Eigen::Index k = 0; k < j; ++k) V += L[j] * L[k] * static_cast<double>((j - k) * (j - k));
+    delta = V > 0.0 ? std::sqrt(std::max(0.0, R * R - d2) / V) : 0.5 * hi;
+    if (!(delta > lo && delta < hi)) delta = 0.5 * (lo + hi);
+    for (int it = 0; it < 40; ++it) {
+      eval(delta, f, df, argS);
+      const double g = f - d2;
+      if (std::abs(g) <= 1e-14 * (d2 + R * R)) break;
+      if (g > 0.0) lo = delta; else hi = delta;
+      double next = df != 0.0 ? delta - g / df : 0.5 * (lo + hi);
+      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+      if (hi - lo <= 1e-15 * hi) break;
+      delta = next;
+    }
+  }
+  eval(delta, f, df, argS);
+  const Vec2 rel = target - arm.base();
+  const double bearing = std::atan2(rel[1], rel[0]) - arm.base_angle();
+  double best = kInf;
+  for (int sign = 1; sign >= -1; sign -= 2) {
+    // S(-delta) = conj S(delta): the mirror image has arg -argS.
+    const double theta = bearing - sign * argS;
+    double dist = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double qi = i == 0 ? theta : sign * delta;
+      const double w = wrap_pi(qi - q0[i]);
+      dist += w * w;
+    }
+    if (dist < best) {
+      best = dist;
+      for (Eigen::Index i = 0; i < n; ++i) q[i] = q0[i] + wrap_pi((i == 0 ? theta : sign * delta) - q0[i]);
+    }
+  }
+}
+
 void validate(const PlanarArm& arm, const Vec2& target, const Eigen::Ref<const VecX>& q0,
               const IKOptions& o) {
   require_finite(target, "target");
@@ -161,6 +249,25 @@ void ik_jacobian(const PlanarArm& arm, const Vec2& target, const Eigen::Ref<cons
   arm.jacobian_unchecked(out.q.data(), ws.J.data(), ee);
   Vec2 e = target - ee;
   double err = e.norm();
+
+  // Singular start: see IKOptions::reshape_singular_start.
+  if (adaptive && o.reshape_singular_start && !has_limits && !unreachable && err > o.tol && n >= 2) {
+    const Normal2 d0 = normal_matrix(ws.J.data(), nullptr, n, e);
+    if (d0.s2 <= kSingularStart * d0.s1) {
+      curl_start(arm, target, out.q, ws.q_trial);
+      arm.jacobian_unchecked(ws.q_trial.data(), ws.J_trial.data(), ee_t);
+      const Vec2 e_t = target - ee_t;
+      const double err_t = e_t.norm();
+      // Kept if it lowers |e| and is not itself singular (or already solves).
+      const Normal2 d1 = normal_matrix(ws.J_trial.data(), nullptr, n, e_t);
+      if (err_t < err && (err_t <= o.tol || d1.s2 > kSingularStart * d1.s1)) {
+        out.q.swap(ws.q_trial);
+        ws.J.swap(ws.J_trial);
+        e = e_t;
+        err = err_t;
+      }
+    }
+  }
 
   bool converged = false, stalled = false;
   int it = 0;
@@ -389,6 +496,21 @@ void ik_halfangle_batch(double L1, double L2, const Eigen::Ref<const MatX>& targ
   for (Eigen::Index i = 0; i < m; ++i) {
     out.reachable[i] = ker(targets(i, 0), targets(i, 1), out.elbow_up(i, 0), out.elbow_up(i, 1),
                            out.elbow_down(i, 0), out.elbow_down(i, 1));
+  }
+}
+
+void ik_halfangle_batch(double L1, double L2, const double* targets, Eigen::Index m,
+                        const Vec2& base, double base_angle, double* elbow_up,
+                        double* elbow_down, bool* reachable) {
+  const HalfAngleKernel ker(L1, L2, base, base_angle);
+  if (m < 0) invalid("targets", "negative number of rows (" + fmt(m) + ")");
+  if (m > 0 && (targets == nullptr || elbow_up == nullptr || elbow_down == nullptr || reachable == nullptr))
+    invalid("targets", "null buffer for " + fmt(m) + " rows");
+  require_finite(Eigen::Map<const VecX>(targets, 2 * m), "targets");
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const double x = targets[2 * i], y = targets[2 * i + 1];
+    reachable[i] = ker(x, y, elbow_up[2 * i], elbow_up[2 * i + 1], elbow_down[2 * i],
+                       elbow_down[2 * i + 1]);
   }
 }
 

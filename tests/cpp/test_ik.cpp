@@ -121,30 +121,83 @@ TEST(IKJacobian, InsideInnerReachIsUnreachableAndPointsTowardTarget) {
   }
 }
 
-TEST(IKJacobian, StretchedStartWithErrorAlongArmIsSingular) {
+TEST(IKJacobian, StretchedStartWithErrorAlongArmIsSingularWithoutReshape) {
   // q0 = 0: all links on the x axis, J = [[0, 0], [2, 1]]; the error (-0.5, 0)
   // lies in the left null space of J, so J^T e = 0 and no update exists.
   const PlanarArm arm(vec({1.0, 1.0}));
   const Vec2 target(1.5, 0.0);
-  const IKResult r = ik_jacobian(arm, target, vec({0.0, 0.0}));
+  IKOptions local;
+  local.reshape_singular_start = false;
+  const IKResult r = ik_jacobian(arm, target, vec({0.0, 0.0}), local);
   EXPECT_EQ(r.status, IKStatus::singular);
   EXPECT_EQ(r.q.norm(), 0.0);
   EXPECT_NEAR(r.error, 0.5, 1e-15);
   EXPECT_LT(r.iterations, 200);
-  // Same with the plain pseudo-inverse step.
+  // Same with the plain pseudo-inverse step (fixed damping never reshapes).
   IKOptions plain;
   plain.damping = 0.0;
   EXPECT_EQ(ik_jacobian(arm, target, vec({0.0, 0.0}), plain).status, IKStatus::singular);
   // The target itself is reachable: from a bent start the solver gets there.
-  EXPECT_EQ(ik_jacobian(arm, target, vec({0.3, -0.5})).status, IKStatus::converged);
+  EXPECT_EQ(ik_jacobian(arm, target, vec({0.3, -0.5}), local).status, IKStatus::converged);
 }
 
-TEST(IKJacobian, FoldedStartWithErrorAlongArmIsSingular) {
+TEST(IKJacobian, StretchedStartIsReshapedIntoTheTwoLinkSolution) {
+  // Default: the singular start becomes the curl (theta, delta) with the end
+  // effector at distance 1.5 on the target's bearing, i.e. the closed-form
+  // solution: cos(delta) = (1.5^2 - 2) / 2, theta = -delta / 2 (or mirrored).
+  const PlanarArm arm(vec({1.0, 1.0}));
+  const Vec2 target(1.5, 0.0);
+  const IKResult r = ik_jacobian(arm, target, vec({0.0, 0.0}));
+  EXPECT_EQ(r.status, IKStatus::converged);
+  EXPECT_LE(r.error, 1e-10);
+  const double delta = std::acos((1.5 * 1.5 - 2.0) / 2.0);
+  EXPECT_NEAR(std::abs(r.q[1]), delta, 1e-9);
+  EXPECT_NEAR(r.q[0], -r.q[1] / 2.0, 1e-9);
+  EXPECT_LE((arm.end_effector(r.q) - target).norm(), 1e-10);
+}
+
+TEST(IKJacobian, FoldedStartWithErrorAlongArmIsSingularWithoutReshape) {
   const PlanarArm arm(vec({2.0, 1.0}));
   // Folded: end effector at (1, 0); the target (1.5, 0) is along the arm.
-  const IKResult r = ik_jacobian(arm, Vec2(1.5, 0.0), vec({0.0, kPi}));
+  IKOptions local;
+  local.reshape_singular_start = false;
+  const IKResult r = ik_jacobian(arm, Vec2(1.5, 0.0), vec({0.0, kPi}), local);
   EXPECT_EQ(r.status, IKStatus::singular);
   EXPECT_NEAR(r.error, 0.5, 1e-12);
+  // Reshaped (the default), the same start reaches the target.
+  const IKResult d = ik_jacobian(arm, Vec2(1.5, 0.0), vec({0.0, kPi}));
+  EXPECT_EQ(d.status, IKStatus::converged);
+  EXPECT_LE((arm.end_effector(d.q) - Vec2(1.5, 0.0)).norm(), 1e-10);
+}
+
+TEST(IKJacobian, SingularStartConvergesAsOftenAsAGenericStart) {
+  // 7 links, 200 seeded reachable targets (FK of random q): from the
+  // stretched start q0 = 0 the solver converges on (nearly) the same targets
+  // as from q0 = 0.3 per joint; without the reshape too (the plain local
+  // iteration, which joint limits fall back to).
+  std::mt19937_64 rng(4242);
+  std::uniform_real_distribution<double> len(0.5, 1.5);
+  VecX L(7);
+  for (int i = 0; i < 7; ++i) L[i] = len(rng);
+  const PlanarArm arm(L, Vec2(0.1, -0.2), 0.3);
+  int ok_zero = 0, ok_generic = 0, ok_zero_local = 0;
+  IKOptions local;
+  local.reshape_singular_start = false;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec2 t = arm.end_effector(random_q(rng, 7));
+    const IKResult z = ik_jacobian(arm, t, VecX::Zero(7));
+    const IKResult g = ik_jacobian(arm, t, VecX::Constant(7, 0.3));
+    const IKResult zl = ik_jacobian(arm, t, VecX::Zero(7), local);
+    // converged means the end effector is really there
+    if (z.status == IKStatus::converged) EXPECT_LE((arm.end_effector(z.q) - t).norm(), 1e-10);
+    ok_zero += z.status == IKStatus::converged;
+    ok_generic += g.status == IKStatus::converged;
+    ok_zero_local += zl.status == IKStatus::converged;
+  }
+  EXPECT_GE(ok_zero, 190);  // >= 95 %
+  EXPECT_GE(ok_generic, 190);
+  EXPECT_LE(std::abs(ok_zero - ok_generic), 3);
+  EXPECT_GE(ok_zero_local, 190);
 }
 
 TEST(IKJacobian, JointLimitsRespected) {

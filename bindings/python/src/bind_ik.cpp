@@ -1,5 +1,7 @@
 // Python binding of the IK solvers (ik.hpp): ik_jacobian, ik_halfangle.
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "convert.hpp"
 #include "motionlab/ik.hpp"
@@ -19,6 +21,46 @@ namespace {
 struct HalfAngleResult {
   py::object elbow_up, elbow_down, reachable;
 };
+
+// Byte range of an array's buffer (its elements span [lo, hi)).
+struct Span {
+  const char *lo, *hi;
+};
+Span span_of(const py::array& a) {
+  const char* p = static_cast<const char*>(a.data());
+  return {p, p + a.nbytes()};
+}
+bool overlap(const Span& a, const Span& b) { return a.lo < b.hi && b.lo < a.hi && a.lo != a.hi && b.lo != b.hi; }
+
+// One array of out=: a numpy array of the given dtype and shape, C-contiguous,
+// aligned and writeable; anything else is a ValueError naming out[i].
+py::array check_out_array(py::handle obj, int i, const char* what, const py::dtype& dt,
+                          const char* dt_name, std::vector<py::ssize_t> shape) {
+  const std::string name = "out[" + std::to_string(i) + "] (" + what + ")";
+  if (!py::isinstance<py::array>(obj))
+    throw py::value_error(name + ": expected a numpy array, got " +
+                          std::string(py::str(py::type::of(obj).attr("__name__"))));
+  auto a = py::reinterpret_borrow<py::array>(obj);
+  if (!a.dtype().equal(dt))
+    throw py::value_error(name + ": dtype must be " + dt_name + ", got " + std::string(py::str(a.dtype())));
+  bool same = a.ndim() == static_cast<py::ssize_t>(shape.size());
+  for (size_t k = 0; same && k < shape.size(); ++k) same = a.shape(static_cast<py::ssize_t>(k)) == shape[k];
+  if (!same) {
+    auto txt = [](const std::vector<py::ssize_t>& v) {
+      std::string t = "(";
+      for (size_t k = 0; k < v.size(); ++k) t += (k ? ", " : "") + std::to_string(v[k]);
+      return t + (v.size() == 1 ? ",)" : ")");
+    };
+    std::vector<py::ssize_t> got(a.shape(), a.shape() + a.ndim());
+    throw py::value_error(name + ": expected shape " + txt(shape) + " (one row per target), got " + txt(got));
+  }
+  using api = py::detail::npy_api;
+  if (!(a.flags() & api::NPY_ARRAY_C_CONTIGUOUS_))
+    throw py::value_error(name + ": must be C-contiguous (e.g. from numpy.empty), not a strided view");
+  if (!(a.flags() & api::NPY_ARRAY_ALIGNED_)) throw py::value_error(name + ": must be aligned");
+  if (!a.writeable()) throw py::value_error(name + ": must be writeable");
+  return a;
+}
 
 std::string fmt_vec(const Eigen::VectorXd& v) {
   std::ostringstream s;
@@ -137,7 +179,7 @@ the targets inside the workspace; unreachable targets have NaN angles.
   m.def(
       "ik_halfangle",
       [](py::object L1o, py::object L2o, py::object targets, py::object base,
-         py::object base_angle) {
+         py::object base_angle, py::object out_obj) {
         const double L1 = to_scalar(L1o, "L1"), L2 = to_scalar(L2o, "L2");
         const Eigen::VectorXd b = to_vector(base, "base", 2);
         const double phi0 = to_scalar(base_angle, "base_angle");
@@ -145,6 +187,8 @@ the targets inside the workspace; unreachable targets have NaN angles.
         auto arr = as_array(targets, "targets");
         HalfAngleResult out;
         if (arr.ndim() == 1) {
+          if (!out_obj.is_none())
+            throw py::value_error("out: only for a batch of targets (an (m, 2) array), not for one target");
           const Eigen::VectorXd t = to_vector(targets, "targets", 2);
           const auto s = motionlab::ik_halfangle(L1, L2, motionlab::Vec2(t[0], t[1]), bv, phi0);
           out.elbow_up = to_numpy(Eigen::VectorXd(s.elbow_up));
@@ -152,21 +196,49 @@ the targets inside the workspace; unreachable targets have NaN angles.
           out.reachable = py::bool_(s.reachable);
           return out;
         }
-        const Eigen::MatrixXd T = to_matrix(targets, "targets", -1, 2);
-        motionlab::HalfAngleBatch s;
-        {
-          ReleaseGil release;
-          motionlab::ik_halfangle_batch(L1, L2, T, bv, phi0, s);
+        if (arr.ndim() != 2 || arr.shape(1) != 2) to_matrix(targets, "targets", -1, 2);  // raises
+        // The batch works on the numpy buffers themselves: `arr` is the
+        // caller's array when it is already C-ordered float64 (x, y per row),
+        // and the results are written straight into the arrays returned, so
+        // nothing is copied and no per-target Python work is done.
+        const py::ssize_t m = arr.shape(0);
+        py::array up, down, reach;
+        if (out_obj.is_none()) {
+          up = py::array_t<double>({m, py::ssize_t(2)});
+          down = py::array_t<double>({m, py::ssize_t(2)});
+          reach = py::array_t<bool>(m);
+        } else {
+          if (!py::isinstance<py::tuple>(out_obj) && !py::isinstance<py::list>(out_obj))
+            throw py::value_error("out: expected a tuple (elbow_up, elbow_down, reachable) of numpy arrays, got " +
+                                  std::string(py::str(py::type::of(out_obj).attr("__name__"))));
+          auto seq = py::reinterpret_borrow<py::sequence>(out_obj);
+          if (py::len(seq) != 3)
+            throw py::value_error("out: expected 3 arrays (elbow_up, elbow_down, reachable), got " +
+                                  std::to_string(py::len(seq)));
+          const py::dtype f64 = py::dtype::of<double>(), b8 = py::dtype::of<bool>();
+          up = check_out_array(seq[0], 0, "elbow_up", f64, "float64", {m, 2});
+          down = check_out_array(seq[1], 1, "elbow_down", f64, "float64", {m, 2});
+          reach = check_out_array(seq[2], 2, "reachable", b8, "bool", {m});
+          const Span su = span_of(up), sd = span_of(down), sr = span_of(reach), st = span_of(arr);
+          if (overlap(su, sd) || overlap(su, sr) || overlap(sd, sr))
+            throw py::value_error("out: elbow_up, elbow_down and reachable must not share memory");
+          // A target row is read before its own output rows are written, so an
+          // output may be the targets' buffer itself, but not a shifted part of it.
+          if ((overlap(su, st) && su.lo != st.lo) || (overlap(sd, st) && sd.lo != st.lo) || overlap(sr, st))
+            throw py::value_error("out: the output arrays may not partly overlap targets");
         }
-        out.elbow_up = to_numpy(s.elbow_up);
-        out.elbow_down = to_numpy(s.elbow_down);
-        py::array_t<bool> reach(s.reachable.size());
-        std::copy(s.reachable.data(), s.reachable.data() + s.reachable.size(), reach.mutable_data());
+        const double* T = arr.data();
+        double* pu = static_cast<double*>(up.mutable_data());
+        double* pd = static_cast<double*>(down.mutable_data());
+        bool* pr = static_cast<bool*>(reach.mutable_data());
+        without_gil([&] { motionlab::ik_halfangle_batch(L1, L2, T, m, bv, phi0, pu, pd, pr); });
+        out.elbow_up = up;
+        out.elbow_down = down;
         out.reachable = reach;
         return out;
       },
       py::arg("L1"), py::arg("L2"), py::arg("targets"), py::arg("base") = py::make_tuple(0.0, 0.0),
-      py::arg("base_angle") = 0.0, R"doc(
+      py::arg("base_angle") = 0.0, py::kw_only(), py::arg("out") = py::none(), R"doc(
 Closed-form IK of a 2-link arm in the half-angle form, both elbow branches.
 
 ``q2 = +-2 atan2(sqrt((L1+L2)^2 - r^2), sqrt(r^2 - (L1-L2)^2))`` keeps full
@@ -175,11 +247,21 @@ accuracy near the workspace boundary, where an ``acos`` form loses digits.
 ``q2 = 0`` (outer circle) or ``+-pi`` (inner circle) exactly; a target at the
 base (only reachable when L1 == L2) gives ``q1 = 0``. ``q1`` is in (-pi, pi].
 
+A batch runs without the GIL and without copies: C-ordered float64
+targets are read in place and the results are written straight into their
+arrays. ``out=(elbow_up, elbow_down, reachable)`` reuses preallocated arrays
+(float64 ``(m, 2)``, float64 ``(m, 2)``, bool ``(m,)``, C-contiguous and
+writeable; an (m, 2) output may be ``targets`` itself) and the result holds
+those very arrays; ``out`` is for batches only.
+
 Returns a :class:`HalfAngleIK`.
 
 >>> s = ml.ik_halfangle(1.0, 1.0, [[1.0, 1.0], [3.0, 0.0]])
 >>> s.elbow_up.round(6).tolist()[0], s.reachable.tolist()
 ([1.570796, -1.570796], [True, False])
+>>> buf = (np.empty((2, 2)), np.empty((2, 2)), np.empty(2, dtype=bool))
+>>> ml.ik_halfangle(1.0, 1.0, [[1.0, 1.0], [3.0, 0.0]], out=buf).elbow_up is buf[0]
+True
 )doc");
 }
 

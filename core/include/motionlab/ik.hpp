@@ -53,6 +53,17 @@ struct IKOptions {
   // on a limit that the descent direction J^T e pushes outward is left out
   // of that step, so the other joints take over.
   VecX lower, upper;
+  // Singular start (adaptive damping only, no joint limits, reachable
+  // target): when J(q0) has lost rank, sigma_min <= 1e-3 sigma_max (a
+  // stretched or folded chain), q0 is replaced by the uniform curl
+  // (theta, delta, ..., delta) whose end effector lies at the target's
+  // distance and bearing from the base (delta solved for in closed form of
+  // the chain's shape, theta from the bearing; of the two mirror images the
+  // one nearer q0). Kept only if it lowers |e|. At a stretched start the
+  // linear model sees only the error across the arm; the curl also removes
+  // the error along it. false: the plain local iteration from q0
+  // (docs/models/p001.md, "Singular starts").
+  bool reshape_singular_start = true;
 };
 
 struct IKResult {
@@ -114,5 +125,14 @@ HalfAngleBatch ik_halfangle_batch(double L1, double L2, const Eigen::Ref<const M
 // Allocation-free when `out` already holds m rows.
 void ik_halfangle_batch(double L1, double L2, const Eigen::Ref<const MatX>& targets,
                         const Vec2& base, double base_angle, HalfAngleBatch& out);
+// Raw-buffer form, for callers that own the memory (the Python binding
+// fills its numpy arrays in place): `targets`, `elbow_up` and `elbow_down`
+// are row-major m x 2 arrays (x0, y0, x1, y1, ...), `reachable` holds m
+// flags. Validates everything before writing; never allocates. Each target
+// is read before its own row is written, so an output may be the targets
+// buffer itself; the three outputs must not overlap each other.
+void ik_halfangle_batch(double L1, double L2, const double* targets, Eigen::Index m,
+                        const Vec2& base, double base_angle, double* elbow_up,
+                        double* elbow_down, bool* reachable);
 
 }  // namespace motionlab
