@@ -13,7 +13,13 @@ start q0 = 0.3 rad per joint, or a random q0 per target. ik_NR runs with
 pinv_damping = 1e-3: undamped, its pseudo-inverse of the 6 x 7 Jacobian
 (three rows are zero for a planar chain) diverges on every target. Success
 is judged by one rule for all three: |p(q) - target| <= 1.5 |e|-bound,
-recomputed with our forward kinematics. Skips when the toolbox is missing.
+recomputed with our forward kinematics. A fourth case starts every solver
+from the stretched (singular) q0 = 0. Skips when the toolbox is missing.
+
+Second part (needs only numpy): the half-angle IK of a 2-link arm, both
+elbow branches, for a batch of 10^6 targets, ``ml.ik_halfangle`` (allocating,
+and with ``out=`` preallocated arrays) against the same formulas vectorised
+with numpy; ns per target, median of interleaved rounds.
 
     python bench/peers/bench_ik_rtb.py [--quick]
 """
@@ -35,11 +41,59 @@ def chain(rtb, L, base, base_angle):
     return rtb.ETS(et)
 
 
+def numpy_halfangle(L1, L2, T, base):
+    """Both branches of the half-angle IK with numpy (NaN where unreachable)."""
+    d = T - base
+    r2 = np.einsum("ij,ij->i", d, d)
+    A, B = (L1 + L2) ** 2 - r2, r2 - (L1 - L2) ** 2
+    ok = (A >= 0) & (B >= 0)
+    q2 = 2.0 * np.arctan2(np.sqrt(np.maximum(A, 0.0)), np.sqrt(np.maximum(B, 0.0)))
+    phi = np.arctan2(d[:, 1], d[:, 0])
+    psi = np.arctan2(L2 * np.sin(q2), L1 + L2 * np.cos(q2))
+    up = np.stack([np.remainder(phi + psi + np.pi, 2 * np.pi) - np.pi, -q2], axis=1)
+    down = np.stack([np.remainder(phi - psi + np.pi, 2 * np.pi) - np.pi, q2], axis=1)
+    up[~ok] = np.nan
+    down[~ok] = np.nan
+    return up, down, ok
+
+
+def run_halfangle(res, quick=False):
+    m = 100_000 if quick else 1_000_000
+    rounds = 5 if quick else 9
+    L1, L2, base = 60.0, 45.0, np.array([100.0, 0.0])
+    rng = np.random.default_rng(20240602)
+    r = rng.uniform(L1 - L2, L1 + L2, m)
+    a = rng.uniform(-np.pi, np.pi, m)
+    T = np.c_[base[0] + r * np.cos(a), base[1] + r * np.sin(a)]
+    ours = ml.ik_halfangle(L1, L2, T, base=base)
+    up, down, ok = numpy_halfangle(L1, L2, T, base)
+
+    def wdiff(x, y):
+        return float(np.max(np.abs(np.remainder(x - y + np.pi, 2 * np.pi) - np.pi)))
+    C.agree(res, f"half-angle IK, both branches, numpy vs ours, {m} targets (max |dq|, rad)",
+            max(wdiff(ours.elbow_up, up), wdiff(ours.elbow_down, down)), 1e-9)
+    C.agree(res, "half-angle IK reachable flags, numpy vs ours", None, ok=bool(np.array_equal(ours.reachable, ok)))
+    buf = (np.empty((m, 2)), np.empty((m, 2)), np.empty(m, dtype=bool))
+    fns = {"motionlab ik_halfangle": lambda: ml.ik_halfangle(L1, L2, T, base=base),
+           "motionlab ik_halfangle out=": lambda: ml.ik_halfangle(L1, L2, T, base=base, out=buf),
+           "numpy (same formulas)": lambda: numpy_halfangle(L1, L2, T, base)}
+    times = C.alternate(fns, repeats=rounds)
+    case = f"half-angle IK, both branches, batch of {m}"
+    for k, ts in times.items():
+        C.row(res, case, k, [t / m for t in ts])
+    C.note(res, "Half-angle rows: seconds per target of one batch call from Python, both elbow branches "
+                f"and the reachable flags; median of {rounds} interleaved rounds (spread: IQR). out= writes "
+                "into preallocated arrays; the allocating call returns fresh ones.")
+
+
 def run(quick=False):
-    res = C.result("ik", "7-link planar IK: motionlab ik_jacobian vs roboticstoolbox ik_LM / ik_NR")
+    res = C.result("ik", "7-link planar IK: motionlab ik_jacobian vs roboticstoolbox ik_LM / ik_NR; "
+                         "half-angle IK batch vs numpy")
     C.header(res)
+    run_halfangle(res, quick)
     rtb = C.optional("roboticstoolbox")
     if rtb is None:
+        C.ratios(res)
         return C.skip(res, "roboticstoolbox-python is not installed: bash tools/bench_setup.sh")
     res["versions"] = {"roboticstoolbox-python": C.version(rtb)}
     n = 1000 if quick else 10_000
@@ -80,8 +134,10 @@ def run(quick=False):
     Q0 = rng.uniform(-np.pi, np.pi, (n, 7))
     cases = [("|e| <= 1e-10, q0 = 0.3", 1e-10, lambda i: fixed),
              ("|e| <= 1.4e-8, q0 = 0.3", np.sqrt(2e-16), lambda i: fixed),
-             ("|e| <= 1.4e-8, random q0", np.sqrt(2e-16), lambda i: Q0[i])]
-    chunk = 250
+             ("|e| <= 1.4e-8, random q0", np.sqrt(2e-16), lambda i: Q0[i]),
+             ("|e| <= 1e-10, q0 = 0 (singular)", 1e-10, lambda i: zero)]
+    zero = np.zeros(7)
+    chunk = min(250, n // 8)  # >= 8 interleaved rounds (chunks) per case
     for case, e_tol, q0_of in cases:
         check = 1.5 * e_tol
         fs = {k: solver(k, e_tol) for k in labels}

@@ -123,9 +123,11 @@ void curl_start(const PlanarArm& arm, const Vec2& target, const VecX& q0, VecX& 
   const VecX& L = arm.lengths();
   const double d2 = (target - arm.base()).squaredNorm();
   // f(delta) = |S|^2 and f'(delta) = 2 Re(conj(S) S'), S' = i sum k L_k z^k.
-  auto eval = [&](double delta, double& f, double& df, double& argS) {
+  double Sr = 0.0, Si = 0.0;
+  auto eval = [&](double delta, double& f, double& df) {
     const double c = std::cos(delta), s = std::sin(delta);
-    double zr = 1.0, zi = 0.0, Sr = 0.0, Si = 0.0, Dr = 0.0, Di = 0.0;
+    double zr = 1.0, zi = 0.0, Dr = 0.0, Di = 0.0;
+    Sr = Si = 0.0;
     for (Eigen::Index k = 0; k < n; ++k) {
       Sr += L[k] * zr;
       Si += L[k] * zi;
@@ -137,20 +139,19 @@ void curl_start(const PlanarArm& arm, const Vec2& target, const VecX& q0, VecX& 
     }
     f = Sr * Sr + Si * Si;
     df = 2.0 * (Sr * Dr + Si * Di);
-    argS = std::atan2(Si, Sr);
   };
   const double pi = 3.14159265358979323846;
-  double f, df, argS;
+  double f, df;
   // Bracket [lo, hi] with f(lo) >= d2 >= f(hi); for equal links the first
   // zero of |S| is at 2 pi / n.
   double lo = 0.0, hi = 2.0 * pi / static_cast<double>(n);
-  eval(hi, f, df, argS);
+  eval(hi, f, df);
   // A target nearer the base than every curl: keep the tightest curl short
   // of pi (at delta = pi the chain is folded flat, singular again).
   double delta = hi, f_best = hi < pi ? f : kInf;
   while (f > d2 && hi < pi) {
     hi = std::min(pi, 1.5 * hi);
-    eval(hi, f, df, argS);
+    eval(hi, f, df);
     if (hi < pi && f < f_best) {
       f_best = f;
       delta = hi;
@@ -164,7 +165,7 @@ void curl_start(const PlanarArm& arm, const Vec2& target, const VecX& q0, VecX& 
     delta = V > 0.0 ? std::sqrt(std::max(0.0, R * R - d2) / V) : 0.5 * hi;
     if (!(delta > lo && delta < hi)) delta = 0.5 * (lo + hi);
     for (int it = 0; it < 40; ++it) {
-      eval(delta, f, df, argS);
+      eval(delta, f, df);
       const double g = f - d2;
       if (std::abs(g) <= 1e-14 * (d2 + R * R)) break;
       if (g > 0.0) lo = delta; else hi = delta;
@@ -174,7 +175,8 @@ void curl_start(const PlanarArm& arm, const Vec2& target, const VecX& q0, VecX& 
       delta = next;
     }
   }
-  eval(delta, f, df, argS);
+  eval(delta, f, df);
+  const double argS = std::atan2(Si, Sr);
   const Vec2 rel = target - arm.base();
   const double bearing = std::atan2(rel[1], rel[0]) - arm.base_angle();
   double best = kInf;

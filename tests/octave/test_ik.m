@@ -34,10 +34,14 @@ function test_ik()
   assert(r.error, 80, 1e-6);
   r = ml_ik_jacobian(arm, [220.001 0], [0.5 0.5], 'tol', 0.1);
   assert(strcmp(r.status, 'unreachable'));
-  % singular: stretched start, error along the arm
-  r = ml_ik_jacobian(ml_planar_arm([1 1]), [1.5 0], [0 0]);
+  % singular: stretched start, error along the arm, fixed damping (as given)
+  r = ml_ik_jacobian(ml_planar_arm([1 1]), [1.5 0], [0 0], 'damping', 0);
   assert(strcmp(r.status, 'singular'));
   assert(r.error, 0.5, 1e-15);
+  % adaptive damping reshapes that start into the two-link solution
+  r = ml_ik_jacobian(ml_planar_arm([1 1]), [1.5 0], [0 0]);
+  assert(strcmp(r.status, 'converged'));
+  assert(abs(r.q(2)), acos((1.5^2 - 2) / 2), 1e-9);
   % one undamped step = q0 + J^-1 e (2 links, square J)
   a2 = ml_planar_arm([1.2 0.9]);
   q0 = [0.4 0.9]; t = [0.6 1.4];

@@ -67,10 +67,41 @@ def test_unreachable_outside_and_inside():
 
 def test_singular_stretched_start():
     arm = ml.PlanarArm([1.0, 1.0])
-    r = ml.ik_jacobian(arm, (1.5, 0.0), (0.0, 0.0))
+    # fixed damping iterates from q0 as given: J^T e = 0, no update exists
+    r = ml.ik_jacobian(arm, (1.5, 0.0), (0.0, 0.0), damping=0.0)
     assert r.status.name == "singular"
     assert r.error == pytest.approx(0.5)
     assert ml.ik_jacobian(arm, (1.5, 0.0), (0.3, -0.5)).status.name == "converged"
+    # adaptive (default): the stretched start is reshaped into the curl at the
+    # target's distance, here the closed-form two-link solution
+    r = ml.ik_jacobian(arm, (1.5, 0.0), (0.0, 0.0))
+    assert r.status.name == "converged"
+    assert abs(r.q[1]) == pytest.approx(math.acos((1.5 ** 2 - 2.0) / 2.0), abs=1e-9)
+    np.testing.assert_allclose(arm.end_effector(r.q), (1.5, 0.0), atol=1e-10)
+
+
+def _seven_link_targets(seed, m):
+    rng = np.random.default_rng(seed)
+    arm = ml.PlanarArm(rng.uniform(0.5, 1.5, 7), base=(0.1, -0.2), base_angle=0.3)
+    return arm, [arm.end_effector(q) for q in rng.uniform(-np.pi, np.pi, (m, 7))]
+
+
+@pytest.mark.parametrize("seed", [1, 2])
+def test_singular_start_converges_like_a_generic_start(seed):
+    # 200 reachable targets each: from the stretched start q0 = 0 the solver
+    # converges on (nearly) the same targets as from q0 = 0.3 per joint.
+    arm, targets = _seven_link_targets(seed, 200)
+    ok = {}
+    for name, q0 in (("zero", np.zeros(7)), ("generic", np.full(7, 0.3))):
+        n_ok = 0
+        for t in targets:
+            r = ml.ik_jacobian(arm, t, q0)
+            if r.status.name == "converged":
+                assert np.linalg.norm(arm.end_effector(r.q) - t) <= 1e-10
+                n_ok += 1
+        ok[name] = n_ok
+    assert ok["zero"] >= 190 and ok["generic"] >= 190
+    assert abs(ok["zero"] - ok["generic"]) <= 3
 
 
 def test_joint_limits():
@@ -219,3 +250,96 @@ def test_overflowing_sizes_are_rejected_not_crashing():
     # huge but finite targets are simply unreachable
     s = ml.ik_halfangle(1.0, 1.0, [[1e200, 1e200], [1.0, 1.0]])
     assert s.reachable.tolist() == [False, True]
+
+
+def _halfangle_targets(m, seed=3):
+    rng = np.random.default_rng(seed)
+    # a few beyond reach or inside the hole, the rest inside the annulus
+    r = rng.uniform(0.2, 2.8, m)
+    a = rng.uniform(-np.pi, np.pi, m)
+    return np.c_[0.5 + r * np.cos(a), -0.2 + r * np.sin(a)]
+
+
+def test_halfangle_out_matches_allocating_form():
+    T = _halfangle_targets(501)
+    kw = dict(base=(0.5, -0.2), base_angle=0.4)
+    ref = ml.ik_halfangle(1.5, 1.0, T, **kw)
+    assert 0 < ref.reachable.sum() < len(T)
+    buf = (np.full((501, 2), 7.0), np.full((501, 2), 7.0), np.zeros(501, dtype=bool))
+    res = ml.ik_halfangle(1.5, 1.0, T, **kw, out=buf)
+    assert res.elbow_up is buf[0] and res.elbow_down is buf[1] and res.reachable is buf[2]
+    # bitwise the same, NaN where unreachable included
+    assert np.array_equal(buf[0], ref.elbow_up, equal_nan=True)
+    assert np.array_equal(buf[1], ref.elbow_down, equal_nan=True)
+    assert np.array_equal(buf[2], ref.reachable)
+    # and each row equals the single-target form
+    for i in (0, 17, 250, 500):
+        s = ml.ik_halfangle(1.5, 1.0, T[i], **kw)
+        assert s.reachable == bool(buf[2][i])
+        assert np.array_equal(s.elbow_up, buf[0][i], equal_nan=True)
+    # reuse of the same buffers for other targets, and in place over targets
+    T2 = _halfangle_targets(501, seed=4)
+    ml.ik_halfangle(1.5, 1.0, T2, **kw, out=buf)
+    ref2 = ml.ik_halfangle(1.5, 1.0, T2, **kw)
+    assert np.array_equal(buf[1], ref2.elbow_down, equal_nan=True)
+    T3 = T2.copy()
+    ml.ik_halfangle(1.5, 1.0, T3, **kw, out=(T3, buf[1], buf[2]))
+    assert np.array_equal(T3, ref2.elbow_up, equal_nan=True)
+    # the allocating batch on a non-contiguous, float32 and int input
+    assert np.array_equal(ml.ik_halfangle(1.5, 1.0, np.asfortranarray(T), **kw).elbow_up,
+                          ref.elbow_up, equal_nan=True)
+    assert ml.ik_halfangle(1.0, 1.0, np.array([[1, 1]], dtype=np.int32)).reachable.tolist() == [True]
+    # empty batch
+    e = ml.ik_halfangle(1.0, 1.0, np.empty((0, 2)), out=(np.empty((0, 2)), np.empty((0, 2)),
+                                                          np.empty(0, bool)))
+    assert e.elbow_up.shape == (0, 2)
+
+
+def _bufs(m=4):
+    return [np.empty((m, 2)), np.empty((m, 2)), np.empty(m, dtype=bool)]
+
+
+@pytest.mark.parametrize("make, fragment", [
+    (lambda: "abc", r"^out: expected a tuple"),
+    (lambda: _bufs()[:2], r"^out: expected 3 arrays"),
+    (lambda: [[[0.0, 0.0]] * 4] + _bufs()[1:], r"^out\[0\] \(elbow_up\): expected a numpy array"),
+    (lambda: [np.empty((4, 2), np.float32)] + _bufs()[1:], r"^out\[0\] \(elbow_up\): dtype must be float64"),
+    (lambda: _bufs()[:2] + [np.empty(4)], r"^out\[2\] \(reachable\): dtype must be bool"),
+    (lambda: [np.empty((5, 2))] + _bufs()[1:], r"^out\[0\] \(elbow_up\): expected shape \(4, 2\)"),
+    (lambda: _bufs()[:1] + [np.empty((4, 3))] + _bufs()[2:], r"^out\[1\] \(elbow_down\): expected shape"),
+    (lambda: _bufs()[:2] + [np.empty((4, 1), bool)], r"^out\[2\] \(reachable\): expected shape \(4,\)"),
+    (lambda: [np.empty((2, 4)).T] + _bufs()[1:], r"^out\[0\] \(elbow_up\): must be C-contiguous"),
+    (lambda: [np.empty((4, 4))[:, ::2]] + _bufs()[1:], r"^out\[0\] \(elbow_up\): must be C-contiguous"),
+    (lambda: [_ro(np.empty((4, 2)))] + _bufs()[1:], r"^out\[0\] \(elbow_up\): must be writeable"),
+    (lambda: _same(), r"^out: elbow_up, elbow_down and reachable must not share memory"),
+])
+def test_halfangle_bad_out_names_out(make, fragment):
+    T = _halfangle_targets(4)
+    with pytest.raises(ValueError, match=fragment):
+        ml.ik_halfangle(1.5, 1.0, T, out=make())
+
+
+def _ro(a):
+    a.flags.writeable = False
+    return a
+
+
+def _same():
+    a = np.empty((4, 2))
+    return [a, a, np.empty(4, bool)]
+
+
+def test_halfangle_out_other_misuse():
+    T = _halfangle_targets(4)
+    with pytest.raises(ValueError, match="^out: only for a batch"):
+        ml.ik_halfangle(1.0, 1.0, (1.0, 0.5), out=_bufs(1))
+    big = np.empty((5, 2))
+    with pytest.raises(ValueError, match="^out: the output arrays may not partly overlap targets"):
+        ml.ik_halfangle(1.0, 1.0, big[:4], out=(big[1:], np.empty((4, 2)), np.empty(4, bool)))
+    # a bad target is still reported as targets, and out is left untouched
+    bufs = _bufs()
+    bufs[0][:] = 5.0
+    T[2, 0] = np.nan
+    with pytest.raises(ValueError, match="^targets"):
+        ml.ik_halfangle(1.0, 1.0, T, out=bufs)
+    assert (bufs[0] == 5.0).all()

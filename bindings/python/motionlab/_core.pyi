@@ -85,7 +85,8 @@ class HalfAngleIK:
     def reachable(self) -> Union[bool, npt.NDArray[np.bool_]]: ...
 
 def ik_halfangle(L1: float, L2: float, targets: ArrayLike, base: ArrayLike = (0.0, 0.0),
-                 base_angle: float = 0.0) -> HalfAngleIK: ...
+                 base_angle: float = 0.0, *,
+                 out: Optional[Sequence[NDArray[Any]]] = None) -> HalfAngleIK: ...  # out: (elbow_up, elbow_down, reachable)
 
 # ---- spline ----------------------------------------------------------------
 _ArrayLike = npt.ArrayLike

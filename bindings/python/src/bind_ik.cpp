@@ -84,7 +84,9 @@ Outcome of :func:`ik_jacobian`.
   ``inner_reach <= |target - base| <= reach``; ``q`` is the closest
   configuration found. Never reported as converged.
 - ``singular``: reachable target, but the solver stalled at a configuration
-  where the Jacobian lost rank (e.g. a stretched start with the error along the arm).
+  where the Jacobian lost rank (e.g. a stretched start with the error along
+  the arm and a fixed ``damping``; with adaptive damping such a start is
+  reshaped first, see :func:`ik_jacobian`).
 
 >>> ml.IKStatus.converged.name
 'converged'
@@ -148,6 +150,14 @@ allowed); joints on a limit that the descent direction pushes outward are
 frozen for that step. ``max_iter`` is the deprecated spelling of
 ``max_iterations``.
 
+With adaptive damping and no limits, a singular start (``J(q0)`` of rank
+one: a stretched or folded chain, e.g. ``q0 = 0``) is first replaced by the
+uniform curl ``(theta, delta, ..., delta)`` whose end effector lies at the
+target's distance and bearing (of its two mirror images the one nearer
+``q0``), kept when it lowers ``|e|``; the linear model of a stretched chain
+sees only the error across the arm, so the plain iteration would spend its
+first steps bending it. A fixed ``damping`` iterates from ``q0`` as given.
+
 Returns an :class:`IKResult`.
 
 >>> arm = ml.PlanarArm([60.0, 60.0], base=(100.0, 0.0))
@@ -156,6 +166,10 @@ Returns an :class:`IKResult`.
 ('converged', True)
 >>> ml.ik_jacobian(arm, (300.0, 0.0), (0.5, 0.5)).status.name
 'unreachable'
+>>> ml.ik_jacobian(arm, (180.0, 0.0), (0.0, 0.0)).status.name      # stretched start, reshaped
+'converged'
+>>> ml.ik_jacobian(arm, (180.0, 0.0), (0.0, 0.0), damping=0.0).status.name
+'singular'
 )doc");
 
   py::class_<HalfAngleResult>(m, "HalfAngleIK", R"doc(
