@@ -14,7 +14,8 @@ pinv_damping = 1e-3: undamped, its pseudo-inverse of the 6 x 7 Jacobian
 (three rows are zero for a planar chain) diverges on every target. Success
 is judged by one rule for all three: |p(q) - target| <= 1.5 |e|-bound,
 recomputed with our forward kinematics. A fourth case starts every solver
-from the stretched (singular) q0 = 0. Skips when the toolbox is missing.
+from the stretched (singular) q0 = 0, at the looser accuracy (the one where
+ik_LM succeeds from q0 = 0.3). Skips when the toolbox is missing.
 
 Second part (needs only numpy): the half-angle IK of a 2-link arm, both
 elbow branches, for a batch of 10^6 targets, ``ml.ik_halfangle`` (allocating,
@@ -135,7 +136,7 @@ def run(quick=False):
     cases = [("|e| <= 1e-10, q0 = 0.3", 1e-10, lambda i: fixed),
              ("|e| <= 1.4e-8, q0 = 0.3", np.sqrt(2e-16), lambda i: fixed),
              ("|e| <= 1.4e-8, random q0", np.sqrt(2e-16), lambda i: Q0[i]),
-             ("|e| <= 1e-10, q0 = 0 (singular)", 1e-10, lambda i: zero)]
+             ("|e| <= 1.4e-8, q0 = 0 (singular)", np.sqrt(2e-16), lambda i: zero)]
     zero = np.zeros(7)
     chunk = min(250, n // 8)  # >= 8 interleaved rounds (chunks) per case
     for case, e_tol, q0_of in cases:
