@@ -11,7 +11,10 @@ function r = ml_ik_jacobian(arm, target, q0, varargin)
 %   r has fields q (1 x n), status ('converged', 'max_iterations',
 %   'unreachable', 'singular'), iterations, error (final |e|), limited (true
 %   when some joint sits on a limit). A target outside the workspace is
-%   always 'unreachable', with the closest configuration found.
+%   always 'unreachable', with the closest configuration found. With adaptive
+%   damping and no limits, a singular q0 (stretched or folded arm) is first
+%   bent into the uniform curl whose end effector lies at the target's
+%   distance and bearing; a fixed 'damping' starts from q0 as given.
 %
 %   'max_iter', the old spelling of 'max_iterations', is still accepted for one
 %   release (warning motionlab:deprecated).
