@@ -16,7 +16,7 @@ NOTEBOOKS = sorted((ROOT / "lessons").glob("*.ipynb"))
 
 DRIVE_EXPLORERS = "import motionlab.explore as _mx\nprint('\\n'.join(_mx._drive_all()))"
 # The lessons with an interactive explorer (issue 20 asks one per lesson).
-LESSONS_WITH_EXPLORERS = ("01_", "02_", "03_", "04_")
+LESSONS_WITH_EXPLORERS = ("01_", "02_", "03_", "04_", "05_")
 
 
 def test_there_are_lessons():
