@@ -343,3 +343,30 @@ def test_halfangle_out_other_misuse():
     with pytest.raises(ValueError, match="^targets"):
         ml.ik_halfangle(1.0, 1.0, T, out=bufs)
     assert (bufs[0] == 5.0).all()
+
+
+def test_halfangle_takes_a_two_link_arm_like_ik_jacobian():
+    # Issue 20: the arm form uses the arm's lengths, base and base angle.
+    arm = ml.PlanarArm([1.0, 0.5], base=(1.0, 2.0), base_angle=0.3)
+    targets = np.array([[1.8, 2.6], [1.2, 3.1], [9.0, 9.0]])
+    a = ml.ik_halfangle(arm, targets)
+    b = ml.ik_halfangle(1.0, 0.5, targets, base=(1.0, 2.0), base_angle=0.3)
+    assert np.array_equal(a.elbow_up, b.elbow_up, equal_nan=True)
+    assert np.array_equal(a.elbow_down, b.elbow_down, equal_nan=True)
+    assert a.reachable.tolist() == [True, True, False]
+    for q in (a.elbow_up[0], a.elbow_down[0]):       # both put the tip on the target
+        assert np.allclose(arm.end_effector(q), targets[0], atol=1e-12)
+    one = ml.ik_halfangle(arm, targets[0])
+    assert np.array_equal(one.elbow_up, a.elbow_up[0])
+
+
+def test_halfangle_arm_form_errors_name_the_argument():
+    with pytest.raises(ValueError, match=r"^arm: the half-angle IK is for a two-link arm \(this one has 3 links\)"):
+        ml.ik_halfangle(ml.PlanarArm([1.0, 1.0, 1.0]), (1.0, 1.0))
+    with pytest.raises(ValueError, match="^targets"):
+        ml.ik_halfangle(ml.PlanarArm([1.0, 1.0]), [[1.0, 2.0, 3.0]])
+    # A wrong first argument gets the named error of the lengths form, never
+    # pybind's list of signatures.
+    with pytest.raises((TypeError, ValueError), match="^L1") as e:
+        ml.ik_halfangle("arm", (1.0, 1.0), (1.0, 1.0))
+    assert "overload" not in str(e.value)

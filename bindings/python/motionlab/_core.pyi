@@ -84,6 +84,10 @@ class HalfAngleIK:
     @property
     def reachable(self) -> Union[bool, npt.NDArray[np.bool_]]: ...
 
+@overload
+def ik_halfangle(arm: PlanarArm, targets: ArrayLike, *,
+                 out: Optional[Sequence[NDArray[Any]]] = None) -> HalfAngleIK: ...
+@overload
 def ik_halfangle(L1: float, L2: float, targets: ArrayLike, base: ArrayLike = (0.0, 0.0),
                  base_angle: float = 0.0, *,
                  out: Optional[Sequence[NDArray[Any]]] = None) -> HalfAngleIK: ...  # out: (elbow_up, elbow_down, reachable)

@@ -73,6 +73,89 @@ std::string fmt_vec(const Eigen::VectorXd& v) {
 
 }  // namespace
 
+// ik_halfangle for one target or a batch (both Python forms call it).
+static HalfAngleResult halfangle(double L1, double L2, py::object targets, const motionlab::Vec2& bv, double phi0,
+                    py::object out_obj) {
+  auto arr = as_array(targets, "targets");
+  HalfAngleResult out;
+  if (arr.ndim() == 1) {
+    if (!out_obj.is_none())
+      throw py::value_error("out: only for a batch of targets (an (m, 2) array), not for one target");
+    const Eigen::VectorXd t = to_vector(targets, "targets", 2);
+    const auto s = motionlab::ik_halfangle(L1, L2, motionlab::Vec2(t[0], t[1]), bv, phi0);
+    out.elbow_up = to_numpy(Eigen::VectorXd(s.elbow_up));
+    out.elbow_down = to_numpy(Eigen::VectorXd(s.elbow_down));
+    out.reachable = py::bool_(s.reachable);
+    return out;
+  }
+  if (arr.ndim() != 2 || arr.shape(1) != 2) to_matrix(targets, "targets", -1, 2);  // raises
+  // The batch works on the numpy buffers themselves: `arr` is the
+  // caller's array when it is already C-ordered float64 (x, y per row),
+  // and the results are written straight into the arrays returned, so
+  // nothing is copied and no per-target Python work is done.
+  const py::ssize_t m = arr.shape(0);
+  py::array up, down, reach;
+  if (out_obj.is_none()) {
+    up = py::array_t<double>({m, py::ssize_t(2)});
+    down = py::array_t<double>({m, py::ssize_t(2)});
+    reach = py::array_t<bool>(m);
+  } else {
+    if (!py::isinstance<py::tuple>(out_obj) && !py::isinstance<py::list>(out_obj))
+      throw py::value_error("out: expected a tuple (elbow_up, elbow_down, reachable) of numpy arrays, got " +
+                            std::string(py::str(py::type::of(out_obj).attr("__name__"))));
+    auto seq = py::reinterpret_borrow<py::sequence>(out_obj);
+    if (py::len(seq) != 3)
+      throw py::value_error("out: expected 3 arrays (elbow_up, elbow_down, reachable), got " +
+                            std::to_string(py::len(seq)));
+    const py::dtype f64 = py::dtype::of<double>(), b8 = py::dtype::of<bool>();
+    up = check_out_array(seq[0], 0, "elbow_up", f64, "float64", {m, 2});
+    down = check_out_array(seq[1], 1, "elbow_down", f64, "float64", {m, 2});
+    reach = check_out_array(seq[2], 2, "reachable", b8, "bool", {m});
+    const Span su = span_of(up), sd = span_of(down), sr = span_of(reach), st = span_of(arr);
+    if (overlap(su, sd) || overlap(su, sr) || overlap(sd, sr))
+      throw py::value_error("out: elbow_up, elbow_down and reachable must not share memory");
+    // A target row is read before its own output rows are written, so an
+    // output may be the targets' buffer itself, but not a shifted part of it.
+    if ((overlap(su, st) && su.lo != st.lo) || (overlap(sd, st) && sd.lo != st.lo) || overlap(sr, st))
+      throw py::value_error("out: the output arrays may not partly overlap targets");
+  }
+  const double* T = arr.data();
+  double* pu = static_cast<double*>(up.mutable_data());
+  double* pd = static_cast<double*>(down.mutable_data());
+  bool* pr = static_cast<bool*>(reach.mutable_data());
+  without_gil([&] { motionlab::ik_halfangle_batch(L1, L2, T, m, bv, phi0, pu, pd, pr); });
+  out.elbow_up = up;
+  out.elbow_down = down;
+  out.reachable = reach;
+  return out;
+}
+
+static const char* const HALFANGLE_DOC = R"doc(
+Closed-form IK of a 2-link arm in the half-angle form, both elbow branches.
+
+``q2 = +-2 atan2(sqrt((L1+L2)^2 - r^2), sqrt(r^2 - (L1-L2)^2))`` keeps full
+accuracy near the workspace boundary, where an ``acos`` form loses digits.
+``targets`` is one point (2,) or many (m, 2). Boundary targets give
+``q2 = 0`` (outer circle) or ``+-pi`` (inner circle) exactly; a target at the
+base (only reachable when L1 == L2) gives ``q1 = 0``. ``q1`` is in (-pi, pi].
+
+A batch runs without the GIL and without copies: C-ordered float64
+targets are read in place and the results are written straight into their
+arrays. ``out=(elbow_up, elbow_down, reachable)`` reuses preallocated arrays
+(float64 ``(m, 2)``, float64 ``(m, 2)``, bool ``(m,)``, C-contiguous and
+writeable; an (m, 2) output may be ``targets`` itself) and the result holds
+those very arrays; ``out`` is for batches only.
+
+Returns a :class:`HalfAngleIK`.
+
+>>> s = ml.ik_halfangle(1.0, 1.0, [[1.0, 1.0], [3.0, 0.0]])
+>>> s.elbow_up.round(6).tolist()[0], s.reachable.tolist()
+([1.570796, -1.570796], [True, False])
+>>> buf = (np.empty((2, 2)), np.empty((2, 2)), np.empty(2, dtype=bool))
+>>> ml.ik_halfangle(1.0, 1.0, [[1.0, 1.0], [3.0, 0.0]], out=buf).elbow_up is buf[0]
+True
+)doc";
+
 static void init_ik(py::module_& m) {
   py::enum_<IKStatus>(m, "IKStatus", R"doc(
 Outcome of :func:`ik_jacobian`.
@@ -190,6 +273,22 @@ the targets inside the workspace; unreachable targets have NaN angles.
                ", reachable=" + py::repr(r.reachable).cast<std::string>() + ")";
       });
 
+  // The arm form first: pybind tries the overloads in order, and the generic
+  // form takes any objects (its own checks name the argument), so a wrong
+  // call never ends in pybind's list of signatures.
+  m.def(
+      "ik_halfangle",
+      [](const PlanarArm& arm, py::object targets, py::object out_obj) {
+        if (arm.n() != 2)
+          throw py::value_error("arm: the half-angle IK is for a two-link arm (this one has " +
+                                std::to_string(arm.n()) + " links); use ik_jacobian");
+        return halfangle(arm.lengths()[0], arm.lengths()[1], targets, arm.base(), arm.base_angle(), out_obj);
+      },
+      py::arg("arm"), py::arg("targets"), py::kw_only(), py::arg("out") = py::none(),
+      "The same for a two-link :class:`PlanarArm` (its lengths, base and base angle).\n\n"
+      ">>> arm = ml.PlanarArm([1.0, 1.0], base=(1.0, 0.0))\n"
+      ">>> ml.ik_halfangle(arm, (2.0, 1.0)).elbow_up.round(6).tolist()\n[1.570796, -1.570796]");
+
   m.def(
       "ik_halfangle",
       [](py::object L1o, py::object L2o, py::object targets, py::object base,
@@ -197,86 +296,10 @@ the targets inside the workspace; unreachable targets have NaN angles.
         const double L1 = to_scalar(L1o, "L1"), L2 = to_scalar(L2o, "L2");
         const Eigen::VectorXd b = to_vector(base, "base", 2);
         const double phi0 = to_scalar(base_angle, "base_angle");
-        const motionlab::Vec2 bv(b[0], b[1]);
-        auto arr = as_array(targets, "targets");
-        HalfAngleResult out;
-        if (arr.ndim() == 1) {
-          if (!out_obj.is_none())
-            throw py::value_error("out: only for a batch of targets (an (m, 2) array), not for one target");
-          const Eigen::VectorXd t = to_vector(targets, "targets", 2);
-          const auto s = motionlab::ik_halfangle(L1, L2, motionlab::Vec2(t[0], t[1]), bv, phi0);
-          out.elbow_up = to_numpy(Eigen::VectorXd(s.elbow_up));
-          out.elbow_down = to_numpy(Eigen::VectorXd(s.elbow_down));
-          out.reachable = py::bool_(s.reachable);
-          return out;
-        }
-        if (arr.ndim() != 2 || arr.shape(1) != 2) to_matrix(targets, "targets", -1, 2);  // raises
-        // The batch works on the numpy buffers themselves: `arr` is the
-        // caller's array when it is already C-ordered float64 (x, y per row),
-        // and the results are written straight into the arrays returned, so
-        // nothing is copied and no per-target Python work is done.
-        const py::ssize_t m = arr.shape(0);
-        py::array up, down, reach;
-        if (out_obj.is_none()) {
-          up = py::array_t<double>({m, py::ssize_t(2)});
-          down = py::array_t<double>({m, py::ssize_t(2)});
-          reach = py::array_t<bool>(m);
-        } else {
-          if (!py::isinstance<py::tuple>(out_obj) && !py::isinstance<py::list>(out_obj))
-            throw py::value_error("out: expected a tuple (elbow_up, elbow_down, reachable) of numpy arrays, got " +
-                                  std::string(py::str(py::type::of(out_obj).attr("__name__"))));
-          auto seq = py::reinterpret_borrow<py::sequence>(out_obj);
-          if (py::len(seq) != 3)
-            throw py::value_error("out: expected 3 arrays (elbow_up, elbow_down, reachable), got " +
-                                  std::to_string(py::len(seq)));
-          const py::dtype f64 = py::dtype::of<double>(), b8 = py::dtype::of<bool>();
-          up = check_out_array(seq[0], 0, "elbow_up", f64, "float64", {m, 2});
-          down = check_out_array(seq[1], 1, "elbow_down", f64, "float64", {m, 2});
-          reach = check_out_array(seq[2], 2, "reachable", b8, "bool", {m});
-          const Span su = span_of(up), sd = span_of(down), sr = span_of(reach), st = span_of(arr);
-          if (overlap(su, sd) || overlap(su, sr) || overlap(sd, sr))
-            throw py::value_error("out: elbow_up, elbow_down and reachable must not share memory");
-          // A target row is read before its own output rows are written, so an
-          // output may be the targets' buffer itself, but not a shifted part of it.
-          if ((overlap(su, st) && su.lo != st.lo) || (overlap(sd, st) && sd.lo != st.lo) || overlap(sr, st))
-            throw py::value_error("out: the output arrays may not partly overlap targets");
-        }
-        const double* T = arr.data();
-        double* pu = static_cast<double*>(up.mutable_data());
-        double* pd = static_cast<double*>(down.mutable_data());
-        bool* pr = static_cast<bool*>(reach.mutable_data());
-        without_gil([&] { motionlab::ik_halfangle_batch(L1, L2, T, m, bv, phi0, pu, pd, pr); });
-        out.elbow_up = up;
-        out.elbow_down = down;
-        out.reachable = reach;
-        return out;
+        return halfangle(L1, L2, targets, motionlab::Vec2(b[0], b[1]), phi0, out_obj);
       },
       py::arg("L1"), py::arg("L2"), py::arg("targets"), py::arg("base") = py::make_tuple(0.0, 0.0),
-      py::arg("base_angle") = 0.0, py::kw_only(), py::arg("out") = py::none(), R"doc(
-Closed-form IK of a 2-link arm in the half-angle form, both elbow branches.
-
-``q2 = +-2 atan2(sqrt((L1+L2)^2 - r^2), sqrt(r^2 - (L1-L2)^2))`` keeps full
-accuracy near the workspace boundary, where an ``acos`` form loses digits.
-``targets`` is one point (2,) or many (m, 2). Boundary targets give
-``q2 = 0`` (outer circle) or ``+-pi`` (inner circle) exactly; a target at the
-base (only reachable when L1 == L2) gives ``q1 = 0``. ``q1`` is in (-pi, pi].
-
-A batch runs without the GIL and without copies: C-ordered float64
-targets are read in place and the results are written straight into their
-arrays. ``out=(elbow_up, elbow_down, reachable)`` reuses preallocated arrays
-(float64 ``(m, 2)``, float64 ``(m, 2)``, bool ``(m,)``, C-contiguous and
-writeable; an (m, 2) output may be ``targets`` itself) and the result holds
-those very arrays; ``out`` is for batches only.
-
-Returns a :class:`HalfAngleIK`.
-
->>> s = ml.ik_halfangle(1.0, 1.0, [[1.0, 1.0], [3.0, 0.0]])
->>> s.elbow_up.round(6).tolist()[0], s.reachable.tolist()
-([1.570796, -1.570796], [True, False])
->>> buf = (np.empty((2, 2)), np.empty((2, 2)), np.empty(2, dtype=bool))
->>> ml.ik_halfangle(1.0, 1.0, [[1.0, 1.0], [3.0, 0.0]], out=buf).elbow_up is buf[0]
-True
-)doc");
+      py::arg("base_angle") = 0.0, py::kw_only(), py::arg("out") = py::none(), HALFANGLE_DOC);
 }
 
 MOTIONLAB_BIND(20, init_ik)
