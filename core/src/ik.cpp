@@ -13,11 +13,22 @@ const char* to_string(IKStatus s) {
     case IKStatus::max_iterations: return "max_iterations";
     case IKStatus::unreachable: return "unreachable";
     case IKStatus::singular: return "singular";
+    case IKStatus::joint_limit: return "joint_limit";
   }
   return "unknown";
 }
 
 namespace {
+
+// True when some joint sits on a limit that the descent direction J^T e
+// pushes outward (the joints the solver's step leaves out).
+bool pushed_past_limit(const Jacobian& J, const Vec2& e, const VecX& q, const VecX& lo, const VecX& hi) {
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    const double g = J(0, i) * e[0] + J(1, i) * e[1];
+    if ((q[i] >= hi[i] && g > 0.0) || (q[i] <= lo[i] && g < 0.0)) return true;
+  }
+  return false;
+}
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kEps = std::numeric_limits<double>::epsilon();
@@ -355,6 +366,8 @@ void ik_jacobian(const PlanarArm& arm, const Vec2& target, const Eigen::Ref<cons
     out.status = IKStatus::converged;
   } else if (unreachable) {
     out.status = IKStatus::unreachable;
+  } else if (stalled && has_limits && pushed_past_limit(ws.J, e, out.q, ws.lo, ws.hi)) {
+    out.status = IKStatus::joint_limit;
   } else if (stalled && normal_matrix(ws.J.data(), nullptr, n, e).rank_deficient) {
     out.status = IKStatus::singular;
   } else {

@@ -234,8 +234,10 @@ TEST(IKJacobian, JointLimitsRespected) {
     // Otherwise the solver stopped at a local minimum of the box-constrained
     // problem: first-order (KKT) conditions hold for g = J^T e, the descent
     // direction of |e|^2: g_i ~ 0 for a free joint, g_i pushes outward for a
-    // joint on its limit. It never claims "unreachable" for this target.
-    EXPECT_EQ(r.status, IKStatus::max_iterations);
+    // joint on its limit. It never claims "unreachable" for this target; a
+    // stall against a limit is joint_limit (an iteration budget too small to
+    // stall, max_iterations).
+    EXPECT_TRUE(r.status == IKStatus::joint_limit || r.status == IKStatus::max_iterations) << to_string(r.status);
     EXPECT_TRUE(r.limited);
     const Vec2 e = target - arm.end_effector(r.q);
     const Eigen::VectorXd g = arm.jacobian(r.q).transpose() * e;
@@ -262,7 +264,8 @@ TEST(IKJacobian, LimitBlockingTheSolution) {
   opt.lower = vec({-kInf, -0.5});
   opt.upper = vec({kInf, 0.5});
   const IKResult r = ik_jacobian(arm, Vec2(r_target, 0.0), vec({0.2, 0.3}), opt);
-  EXPECT_EQ(r.status, IKStatus::max_iterations);
+  EXPECT_EQ(r.status, IKStatus::joint_limit);
+  EXPECT_LT(r.iterations, opt.max_iter);  // it stopped on the stall, not on the budget
   EXPECT_TRUE(r.limited);
   EXPECT_EQ(std::abs(r.q[1]), 0.5);
   EXPECT_NEAR(r.error, r_best - r_target, 1e-6);

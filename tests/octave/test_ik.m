@@ -61,7 +61,7 @@ function test_ik()
   rt = sqrt(2 + 2*cos(1));
   r = ml_ik_jacobian(a11, [rt 0], [0.2 0.3], 'lower', [-Inf -0.5], 'upper', [Inf 0.5]);
   assert(r.limited);
-  assert(strcmp(r.status, 'max_iterations'));
+  assert(strcmp(r.status, 'joint_limit'));
   assert(abs(r.q(2)), 0.5);
   assert(r.error, sqrt(2 + 2*cos(0.5)) - rt, 1e-6);
   % explicit adaptive damping

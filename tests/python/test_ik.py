@@ -109,7 +109,8 @@ def test_joint_limits():
     r_target = math.sqrt(2 + 2 * math.cos(1.0))
     r = ml.ik_jacobian(arm, (r_target, 0.0), (0.2, 0.3), lower=[-np.inf, -0.5], upper=[np.inf, 0.5])
     assert r.limited
-    assert r.status.name == "max_iterations"
+    assert r.status.name == "joint_limit"      # the limit, not the budget, stops it
+    assert r.iterations < 200
     assert abs(r.q[1]) == 0.5
     assert r.error == pytest.approx(math.sqrt(2 + 2 * math.cos(0.5)) - r_target, abs=1e-6)
     # a solution inside the limits is found and respected

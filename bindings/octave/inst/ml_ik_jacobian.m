@@ -9,7 +9,7 @@ function r = ml_ik_jacobian(arm, target, q0, varargin)
 %   'max_iterations', 1 the textbook single update). 'lower'/'upper': joint limits
 %   (n values, -Inf/Inf allowed); the joints are clamped.
 %   r has fields q (1 x n), status ('converged', 'max_iterations',
-%   'unreachable', 'singular'), iterations, error (final |e|), limited (true
+%   'unreachable', 'singular', or 'joint_limit': stalled against a limit), iterations, error (final |e|), limited (true
 %   when some joint sits on a limit). A target outside the workspace is
 %   always 'unreachable', with the closest configuration found. With adaptive
 %   damping and no limits, a singular q0 (stretched or folded arm) is first

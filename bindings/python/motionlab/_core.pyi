@@ -53,6 +53,7 @@ class IKStatus(_Pybind11Enum):
     max_iterations: IKStatus
     unreachable: IKStatus
     singular: IKStatus
+    joint_limit: IKStatus
     @property
     def name(self) -> str: ...
     @property

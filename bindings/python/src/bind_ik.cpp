@@ -162,7 +162,9 @@ Outcome of :func:`ik_jacobian`.
 
 - ``converged``: reachable target and ``error <= tol``.
 - ``max_iterations``: ``max_iter`` steps without reaching ``tol``, or a stall
-  at a regular configuration (e.g. a joint limit blocks the way).
+  at a regular configuration away from the joint limits.
+- ``joint_limit``: reachable target, but the solver stalled with a joint on a
+  limit the descent pushes against: the limits block the way.
 - ``unreachable``: the target lies outside the annulus
   ``inner_reach <= |target - base| <= reach``; ``q`` is the closest
   configuration found. Never reported as converged.
@@ -177,7 +179,8 @@ Outcome of :func:`ik_jacobian`.
       .value("converged", IKStatus::converged)
       .value("max_iterations", IKStatus::max_iterations)
       .value("unreachable", IKStatus::unreachable)
-      .value("singular", IKStatus::singular);
+      .value("singular", IKStatus::singular)
+      .value("joint_limit", IKStatus::joint_limit);
 
   py::class_<IKResult>(m, "IKResult", R"doc(
 Result of :func:`ik_jacobian` (read-only).

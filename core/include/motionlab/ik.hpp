@@ -30,10 +30,13 @@ namespace motionlab {
 //                 lost rank: sigma_min(J) <= 1e-6 sigma_max(J). Typical
 //                 case: starting fully stretched or folded with the error
 //                 along the arm, so J^T e = 0 and no update exists.
+//  joint_limit    the target is reachable, the solver stalled (as above) with
+//                 a joint on a limit that the descent direction J^T e pushes
+//                 outward: the limits, not the arm, block the way.
 //  max_iterations anything else: max_iter steps without reaching tol, or a
-//                 stall at a full-rank J (a joint limit blocking the way, or a
-//                 tol below what rounding allows).
-enum class IKStatus { converged, max_iterations, unreachable, singular };
+//                 stall at a full-rank J away from the limits (e.g. a tol
+//                 below what rounding allows).
+enum class IKStatus { converged, max_iterations, unreachable, singular, joint_limit };
 
 const char* to_string(IKStatus s);
 
