@@ -17,17 +17,27 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 say() { printf '[packaging] %s\n' "$*"; }
 t0=$SECONDS
-# The wheel is built by .venv's pip with build isolation off (its build
-# requirements are already there), then installed with its runtime
-# dependencies into a clean virtual environment.
-# With ccache (tools/setup.sh builds build/ through it) the wheel's objects are
-# the ones build/ compiled: the core is compiled once per test run, then linked.
-launcher=()
-if command -v ccache >/dev/null; then launcher=(-Ccmake.define.CMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
-"$PY" -m pip wheel -q --no-build-isolation --no-deps "${launcher[@]}" \
-  -Cbuild-dir="$here/build/wheel" -w "$tmp/wheels" "$here"
+# The binary wheel of tools/wheel.sh (built through ccache from build/'s
+# objects, then repaired by auditwheel so that it carries NLopt, libpng and
+# FreeType), installed with its runtime dependencies into a clean virtual
+# environment: no compiler and no -dev package is needed there.
+MOTIONLAB_PYTHON="$PY" bash "$here/tools/wheel.sh" "$tmp/wheels"
+whl=("$tmp"/wheels/motionlab-*manylinux*.whl)
+[ -f "${whl[0]}" ] || { say "FAILED: tools/wheel.sh wrote no manylinux wheel"; exit 1; }
 python3 -m venv "$tmp/venv"
-"$tmp/venv/bin/python" -m pip install -q "$tmp"/wheels/motionlab-*.whl
+t=$SECONDS
+"$tmp/venv/bin/python" -m pip install -q "${whl[0]}"
+say "installed $(basename "${whl[0]}") with its dependencies in $((SECONDS - t)) s"
+# The extension finds the libraries the wheel carries, not the system's.
+core_so="$("$tmp/venv/bin/python" -c 'import motionlab._core as c; print(c.__file__)')"
+for lib in libnlopt libpng libfreetype; do
+  where="$(ldd "$core_so" | awk -v l="$lib" 'index($1, l) == 1 {print $3}')"
+  case "$where" in
+    */motionlab.libs/*) ;;
+    *) say "FAILED: $lib resolves to '$where', not to the wheel's motionlab.libs"; exit 1 ;;
+  esac
+done
+say "the extension links the wheel's own NLopt, libpng and FreeType (motionlab.libs)"
 say "wheel built and installed with its dependencies ($((SECONDS - t0)) s)"
 mkdir "$tmp/run"
 cd "$tmp/run"
