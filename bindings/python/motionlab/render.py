@@ -144,10 +144,12 @@ def _frame_rgb(frame):
 
     if isinstance(frame, Figure):
         return frame.render()
-    canvas = getattr(frame, "canvas", None)
-    if canvas is not None and hasattr(canvas, "buffer_rgba"):   # matplotlib, any backend with Agg
-        canvas.draw()
-        return np.asarray(canvas.buffer_rgba())[..., :3].copy()
+    if hasattr(frame, "savefig") and hasattr(frame, "canvas"):   # a matplotlib figure
+        if not hasattr(frame.canvas, "buffer_rgba"):   # a bare matplotlib.figure.Figure: draw it with Agg
+            from matplotlib.backends.backend_agg import FigureCanvasAgg
+            FigureCanvasAgg(frame)
+        frame.canvas.draw()
+        return np.asarray(frame.canvas.buffer_rgba())[..., :3].copy()
     if hasattr(frame, "convert") and hasattr(frame, "size"):    # a PIL image
         frame = frame.convert("RGB")
     a = np.asarray(frame)
