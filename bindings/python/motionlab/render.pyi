@@ -1,6 +1,6 @@
 """Type stubs of motionlab.render (the classes live in motionlab._core._render)."""
 import os
-from typing import Optional, Sequence, Tuple, Union
+from typing import Iterable, Optional, Sequence, Tuple, Union
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
@@ -8,7 +8,7 @@ ColorLike = Union[str, Tuple[float, float, float], Tuple[float, float, float, fl
 RGBA = Tuple[float, float, float, float]
 
 __all__ = ["Figure", "Axes", "Axes3D", "backends", "colormaps", "colormap", "to_rgba", "named_colors",
-           "svg_to_pdf", "COLORS", "COLORMAPS", "CYCLE", "FORMATS", "FIGURE_DPI"]
+           "svg_to_pdf", "animation", "Animation", "ANIMATION_FORMATS", "COLORS", "COLORMAPS", "CYCLE", "FORMATS", "FIGURE_DPI"]
 COLORMAPS: Tuple[str, ...]
 COLORS: dict[str, RGBA]
 CYCLE: Tuple[RGBA, ...]
@@ -21,6 +21,22 @@ def colormap(name: str, t: ArrayLike) -> NDArray[np.float64]: ...
 def svg_to_pdf(svg: str, path: Union[str, os.PathLike]) -> None: ...
 
 FIGURE_DPI: float
+ANIMATION_FORMATS: Tuple[str, ...]
+
+class Animation:
+    data: bytes
+    format: str
+    n_frames: int
+    size: Tuple[int, int]
+    fps: float
+    def __init__(self, data: bytes, format: str, n_frames: int, size: Tuple[int, int], fps: float) -> None: ...
+    @property
+    def mimetype(self) -> str: ...
+    def save(self, path: Union[str, os.PathLike]) -> None: ...
+    def _repr_mimebundle_(self, include: object = None, exclude: object = None) -> dict[str, str]: ...
+
+def animation(frames: Iterable[object], fps: float = 10.0, format: str = "png", colors: Optional[int] = 256,
+              loop: int = 0) -> Animation: ...
 FORMATS: Tuple[str, ...]
 
 class Axes:
