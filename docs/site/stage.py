@@ -80,8 +80,9 @@ def _cells(nb: dict) -> list:
             for c in nb["cells"]]
 
 
-def executed_is_current(lesson: Path, executed: Path, inputs_mtime: float) -> bool:
-    """Whether the executed copy shows the current lesson run on the current code."""
+def executed_is_current(lesson: Path, executed: Path, inputs_mtime: float, quick: bool = True) -> bool:
+    """Whether the executed copy shows the current lesson run on the current code
+    (in quick mode, or at full size with ``quick=False``)."""
     if not executed.is_file() or executed.stat().st_mtime < max(inputs_mtime, lesson.stat().st_mtime):
         return False
     try:
@@ -89,16 +90,17 @@ def executed_is_current(lesson: Path, executed: Path, inputs_mtime: float) -> bo
     except ValueError:
         return False
     return (_cells(ran) == _cells(json.loads(lesson.read_text(encoding="utf-8")))
-            and ran.get("metadata", {}).get("motionlab", {}).get("quick") is True)
+            and ran.get("metadata", {}).get("motionlab", {}).get("quick") is quick)
 
 
-def execute_lesson(lesson: Path, out: Path) -> None:
-    """Run the lesson top to bottom as test_lessons.py does and save it with outputs."""
+def execute_lesson(lesson: Path, out: Path, quick: bool = True) -> None:
+    """Run the lesson top to bottom as test_lessons.py does and save it with
+    outputs (``quick=False``: at full size, without MOTIONLAB_LESSON_QUICK)."""
     import nbclient
     import nbformat
     env = {"PATH": str(Path(sys.executable).parent) + os.pathsep + os.environ.get("PATH", ""),
            "PYTHONPATH": str(ROOT / "bindings" / "python"), "MPLBACKEND": "Agg",
-           "MOTIONLAB_LESSON_QUICK": "1"}
+           "MOTIONLAB_LESSON_QUICK": "1" if quick else "0"}
     saved = {k: os.environ.get(k) for k in env}
     os.environ.update(env)   # the kernel inherits this process's environment
     try:
@@ -113,7 +115,7 @@ def execute_lesson(lesson: Path, out: Path) -> None:
                 os.environ.pop(k, None)
             else:
                 os.environ[k] = v
-    nb.metadata["motionlab"] = {"quick": True}
+    nb.metadata["motionlab"] = {"quick": quick}
     out.parent.mkdir(parents=True, exist_ok=True)
     nbformat.write(nb, str(out))
 
