@@ -1,7 +1,7 @@
 """The lessons as a folder to hand out: every lesson executed, as a
 self-contained HTML page and as a notebook.
 
-    python tools/handout.py [--out DIR] [--quick] [--stripped] [--fresh]
+    python tools/handout.py [--out DIR] [--quick] [--stripped] [--fresh] [--only NN ...]
     (or bash tools/handout.sh ..., which sets up the environment first)
 
 writes into DIR (default build/handout/):
@@ -150,11 +150,17 @@ def title(nb: dict, fallback: str) -> str:
     return fallback
 
 
-def handout(out: Path, quick: bool = False, stripped: bool = False, fresh: bool = False) -> list:
-    """Writes the folder; returns the lessons' names."""
+def handout(out: Path, quick: bool = False, stripped: bool = False, fresh: bool = False, only=None) -> list:
+    """Writes the folder; returns the lessons' names. ``only``: lesson numbers
+    or names to take (e.g. ``["01", "04"]``), default all."""
     out.mkdir(parents=True, exist_ok=True)
     rows, names = [], []
-    for lesson in sorted((ROOT / "lessons").glob("*.ipynb")):
+    lessons = sorted((ROOT / "lessons").glob("*.ipynb"))
+    if only:
+        lessons = [p for p in lessons if any(p.stem == k or p.stem.startswith(f"{k}_") for k in only)]
+        if not lessons:
+            raise SystemExit(f"[handout] --only {' '.join(only)}: no such lesson")
+    for lesson in lessons:
         nb = executed(lesson, quick, fresh)
         page = out / (lesson.stem + ".html")
         page.write_text(export_html(nb), encoding="utf-8")
@@ -183,9 +189,10 @@ def main(argv=None) -> int:
     ap.add_argument("--stripped", action="store_true",
                     help="hand out the notebooks without outputs (the HTML pages keep theirs)")
     ap.add_argument("--fresh", action="store_true", help="execute every lesson even when a current copy exists")
+    ap.add_argument("--only", nargs="+", metavar="NN", help="only these lessons (numbers or names), e.g. --only 01 04")
     a = ap.parse_args(argv)
     t0 = time.perf_counter()
-    names = handout(a.out.resolve(), a.quick, a.stripped, a.fresh)
+    names = handout(a.out.resolve(), a.quick, a.stripped, a.fresh, a.only)
     log(f"{len(names)} lessons in {a.out} ({time.perf_counter() - t0:.0f} s); zip the folder to hand it out")
     return 0
 
