@@ -175,6 +175,11 @@ class Animation:
 
     Attributes: ``data`` (the file's bytes), ``format`` (``'png'`` or
     ``'gif'``), ``n_frames``, ``size`` (width, height), ``fps``.
+
+    >>> import numpy as np, motionlab.render as mr
+    >>> a = mr.animation([np.zeros((8, 8, 3), np.uint8), np.ones((8, 8, 3))], fps=2, format="gif")
+    >>> a.mimetype, a.n_frames, list(a._repr_mimebundle_())
+    ('image/gif', 2, ['image/gif', 'text/plain'])
     """
 
     def __init__(self, data, format, n_frames, size, fps):
