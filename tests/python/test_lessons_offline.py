@@ -76,6 +76,19 @@ def test_page_is_self_contained(folder, lesson):
     assert "to_jshtml" not in html and "animation.js" not in html.lower()
 
 
+def test_an_output_that_loads_from_a_cdn_is_refused():
+    pytest.importorskip("nbconvert")
+    handout = _load_handout()
+    cell = {"cell_type": "code", "id": "c", "metadata": {}, "execution_count": 1, "source": "x",
+            "outputs": [{"output_type": "display_data", "metadata": {},
+                         "data": {"text/html": '<link rel="stylesheet" href="https://cdn.example.org/fa.css">'}}]}
+    nb = {"cells": [cell], "metadata": {}, "nbformat": 4, "nbformat_minor": 5}
+    with pytest.raises(ValueError, match="cdn.example.org"):
+        handout.export_html(nb)
+    cell["outputs"][0]["data"] = {"text/plain": "fine"}
+    assert "cdn.example.org" not in handout.export_html(nb)
+
+
 @pytest.mark.parametrize("lesson", LESSONS, ids=[p.stem for p in LESSONS])
 def test_notebook_outputs_need_no_trust(folder, lesson):
     nb = json.loads((folder / lesson.name).read_text(encoding="utf-8"))
