@@ -174,7 +174,9 @@ class Animation:
     embed as an ``<img>`` that needs no script and no network.
 
     Attributes: ``data`` (the file's bytes), ``format`` (``'png'`` or
-    ``'gif'``), ``n_frames``, ``size`` (width, height), ``fps``.
+    ``'gif'``), ``n_frames`` (frames given: the encoder stores a run of
+    identical frames once, shown for their summed time, so repeating a frame
+    holds it at no cost), ``size`` (width, height), ``fps``.
 
     >>> import numpy as np, motionlab.render as mr
     >>> a = mr.animation([np.zeros((8, 8, 3), np.uint8), np.ones((8, 8, 3))], fps=2, format="gif")
