@@ -95,12 +95,13 @@ def mathjax_js() -> str:
 
 
 _EXPORTER = None
+_RESOURCES: dict = {}   # what the template inlines: MathJax's configuration and code
 
 
 def export_html(nb: dict) -> str:
     """One executed notebook (a dict) as a self-contained HTML page; raises
     ValueError when the page would still load anything from the network."""
-    global _EXPORTER
+    global _EXPORTER, _RESOURCES
     import jinja2
     import nbformat
     from nbconvert import HTMLExporter
@@ -108,15 +109,13 @@ def export_html(nb: dict) -> str:
 
     if _EXPORTER is None:
         _EXPORTER = HTMLExporter(template_name="lab", extra_loaders=[jinja2.DictLoader({"handout.html.j2": _TEMPLATE})],
-                                 embed_images=False)   # the lessons' Markdown links no image
+                                 embed_images=False)   # no lesson's Markdown links an image file
         _EXPORTER.template_file = "handout.html.j2"
-        _EXPORTER._handout_resources = {"handout_mathjax_config": _MATHJAX_CONFIG,
-                                        "handout_mathjax_js": mathjax_js()}
+        _RESOURCES = {"handout_mathjax_config": _MATHJAX_CONFIG, "handout_mathjax_js": mathjax_js()}
     nb = dict(nb, cells=[dict(c, id=c.get("id") or f"cell-{i}") for i, c in enumerate(nb["cells"])],
               nbformat_minor=max(5, nb.get("nbformat_minor", 0)))   # nbformat 4.5 wants cell ids
-    # from_dict, not reads: reading validates with jsonschema, whose first import alone takes ~10 s
     node = rejoin_lines(nbformat.from_dict(nb))            # one string per source, as nbconvert wants
-    body, _ = _EXPORTER.from_notebook_node(node, resources=dict(_EXPORTER._handout_resources))
+    body, _ = _EXPORTER.from_notebook_node(node, resources=dict(_RESOURCES))
     remote = REMOTE.search(body)
     if remote:
         raise ValueError(f"the exported page loads {remote.group(0)[:120]!r} from the network")
