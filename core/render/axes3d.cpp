@@ -355,6 +355,16 @@ void Axes3D::surface(const VecX& xs, const VecX& ys, const MatX& Z, Colormap cma
         d->to_box(xs[j], ys[i], Z(i, j), &box[3 * k]);
         scr[k] = d->project_box(&box[3 * k]);
       }
+    // The wireframe's line spacing in nodes: at most about 40 lines each way.
+    const Eigen::Index si = std::max<Eigen::Index>(1, (ny + 39) / 40), sj = std::max<Eigen::Index>(1, (nx + 39) / 40);
+    // In GL the fragment shader draws the wireframe on the faces (from grid
+    // coordinates in u, v): thin strokes would add as many small triangles
+    // as the faces have, each costly to rasterise with multisampling. It
+    // shows the lines where the faces are, so a grid with holes (NaN nodes,
+    // where a stroke may run between faces) and the vector output keep the
+    // strokes.
+    const bool all_ok = std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; });
+    const bool shader_grid = wireframe && all_ok && sc.ops == nullptr;
     std::vector<detail::Vertex> vert(static_cast<size_t>(nx * ny));
     for (Eigen::Index i = 0; i < ny; ++i)
       for (Eigen::Index j = 0; j < nx; ++j) {
@@ -373,15 +383,19 @@ void Axes3D::surface(const VecX& xs, const VecX& ys, const MatX& Z, Colormap cma
         float vn[3];
         d->view_dir(n, vn);
         const Color c = colormap_color(cmap, (Z(i, j) - v0) / (v1 - v0));
+        const float gu = shader_grid ? float(double(j) / double(sj)) : 0.0f;
+        const float gv = shader_grid ? float(double(i) / double(si)) : 0.0f;
         vert[k] = {float(scr[k].x), float(scr[k].y), float(scr[k].z), vn[0], vn[1], vn[2],
-                   float(c.r), float(c.g), float(c.b), 1.0f, 0, 0};
+                   float(c.r), float(c.g), float(c.b), 1.0f, gu, gv};
       }
-    sc.mode = shading ? detail::Mode::lit : detail::Mode::flat;
+    if (shader_grid) sc.mode = shading ? detail::Mode::lit_grid : detail::Mode::flat_grid;
+    else sc.mode = shading ? detail::Mode::lit : detail::Mode::flat;
     auto tri = [&](size_t a, size_t b, size_t c) {
       sc.emit(vert[a]);
       sc.emit(vert[b]);
       sc.emit(vert[c]);
     };
+    if (!sc.recording()) sc.verts.reserve(sc.verts.size() + static_cast<size_t>(6 * (nx - 1) * (ny - 1)));
     for (Eigen::Index i = 0; i + 1 < ny; ++i)
       for (Eigen::Index j = 0; j + 1 < nx; ++j) {
         const size_t a = id(i, j), b = id(i, j + 1), c = id(i + 1, j + 1), e = id(i + 1, j);
@@ -396,13 +410,11 @@ void Axes3D::surface(const VecX& xs, const VecX& ys, const MatX& Z, Colormap cma
           else tri(a, b, c);
         }
       }
-    if (wireframe) {
+    if (wireframe && !shader_grid) {
       sc.mode = detail::Mode::flat;
-      const Color wc{0.1, 0.1, 0.1, 0.5};
-      const Eigen::Index si = std::max<Eigen::Index>(1, (ny + 39) / 40), sj = std::max<Eigen::Index>(1, (nx + 39) / 40);
       std::vector<P3> run;
       auto flush = [&]() {
-        if (run.size() >= 2) detail::stroke(sc, run, 0.8, wc);
+        if (run.size() >= 2) detail::stroke(sc, run, detail::kWireWidth, detail::kWireColor);
         run.clear();
       };
       // Grid lines along rows, then along columns; NaN nodes break them.

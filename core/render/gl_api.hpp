@@ -129,6 +129,7 @@ constexpr GLboolean TRUE_ = 1;
   X(void, Uniform1f, (GLint, GLfloat))                                                        \
   X(void, Uniform2f, (GLint, GLfloat, GLfloat))                                               \
   X(void, Uniform3f, (GLint, GLfloat, GLfloat, GLfloat))                                      \
+  X(void, Uniform4f, (GLint, GLfloat, GLfloat, GLfloat, GLfloat))                             \
   X(void, GenVertexArrays, (GLsizei, GLuint*))                                                \
   X(void, DeleteVertexArrays, (GLsizei, const GLuint*))                                       \
   X(void, BindVertexArray, (GLuint))                                                          \

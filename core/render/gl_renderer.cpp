@@ -21,40 +21,77 @@ namespace {
 
 // Pixel coordinates go straight to clip space; lit fragments use a two-sided
 // Lambert term so surfaces seen from below are shaded too.
-const char* kVertexShader = R"(#version 330 core
+//
+// One program per mode (flat, lit, text), each passing on only the inputs
+// it uses: llvmpipe sets up and interpolates every varying per triangle and
+// fragment, and runs both sides of a branch on a uniform with masks (so one
+// program with a mode switch would sample the glyph atlas for every mesh
+// fragment). The colour math is the same as in one program.
+const char* kVertexShader = R"(
+#define LIT (MODE == 1 || MODE == 3)
 layout(location = 0) in vec3 a_pos;
-layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_color;
-layout(location = 3) in vec2 a_uv;
 uniform vec2 u_size;
 out vec4 v_color;
+#if LIT
+layout(location = 1) in vec3 a_normal;
 out vec3 v_normal;
+#endif
+#if MODE >= 2
+layout(location = 3) in vec2 a_uv;
 out vec2 v_uv;
+#endif
 void main() {
   gl_Position = vec4(2.0 * a_pos.x / u_size.x - 1.0, 1.0 - 2.0 * a_pos.y / u_size.y, a_pos.z, 1.0);
   v_color = a_color;
+#if LIT
   v_normal = a_normal;
+#endif
+#if MODE >= 2
   v_uv = a_uv;
+#endif
 }
 )";
 
-const char* kFragmentShader = R"(#version 330 core
+// Grid modes: (u, v) are grid coordinates that are whole numbers on the
+// wireframe's lines. A line's coverage of a pixel is that of a band
+// u_wire_width pixels wide across the pixel (box filter), from the distance
+// to the nearest line in pixels; the two families are blended one after the
+// other, as two strokes of alpha u_wire.a would be.
+const char* kFragmentShader = R"(
+#define LIT (MODE == 1 || MODE == 3)
 in vec4 v_color;
+#if LIT
 in vec3 v_normal;
-in vec2 v_uv;
-uniform int u_mode;
-uniform sampler2D u_atlas;
 uniform vec3 u_light;
 uniform float u_ambient;
+#endif
+#if MODE == 2
+in vec2 v_uv;
+uniform sampler2D u_atlas;
+#elif MODE >= 3
+in vec2 v_uv;
+uniform vec4 u_wire;
+uniform float u_wire_width;
+float line_coverage(float g) {
+  float px = length(vec2(dFdx(g), dFdy(g)));
+  float dist = abs(g - floor(g + 0.5)) / max(px, 1e-6);
+  return clamp(min(u_wire_width, 0.5 * u_wire_width + 0.5 - dist), 0.0, 1.0);
+}
+#endif
 out vec4 frag;
 void main() {
   vec4 c = v_color;
-  if (u_mode == 1) {
-    float d = abs(dot(normalize(v_normal), u_light));
-    c.rgb *= u_ambient + (1.0 - u_ambient) * d;
-  } else if (u_mode == 2) {
-    c.a *= texture(u_atlas, v_uv / vec2(textureSize(u_atlas, 0))).r;
-  }
+#if LIT
+  float d = abs(dot(normalize(v_normal), u_light));
+  c.rgb *= u_ambient + (1.0 - u_ambient) * d;
+#endif
+#if MODE == 2
+  c.a *= texture(u_atlas, v_uv / vec2(textureSize(u_atlas, 0))).r;
+#elif MODE >= 3
+  c.rgb = mix(c.rgb, u_wire.rgb, u_wire.a * line_coverage(v_uv.x));
+  c.rgb = mix(c.rgb, u_wire.rgb, u_wire.a * line_coverage(v_uv.y));
+#endif
   frag = c;
 }
 )";
@@ -92,20 +129,26 @@ GLRenderer::GLRenderer(std::unique_ptr<GLContext> ctx) : ctx_(std::move(ctx)), g
     require_ok(s, gl::COMPILE_STATUS, g_.GetShaderiv, g_.GetShaderInfoLog, "shader compilation failed: ");
     return s;
   };
-  const gl::GLuint vs = compile(gl::VERTEX_SHADER, kVertexShader);
-  const gl::GLuint fs = compile(gl::FRAGMENT_SHADER, kFragmentShader);
-  program_ = g_.CreateProgram();
-  g_.AttachShader(program_, vs);
-  g_.AttachShader(program_, fs);
-  g_.LinkProgram(program_);
-  g_.DeleteShader(vs);
-  g_.DeleteShader(fs);
-  require_ok(program_, gl::LINK_STATUS, g_.GetProgramiv, g_.GetProgramInfoLog, "shader link failed: ");
-  u_size_ = g_.GetUniformLocation(program_, "u_size");
-  u_mode_ = g_.GetUniformLocation(program_, "u_mode");
-  u_atlas_ = g_.GetUniformLocation(program_, "u_atlas");
-  u_light_ = g_.GetUniformLocation(program_, "u_light");
-  u_ambient_ = g_.GetUniformLocation(program_, "u_ambient");
+  for (int m = 0; m < kModes; ++m) {
+    const std::string head = "#version 330 core\n#define MODE " + std::to_string(m) + "\n";
+    const std::string vsrc = head + kVertexShader, fsrc = head + kFragmentShader;
+    const gl::GLuint vs = compile(gl::VERTEX_SHADER, vsrc.c_str());
+    const gl::GLuint fs = compile(gl::FRAGMENT_SHADER, fsrc.c_str());
+    Program& p = programs_[m];
+    p.id = g_.CreateProgram();
+    g_.AttachShader(p.id, vs);
+    g_.AttachShader(p.id, fs);
+    g_.LinkProgram(p.id);
+    g_.DeleteShader(vs);
+    g_.DeleteShader(fs);
+    require_ok(p.id, gl::LINK_STATUS, g_.GetProgramiv, g_.GetProgramInfoLog, "shader link failed: ");
+    p.u_size = g_.GetUniformLocation(p.id, "u_size");
+    p.u_atlas = g_.GetUniformLocation(p.id, "u_atlas");
+    p.u_light = g_.GetUniformLocation(p.id, "u_light");
+    p.u_ambient = g_.GetUniformLocation(p.id, "u_ambient");
+    p.u_wire = g_.GetUniformLocation(p.id, "u_wire");
+    p.u_wire_width = g_.GetUniformLocation(p.id, "u_wire_width");
+  }
 
   g_.GenVertexArrays(1, &vao_);
   g_.BindVertexArray(vao_);
@@ -151,7 +194,7 @@ GLRenderer::~GLRenderer() {
     g_.DeleteTextures(1, &atlas_);
     g_.DeleteBuffers(1, &vbo_);
     g_.DeleteVertexArrays(1, &vao_);
-    g_.DeleteProgram(program_);
+    for (const Program& p : programs_) g_.DeleteProgram(p.id);
   } catch (...) {
     // Could not bind: destroying the context below frees its objects anyway.
   }
@@ -228,14 +271,19 @@ void GLRenderer::draw(const Scene& sc, const Font& font, int fig_width, int fig_
   g_.DepthFunc(gl::LEQUAL);
   g_.Disable(gl::CULL_FACE);
 
-  g_.UseProgram(program_);
-  g_.Uniform2f(u_size_, float(fig_width), float(fig_height));
-  g_.Uniform1i(u_atlas_, 0);
   // One light for GL and the vector writer (Scene::light).
   double lx, ly, lz;
   Scene::light(lx, ly, lz);
-  g_.Uniform3f(u_light_, float(lx), float(ly), float(lz));
-  g_.Uniform1f(u_ambient_, float(Scene::kAmbient));
+  for (const Program& p : programs_) {
+    g_.UseProgram(p.id);
+    g_.Uniform2f(p.u_size, float(fig_width), float(fig_height));
+    if (p.u_atlas >= 0) g_.Uniform1i(p.u_atlas, 0);
+    if (p.u_light >= 0) g_.Uniform3f(p.u_light, float(lx), float(ly), float(lz));
+    if (p.u_ambient >= 0) g_.Uniform1f(p.u_ambient, float(Scene::kAmbient));
+    if (p.u_wire >= 0)
+      g_.Uniform4f(p.u_wire, float(kWireColor.r), float(kWireColor.g), float(kWireColor.b), float(kWireColor.a));
+    if (p.u_wire_width >= 0) g_.Uniform1f(p.u_wire_width, float(kWireWidth));
+  }
   g_.ActiveTexture(gl::TEXTURE0);
   g_.BindTexture(gl::TEXTURE_2D, atlas_);
   if (atlas_font_ != font.id() || atlas_version_ != font.version() || atlas_w_ != font.atlas_width() ||
@@ -253,12 +301,20 @@ void GLRenderer::draw(const Scene& sc, const Font& font, int fig_width, int fig_
   g_.BindBuffer(gl::ARRAY_BUFFER, vbo_);
   g_.BufferData(gl::ARRAY_BUFFER, static_cast<gl::GLsizeiptr>(sc.verts.size() * sizeof(Vertex)),
                 sc.verts.empty() ? nullptr : sc.verts.data(), gl::STREAM_DRAW);
-  int mode = -1;
+  int mode = -1, blend = -1;
   for (const Batch& b : sc.batches) {
     if (b.count == 0) continue;
     if (static_cast<int>(b.mode) != mode) {
       mode = static_cast<int>(b.mode);
-      g_.Uniform1i(u_mode_, mode);
+      g_.UseProgram(programs_[mode].id);
+    }
+    // Opaque batches (every vertex alpha 1, no glyph coverage) skip blending:
+    // it would give the source colour anyway, at the cost of reading and
+    // mixing every covered sample.
+    const int want = b.opaque && b.mode != Mode::text ? 0 : 1;
+    if (want != blend) {
+      blend = want;
+      if (blend) g_.Enable(gl::BLEND); else g_.Disable(gl::BLEND);
     }
     if (b.depth_test) g_.Enable(gl::DEPTH_TEST); else g_.Disable(gl::DEPTH_TEST);
     g_.DepthMask(b.depth_write ? gl::TRUE_ : gl::FALSE_);

@@ -60,8 +60,13 @@ class GLRenderer {
   std::unique_ptr<GLContext> ctx_;
   const gl::Functions& g_;
   int max_size_ = 0, max_samples_ = 1;
-  gl::GLuint program_ = 0, vao_ = 0, vbo_ = 0, atlas_ = 0;
-  gl::GLint u_size_ = -1, u_mode_ = -1, u_atlas_ = -1, u_light_ = -1, u_ambient_ = -1;
+  // One shader program per Mode.
+  struct Program {
+    gl::GLuint id = 0;
+    gl::GLint u_size = -1, u_atlas = -1, u_light = -1, u_ambient = -1, u_wire = -1, u_wire_width = -1;
+  };
+  Program programs_[kModes];
+  gl::GLuint vao_ = 0, vbo_ = 0, atlas_ = 0;
   std::vector<Target> targets_;
   std::uint64_t clock_ = 0;
   // Which font's atlas (id, version, size) the texture holds.

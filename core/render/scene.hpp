@@ -28,7 +28,15 @@ struct Vertex {
   float u, v;        // atlas pixels (text mode)
 };
 
-enum class Mode : int { flat = 0, lit = 1, text = 2 };
+// flat_grid / lit_grid: a surface with its wireframe drawn by the fragment
+// shader from grid coordinates in (u, v) (GL only, never recorded; see
+// Axes3D::surface).
+enum class Mode : int { flat = 0, lit = 1, text = 2, lit_grid = 3, flat_grid = 4 };
+constexpr int kModes = 5;
+
+// A surface's wireframe: lines of this colour and width (pixels).
+const Color kWireColor{0.1, 0.1, 0.1, 0.5};
+constexpr double kWireWidth = 0.8;
 
 struct ClipRect {
   int x = 0, y = 0, w = 0, h = 0;  // pixels, origin top left
@@ -43,6 +51,7 @@ struct Batch {
   bool depth_test = false, depth_write = false;
   ClipRect clip;
   size_t first = 0, count = 0;
+  bool opaque = true;  // every vertex has alpha 1 (GL may skip blending)
 };
 
 struct P3 {
@@ -128,10 +137,12 @@ struct Scene {
     if (recording() && mode != Mode::text) record_vertex(v);
     if (batches.empty() || batches.back().mode != mode || batches.back().depth_test != depth_test ||
         batches.back().depth_write != depth_write || !(batches.back().clip == clip)) {
-      batches.push_back({mode, depth_test, depth_write, clip, verts.size(), 0});
+      batches.push_back({mode, depth_test, depth_write, clip, verts.size(), 0, true});
     }
     verts.push_back(v);
-    ++batches.back().count;
+    Batch& b = batches.back();
+    ++b.count;
+    if (v.a < 1.0f) b.opaque = false;
   }
   void tri(const P3& a, const P3& b, const P3& c, const Color& col) {
     for (const P3* p : {&a, &b, &c})
