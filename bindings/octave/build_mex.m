@@ -26,7 +26,7 @@ function args = build_mex (varargin)
 % Example (MATLAB or Octave, from the repository's root):
 %   build_mex ();                      % a few minutes: the whole core compiles
 %   addpath (fullfile (pwd, 'bindings', 'octave', 'inst'));
-%   ml_fk ([1 1], [0 pi/2])            % the arm's joint points
+%   ml_arm_fk (ml_planar_arm ([1 1]), [0 pi/2])   % the arm's joint points
 
   here = fileparts (mfilename ('fullpath'));
   root = fileparts (fileparts (here));
