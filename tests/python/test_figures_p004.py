@@ -104,3 +104,15 @@ def test_inputs_figure_data_sum():
     ex, r = p004._example2_run()
     np.testing.assert_allclose(r.inputs.final, ex["h"] * (r.inputs.applied / ex["h"]) + r.inputs.contact,
                                rtol=0, atol=1e-15)
+
+
+def test_rrt_sweep_in_a_pool_gives_the_serial_table(monkeypatch):
+    # the figure command runs the sweep on a pool by default: same rows as in this process
+    monkeypatch.setenv("MOTIONLAB_WORKERS", "1")
+    serial = p004.rrt_sweep(quick=True)
+    monkeypatch.setenv("MOTIONLAB_WORKERS", "2")
+    pooled = p004.rrt_sweep(quick=True)
+    assert serial.attrs["executor"] == "in-process" and pooled.attrs["executor"].startswith("process pool (2")
+    clocks = [c for c in serial.columns if c in ("wall_time", "cpu_time", "seconds")]
+    assert serial.drop(columns=clocks).equals(pooled.drop(columns=clocks))
+    assert len(serial) > 0 and serial["success"].any()
