@@ -16,7 +16,8 @@ def main(argv=None) -> int:
     ap.add_argument("--no-progress", action="store_true")
     ap.add_argument("--workers", type=int, default=None,
                     help="run the papers' seed sweeps in a pool of N processes (sets MOTIONLAB_WORKERS; "
-                         "default: MOTIONLAB_WORKERS if set, else one per usable core; 1: in this process)")
+                         "default: MOTIONLAB_WORKERS if set, else one per usable core at full size and 1 with --quick; "
+                         "1: in this process)")
     ap.add_argument("--jobs", type=int, default=None,
                     help="run up to N papers at once, each in its own process (default: one per usable core; "
                          "1: one after the other in this process)")
@@ -37,12 +38,13 @@ def main(argv=None) -> int:
         if getattr(a, opt) is not None and getattr(a, opt) < 1:
             ap.error(f"--{opt}: expected a positive number of processes, got {getattr(a, opt)}")
     # The sweeps give the same rows in a pool as in this process (seeded runs,
-    # rows in grid order), so a pool is the default wherever there is more
-    # than one core: the seed sweeps are most of the command's time.
+    # rows in grid order), so at full size a pool is the default wherever
+    # there is more than one core: the seed sweeps are most of the command's
+    # time. The quick sweeps are a few runs each, less than starting a pool.
     if a.workers is not None:
         os.environ["MOTIONLAB_WORKERS"] = str(a.workers)
     elif not os.environ.get("MOTIONLAB_WORKERS", "").strip():
-        os.environ["MOTIONLAB_WORKERS"] = str(usable_cores())
+        os.environ["MOTIONLAB_WORKERS"] = str(1 if a.quick else usable_cores())
     # Without a usable OpenGL backend no figure can be drawn: say so in one
     # line (the renderer's message names both backends and what to install)
     # before any computation, instead of a traceback from the first figure.
