@@ -316,3 +316,20 @@ def test_fig5_identical_obstacles_peak_alike(n):
             assert x in xs and y in ys
             assert np.isinf(U[list(ys).index(y), list(xs).index(x)])   # sampled on the point itself
         assert np.all(np.diff(xs) > 0) and np.diff(xs).min() > (xs[-1] - xs[0]) / (m - 1) / 3 - 1e-9
+
+
+def test_papers_side_by_side_write_what_the_serial_run_writes(tmp_path):
+    # the figure command's --jobs path (a spawned process per paper) against the serial run
+    from motionlab.figures import _parallel
+
+    serial = mf.run(tmp_path / "serial", quick=True, papers=["p001"], progress=False, formats="png")
+    side = _parallel.run(tmp_path / "side", quick=True, papers=["p001"], progress=False, formats="png", jobs=2)
+    assert [o.item.name for o in side] == [o.item.name for o in serial] == [i.name for i in mf.items("p001")]
+    for o in serial:
+        if o.item.kind != "fig":
+            assert (tmp_path / "side" / o.path.name).read_bytes() == o.path.read_bytes(), o.path.name
+    def listed(d):  # the report's files in their order
+        return re.findall(r"p001_\w+\.(?:png|csv)", (tmp_path / d / "report.md").read_text())
+
+    assert listed("side") == listed("serial") and set(listed("side")) == {i.filename for i in mf.items("p001")}
+    assert _parallel.paper_order(["p001", "p004"]) == ["p004", "p001"]

@@ -91,7 +91,9 @@ def usable_cores() -> int:
 def profile_text(results, total: float) -> str:
     """The items by time, slowest first, each with its share of ``total``
     (the run's wall time; the rest is the report). An item that reads a
-    sweep first pays for it, the items after it reuse it (``shared``).
+    sweep first pays for it, the items after it reuse it (``shared``). With
+    papers running at once (``--jobs``) their items overlap in time, so the
+    shares add up to more than 100 %.
 
     >>> from types import SimpleNamespace as NS
     >>> print(profile_text([NS(item=NS(name="a"), seconds=1.0), NS(item=NS(name="b"), seconds=3.0)], 4.0))
