@@ -37,6 +37,6 @@ fixed=("$tmp"/fixed/motionlab-*.whl)
 rm -f "$out"/motionlab-*.whl
 cp "${fixed[0]}" "$out/"
 whl="$out/$(basename "${fixed[0]}")"
-say "$(basename "$whl"): $(du -k "$whl" | cut -f1) KiB, bundled: $(
-  "$PY" -m zipfile -l "$whl" | awk '/motionlab\.libs\// {sub(".*motionlab\\.libs/", ""); print $1}' | tr '\n' ' ')"
+bundled="$("$PY" -c 'import sys, zipfile; print(" ".join(sorted(n.split("/")[-1] for n in zipfile.ZipFile(sys.argv[1]).namelist() if "motionlab.libs/" in n and not n.endswith("/"))))' "$whl")"
+say "$(basename "$whl"): $(du -k "$whl" | cut -f1) KiB, bundled: $bundled"
 say "wrote $whl ($((SECONDS - t0)) s)"
