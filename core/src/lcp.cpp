@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace motionlab {
 
@@ -22,7 +23,8 @@ const char* to_string(LCPStatus s) {
 
 namespace {
 
-void check_problem(const Eigen::Ref<const MatX>& M, const Eigen::Ref<const VecX>& q) {
+template <class Mat>
+void check_problem(const Mat& M, const Eigen::Ref<const VecX>& q) {
   if (M.rows() == 0 || M.cols() == 0) invalid("M", "must not be empty");
   if (M.rows() != M.cols())
     invalid("M", "must be square, got (" + fmt(M.rows()) + ", " + fmt(M.cols()) + ")");
@@ -38,7 +40,9 @@ constexpr double kTieTol = 1e-12;
 
 }  // namespace
 
-void lcp_measure(const Eigen::Ref<const MatX>& M, const Eigen::Ref<const VecX>& q, LcpResult& r) {
+namespace {
+template <class Mat>
+void measure(const Mat& M, const Eigen::Ref<const VecX>& q, LcpResult& r) {
   r.w.resize(q.size());
   r.w.noalias() = M * r.z;
   r.w += q;
@@ -46,55 +50,181 @@ void lcp_measure(const Eigen::Ref<const MatX>& M, const Eigen::Ref<const VecX>& 
   for (Eigen::Index i = 0; i < q.size(); ++i) r.residual = std::max(r.residual, std::abs(std::min(r.z[i], r.w[i])));
   r.complementarity = std::abs(r.z.dot(r.w));
 }
+}  // namespace
 
-void LemkeSolver::reserve(int n) {
+void lcp_measure(const Eigen::Ref<const MatX>& M, const Eigen::Ref<const VecX>& q, LcpResult& r) { measure(M, q, r); }
+
+void LemkeSolver::reserve_common(int n) {
   if (n <= cap_) return;
   cap_ = n;
+  basis_.resize(n);
+  ties_.reserve(n);
+  ratio_.resize(n);
+}
+
+void LemkeSolver::reserve(int n) {
+  reserve_common(n);
+  reserve_tableau(n);  // the tableau form, or the fallback of long product-form runs
+  if (form_ == LemkeForm::product) reserve_product(n);
+}
+
+void LemkeSolver::reserve_tableau(int n) {
+  if (n <= tcap_) return;
+  tcap_ = n;
   T_.resize(n, 2 * n + 2);
   col_.resize(n);
   row_.resize(2 * n + 2);
-  basis_.resize(n);
-  ties_.reserve(n);
 }
 
-void LemkeSolver::solve(const Eigen::Ref<const MatX>& M, const Eigen::Ref<const VecX>& q, LcpResult& out,
-                        int max_pivots) {
-  check_problem(M, q);
-  if (max_pivots < 1) invalid("max_pivots", "must be at least 1 (got " + fmt(max_pivots) + ")");
-  solve_unchecked(M, q, out, max_pivots);
+int LemkeSolver::product_limit(int n) { return 2 * n + 2; }
+
+void LemkeSolver::reserve_product(int n) {
+  if (n <= pcap_) return;
+  pcap_ = n;
+  const int limit = product_limit(n);
+  E_.resize(n, limit);
+  for (VecX* v : {&d_, &x_, &v_}) v->resize(n);
+  piv_.resize(limit);
+  er_.resize(limit);
+  ec_.resize(limit);
 }
 
-void LemkeSolver::solve_unchecked(const Eigen::Ref<const MatX>& M, const Eigen::Ref<const VecX>& q,
-                                  LcpResult& out, int max_pivots) {
-  const int n = static_cast<int>(q.size());
-  out.z.resize(n);
-  out.pivots = 0;
-  if (q.minCoeff() >= 0.0) {  // z = 0 already solves it
-    out.z.setZero();
-    out.status = LCPStatus::solved;
-    lcp_measure(M, q, out);
-    return;
+// The dense tableau: the entering column, the values and the columns of
+// B^-1 are read straight from T; a pivot updates all 2n+2 columns.
+template <class Mat>
+struct LemkeSolver::TableauForm {
+  Eigen::Block<MatX> T;
+  Eigen::VectorBlock<VecX> col, row;
+  int n, rhs;
+  TableauForm(LemkeSolver& s, const Mat& M, const Eigen::Ref<const VecX>& q, int n_)
+      : T(s.T_.topLeftCorner(n_, 2 * n_ + 2)), col(s.col_.head(n_)), row(s.row_.head(2 * n_ + 2)), n(n_),
+        rhs(2 * n_ + 1) {
+    // Tableau of w - M z - e z0 = q with the slack basis w.
+    T.leftCols(n).setIdentity();
+    T.middleCols(n, n) = -M;
+    T.col(2 * n).setConstant(-1.0);
+    T.col(rhs) = q;
   }
-  reserve(n);
-  const int z0 = 2 * n, rhs = 2 * n + 1;
-  auto T = T_.topLeftCorner(n, 2 * n + 2);
-  auto col = col_.head(n);
-  auto row = row_.head(2 * n + 2);
-  // Tableau of w - M z - e z0 = q with the slack basis w.
-  T.leftCols(n).setIdentity();
-  T.middleCols(n, n) = -M;
-  T.col(z0).setConstant(-1.0);
-  T.col(rhs) = q;
-  for (int i = 0; i < n; ++i) basis_[i] = i;
-
-  auto pivot = [&](int r, int c) {
+  void load(int /*enter*/) {}
+  const double* dcol(int enter) const { return T.col(enter).data(); }
+  const double* xcol() const { return T.col(rhs).data(); }
+  const double* wcol(int j) const { return T.col(j).data(); }  // column j of B^-1
+  void pivot(int r, int c) {
     row = T.row(r).transpose() / T(r, c);
     col = T.col(c);
     col[r] = 0.0;
     T.row(r) = row.transpose();
     T.noalias() -= col * row.transpose();
     T(r, c) = 1.0;
+  }
+};
+
+// The product form (lcp.hpp): B^-1 = E_p ... E_1, one eta per pivot,
+// stored as the pivot row r_t, the pivot value and the pivot column with a
+// zero in row r_t. Applying E_t to a column does to it exactly what pivot t
+// of the tableau did to that column (same operations, same order), so a
+// column built here equals, bit for bit, the tableau's column: the two forms
+// take identical pivots. A column is built only when needed: the entering
+// one at every pivot, the slack columns j (= column j of B^-1) in a tie
+// break. After `limit` pivots the eta file costs more per pivot than the
+// tableau, so the form builds the tableau by replaying its pivots and
+// carries on with it.
+template <class Mat>
+struct LemkeSolver::ProductForm {
+  LemkeSolver& s;
+  const Mat& M;
+  const Eigen::Ref<const VecX>& q;
+  int n, limit, p = 0;
+  std::optional<TableauForm<Mat>> tab;
+  ProductForm(LemkeSolver& s_, const Mat& M_, const Eigen::Ref<const VecX>& q_, int n_)
+      : s(s_), M(M_), q(q_), n(n_), limit(product_limit(n_)) {
+    s.x_.head(n) = q;
+  }
+  // Column `var` of the current tableau, into a.
+  void column(int var, Eigen::VectorBlock<VecX> a) const {
+    if (var < n) {
+      a.setZero();
+      a[var] = 1.0;
+    } else if (var == 2 * n) {
+      a.setConstant(-1.0);
+    } else {
+      a = -M.col(var - n);
+    }
+    for (int t = 0; t < p; ++t) {
+      const int r = s.er_[t];
+      if (a[r] == 0.0) continue;  // E_t leaves the column as it is
+      const double f = a[r] / s.piv_[t];
+      a.noalias() -= f * s.E_.col(t).head(n);
+      a[r] = f;
+    }
+  }
+  void load(int enter) {
+    if (!tab) column(enter, s.d_.head(n));
+  }
+  const double* dcol(int enter) const { return tab ? tab->dcol(enter) : s.d_.data(); }
+  const double* xcol() const { return tab ? tab->xcol() : s.x_.data(); }
+  const double* wcol(int j) {
+    if (tab) return tab->wcol(j);
+    column(j, s.v_.head(n));
+    return s.v_.data();
+  }
+  void pivot(int r, int c) {
+    if (!tab && p == limit) {
+      s.reserve_tableau(n);
+      tab.emplace(s, M, q, n);
+      for (int t = 0; t < p; ++t) tab->pivot(s.er_[t], s.ec_[t]);
+    }
+    if (tab) {
+      tab->pivot(r, c);
+      return;
+    }
+    auto e = s.E_.col(p).head(n);
+    e = s.d_.head(n);
+    const double piv = e[r];
+    e[r] = 0.0;
+    auto x = s.x_.head(n);
+    const double theta = x[r] / piv;
+    x.noalias() -= theta * e;
+    x[r] = theta;
+    s.er_[p] = r;
+    s.ec_[p] = c;
+    s.piv_[p] = piv;
+    ++p;
+  }
+};
+
+template <class Mat>
+void LemkeSolver::solve_impl(const Mat& M, const Eigen::Ref<const VecX>& q, LcpResult& out, int max_pivots) {
+  const int n = static_cast<int>(q.size());
+  out.z.resize(n);
+  out.pivots = 0;
+  if (q.minCoeff() >= 0.0) {  // z = 0 already solves it
+    out.z.setZero();
+    out.status = LCPStatus::solved;
+    measure(M, q, out);
+    return;
+  }
+  reserve_common(n);
+  if (form_ == LemkeForm::product) {
+    reserve_product(n);
+    ProductForm<Mat> f(*this, M, q, n);
+    run(f, M, q, out, max_pivots);
+  } else {
+    reserve_tableau(n);
+    TableauForm<Mat> f(*this, M, q, n);
+    run(f, M, q, out, max_pivots);
+  }
+}
+
+// The pivoting rules, shared by both forms.
+template <class Form, class Mat>
+void LemkeSolver::run(Form& f, const Mat& M, const Eigen::Ref<const VecX>& q, LcpResult& out, int max_pivots) {
+  const int n = static_cast<int>(q.size());
+  const int z0 = 2 * n;
+  for (int i = 0; i < n; ++i) basis_[i] = i;
+  auto pivot = [&](int r, int c) {
     const int leaving = basis_[r];
+    f.pivot(r, c);
     basis_[r] = c;
     ++out.pivots;
     return leaving;
@@ -106,6 +236,7 @@ void LemkeSolver::solve_unchecked(const Eigen::Ref<const MatX>& M, const Eigen::
   int r = 0;
   for (int i = 1; i < n; ++i)
     if (q[i] <= q[r]) r = i;
+  f.load(z0);
   int leaving = pivot(r, z0);
   out.status = LCPStatus::max_iterations;
   while (true) {
@@ -115,13 +246,19 @@ void LemkeSolver::solve_unchecked(const Eigen::Ref<const MatX>& M, const Eigen::
     }
     if (out.pivots >= max_pivots) break;
     const int enter = leaving < n ? leaving + n : leaving - n;  // the complement of the leaver
+    f.load(enter);
+    const double* d = f.dcol(enter);
+    const double* x = f.xcol();
+    double* ratio = ratio_.data();
     // Ratio test over rows with a positive entry in the entering column.
     double dmax = 0.0;
-    for (int i = 0; i < n; ++i) dmax = std::max(dmax, std::abs(T(i, enter)));
+    for (int i = 0; i < n; ++i) dmax = std::max(dmax, std::abs(d[i]));
     const double ptol = kPivotTol * std::max(1.0, dmax);
     double theta = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < n; ++i)
-      if (T(i, enter) > ptol) theta = std::min(theta, T(i, rhs) / T(i, enter));
+    for (int i = 0; i < n; ++i) {
+      ratio[i] = d[i] > ptol ? x[i] / d[i] : std::numeric_limits<double>::infinity();
+      theta = std::min(theta, ratio[i]);
+    }
     if (!std::isfinite(theta)) {  // secondary ray: z0 can grow without bound
       out.status = LCPStatus::ray_termination;
       break;
@@ -130,7 +267,7 @@ void LemkeSolver::solve_unchecked(const Eigen::Ref<const MatX>& M, const Eigen::
     ties_.clear();
     int artificial = -1;
     for (int i = 0; i < n; ++i)
-      if (T(i, enter) > ptol && T(i, rhs) / T(i, enter) <= theta + ttol) {
+      if (ratio[i] <= theta + ttol) {
         ties_.push_back(i);
         if (basis_[i] == z0) artificial = i;
       }
@@ -141,12 +278,13 @@ void LemkeSolver::solve_unchecked(const Eigen::Ref<const MatX>& M, const Eigen::
       // the pivot column: makes every pivot strictly decrease a lexicographic
       // objective, so no basis repeats.
       for (int j = 0; j < n && ties_.size() > 1; ++j) {
+        const double* bj = f.wcol(j);
         double best = std::numeric_limits<double>::infinity();
-        for (int i : ties_) best = std::min(best, T(i, j) / T(i, enter));
+        for (int i : ties_) best = std::min(best, bj[i] / d[i]);
         const double tol = kTieTol * (1.0 + std::abs(best));
         size_t k = 0;
         for (int i : ties_)
-          if (T(i, j) / T(i, enter) <= best + tol) ties_[k++] = i;
+          if (bj[i] / d[i] <= best + tol) ties_[k++] = i;
         ties_.resize(k);
       }
       r = ties_.front();
@@ -155,8 +293,26 @@ void LemkeSolver::solve_unchecked(const Eigen::Ref<const MatX>& M, const Eigen::
   }
   out.z.setZero();
   for (int i = 0; i < n; ++i)
-    if (basis_[i] >= n && basis_[i] < z0) out.z[basis_[i] - n] = std::max(0.0, T(i, rhs));
-  lcp_measure(M, q, out);
+    if (basis_[i] >= n && basis_[i] < z0) out.z[basis_[i] - n] = std::max(0.0, f.xcol()[i]);
+  measure(M, q, out);
+}
+
+void LemkeSolver::solve(const Eigen::Ref<const MatX>& M, const Eigen::Ref<const VecX>& q, LcpResult& out,
+                        int max_pivots) {
+  check_problem(M, q);
+  if (max_pivots < 1) invalid("max_pivots", "must be at least 1 (got " + fmt(max_pivots) + ")");
+  solve_impl(M, q, out, max_pivots);
+}
+
+void LemkeSolver::solve_row_major(const RowMajorRef& M, const Eigen::Ref<const VecX>& q, LcpResult& out, int max_pivots) {
+  check_problem(M, q);
+  if (max_pivots < 1) invalid("max_pivots", "must be at least 1 (got " + fmt(max_pivots) + ")");
+  solve_impl(M, q, out, max_pivots);
+}
+
+void LemkeSolver::solve_unchecked(const Eigen::Ref<const MatX>& M, const Eigen::Ref<const VecX>& q,
+                                  LcpResult& out, int max_pivots) {
+  solve_impl(M, q, out, max_pivots);
 }
 
 LcpResult lcp_lemke(const Eigen::Ref<const MatX>& M, const Eigen::Ref<const VecX>& q, int max_pivots) {

@@ -263,6 +263,114 @@ TEST(Lcp, BadInput) {
   expect_invalid([&] { lcp_enum(MatX::Identity(13, 13), VecX::Ones(13)); }, "M");
 }
 
+namespace {
+
+// Both forms of LemkeSolver on one problem: the product form must take the
+// pivots the tableau takes and end with the same status and z. (It repeats
+// the tableau's arithmetic, so in our builds z agrees bit for bit; the test
+// leaves room for a last-bit difference under other compilers.)
+void expect_forms_agree(const MatX& M, const VecX& q, int max_pivots = kLemkeMaxPivots) {
+  LemkeSolver tab(0, LemkeForm::tableau), rev(0, LemkeForm::product);
+  LcpResult a, b;
+  tab.solve(M, q, a, max_pivots);
+  rev.solve(M, q, b, max_pivots);
+  ASSERT_EQ(a.status, b.status) << "n = " << q.size();
+  EXPECT_EQ(a.pivots, b.pivots) << "n = " << q.size();
+  EXPECT_LE((a.z - b.z).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + a.z.cwiseAbs().maxCoeff())) << "n = " << q.size();
+  if (b.status == LCPStatus::solved) expect_solves(M, q, b);
+}
+
+// A = h W^T M^-1 W for nc unit contact normals in `dof` coordinates, with b
+// from a complementary pair (z*, w*) where a fraction `zfrac` of z* is
+// positive: singular PSD and degenerate (zero entries in z* and w*).
+void contact_like(std::mt19937_64& rng, int dof, int nc, double zfrac, MatX& A, VecX& b) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const MatX Mass = random_pd(rng, dof, true);
+  MatX W(dof, nc);
+  for (int j = 0; j < nc; ++j) W.col(j) = random_vec(rng, dof).normalized();
+  A = 0.01 * W.transpose() * Mass.llt().solve(W);
+  VecX zs = VecX::Zero(nc), ws = VecX::Zero(nc);
+  for (int j = 0; j < nc; ++j) (u(rng) < zfrac ? zs[j] : ws[j]) = u(rng);
+  b = ws - A * zs;
+}
+
+}  // namespace
+
+TEST(Lcp, ProductFormMatchesTableauOnRandomProblems) {
+  // 50 random positive definite problems, n from 20 to 200, symmetric and not.
+  std::mt19937_64 rng(31);
+  std::uniform_int_distribution<int> size(20, 200);
+  for (int trial = 0; trial < 50; ++trial) {
+    const int n = size(rng);
+    const MatX M = random_pd(rng, n, trial % 2 == 0);
+    const VecX q = random_vec(rng, n);
+    expect_forms_agree(M, q);
+  }
+}
+
+TEST(Lcp, ProductFormMatchesTableauOnDegenerateAndSpecialProblems) {
+  // Murty's family: 2^n pivots, so the product form hands over to the
+  // tableau after 2n+2 of them; budgets that end before and after that.
+  for (int n = 2; n <= 11; ++n) {
+    MatX M;
+    VecX q;
+    murty(n, M, q);
+    expect_forms_agree(M, q);
+    expect_forms_agree(M, q, 5);
+    expect_forms_agree(M, q, 37);
+  }
+  // Singular PSD contact problems with many ties, from few to many contacts.
+  std::mt19937_64 rng(41);
+  for (int nc : {4, 12, 30, 60, 120})
+    for (double zfrac : {0.1, 0.3, 0.7}) {
+      MatX A;
+      VecX b;
+      contact_like(rng, 6, nc, zfrac, A, b);
+      expect_forms_agree(A, b);
+    }
+  // The cycling-prone 3 x 3 problem (ties in the first ratio tests).
+  MatX C(3, 3);
+  C << 1, 2, 0, 0, 1, 2, 2, 0, 1;
+  expect_forms_agree(C, -VecX::Ones(3));
+  // Infeasible: both end in a secondary ray, after the same pivots.
+  MatX I(2, 2);
+  I << 1, -1, -1, 1;
+  expect_forms_agree(I, vec({-1, -1}));
+  const MatX N = -MatX::Identity(30, 30);
+  expect_forms_agree(N, -VecX::Ones(30));
+  // Equal entries of q: the first pivot's tie rule.
+  expect_forms_agree(random_pd(rng, 25, true), -VecX::Ones(25));
+}
+
+TEST(Lcp, RowMajorInputReadInPlace) {
+  // A non-symmetric M, so that reading it transposed would change the answer.
+  using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  std::mt19937_64 rng(51);
+  for (int n : {3, 9, 10, 40, 120}) {
+    const MatX M = random_pd(rng, n, false);
+    const VecX q = random_vec(rng, n);
+    const RowMat R = M;
+    LemkeSolver s;
+    LcpResult a, b;
+    s.solve(M, q, a);
+    s.solve_row_major(R, q, b);
+    ASSERT_EQ(b.status, LCPStatus::solved);
+    EXPECT_EQ(a.pivots, b.pivots);
+    EXPECT_LE((a.z - b.z).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + a.z.cwiseAbs().maxCoeff()));
+    expect_solves(M, q, b);
+  }
+  LemkeSolver s;
+  LcpResult r;
+  RowMat R(2, 2);
+  R << 2, 1, 1, 2;
+  expect_invalid([&] { s.solve_row_major(RowMat(2, 3), vec({1, 1}), r); }, "M");
+  expect_invalid([&] { s.solve_row_major(R, vec({1, 1, 1}), r); }, "q");
+  expect_invalid([&] { s.solve_row_major(R, vec({1, kNaN}), r); }, "q");
+  expect_invalid([&] { s.solve_row_major(R, vec({-1, -1}), r, 0); }, "max_pivots");
+  R(0, 1) = kNaN;
+  expect_invalid([&] { s.solve_row_major(R, vec({1, 1}), r); }, "M");
+}
+
 #ifdef MOTIONLAB_COUNTS_ALLOCATIONS
 TEST(Lcp, LemkePivotLoopAllocatesNothingAfterSetUp) {
   std::mt19937_64 rng(21);
@@ -274,9 +382,21 @@ TEST(Lcp, LemkePivotLoopAllocatesNothingAfterSetUp) {
   ASSERT_GT(r.pivots, 10);
   const long n = motionlab_test::allocations_in([&] {
     s.solve_unchecked(M, q, r);
-    s.solve_unchecked(M.topLeftCorner(30, 30), q.head(30), r);  // smaller problems reuse the buffer
+    s.solve_unchecked(M.topLeftCorner(30, 30), q.head(30), r);  // smaller problems reuse the buffers
   });
   // the second call resizes z and w to 30 (2 allocations), nothing else
   EXPECT_LE(n, 2);
+  // A run long enough to hand over to the tableau (Murty, 2^8 pivots) uses
+  // the tableau the constructor reserved.
+  MatX Mm;
+  VecX qm;
+  murty(8, Mm, qm);
+  s.solve_unchecked(Mm, qm, r);
+  const long m = motionlab_test::allocations_in([&] { s.solve_unchecked(Mm, qm, r); });
+  EXPECT_EQ(m, 0);
+  EXPECT_EQ(r.pivots, 1 << 8);
+  LemkeSolver t(60, LemkeForm::tableau);
+  t.solve_unchecked(M, q, r);
+  EXPECT_EQ(motionlab_test::allocations_in([&] { t.solve_unchecked(M, q, r); }), 0);
 }
 #endif

@@ -17,6 +17,31 @@ void problem_args(py::handle M_, py::handle q_, MatX& M, VecX& q) {
   q = to_vector(q_, "q");
 }
 
+// Lemke on a NumPy matrix read in place (float64 in C order: no copy; other
+// inputs are converted once by as_array), with one workspace per thread so
+// that repeated calls allocate nothing of size n^2. Problems above kKeepMax
+// get a workspace of their own: one big call should not leave a thread
+// holding megabytes.
+LcpResult lemke_in_place(py::handle M_, py::handle q_, int max_pivots) {
+  constexpr py::ssize_t kKeepMax = 512;
+  auto a = as_array(M_, "M");
+  if (a.ndim() != 2)
+    throw py::value_error("M: expected a 2-D array of shape (m, n), got " + std::to_string(a.ndim()) + "-D");
+  const Eigen::Map<const RowMat> M(a.data(), a.shape(0), a.shape(1));
+  const VecX q = to_vector(q_, "q", -1, false);  // checked for finite values after M, by the solver
+  return without_gil([&] {
+    LcpResult r;
+    if (a.shape(0) > kKeepMax) {
+      LemkeSolver own;
+      own.solve_row_major(M, q, r, max_pivots);
+    } else {
+      thread_local LemkeSolver solver;
+      solver.solve_row_major(M, q, r, max_pivots);
+    }
+    return r;
+  });
+}
+
 std::string lcp_repr(const LcpResult& r) {
   std::ostringstream o;
   o.precision(6);
@@ -73,12 +98,7 @@ as ``iterations``), ``residual`` = max |min(z, w)| and
 
   m.def(
       "lcp_lemke",
-      [](py::handle M_, py::handle q_, int max_pivots) {
-        MatX M;
-        VecX q;
-        problem_args(M_, q_, M, q);
-        return without_gil([&] { return lcp_lemke(M, q, max_pivots); });
-      },
+      [](py::handle M_, py::handle q_, int max_pivots) { return lemke_in_place(M_, q_, max_pivots); },
       py::arg("M"), py::arg("q"), py::arg("max_pivots") = kLemkeMaxPivots, R"doc(
 Lemke's complementary pivoting for ``z >= 0, w = M z + q >= 0, z . w = 0``,
 with the covering vector of ones and the lexicographic ratio test (no
