@@ -1,6 +1,7 @@
-// Benchmark (printed, never asserted): Lemke on the 6-contact LCP of a 2R
-// arm step and on random PD problems n = 10, 50, 200; PGS sweeps and time
-// on the same problems.
+// Benchmark (printed, never asserted): Lemke (product form, the default, and
+// the dense tableau it replaced; same pivots) on the 6-contact LCP of a 2R
+// arm step and on random PD problems n = 10, 50, 100, 200; PGS sweeps and
+// time on the same problems.
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <chrono>
@@ -18,12 +19,14 @@ using motionlab_bench::time_us;
 using Clock = std::chrono::steady_clock;
 
 static void bench_problem(const char* label, const MatX& M, const VecX& q, int reps, int inner, bool pgs = true) {
-  LemkeSolver s;
+  LemkeSolver s, st(0, LemkeForm::tableau);
   LcpResult r;
   double sink = 0;
+  const double tt = time_us([&] { st.solve_unchecked(M, q, r); sink += r.z[0]; }, reps, inner);
   const double tl = time_us([&] { s.solve_unchecked(M, q, r); sink += r.z[0]; }, reps, inner);
   const int piv = r.pivots;
   const double res = r.residual;
+  std::printf("%-34s Lemke tableau %9.2f us, product form %9.2f us (%.1fx)\n", label, tt, tl, tt / tl);
   if (!pgs) {
     std::printf("%-34s Lemke %9.2f us (%4d pivots, residual %.1e) | PGS not applicable (zero diagonal)\n", label, tl, piv,
                 res);
@@ -78,7 +81,7 @@ int main() {
 
   std::mt19937_64 rng(1);
   std::normal_distribution<double> g;
-  for (int n : {10, 50, 200}) {
+  for (int n : {10, 50, 100, 200}) {
     MatX B(n, n);
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) B(i, j) = g(rng);

@@ -1,7 +1,7 @@
 """Peer benchmark (optional): our Lemke (``ml.lcp_lemke``) against
 QuantEcon's ``quantecon.optimize.lcp_lemke`` (numba) on the same problems:
 the 6-contact 2R contact LCP, random symmetric positive definite n = 10, 50,
-200, and Murty's n = 8 exponential family. Medians (alternating), their
+100, 200, and Murty's n = 8 exponential family. Medians (alternating), their
 ratio, and agreement of z (max |dz| <= 1e-8; both are exact pivoting
 methods, so only rounding separates them). Skips cleanly when quantecon is
 not installed (it is not a project dependency).
@@ -26,10 +26,16 @@ def problems():
     A = 0.01 * W.T @ np.linalg.solve(arm.mass(q0), W)
     b = np.array([min(c.psi, 0.02) - 0.01 for c in cs]) + 0.01 * W.T @ np.array([-3.0, 2.0])
     yield f"2R contact LCP, {len(cs)} contacts", A, b
-    rng = np.random.default_rng(1)
-    for n in (10, 50, 200):
+    def pd(rng, n):
         B = rng.normal(size=(n, n))
-        yield f"random symmetric PD, n = {n}", B @ B.T / n + 0.1 * np.eye(n), rng.normal(size=n)
+        return f"random symmetric PD, n = {n}", B @ B.T / n + 0.1 * np.eye(n), rng.normal(size=n)
+
+    # n = 10, 50, 200 from one stream as before (same problems as earlier
+    # runs); n = 100 from its own stream
+    rng = np.random.default_rng(1)
+    p10, p50 = pd(rng, 10), pd(rng, 50)
+    p200 = pd(rng, 200)
+    yield from (p10, p50, pd(np.random.default_rng(100), 100), p200)
     n = 8
     M = np.eye(n) + 2 * np.triu(np.ones((n, n)), 1)
     q = -np.array([sum(2.0**j for j in range(i, n + 1)) for i in range(1, n + 1)])
