@@ -26,7 +26,7 @@ static void bench_problem(const char* label, const MatX& M, const VecX& q, int r
   const double tl = time_us([&] { s.solve_unchecked(M, q, r); sink += r.z[0]; }, reps, inner);
   const int piv = r.pivots;
   const double res = r.residual;
-  std::printf("%-34s Lemke tableau %9.2f us, product form %9.2f us (%.1fx)\n", label, tt, tl, tt / tl);
+  std::printf("%-34s Lemke tableau %9.2f us | product form (default) %9.2f us: %.1fx\n", label, tt, tl, tt / tl);
   if (!pgs) {
     std::printf("%-34s Lemke %9.2f us (%4d pivots, residual %.1e) | PGS not applicable (zero diagonal)\n", label, tl, piv,
                 res);
@@ -81,13 +81,15 @@ int main() {
 
   std::mt19937_64 rng(1);
   std::normal_distribution<double> g;
+  std::mt19937_64 rng100(100);  // n = 100 from its own stream: the other problems stay as before
   for (int n : {10, 50, 100, 200}) {
+    std::mt19937_64& rng_n = n == 100 ? rng100 : rng;
     MatX B(n, n);
     for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) B(i, j) = g(rng);
+      for (int j = 0; j < n; ++j) B(i, j) = g(rng_n);
     const MatX P = B * B.transpose() / n + 0.1 * MatX::Identity(n, n);
     VecX q(n);
-    for (int i = 0; i < n; ++i) q[i] = g(rng);
+    for (int i = 0; i < n; ++i) q[i] = g(rng_n);
     char label[64];
     std::snprintf(label, sizeof label, "random symmetric PD, n = %d", n);
     bench_problem(label, P, q, n >= 200 ? 11 : 31, n >= 200 ? 1 : (n >= 50 ? 20 : 2000));
