@@ -48,7 +48,7 @@ constexpr int kEnumMaxN = 12;
 //    method reads are built: the entering one at each pivot (the etas applied
 //    to a column of [I | -M | -e], O(n p) at pivot p) and, in a tie break,
 //    columns of B^-1. A run of P pivots costs O(n P^2) instead of O(n^2 P):
-//    at n = 200 and ~100 pivots about 6x less time than the tableau, and it
+//    at n = 200 and ~100 pivots about 10x less time than the tableau, and it
 //    is faster at every size we measured (n = 2 .. 200). An eta repeats the
 //    tableau's own arithmetic on that column, which is why the pivots agree
 //    exactly. Past 2n+2 pivots (Murty-like runs) the etas cost more than the
