@@ -28,7 +28,9 @@ void check_problem(const Mat& M, const Eigen::Ref<const VecX>& q) {
   if (M.rows() == 0 || M.cols() == 0) invalid("M", "must not be empty");
   if (M.rows() != M.cols())
     invalid("M", "must be square, got (" + fmt(M.rows()) + ", " + fmt(M.cols()) + ")");
-  require_finite(M, "M");
+  // Any NaN or inf turns the sum of x * 0 into NaN; one vectorised pass,
+  // several times faster than allFinite() on a large M.
+  if (!std::isfinite((M.array() * 0.0).sum())) require_finite(M, "M");
   require_size(q, M.rows(), "q");
   require_finite(q, "q");
 }
