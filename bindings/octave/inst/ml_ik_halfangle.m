@@ -15,14 +15,9 @@ function s = ml_ik_halfangle(L1, L2, targets, varargin)
 %     s.reachable'                   % [1 0]
 %
 %   See also ml_ik_jacobian.
-  if nargin >= 1 && isstruct (L1)
-    % The arm form, as ik_jacobian takes it.
-    if nargin < 2
-      error ('Octave:invalid-fun-call', 'ml_ik_halfangle: not enough input arguments (1 given, 2 needed); usage: s = ml_ik_halfangle(arm, targets)');
-    end
-    if nargin > 2
-      error ('Octave:invalid-fun-call', 'ml_ik_halfangle: called with too many inputs; usage: s = ml_ik_halfangle(arm, targets)');
-    end
+  if nargin == 2 && isstruct (L1)
+    % The arm form, as ik_jacobian takes it (a struct among three or more
+    % arguments is a bad L1, which the gateway names).
     arm = L1;
     if ~isfield (arm, 'lengths') || ~isfield (arm, 'base') || ~isfield (arm, 'base_angle')
       error ('motionlab:invalidArgument', 'arm: expected a struct of ml_planar_arm (lengths, base, base_angle)');

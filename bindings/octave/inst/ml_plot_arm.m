@@ -28,8 +28,8 @@ function out = ml_plot_arm(arm, Q, varargin)
 %                 'labels', {'start', 'IK solution'});
 %
 %   See also ml_planar_arm, ml_arm_fk, ml_ik_jacobian.
-  if nargin < 2
-    print_usage();
+  if nargin < 2  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_plot_arm: not enough input arguments (%d given, 2 needed); usage: img = ml_plot_arm(arm, q)', nargin);
   end
   out = motionlab_mex('plot_arm', arm, Q, varargin{:});
 end
@@ -57,7 +57,7 @@ end
 %! ml_plot_arm (ml_planar_arm ([1 1]), Q, file, 'obstacles', [1.5 1.5 0.3], 'segments', [-1 1 -1 2]);
 %! s = fileread (file); delete (file);
 %! assert (! isempty (strfind (s, 'pose 12')));
-%!error <Invalid call> ml_plot_arm ([1 1])
+%!error <ml_plot_arm: not enough input arguments> ml_plot_arm ([1 1])
 %!error id=motionlab:invalidArgument ml_plot_arm ([1 1], [0 0 0])
 %!error <^Q:> ml_plot_arm ([1 1], [0 0 0])
 %!error <^lengths:> ml_plot_arm ([1 -1], [0 0])

@@ -36,8 +36,8 @@ function out = ml_plot_field(f, varargin)
 %     ml_plot_field(f, 'field.png', 'start', [0 0], 'path', p, 'title', 'equipotential lines');
 %
 %   See also ml_plot_quiver, ml_plot_path, ml_field_grid, ml_lfield_grid.
-  if nargin < 1
-    print_usage();
+  if nargin < 1  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_plot_field: not enough input arguments (%d given, 1 needed); usage: img = ml_plot_field(f)', nargin);
   end
   out = motionlab_mex('plot_field', f, varargin{:});
 end
@@ -71,7 +71,7 @@ end
 %! s = fileread (file); delete (file);
 %! assert (! isempty (strfind (s, '<svg')));
 %! assert (! isempty (strfind (s, 'obstacles')));
-%!error <Invalid call> ml_plot_field ()
+%!error <ml_plot_field: not enough input arguments> ml_plot_field ()
 %!error id=motionlab:invalidArgument ml_plot_field (ml_potential_field ([0 0], []), 'size', [0 10])
 %!error <^size:> ml_plot_field (ml_potential_field ([0 0], []), 'size', [0 10])
 %!error <^file:> ml_plot_field (ml_potential_field ([0 0], []), 'x.jpg')

@@ -25,8 +25,8 @@ function out = ml_plot_map(m, varargin)
 %     ml_plot_map(m, 'map.png', 'path', r, 'inflate', 0.1);
 %
 %   See also ml_plot_path, ml_grid_map, ml_astar, ml_map_inflate.
-  if nargin < 1
-    print_usage();
+  if nargin < 1  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_plot_map: not enough input arguments (%d given, 1 needed); usage: img = ml_plot_map(m)', nargin);
   end
   out = motionlab_mex('plot_map', m, varargin{:});
 end
@@ -50,7 +50,7 @@ end
 %! inflated = ml_plot_map (m, 'size', [320 240], 'inflate', 0.2);
 %! assert (grey (inflated, 209) > grey (plain, 209) + 500);
 %! assert (grey (inflated, 64), grey (plain, 64), 10);
-%!error <Invalid call> ml_plot_map ()
+%!error <ml_plot_map: not enough input arguments> ml_plot_map ()
 %!error id=motionlab:invalidArgument ml_plot_map (ml_grid_map (false (3), 1), 'inflate', -1)
 %!error <^inflate:> ml_plot_map (ml_grid_map (false (3), 1), 'inflate', -1)
 %!error <^m:> ml_plot_map (struct ('a', 1))

@@ -27,8 +27,8 @@ function out = ml_plot_path(P, varargin)
 %     ml_plot_path(r, 'astar.png', 'map', m, 'title', 'A* round a wall');
 %
 %   See also ml_plot_map, ml_plot_field, ml_plan_gradient, ml_astar.
-  if nargin < 1
-    print_usage();
+  if nargin < 1  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_plot_path: not enough input arguments (%d given, 1 needed); usage: img = ml_plot_path(P)', nargin);
   end
   out = motionlab_mex('plot_path', P, varargin{:});
 end
@@ -57,7 +57,7 @@ end
 %! assert (nnz (all (abs (double (img) - 64) <= 2, 3)) > 100);   % occupied cells: grey 0.25
 %! f = ml_potential_field([100 100], [30 10; 30 50; 50 10]);
 %! assert (size (ml_plot_path (ml_plan_gradient (f, [0 0]), 'field', f, 'size', [300 200])), [200 300 3]);
-%!error <Invalid call> ml_plot_path ()
+%!error <ml_plot_path: not enough input arguments> ml_plot_path ()
 %!error id=motionlab:invalidArgument ml_plot_path ([0 0 0; 1 1 1])
 %!error <^P:> ml_plot_path ([0 0 0; 1 1 1])
 %!error <^P.path:> ml_plot_path (struct ('path', [1 2 3]))

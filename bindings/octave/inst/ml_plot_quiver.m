@@ -22,8 +22,8 @@ function out = ml_plot_quiver(f, varargin)
 %     ml_plot_quiver(f, 'force.png', 'start', [0 0], 'n', 16);
 %
 %   See also ml_plot_field, ml_field_force, ml_field_grid.
-  if nargin < 1
-    print_usage();
+  if nargin < 1  % else a missing argument is 'undefined', or calls a function of its name
+    error ('Octave:invalid-fun-call', 'ml_plot_quiver: not enough input arguments (%d given, 1 needed); usage: img = ml_plot_quiver(f)', nargin);
   end
   out = motionlab_mex('plot_quiver', f, varargin{:});
 end
@@ -44,7 +44,7 @@ end
 %! assert (nnz (blue) > 200);
 %! red = double (ml_plot_quiver (f, 'size', [320 240], 'legend', false, 'color', 'r'));
 %! assert (nnz (red(:, :, 3) > red(:, :, 1) + 60 & red(:, :, 3) > red(:, :, 2) + 20) < nnz (blue) / 10);
-%!error <Invalid call> ml_plot_quiver ()
+%!error <ml_plot_quiver: not enough input arguments> ml_plot_quiver ()
 %!error id=motionlab:invalidArgument ml_plot_quiver (ml_potential_field ([0 0], []), 'n', 1)
 %!error <^n:> ml_plot_quiver (ml_potential_field ([0 0], []), 'n', 1)
 %!error <^color:> ml_plot_quiver (ml_potential_field ([0 0], []), 'color', 'nocolour')
