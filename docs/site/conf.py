@@ -99,5 +99,17 @@ def _escape_bars(app, what, name, obj, options, lines):
     lines[:] = out
 
 
+_OVERLOAD = re.compile(r"^(\d+)\. (\w+\(.*\).*)$")
+
+
+def _literal_overloads(app, what, name, obj, options, lines):
+    # pybind11 lists an overloaded function's signatures as "1. f(a, *, out=None) -> R";
+    # shown as code, their `*` is not read as emphasis.
+    if not any(ln.strip() == "Overloaded function." for ln in lines):
+        return
+    lines[:] = [_OVERLOAD.sub(lambda m: f"{m.group(1)}. ``{m.group(2)}``", ln) for ln in lines]
+
+
 def setup(app):
+    app.connect("autodoc-process-docstring", _literal_overloads)
     app.connect("autodoc-process-docstring", _escape_bars)

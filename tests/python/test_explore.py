@@ -38,7 +38,7 @@ def test_the_same_values_give_the_same_picture():
 def test_drive_all_moves_every_control_and_restores_it():
     ex = Explorer(_draw, k=slider(0.5, 0.0, 1.0, 0.1), colour=choice("C0", {"blue": "C0", "red": "C3"}))
     assert ex in instances()
-    lines = [ln for ln in _drive_all() if ln.startswith(("k:", "colour:"))]
+    lines = _drive_all([ex])
     assert any(ln.startswith("k: 0.5 -> ") and ln.endswith("changed") for ln in lines)
     assert any(ln.startswith("colour: 'C0' -> 'C3'") and ln.endswith("changed") for ln in lines)
     assert ex.values == {"k": 0.5, "colour": "C0"}

@@ -167,12 +167,13 @@ def instances() -> list:
     return list(_LIVE)
 
 
-def _drive_all() -> list:
-    """Moves every control of every live explorer to another value and checks
-    that the picture changes. Used by tests/python/test_lessons.py in each
-    lesson's kernel; returns one line per control."""
+def _drive_all(explorers=None) -> list:
+    """Moves every control of every live explorer (or of `explorers`) to
+    another value and checks that the picture changes. Used by
+    tests/python/test_lessons.py in each lesson's kernel; returns one line
+    per control."""
     lines = []
-    for ex in instances():
+    for ex in (instances() if explorers is None else explorers):
         for name, c in ex.controls.items():
             old_png, old = ex.png, c.value
             new = _other_value(c)

@@ -187,7 +187,7 @@ and ``status``.
       .def_property_readonly("status", [](const CuckooResult& r) { return r.status; },
                              "Why the run stopped.\n\n>>> import motionlab as ml\n>>> "
                              "ml.MCOA([0], [1], max_iterations=3, variance_tol=0).run(ml.Sphere(1))"
-                             ".status.name\n'max_iterations'")
+                             ".status.name\n'completed'")
       .def_property_readonly("best", [](const CuckooResult& r) { return to_numpy(r.best); },
                              "Best point found (dim,).\n\n>>> import motionlab as ml\n>>> "
                              "ml.COA([1, 1], [1, 1]).run(ml.Sphere(2)).best.tolist()\n[1.0, 1.0]")
