@@ -24,7 +24,13 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 t0=$SECONDS
 launcher=()
-if command -v ccache >/dev/null; then launcher=(-Ccmake.define.CMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+if command -v ccache >/dev/null; then
+  launcher=(-Ccmake.define.CMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  # The same compiler path as build/ (CMake finds c++ there, g++ here, and
+  # ccache keys on the compiler's name), so that build/'s objects are hits.
+  cxx="$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$here/build/CMakeCache.txt" 2>/dev/null || true)"
+  if [ -n "$cxx" ]; then launcher+=("-Ccmake.define.CMAKE_CXX_COMPILER=$cxx"); fi
+fi
 "$PY" -m pip wheel -q --no-build-isolation --no-deps "${launcher[@]}" \
   -Cbuild-dir="$here/build/wheel" -w "$tmp/raw" "$here"
 raw=("$tmp"/raw/motionlab-*.whl)
