@@ -9,10 +9,6 @@ namespace motionlab {
 
 const char* to_string(GAStatus s) { return s == GAStatus::completed ? "completed" : "target_reached"; }
 
-FunctionObjective::FunctionObjective(Eigen::Index dim, Function f) : dim_(dim), f_(std::move(f)) {
-  require(dim >= 1, "dim", "must be at least 1 (got " + fmt(dim) + ")");
-  require(static_cast<bool>(f_), "f", "must be a callable");
-}
 
 void validate(const GAOptions& o, Coding coding) {
   require(o.population >= 2, "population", "must be at least 2 (got " + fmt(o.population) + ")");

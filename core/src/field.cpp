@@ -265,19 +265,6 @@ bool PotentialField::segment_free(const Vec2& a, const Vec2& b) const {
 
 // ---- planner ----------------------------------------------------------------
 
-const char* to_string(PlanStatus s) {
-  switch (s) {
-    case PlanStatus::reached: return "reached";
-    case PlanStatus::local_minimum: return "local_minimum";
-    case PlanStatus::oscillation: return "oscillation";
-    case PlanStatus::max_iterations: return "max_iterations";
-    case PlanStatus::no_path: return "no_path";
-    case PlanStatus::collision: return "collision";
-    case PlanStatus::blocked: return "blocked";
-    case PlanStatus::infeasible: return "infeasible";
-  }
-  return "unknown";
-}
 
 namespace {
 

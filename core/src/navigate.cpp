@@ -9,6 +9,7 @@
 
 #include "motionlab/astar.hpp"
 #include "motionlab/cuckoo.hpp"
+#include "motionlab/evolution.hpp"
 #include "motionlab/pathcost.hpp"
 
 namespace motionlab {

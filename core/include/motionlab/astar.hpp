@@ -35,7 +35,7 @@
 #include <cstdint>
 #include <string>
 
-#include "motionlab/field.hpp"  // PlanStatus
+#include "motionlab/plan_status.hpp"
 #include "motionlab/grid.hpp"
 
 namespace motionlab {

@@ -52,7 +52,8 @@
 #include <string>
 #include <vector>
 
-#include "motionlab/evolution.hpp"
+#include "motionlab/objective.hpp"
+#include "motionlab/random.hpp"
 
 namespace motionlab {
 

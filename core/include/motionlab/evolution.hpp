@@ -36,34 +36,10 @@
 #include <vector>
 
 #include "motionlab/common.hpp"
+#include "motionlab/objective.hpp"
 #include "motionlab/random.hpp"  // rnd:: portable draws
 
 namespace motionlab {
-
-// A cost to MINIMISE over real vectors, evaluated in batches.
-class Objective {
- public:
-  virtual ~Objective() = default;
-  virtual Eigen::Index dim() const = 0;
-  // X is dim x m (one candidate per COLUMN); write m costs into cost. Must
-  // not allocate (it is called inside the optimisers' generation loops).
-  virtual void evaluate(const Eigen::Ref<const MatX>& X, Eigen::Ref<VecX> cost) const = 0;
-};
-
-// Wraps any callable void(const Eigen::Ref<const MatX>& X, Eigen::Ref<VecX> cost).
-class FunctionObjective : public Objective {
- public:
-  using Function = std::function<void(const Eigen::Ref<const MatX>&, Eigen::Ref<VecX>)>;
-  FunctionObjective(Eigen::Index dim, Function f);
-  Eigen::Index dim() const override { return dim_; }
-  void evaluate(const Eigen::Ref<const MatX>& X, Eigen::Ref<VecX> cost) const override {
-    f_(X, cost);
-  }
-
- private:
-  Eigen::Index dim_;
-  Function f_;
-};
 
 enum class Selection { tournament, roulette };
 // single_point / uniform recombine bits (binary) or genes (real); blend is

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "motionlab/common.hpp"
+#include "motionlab/plan_status.hpp"
 
 namespace motionlab {
 
@@ -94,21 +95,6 @@ class PotentialField {
 
 // ---- gradient-descent planner ---------------------------------------------
 
-// The one status enum of every planner in the library (gradient descent,
-// the fuzzy-GA arm planner, A*, the replanning loop, the kinodynamic RRTs);
-// each planner documents which values it can return.
-enum class PlanStatus {
-  reached,         // the goal (region) was reached
-  local_minimum,   // stuck: no progress possible from here
-  oscillation,     // the path keeps revisiting the same places
-  max_iterations,  // the step / node / iteration budget ran out
-  no_path,         // the search space holds no path (A*, RRT level expansion)
-  collision,       // the produced motion hits an obstacle (planner with safety units disabled)
-  blocked,         // the robot cannot move past an obstacle (gap narrower than it needs)
-  infeasible,      // the motion needs inputs outside the actuator bounds
-};
-
-const char* to_string(PlanStatus s);
 
 // Detection constants of the planner (documented so students can reason
 // about them):

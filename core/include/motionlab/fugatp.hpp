@@ -66,7 +66,7 @@
 #include <vector>
 
 #include "motionlab/common.hpp"
-#include "motionlab/field.hpp"  // PlanStatus
+#include "motionlab/plan_status.hpp"
 #include "motionlab/kinematics.hpp"
 
 namespace motionlab {

@@ -34,7 +34,7 @@
 #include <string>
 #include <vector>
 
-#include "motionlab/field.hpp"  // PlanStatus
+#include "motionlab/plan_status.hpp"
 #include "motionlab/grid.hpp"
 #include "motionlab/mobile.hpp"
 

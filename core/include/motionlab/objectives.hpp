@@ -12,7 +12,7 @@
 
 #include <cmath>
 
-#include "motionlab/evolution.hpp"
+#include "motionlab/objective.hpp"
 
 namespace motionlab {
 

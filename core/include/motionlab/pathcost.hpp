@@ -22,7 +22,7 @@
 
 #include <vector>
 
-#include "motionlab/evolution.hpp"  // Objective
+#include "motionlab/objective.hpp"
 #include "motionlab/grid.hpp"
 
 namespace motionlab {

@@ -45,7 +45,7 @@
 
 #include "motionlab/common.hpp"
 #include "motionlab/contact.hpp"
-#include "motionlab/field.hpp"  // PlanStatus
+#include "motionlab/plan_status.hpp"
 #include "motionlab/timestep.hpp"
 
 namespace motionlab {
