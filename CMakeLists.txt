@@ -161,6 +161,13 @@ if(MOTIONLAB_TESTS)
   endif()
 endif()
 
+# ---- examples (examples/: one program in C++, Python and Octave) -------------
+option(MOTIONLAB_BUILD_EXAMPLES "Build examples/*.cpp; with the tests on, run them and their Python and Octave twins from ctest"
+       ${MOTIONLAB_TESTS})
+if(MOTIONLAB_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
 # ---- benchmarks (printed, never asserted) ----------------------------------
 option(MOTIONLAB_BENCH "Build the C++ benchmarks in bench/" ${MOTIONLAB_TOP_LEVEL})
 if(MOTIONLAB_BENCH)
