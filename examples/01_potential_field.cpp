@@ -13,7 +13,8 @@
 using namespace motionlab;
 
 static void report(const char* name, const PotentialField& field, const GradientPath& path) {
-  // Path length and the smallest clearance to any obstacle rim, by hand.
+  // Path length (each step is 1 long, so it equals the steps) and the
+  // smallest clearance to any obstacle rim, by hand.
   const MatX& P = path.path;
   const MatX O = field.obstacles();
   double length = 0.0, clear = std::numeric_limits<double>::infinity();

@@ -16,7 +16,8 @@ runs = {'two circles',   field, ml_plan_gradient(field, [0 0]);
 
 for i = 1:size(runs, 1)
   [name, f, p] = runs{i, :};
-  % Path length and the smallest clearance to any obstacle rim, by hand.
+  % Path length (each step is 1 long, so it equals the steps) and the
+  % smallest clearance to any obstacle rim, by hand.
   P = p.path;  O = f.obstacles;
   len = sum(sqrt(sum(diff(P).^2, 2)));
   clearance = inf;

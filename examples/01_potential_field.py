@@ -9,7 +9,8 @@ import motionlab as ml
 
 
 def report(name, field, path):
-    # Path length and the smallest clearance to any obstacle rim, by hand.
+    # Path length (each step is 1 long, so it equals the steps) and the
+    # smallest clearance to any obstacle rim, by hand.
     P = path.path
     length = sum(math.dist(P[i], P[i + 1]) for i in range(len(P) - 1))
     clear = min(math.dist(p, o[:2]) - o[2] for p in P for o in field.obstacles)

@@ -19,7 +19,8 @@ static void report(const char* name, const AStarResult& r, const MatX& clearance
   for (Eigen::Index i = 0; i < r.cells.rows(); ++i)
     near = std::min(near, clearance(r.cells(i, 0), r.cells(i, 1)));
   std::printf("%s: status %s, cells %d, length %.4f m, cost %.4f, expanded %lld, min clearance %.4f m\n",
-              name, to_string(r.status), static_cast<int>(r.cells.rows()), r.length, r.cost, r.expanded, near);
+              name, to_string(r.status), static_cast<int>(r.cells.rows()), r.length, r.cost, r.expanded,
+              near);
 }
 
 int main() {

@@ -44,7 +44,8 @@ int main() {
     const char* name = to_string(propagation);
     const RRTResult r = plan(robot, propagation, 1);
     std::printf("%s seed 1: status %s, nodes %d, rejected %d, path time %.2f s\n", name,
-                to_string(r.status), r.n_nodes, r.rejected, r.path_t[r.path_t.size() - 1]);
+                to_string(r.status), r.n_nodes, r.rejected,
+                r.path_t.size() ? r.path_t[r.path_t.size() - 1] : 0.0);  // no path: 0
     std::vector<double> nodes;  // tree sizes of the runs that reached the goal
     for (int seed = 0; seed < 10; ++seed) {
       const RRTResult s = plan(robot, propagation, seed);

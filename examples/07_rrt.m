@@ -19,7 +19,7 @@ for c = {'complementarity', 'euler'}
   propagation = c{1};
   r = plan(propagation, 1);
   fprintf('%s seed 1: status %s, nodes %d, rejected %d, path time %.2f s\n', ...
-          propagation, r.status, r.n_nodes, r.rejected, r.path_t(end));
+          propagation, r.status, r.n_nodes, r.rejected, sum(r.path_t(end:end)));  % no path: 0
   nodes = [];  % tree sizes of the runs that reached the goal
   for seed = 0:9
     r = plan(propagation, seed);

@@ -25,8 +25,9 @@ def plan(propagation, seed):
 
 for propagation in ("complementarity", "euler"):
     r = plan(propagation, 1)
+    t_end = r.path_t[-1] if len(r.path_t) else 0.0  # no path: 0
     print(f"{propagation} seed 1: status {r.status.name}, nodes {r.n_nodes}, "
-          f"rejected {r.rejected}, path time {r.path_t[-1]:.2f} s")
+          f"rejected {r.rejected}, path time {t_end:.2f} s")
     nodes = [r.n_nodes for r in (plan(propagation, seed) for seed in range(10))
              if r.status.name == "reached"]
     print(f"{propagation} seeds 0-9: reached {len(nodes)} of 10, "
