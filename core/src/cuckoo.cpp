@@ -77,34 +77,66 @@ double emcoa_motion_coefficient(double U, double b, bool inside_fences, double c
   return mc_kernel(U, b, inside_fences, cap);
 }
 
-void validate(const CuckooOptions& o) {
-  require(o.population >= 2, "population", "must be at least 2 (got " + fmt(o.population) + ")");
-  require(o.min_eggs >= 1, "min_eggs", "must be at least 1 (got " + fmt(o.min_eggs) + ")");
-  require(o.max_eggs >= o.min_eggs, "max_eggs",
-          "must be at least min_eggs (got " + fmt(o.max_eggs) + " < " + fmt(o.min_eggs) + ")");
-  require_positive(o.alpha, "alpha");
-  require_nonnegative(o.sigma, "sigma");
-  require_positive(o.b, "b");
-  require_finite(o.motion_coefficient, "motion_coefficient");
-  require_positive(o.mc_cap, "mc_cap");
-  require(o.max_population < 0 || o.max_population >= 2, "max_population",
-          "must be at least 2, or negative for 2 * population (got " + fmt(o.max_population) +
-              ")");
-  // Bounds on what gets allocated, so a typo is an error rather than bad_alloc.
-  require(o.population <= 1000000, "population", "must be at most 1000000 (got " + fmt(o.population) + ")");
-  require(o.max_population <= 1000000, "max_population",
-          "must be at most 1000000 (got " + fmt(o.max_population) + ")");
-  require(static_cast<double>(o.max_eggs) * std::max(o.population, o.max_population) <= 1e7, "max_eggs",
-          "too large: max_eggs * population exceeds 1e7 eggs per iteration (got " + fmt(o.max_eggs) + ")");
-  require(o.clusters >= 1, "clusters", "must be at least 1 (got " + fmt(o.clusters) + ")");
-  require(o.kmeans_iterations >= 1, "kmeans_iterations",
-          "must be at least 1 (got " + fmt(o.kmeans_iterations) + ")");
-  require(o.max_iterations >= 0, "max_iterations",
-          "must be non-negative (got " + fmt(o.max_iterations) + ")");
-  require_nonnegative(o.variance_tol, "variance_tol");
-  require(!std::isnan(o.target_cost), "target_cost", "must not be NaN");
-  require(o.immigration == CuckooImmigration::eq3 || o.immigration == CuckooImmigration::direct, "immigration",
-          "unknown form");
+const char* to_string(CuckooVariant v) {
+  return v == CuckooVariant::coa ? "COA" : v == CuckooVariant::mcoa ? "MCOA" : "EMCOA";
+}
+
+namespace {
+
+OptionTable<CuckooOptions> make_table(CuckooVariant v) {
+  using O = CuckooOptions;
+  OptionTable<O> t(to_string(v));
+  // Upper bounds on what gets allocated, so a typo is an error rather than bad_alloc.
+  t.add("population", &O::population, "initial habitats N_pop", within(2, 1000000))
+      .add("max_eggs", &O::max_eggs, "most eggs per cuckoo n_max", at_least(1))
+      .add("min_eggs", &O::min_eggs, "fewest eggs per cuckoo n_min", at_least(1))
+      .add("alpha", &O::alpha, "egg-laying radius factor", positive());
+  if (v == CuckooVariant::coa) t.refuse("sigma", "COA has no mutation step (use MCOA)");
+  else t.add("sigma", &O::sigma, "mutation step, in the variables' units", non_negative());
+  if (v == CuckooVariant::emcoa) {
+    t.add("b", &O::b, "non-uniformity of eq. 5-6 (the paper's range is (0.5, 2])", positive())
+        .add("mc_cap", &O::mc_cap, "cap on eq. 6's large motion coefficient", positive())
+        .refuse("motion_coefficient",
+                "EMCOA draws its motion coefficient per coordinate (eq. 5-6): set b and mc_cap");
+  } else {
+    const std::string why = std::string("only EMCOA has it (") + to_string(v) + " uses motion_coefficient)";
+    t.refuse("b", why).refuse("mc_cap", why);
+    t.add("motion_coefficient", &O::motion_coefficient, "immigration step MC", non_negative(),
+          v == CuckooVariant::coa ? "2" : "0.8");
+  }
+  t.add("max_population", &O::max_population, "survivors N_max", within(2, 1000000), "2 * population")
+      .add("clusters", &O::clusters, "k of the k-means grouping", at_least(1))
+      .add("kmeans_iterations", &O::kmeans_iterations, "Lloyd iterations of the grouping", at_least(1))
+      .add("max_iterations", &O::max_iterations, "iteration budget", non_negative())
+      .add("variance_tol", &O::variance_tol, "stop when the habitats' normalised variance falls below", non_negative())
+      .add("target_cost", &O::target_cost, "stop once the best cost reaches it", extended(any_value()))
+      .add("seed", &O::seed, "seed of the run's generator")
+      .choice("immigration", &O::immigration, {"eq3", "direct"}, "form of step 6 (eq3: the paper's)")
+      .rule([](const O& o) {
+        require(o.max_eggs >= o.min_eggs, "max_eggs",
+                "must be at least min_eggs (got " + fmt(o.max_eggs) + " < " + fmt(o.min_eggs) + ")");
+        require(static_cast<double>(o.max_eggs) * std::max(o.population, o.max_population.value_or(0)) <= 1e7,
+                "max_eggs",
+                "too large: max_eggs * population exceeds 1e7 eggs per iteration (got " + fmt(o.max_eggs) + ")");
+      });
+  return t;
+}
+
+}  // namespace
+
+const OptionTable<CuckooOptions>& cuckoo_option_table(CuckooVariant v) {
+  static const OptionTable<CuckooOptions> tables[3] = {
+      make_table(CuckooVariant::coa), make_table(CuckooVariant::mcoa), make_table(CuckooVariant::emcoa)};
+  return tables[static_cast<int>(v)];
+}
+
+void validate(const CuckooOptions& o, CuckooVariant variant) { cuckoo_option_table(variant).validate(o); }
+
+CuckooOptions resolved(const CuckooOptions& opt, CuckooVariant variant) {
+  CuckooOptions o = opt;
+  if (!o.max_population) o.max_population = 2 * o.population;
+  if (!o.motion_coefficient) o.motion_coefficient = variant == CuckooVariant::coa ? 2.0 : 0.8;
+  return o;
 }
 
 CuckooOptimizer::CuckooOptimizer(const VecX& lower, const VecX& upper, CuckooVariant variant,
@@ -115,54 +147,49 @@ CuckooOptimizer::CuckooOptimizer(const VecX& lower, const VecX& upper, CuckooVar
   require_size(upper, lower.size(), "upper");
   require_finite(upper, "upper");
   require((lower.array() <= upper.array()).all(), "lower", "must not exceed upper");
-  validate(opt_);
+  validate(opt_, variant_);
   lower_ = lower;
   upper_ = upper;
   range_ = upper - lower;
-  prepare();
 }
 
-double CuckooOptimizer::fixed_motion_coefficient() const {
-  if (opt_.motion_coefficient >= 0.0) return opt_.motion_coefficient;
-  return variant_ == CuckooVariant::coa ? 2.0 : 0.8;
-}
+double CuckooOptimizer::fixed_motion_coefficient() const { return *resolved(opt_, variant_).motion_coefficient; }
 
-void CuckooOptimizer::prepare() {
-  const int P = opt_.population;
-  const int M = opt_.max_population < 0 ? 2 * P : opt_.max_population;
-  if (P == prepared_pop_ && M == prepared_max_ && opt_.clusters == prepared_k_ &&
-      opt_.max_iterations == prepared_iter_ && eggs_cap_ == std::max(P, M) * opt_.max_eggs)
-    return;
+// Sizes ws for these options (a no-op when it already fits).
+void CuckooOptimizer::prepare(CuckooWorkspace& ws, const CuckooOptions& o) const {
+  const int H = std::max(o.population, *o.max_population);  // most habitats alive at once
   const Eigen::Index d = lower_.size();
-  const int H = std::max(P, M);  // most habitats alive at once
-  eggs_cap_ = static_cast<Eigen::Index>(H) * opt_.max_eggs;
-  H_.resize(d, H);
-  hc_.resize(H);
-  pool_.resize(d, H + eggs_cap_);
-  pool_c_.resize(H + eggs_cap_);
-  n_eggs_.assign(H, 0);
-  order_.assign(H + eggs_cap_, 0);
-  label_.assign(H, 0);
-  count_.assign(opt_.clusters, 0);
-  centres_.resize(d, 2 * opt_.clusters);
-  group_cost_.resize(opt_.clusters);
-  q_buf_.resize(H);
-  lo_fence_.resize(d);
-  hi_fence_.resize(d);
-  w_.resize(H);
-  result_.best.resize(d);
-  result_.history.reserve(static_cast<std::size_t>(opt_.max_iterations) + 1);
-  result_.mc_history.reserve(static_cast<std::size_t>(opt_.max_iterations));
-  prepared_pop_ = P;
-  prepared_max_ = M;
-  prepared_k_ = opt_.clusters;
-  prepared_iter_ = opt_.max_iterations;
+  const Eigen::Index eggs_cap = static_cast<Eigen::Index>(H) * o.max_eggs;
+  if (ws.H.rows() == d && ws.H.cols() == H && ws.eggs_cap == eggs_cap &&
+      ws.centres.cols() == 2 * o.clusters)
+    return;
+  ws.eggs_cap = eggs_cap;
+  ws.H.resize(d, H);
+  ws.hc.resize(H);
+  ws.pool.resize(d, H + eggs_cap);
+  ws.pool_c.resize(H + eggs_cap);
+  ws.n_eggs.assign(H, 0);
+  ws.order.assign(H + eggs_cap, 0);
+  ws.label.assign(H, 0);
+  ws.count.assign(o.clusters, 0);
+  ws.centres.resize(d, 2 * o.clusters);
+  ws.group_cost.resize(o.clusters);
+  ws.q_buf.resize(H);
+  ws.lo_fence.resize(d);
+  ws.hi_fence.resize(d);
+  ws.w.resize(H);
 }
 
 // Lloyd's k-means on habitats 0..m-1 in box-normalised coordinates; writes
 // label_[j]. Initial centres: k distinct habitats drawn with the run's generator.
-void CuckooOptimizer::kmeans(Eigen::Index m) {
+void CuckooOptimizer::kmeans(CuckooWorkspace& ws, Eigen::Index m) const {
   const Eigen::Index d = lower_.size();
+  MatX& H_ = ws.H;
+  MatX& centres_ = ws.centres;
+  std::vector<int>& order_ = ws.order;
+  std::vector<int>& label_ = ws.label;
+  std::vector<int>& count_ = ws.count;
+  std::mt19937_64& rng_ = ws.rng;
   const int k = static_cast<int>(std::min<Eigen::Index>(opt_.clusters, m));
   auto z = [&](Eigen::Index i, Eigen::Index j) {
     return range_[i] > 0.0 ? (H_(i, j) - lower_[i]) / range_[i] : 0.0;
@@ -207,21 +234,44 @@ void CuckooOptimizer::kmeans(Eigen::Index m) {
   }
 }
 
-const CuckooResult& CuckooOptimizer::run(const Objective& cost) { return run(cost, opt_.seed); }
+CuckooResult CuckooOptimizer::run(const Objective& cost) const { return run(cost, opt_.seed); }
 
-const CuckooResult& CuckooOptimizer::run(const Objective& cost, std::uint64_t seed) {
-  validate(opt_);
+CuckooResult CuckooOptimizer::run(const Objective& cost, std::uint64_t seed) const {
+  thread_local CuckooWorkspace mine;
+  if (!mine.busy) return run(cost, seed, mine);
+  CuckooWorkspace nested;  // a cost that runs an optimiser itself
+  return run(cost, seed, nested);
+}
+
+CuckooResult CuckooOptimizer::run(const Objective& cost, std::uint64_t seed, CuckooWorkspace& ws) const {
+  validate(opt_, variant_);
   require(cost.dim() == dim(), "cost",
           "dimension " + fmt(cost.dim()) + " does not match the bounds' " + fmt(dim()));
-  prepare();
+  require(!ws.busy, "ws", "is in use by another run");
+  struct Busy {
+    bool& b;
+    explicit Busy(bool& f) : b(f) { b = true; }
+    ~Busy() { b = false; }
+  } busy(ws.busy);
+  const CuckooOptions o = resolved(opt_, variant_);
+  const CuckooOptions& opt_ = o;  // the resolved options below
+  prepare(ws, o);
+  std::mt19937_64& rng_ = ws.rng;
   rng_.seed(seed);
+  MatX &H_ = ws.H, &pool_ = ws.pool;
+  VecX &hc_ = ws.hc, &pool_c_ = ws.pool_c, &w_ = ws.w, &group_cost_ = ws.group_cost;
+  VecX &q_buf_ = ws.q_buf, &lo_fence_ = ws.lo_fence, &hi_fence_ = ws.hi_fence;
+  std::vector<int> &n_eggs_ = ws.n_eggs, &order_ = ws.order, &label_ = ws.label, &count_ = ws.count;
   const Eigen::Index d = dim();
-  const int Nmax = prepared_max_;
-  const double mc_fixed = fixed_motion_coefficient();
+  const int Nmax = *o.max_population;
+  const double mc_fixed = *o.motion_coefficient;
   const bool mutate = variant_ != CuckooVariant::coa && opt_.sigma > 0.0;
   const bool eq3 = opt_.immigration == CuckooImmigration::eq3;
   rnd::NormalPairs normal;
-  CuckooResult& R = result_;
+  CuckooResult R;
+  R.best.resize(d);
+  R.history.reserve(static_cast<std::size_t>(opt_.max_iterations) + 1);
+  R.mc_history.reserve(static_cast<std::size_t>(opt_.max_iterations));
   R.status = CuckooStatus::completed;
   R.history.clear();
   R.mc_history.clear();
@@ -306,7 +356,7 @@ const CuckooResult& CuckooOptimizer::run(const Objective& cost, std::uint64_t se
     m = keep;
 
     // Step 5: groups; the best group has the lowest mean cost.
-    kmeans(m);
+    kmeans(ws, m);
     const int k = static_cast<int>(std::min<Eigen::Index>(opt_.clusters, m));
     std::fill(count_.begin(), count_.end(), 0);
     group_cost_.setZero();
@@ -397,8 +447,7 @@ const CuckooResult& CuckooOptimizer::run(const Objective& cost, std::uint64_t se
 
 CuckooResult cuckoo_optimize(const Objective& cost, const VecX& lower, const VecX& upper,
                              CuckooVariant variant, const CuckooOptions& opt) {
-  CuckooOptimizer o(lower, upper, variant, opt);
-  return o.run(cost);
+  return CuckooOptimizer(lower, upper, variant, opt).run(cost);
 }
 
 }  // namespace motionlab

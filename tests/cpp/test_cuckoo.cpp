@@ -260,7 +260,12 @@ TEST(Cuckoo, Validation) {
   bad([](CuckooOptions& o) { o.sigma = -1; }, "sigma");
   bad([](CuckooOptions& o) { o.sigma = kNaN; }, "sigma");
   bad([](CuckooOptions& o) { o.b = 0; }, "b");
-  bad([](CuckooOptions& o) { o.motion_coefficient = kInf; }, "motion_coefficient");
+  // EMCOA has no motion_coefficient (its table refuses it): MCOA checks it.
+  expect_invalid([] {
+    CuckooOptions o;
+    o.motion_coefficient = kInf;
+    CuckooOptimizer(box(2, 0), box(2, 1), CuckooVariant::mcoa, o);
+  }, "motion_coefficient");
   bad([](CuckooOptions& o) { o.mc_cap = 0; }, "mc_cap");
   bad([](CuckooOptions& o) { o.max_population = 1; }, "max_population");
   bad([](CuckooOptions& o) { o.clusters = 0; }, "clusters");

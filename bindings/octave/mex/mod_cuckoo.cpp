@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "mex_types.hpp"
+#include "mex_options.hpp"
 #include "mexutil.hpp"
 #include "motionlab/cuckoo.hpp"
 #include "motionlab/evolution.hpp"
@@ -90,40 +91,10 @@ void run_cuckoo(CuckooVariant variant, const char* cmd, int nlhs, mxArray* plhs[
   if (nrhs < 3) need_args(nrhs, 3, 3, cmd);
   const VecX lower = arg_vector(prhs[1], "lower");
   const VecX upper = arg_vector(prhs[2], "upper");
-  Options opts(nrhs, prhs, 3);
-  CuckooOptions o;
-  std::vector<std::string> known = {"population", "max_eggs", "min_eggs", "alpha", "max_population",
-                                    "clusters", "kmeans_iterations", "max_iterations",
-                                    "variance_tol", "target_cost", "seed", "immigration"};
-  o.population = int_option(opts, "population", o.population);
-  o.max_eggs = int_option(opts, "max_eggs", o.max_eggs);
-  o.min_eggs = int_option(opts, "min_eggs", o.min_eggs);
-  o.alpha = opts.scalar("alpha", o.alpha);
-  o.max_population = int_option(opts, "max_population", o.max_population);
-  o.clusters = int_option(opts, "clusters", o.clusters);
-  o.kmeans_iterations = int_option(opts, "kmeans_iterations", o.kmeans_iterations);
-  o.max_iterations = int_option(opts, "max_iterations", o.max_iterations);
-  o.variance_tol = opts.scalar("variance_tol", o.variance_tol);
-  if (const mxArray* t = opts.get("target_cost")) o.target_cost = arg_scalar(t, "target_cost", false);
-  o.seed = seed_option(opts, o.seed);
-  if (const mxArray* v = opts.get("immigration")) o.immigration = parse_cuckoo_immigration(arg_string(v, "immigration"));
-  if (variant != CuckooVariant::coa) {
-    o.sigma = opts.scalar("sigma", o.sigma);
-    known.push_back("sigma");
-  }
-  if (variant == CuckooVariant::emcoa) {
-    o.b = opts.scalar("b", o.b);
-    o.mc_cap = opts.scalar("mc_cap", o.mc_cap);
-    known.push_back("b");
-    known.push_back("mc_cap");
-  } else {
-    o.motion_coefficient = opts.scalar("motion_coefficient", o.motion_coefficient);
-    known.push_back("motion_coefficient");
-  }
-  opts.check_known(known);
+  const CuckooOptions o = options_from_pairs(cuckoo_option_table(variant), Options(nrhs, prhs, 3));
   CuckooOptimizer opt(lower, upper, variant, o);
   std::unique_ptr<Objective> cost = cost_arg(prhs[0], lower.size());
-  const CuckooResult& r = opt.run(*cost);
+  const CuckooResult r = opt.run(*cost);
   plhs[0] = make_struct({{"best", to_mx(MatX(r.best))},
                          {"best_cost", to_mx(r.best_cost)},
                          {"evaluations", to_mx(static_cast<double>(r.evaluations))},

@@ -4,6 +4,7 @@
 #include "convert.hpp"
 #include "motionlab/cuckoo.hpp"
 #include "nogil.hpp"
+#include "options.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -14,7 +15,6 @@ namespace motionlab_py {
 // Shared with bind_evolution.cpp (same extension module).
 std::shared_ptr<const Objective> objective_arg(py::handle cost, Eigen::Index dim, bool vectorized,
                                                bool& native);
-double opt_double(py::handle v, const std::string& key);
 VecX bound_arg(py::handle obj, const char* name, Eigen::Index n);
 }  // namespace motionlab_py
 
@@ -31,96 +31,31 @@ struct EMCOA : CuckooOptimizer {
   using CuckooOptimizer::CuckooOptimizer;
 };
 
-const char* to_string(CuckooVariant v) {
-  return v == CuckooVariant::coa ? "COA" : v == CuckooVariant::mcoa ? "MCOA" : "EMCOA";
-}
-
-CuckooOptions cuckoo_options(const py::kwargs& kw, CuckooVariant variant) {
-  CuckooOptions o;
-  for (auto item : kw) {
-    const std::string k = py::str(item.first);
-    py::handle v = item.second;
-    const bool em = variant == CuckooVariant::emcoa;
-    if (k == "population") o.population = to_int(v, k);
-    else if (k == "max_eggs") o.max_eggs = to_int(v, k);
-    else if (k == "min_eggs") o.min_eggs = to_int(v, k);
-    else if (k == "alpha") o.alpha = opt_double(v, k);
-    else if (k == "sigma") {
-      if (variant == CuckooVariant::coa) throw py::value_error("sigma: COA has no mutation step (use MCOA)");
-      o.sigma = opt_double(v, k);
-    } else if (k == "b" && em) o.b = opt_double(v, k);
-    else if (k == "mc_cap" && em) o.mc_cap = opt_double(v, k);
-    else if (k == "motion_coefficient" && !em) {
-      o.motion_coefficient = opt_double(v, k);
-      if (o.motion_coefficient < 0.0) throw py::value_error("motion_coefficient: must be non-negative");
-    } else if (k == "max_population") o.max_population = to_int(v, k);
-    else if (k == "clusters") o.clusters = to_int(v, k);
-    else if (k == "kmeans_iterations") o.kmeans_iterations = to_int(v, k);
-    else if (k == "max_iterations") o.max_iterations = to_int(v, k);
-    else if (k == "variance_tol") o.variance_tol = opt_double(v, k);
-    else if (k == "target_cost") o.target_cost = opt_double(v, k);
-    else if (k == "seed") o.seed = to_seed(v, k);
-    else if (k == "immigration") {
-      if (!py::isinstance<py::str>(v))
-        throw py::value_error("immigration: expected 'eq3' or 'direct', got " + std::string(py::repr(v)));
-      o.immigration = parse_cuckoo_immigration(v.cast<std::string>());
-    } else throw py::value_error(k + ": unknown " + std::string(to_string(variant)) + " option");
-  }
-  return o;
-}
-
-py::dict options_dict(const CuckooOptimizer& c) {
-  const CuckooOptions& o = c.options();
-  py::dict d;
-  d["population"] = o.population;
-  d["max_eggs"] = o.max_eggs;
-  d["min_eggs"] = o.min_eggs;
-  d["alpha"] = o.alpha;
-  if (c.variant() != CuckooVariant::coa) d["sigma"] = o.sigma;
-  if (c.variant() == CuckooVariant::emcoa) {
-    d["b"] = o.b;
-    d["mc_cap"] = o.mc_cap;
-  } else {
-    d["motion_coefficient"] = c.fixed_motion_coefficient();
-  }
-  d["max_population"] = o.max_population < 0 ? 2 * o.population : o.max_population;
-  d["clusters"] = o.clusters;
-  d["kmeans_iterations"] = o.kmeans_iterations;
-  d["max_iterations"] = o.max_iterations;
-  d["variance_tol"] = o.variance_tol;
-  d["target_cost"] = o.target_cost;
-  d["seed"] = o.seed;
-  d["immigration"] = to_string(o.immigration);
-  return d;
-}
-
 py::array_t<double> vec_numpy(const std::vector<double>& v) {
   return to_numpy(VecX(Eigen::Map<const VecX>(v.data(), static_cast<Eigen::Index>(v.size()))));
 }
 
 template <class T>
 void bind_variant(py::module_& m, const char* name, CuckooVariant variant, const char* doc) {
-  py::class_<T>(m, name, doc)
+  const auto& table = cuckoo_option_table(variant);
+  publish(name, specs_of(table));
+  py::class_<T>(m, name, with_options_doc(doc, specs_of(table)))
       .def(py::init([variant](py::handle lower, py::handle upper, const py::kwargs& kw) {
              VecX lo = to_vector(lower, "lower");
              VecX hi = bound_arg(upper, "upper", lo.size());
-             return T(lo, hi, variant, cuckoo_options(kw, variant));
+             return T(lo, hi, variant, options_from_kwargs(cuckoo_option_table(variant), kw));
            }),
            py::arg("lower"), py::arg("upper"))
       .def(
           "run",
-          [](T& c, py::handle cost, py::object seed, bool vectorized) {
+          [](const T& c, py::handle cost, py::object seed, bool vectorized) {
             bool native = false;
             auto obj = objective_arg(cost, c.dim(), vectorized, native);
             const std::uint64_t s = seed.is_none() ? c.options().seed : to_seed(seed, "seed");
-            // A run writes into the optimiser's buffers, and two Python threads
-            // may run one optimiser at once (the GIL is released, or switched
-            // in a Python cost): each run works on its own copy.
-            T local(c);
-            if (native) {
-              return without_gil([&] { return local.run(*obj, s); });  // copy out of the reused buffer
-            }
-            return local.run(*obj, s);
+            // run() is const and works in the calling thread's workspace, so
+            // two Python threads may run one optimiser at once.
+            if (native) return without_gil([&] { return c.run(*obj, s); });
+            return c.run(*obj, s);
           },
           py::arg("cost"), py::arg("seed") = py::none(), py::arg("vectorized") = true,
           R"doc(Minimise ``cost``: an ``ml.Objective`` (native, GIL released) or a Python
@@ -145,7 +80,7 @@ True
           "upper", [](const T& c) { return to_numpy(c.upper()); },
           "Upper bounds.\n\n>>> import motionlab as ml\n>>> ml.COA([0], [1]).upper.tolist()\n[1.0]")
       .def_property_readonly(
-          "options", [](const T& c) { return options_dict(c); },
+          "options", [](const T& c) { return options_dict(cuckoo_option_table(c.variant()), resolved(c.options(), c.variant())); },
           "The options as a dict (a copy, with the defaults resolved).\n\n"
           ">>> import motionlab as ml\n>>> ml.MCOA([0], [1]).options['motion_coefficient']\n0.8")
       .def("__repr__", [name](const T& c) {
@@ -225,17 +160,13 @@ the box [lower, upper]. Each iteration: eggs per cuckoo from a Boltzmann
 share of the normalised costs, laid within the egg-laying radius; mothers
 and eggs compete and the best ``max_population`` survive; k-means groups
 them; every cuckoo but the best flies a random fraction
-``motion_coefficient * U(0,1)`` (default 2, so it may overshoot) of the way
+``motion_coefficient * U(0,1)`` (by default it may overshoot) of the way
 to the best, per coordinate, scaled by eq. 3's distance to the nearer face
 of the box (``immigration="eq3"``, the paper's form) or not (``"direct"``,
 the default: measured better on the paper-003 maps). No
 mutation step (that is MCOA).
 
-Options (defaults, table 2 of the paper): ``population=14``,
-``max_eggs=6``, ``min_eggs=3``, ``alpha=5``, ``motion_coefficient=2``,
-``max_population=2*population``, ``clusters=3``, ``kmeans_iterations=10``,
-``max_iterations=100``, ``variance_tol=1e-12``, ``target_cost=-inf``,
-``seed=0``, ``immigration="direct"``.
+Defaults are those of table 2 of the paper.
 
 >>> import motionlab as ml
 >>> r = ml.COA([-5] * 3, [5] * 3).run(ml.Sphere(3), seed=2)
@@ -244,9 +175,9 @@ True
 )doc");
   bind_variant<MCOA>(m, "MCOA", CuckooVariant::mcoa, R"doc(
 Mutated cuckoo optimisation: COA with a fixed motion coefficient
-(``motion_coefficient=0.8``, the paper's baseline) and a Gaussian mutation
+(``motion_coefficient``, by default the paper's baseline) and a Gaussian mutation
 ``x += sigma * N(0, 1)`` per coordinate after the immigration
-(``sigma=0.09``, absolute, in the variables' units). Other options as COA.
+(``sigma``, absolute, in the variables' units).
 
 >>> import motionlab as ml
 >>> r = ml.MCOA([-5] * 3, [5] * 3).run(ml.Sphere(3), seed=2)
@@ -257,8 +188,8 @@ Mutated cuckoo optimisation: COA with a fixed motion coefficient
 MCOA with the non-uniform motion coefficient (eq. 5-6): per coordinate,
 inside the fences ``[Q1 - 1.5 IQR, Q3 + 1.5 IQR]`` of the best group the
 small ``|1 - U/b|**b``, outside the large ``|1 - U/b|**(-b-1)`` capped at
-``mc_cap=10``; ``b=1`` by default (the paper's range is (0.5, 2]). Other
-options as MCOA (no ``motion_coefficient``).
+``mc_cap``; the paper's range of ``b`` is (0.5, 2]. No
+``motion_coefficient``: it is drawn per coordinate.
 
 >>> import motionlab as ml
 >>> r = ml.EMCOA([-5] * 3, [5] * 3, b=1.0).run(ml.Sphere(3), seed=2)

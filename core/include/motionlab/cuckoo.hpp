@@ -48,11 +48,13 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "motionlab/objective.hpp"
+#include "motionlab/option_table.hpp"
 #include "motionlab/random.hpp"
 
 namespace motionlab {
@@ -78,9 +80,9 @@ struct CuckooOptions {
   double alpha = 5.0;      // egg-laying radius factor
   double sigma = 0.09;     // mutation step (absolute, in the variables' units)
   double b = 1.0;          // EMCOA non-uniformity, in (0.5, 2]
-  double motion_coefficient = -1.0;  // COA/MCOA MC; < 0 means 2 (coa) or 0.8 (mcoa)
+  std::optional<double> motion_coefficient;  // COA/MCOA MC; unset: 2 (coa) or 0.8 (mcoa)
   double mc_cap = 10.0;    // EMCOA cap on the large coefficient
-  int max_population = -1; // N_max survivors; < 0 means 2 * population
+  std::optional<int> max_population;  // N_max survivors; unset: 2 * population
   int clusters = 3;        // k of k-means
   int kmeans_iterations = 10;
   int max_iterations = 100;
@@ -93,8 +95,19 @@ struct CuckooOptions {
   CuckooImmigration immigration = CuckooImmigration::direct;
 };
 
-// Throws std::invalid_argument naming the offending field.
-void validate(const CuckooOptions& opt);
+// The options each variant accepts, with ranges, defaults and docs (the one
+// contract of the Python keywords and the Octave name/value pairs). COA
+// refuses sigma, b and mc_cap; EMCOA refuses motion_coefficient.
+const OptionTable<CuckooOptions>& cuckoo_option_table(CuckooVariant variant);
+// "COA", "MCOA", "EMCOA".
+const char* to_string(CuckooVariant v);
+
+// Throws std::invalid_argument naming the offending field (the variant's table).
+void validate(const CuckooOptions& opt, CuckooVariant variant = CuckooVariant::emcoa);
+
+// The options with every unset optional replaced by what it means for this
+// variant (max_population = 2 * population, motion_coefficient 2 or 0.8).
+CuckooOptions resolved(const CuckooOptions& opt, CuckooVariant variant);
 
 struct CuckooResult {
   CuckooStatus status = CuckooStatus::completed;
@@ -123,15 +136,36 @@ double emcoa_motion_coefficient(double U, double b, bool inside_fences, double c
 double cuckoo_immigrate(double x, double best, double lower, double upper, double mc, double u,
                         CuckooImmigration form);
 
-// Reusable optimiser: buffers are kept between runs of the same sizes, so
-// the iteration loop allocates nothing.
+// The buffers of one run. A workspace reused for runs of the same sizes
+// makes the iteration loop allocation-free; CuckooOptimizer::run without one
+// uses a workspace of the calling thread.
+struct CuckooWorkspace {
+  std::mt19937_64 rng;
+  MatX H;           // dim x max_population habitats
+  VecX hc;          // their costs
+  MatX pool;        // dim x (max_population + eggs): mothers then eggs
+  VecX pool_c;
+  MatX eggs;        // dim x max eggs
+  VecX egg_c;
+  std::vector<int> n_eggs, order, label, count;
+  MatX centres;     // dim x clusters (normalised coordinates)
+  VecX group_cost;
+  VecX q_buf, lo_fence, hi_fence, w;
+  Eigen::Index eggs_cap = 0;
+  bool busy = false;  // a run is using it (a cost that itself runs an optimiser)
+};
+
+// An optimiser's configuration: bounds, variant and options. run() is const
+// and returns its result by value, so one optimiser can run in several
+// threads at once, each with its own workspace.
 class CuckooOptimizer {
  public:
   CuckooOptimizer(const VecX& lower, const VecX& upper, CuckooVariant variant,
                   const CuckooOptions& opt = {});
 
-  const CuckooResult& run(const Objective& cost);
-  const CuckooResult& run(const Objective& cost, std::uint64_t seed);
+  CuckooResult run(const Objective& cost) const;
+  CuckooResult run(const Objective& cost, std::uint64_t seed) const;
+  CuckooResult run(const Objective& cost, std::uint64_t seed, CuckooWorkspace& ws) const;
 
   CuckooOptions& options() { return opt_; }
   const CuckooOptions& options() const { return opt_; }
@@ -143,28 +177,12 @@ class CuckooOptimizer {
   double fixed_motion_coefficient() const;
 
  private:
-  void prepare();
-  void kmeans(Eigen::Index m);
+  void prepare(CuckooWorkspace& ws, const CuckooOptions& o) const;
+  void kmeans(CuckooWorkspace& ws, Eigen::Index m) const;
 
   VecX lower_, upper_, range_;
   CuckooVariant variant_;
   CuckooOptions opt_;
-  CuckooResult result_;
-  std::mt19937_64 rng_;
-
-  // Work buffers.
-  MatX H_;          // dim x max_population habitats
-  VecX hc_;         // their costs
-  MatX pool_;       // dim x (max_population + eggs): mothers then eggs
-  VecX pool_c_;
-  MatX eggs_;       // dim x max eggs
-  VecX egg_c_;
-  std::vector<int> n_eggs_, order_, label_, count_;
-  MatX centres_;    // dim x clusters (normalised coordinates)
-  VecX group_cost_;
-  VecX q_buf_, lo_fence_, hi_fence_, w_;
-  Eigen::Index eggs_cap_ = 0;
-  int prepared_pop_ = -1, prepared_max_ = -1, prepared_iter_ = -1, prepared_k_ = -1;
 };
 
 // One-shot convenience form.

@@ -1,0 +1,32 @@
+// Name/value pairs into an options struct through its core table
+// (core/include/motionlab/option_table.hpp): the gateway converts Octave
+// values to the core's OptionValue and the table does every check, so no
+// option name, default or range is written here and Octave's errors are
+// Python's.
+#pragma once
+
+#include <string>
+
+#include "mexutil.hpp"
+#include "motionlab/option_table.hpp"
+
+namespace motionlab_mex {
+
+// A numeric or logical scalar, or a char row, as the table's input.
+inline motionlab::OptionValue option_value(const motionlab::OptionSpec& spec, const mxArray* a) {
+  const bool scalar = mxGetNumberOfElements(a) == 1 && !mxIsComplex(a);
+  if (mxIsChar(a) && mxGetM(a) <= 1) return motionlab::OptionValue{arg_string(a, spec.name.c_str())};
+  if (scalar && mxIsLogical(a)) return motionlab::OptionValue{mxIsLogicalScalarTrue(a)};
+  if (scalar && mxIsNumeric(a)) return motionlab::OptionValue{mxGetScalar(a)};
+  motionlab::option_type_error(spec, std::string("a ") + mxGetClassName(a) + " array of size " +
+                                         std::to_string(mxGetM(a)) + "x" + std::to_string(mxGetN(a)));
+}
+
+template <class O>
+O options_from_pairs(const motionlab::OptionTable<O>& t, const Options& opts, O o = {}) {
+  for (const auto& [name, value] : opts.values) t.set(o, name, option_value(t.spec(name), value));
+  t.validate(o);
+  return o;
+}
+
+}  // namespace motionlab_mex

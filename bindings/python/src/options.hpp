@@ -1,0 +1,54 @@
+// Keyword arguments into an options struct through its core table
+// (core/include/motionlab/option_table.hpp): the binding converts Python
+// values to the core's OptionValue and the table does every check, so no
+// option name, default or range is written here.
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+#include <string>
+
+#include "motionlab/option_table.hpp"
+
+namespace motionlab_py {
+
+// A Python value as the table's input; seeds also take numpy Generators and
+// SeedSequences (to_seed's rule). Unconvertible values are the table's type error.
+motionlab::OptionValue option_value(const motionlab::OptionSpec& spec, pybind11::handle v);
+pybind11::object option_object(const motionlab::OptionValue& v);
+
+// The table's specs, published as motionlab._core._option_tables()[owner].
+void publish(const std::string& owner, std::vector<motionlab::OptionSpec> specs);
+// "Options:" section of a docstring, from the table (kept alive for pybind).
+const char* with_options_doc(const std::string& doc, const std::vector<motionlab::OptionSpec>& specs);
+
+template <class O>
+std::vector<motionlab::OptionSpec> specs_of(const motionlab::OptionTable<O>& t) {
+  std::vector<motionlab::OptionSpec> out;
+  for (const auto& f : t.fields()) out.push_back(f.spec);
+  return out;
+}
+
+template <class O>
+O options_from_kwargs(const motionlab::OptionTable<O>& t, const pybind11::kwargs& kw, O o = {}) {
+  for (auto item : kw) {
+    const std::string name = pybind11::str(item.first);
+    t.set(o, name, option_value(t.spec(name), item.second));
+  }
+  t.validate(o);
+  return o;
+}
+
+// The options as a dict (unset optionals as None; resolve them first to show their values).
+template <class O>
+pybind11::dict options_dict(const motionlab::OptionTable<O>& t, const O& o) {
+  pybind11::dict d;
+  for (const auto& f : t.fields()) {
+    if (!f.spec.refused.empty()) continue;
+    auto v = f.get(o);
+    d[f.spec.name.c_str()] = v ? option_object(*v) : pybind11::none();
+  }
+  return d;
+}
+
+}  // namespace motionlab_py
