@@ -17,7 +17,7 @@ function r = ml_coa(cost, lower, upper, varargin)
 %   mutation step (see ml_mcoa).
 %   Result struct: best (dim x 1), best_cost, evaluations, iterations,
 %   history (best cost so far, iterations+1 x 1), mc_history, status
-%   ('max_iterations', 'converged' or 'target_reached').
+%   ('completed': the iteration budget used, 'converged' or 'target_reached').
 %
 %   Example:
 %     r = ml_coa(@(X) sum(X.^2, 1), -5 * ones(1, 3), 5 * ones(1, 3));

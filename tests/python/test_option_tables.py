@@ -1,0 +1,161 @@
+"""The core's option tables are the one hand-kept place of every option's
+name, default and range (core/include/motionlab/option_table.hpp). These
+tests hold everything else to them: the generated docs/options.md, the
+defaults quoted in the Octave help, docs/api.md's rows (which point to the
+generated page instead of repeating defaults), and the errors, which must be
+the same text in Python and Octave for a bad value of every option.
+"""
+import math
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import motionlab as ml
+from motionlab import _core
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "tools"))
+import option_docs  # noqa: E402
+
+TABLES = _core._option_tables()
+
+# The front ends of each table: a Python call taking the options, and the
+# Octave call they are appended to as name/value pairs.
+FRONT_ENDS = {
+    "COA": (lambda **kw: ml.COA([0, 0], [1, 1], **kw), "ml_coa('sphere', [0 0], [1 1]{})", "ml_coa"),
+    "MCOA": (lambda **kw: ml.MCOA([0, 0], [1, 1], **kw), "ml_mcoa('sphere', [0 0], [1 1]{})", "ml_mcoa"),
+    "EMCOA": (lambda **kw: ml.EMCOA([0, 0], [1, 1], **kw), "ml_emcoa('sphere', [0 0], [1 1]{})", "ml_emcoa"),
+}
+
+
+def test_every_table_has_front_ends():
+    assert set(TABLES) == set(FRONT_ENDS)
+
+
+def test_options_page_is_generated_from_the_tables():
+    page = (ROOT / "docs" / "options.md").read_text(encoding="utf-8")
+    assert page == option_docs.render(TABLES), "docs/options.md is stale: run python tools/option_docs.py"
+
+
+def test_defaults_of_the_table_are_the_structs():
+    # The table reads defaults from the options struct, so a constructed
+    # optimiser reports them back (unset optionals resolved).
+    for owner, (make, _, _) in FRONT_ENDS.items():
+        opts = make().options
+        for row in TABLES[owner]:
+            if row["refused"] or row["optional"]:
+                continue
+            want = row["default"].strip("'")
+            got = opts[row["name"]]
+            assert (str(got).lower() if isinstance(got, bool) else
+                    got if isinstance(got, str) else float(got)) == \
+                (want if isinstance(got, (str, bool)) else float(want)), (owner, row["name"])
+
+
+def _octave_help(wrapper):
+    text = (ROOT / "bindings" / "octave" / "inst" / f"{wrapper}.m").read_text(encoding="utf-8")
+    return "\n".join(line[1:] for line in text.splitlines() if line.startswith("%") and not line.startswith("%!"))
+
+
+@pytest.mark.parametrize("owner", sorted(FRONT_ENDS))
+def test_octave_help_quotes_the_table_defaults(owner):
+    """Every "'name' value" (or "'name', value") the help quotes for an
+    option of the table is its default."""
+    help_text = _octave_help(FRONT_ENDS[owner][2]).split("Example")[0]  # examples choose their own values
+    rows = {r["name"]: r for r in TABLES[owner] if not r["refused"]}
+    quoted = re.findall(r"'([a-z_]+)',?\s+('[a-z0-9_]+'|-?Inf|-?[0-9][0-9.e+-]*(?:\*[a-z_]+)?)", help_text)
+    checked = 0
+    for name, value in quoted:
+        if name not in rows:
+            continue
+        want = rows[name]["default"].replace(" ", "")
+        assert value.lower() == want.lower(), f"{owner} help quotes {name} {value}, the table says {want}"
+        checked += 1
+    assert checked >= 3
+
+
+def test_api_rows_point_to_the_generated_page():
+    doc = (ROOT / "docs" / "api.md").read_text(encoding="utf-8")
+    for owner in TABLES:
+        rows = [line for line in doc.splitlines()
+                if line.startswith("| ") and f"`{owner}(" in line.split(" | ")[0]]
+        assert rows, owner
+        for row in rows:
+            assert "options.md" in row, f"{owner}: its api.md row should point to docs/options.md"
+            # no hand-copied default: an option name followed by "(<number>)"
+            names = [r["name"] for r in TABLES[owner]]
+            assert not re.search(r"`(" + "|".join(names) + r")`[^|]{0,12}\(-?[0-9]", row), row
+
+
+def _bad_values(row):
+    """Values a user gets wrong for this option, one per kind of mistake."""
+    kind, lo, hi = row["kind"], row["lo"], row["hi"]
+    if kind == "integer":
+        out = [("2.5", 2.5)]
+        if not math.isinf(lo):
+            out.append((str(int(lo) - 1), int(lo) - 1))
+        if not math.isinf(hi):
+            out.append((str(int(hi) + 1), int(hi) + 1))
+        return out
+    if kind == "real":
+        out = [("NaN", float("nan")), ("'x'", "x")]
+        if not math.isinf(lo):
+            out.append((repr(lo - 1), lo - 1))
+            if row["lo_open"]:
+                out.append((repr(lo), lo))
+        return out
+    if kind == "seed":
+        return [("-1", -1), ("0.5", 0.5)]
+    if kind == "choice":
+        return [("'nope'", "nope")]
+    return [("2", 2)]
+
+
+def _cases():
+    out = []
+    for owner, rows in TABLES.items():
+        for row in rows:
+            if row["refused"]:
+                out.append((owner, row["name"], "1", 1))
+                continue
+            out += [(owner, row["name"], oct_v, py_v) for oct_v, py_v in _bad_values(row)]
+        out.append((owner, "no_such_option", "1", 1))
+    return out
+
+
+CASES = _cases()
+
+
+def test_cases_cover_every_option():
+    names = {(o, n) for o, n, _, _ in CASES}
+    assert names == {(o, r["name"]) for o, rows in TABLES.items() for r in rows} | \
+        {(o, "no_such_option") for o in TABLES}
+    assert len(CASES) > 60
+
+
+def test_octave_errors_equal_python_for_every_option(tmp_path):
+    octave = shutil.which("octave-cli")
+    mex = ROOT / "build" / "octave"
+    if octave is None or not (mex / "motionlab_mex.mex").exists():
+        pytest.skip("octave-cli or the built MEX file is not available")
+    want = []
+    for owner, name, _, py_v in CASES:
+        with pytest.raises(ValueError) as e:
+            FRONT_ENDS[owner][0](**{name: py_v})
+        want.append(str(e.value))
+        assert str(e.value).startswith(name + ": "), str(e.value)
+    lines = [f"addpath('{ROOT / 'bindings' / 'octave' / 'inst'}'); addpath('{mex}');"]
+    for owner, name, oct_v, _ in CASES:
+        call = FRONT_ENDS[owner][1].format(f", '{name}', {oct_v}")
+        lines.append(f"try, {call}; printf('NO ERROR\\n'); catch e, printf('%s|%s\\n', e.identifier, e.message); end")
+    script = tmp_path / "options.m"
+    script.write_text("\n".join(lines) + "\n")
+    out = subprocess.run([octave, "--no-gui", "-q", str(script)], capture_output=True, text=True, timeout=300)
+    got = [line for line in out.stdout.splitlines() if line.startswith("motionlab:") or line == "NO ERROR"]
+    assert len(got) == len(CASES), out.stdout + out.stderr
+    for (owner, name, oct_v, _), w, g in zip(CASES, want, got):
+        assert g == "motionlab:invalidArgument|" + w, f"{owner} {name}={oct_v}: Octave said {g!r}, Python {w!r}"
