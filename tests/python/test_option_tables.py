@@ -23,12 +23,26 @@ import option_docs  # noqa: E402
 
 TABLES = _core._option_tables()
 
-# The front ends of each table: a Python call taking the options, and the
-# Octave call they are appended to as name/value pairs.
+# The front ends of each table: a Python call taking the options, the Octave
+# call they are appended to as name/value pairs ("{}" marks the place), the
+# Octave wrapper whose help quotes the defaults, and the _core.pyi function
+# (or "Class.__init__") whose keyword defaults must be the table's (None when
+# the stub takes **options).
 FRONT_ENDS = {
-    "COA": (lambda **kw: ml.COA([0, 0], [1, 1], **kw), "ml_coa('sphere', [0 0], [1 1]{})", "ml_coa"),
-    "MCOA": (lambda **kw: ml.MCOA([0, 0], [1, 1], **kw), "ml_mcoa('sphere', [0 0], [1 1]{})", "ml_mcoa"),
-    "EMCOA": (lambda **kw: ml.EMCOA([0, 0], [1, 1], **kw), "ml_emcoa('sphere', [0 0], [1 1]{})", "ml_emcoa"),
+    # cuckoo.hpp
+    "COA": (lambda **kw: ml.COA([0, 0], [1, 1], **kw), "ml_coa('sphere', [0 0], [1 1]{})", "ml_coa", None),
+    "MCOA": (lambda **kw: ml.MCOA([0, 0], [1, 1], **kw), "ml_mcoa('sphere', [0 0], [1 1]{})", "ml_mcoa", None),
+    "EMCOA": (lambda **kw: ml.EMCOA([0, 0], [1, 1], **kw), "ml_emcoa('sphere', [0 0], [1 1]{})", "ml_emcoa", None),
+
+    # evolution.hpp, fugatp.hpp, navigate.hpp
+
+
+    # ik.hpp, field.hpp, line_field.hpp, pipeline.hpp, spline.hpp
+
+
+    # astar.hpp, rrt.hpp, timestep.hpp, contact.hpp, mobile.hpp
+
+
 }
 
 
@@ -44,7 +58,7 @@ def test_options_page_is_generated_from_the_tables():
 def test_defaults_of_the_table_are_the_structs():
     # The table reads defaults from the options struct, so a constructed
     # optimiser reports them back (unset optionals resolved).
-    for owner, (make, _, _) in FRONT_ENDS.items():
+    for owner, (make, *_) in FRONT_ENDS.items():
         opts = make().options
         for row in TABLES[owner]:
             if row["refused"] or row["optional"]:
@@ -65,6 +79,8 @@ def _octave_help(wrapper):
 def test_octave_help_quotes_the_table_defaults(owner):
     """Every "'name' value" (or "'name', value") the help quotes for an
     option of the table is its default."""
+    if FRONT_ENDS[owner][2] is None:
+        pytest.skip("no Octave wrapper quotes these defaults")
     help_text = _octave_help(FRONT_ENDS[owner][2]).split("Example")[0]  # examples choose their own values
     rows = {r["name"]: r for r in TABLES[owner] if not r["refused"]}
     quoted = re.findall(r"'([a-z_]+)',?\s+('[a-z0-9_]+'|-?Inf|-?[0-9][0-9.e+-]*(?:\*[a-z_]+)?)", help_text)
@@ -76,6 +92,55 @@ def test_octave_help_quotes_the_table_defaults(owner):
         assert value.lower() == want.lower(), f"{owner} help quotes {name} {value}, the table says {want}"
         checked += 1
     assert checked >= 3
+
+
+def _stub_defaults(qualname):
+    import ast
+    tree = ast.parse((ROOT / "bindings" / "python" / "motionlab" / "_core.pyi").read_text(encoding="utf-8"))
+    scope, name = (qualname.split(".") + [None])[:2] if "." in qualname else (None, qualname)
+    body = tree.body
+    if scope is not None:
+        body = next(n for n in tree.body if isinstance(n, ast.ClassDef) and n.name == scope).body
+    fns = [n for n in body if isinstance(n, ast.FunctionDef) and n.name == name]
+    assert fns, f"{qualname} is not in _core.pyi"
+    out = {}
+    for fn in fns:  # every overload
+        args = fn.args
+        pos = args.posonlyargs + args.args
+        for a, d in zip(pos[len(pos) - len(args.defaults):], args.defaults):
+            out[a.arg] = d
+        for a, d in zip(args.kwonlyargs, args.kw_defaults):
+            if d is not None:
+                out[a.arg] = d
+    return out
+
+
+@pytest.mark.parametrize("owner", sorted(FRONT_ENDS))
+def test_stub_defaults_are_the_tables(owner):
+    import ast
+    qualname = FRONT_ENDS[owner][3]
+    if qualname is None:
+        pytest.skip("the stub takes **options")
+    defaults = _stub_defaults(qualname)
+    checked = 0
+    for row in TABLES[owner]:
+        if row["refused"] or row["name"] not in defaults:
+            continue
+        node = defaults[row["name"]]
+        if row["optional"]:
+            assert isinstance(node, ast.Constant) and node.value is None, (owner, row["name"])
+        else:
+            text = ast.unparse(node)
+            want = row["default"]
+            if row["kind"] == "choice":
+                assert ast.literal_eval(node) == want.strip("'"), (owner, row["name"], text, want)
+            elif row["kind"] == "boolean":
+                assert text == want.capitalize(), (owner, row["name"], text, want)
+            else:
+                got = float(text.replace("math.inf", "inf").replace("float('inf')", "inf"))
+                assert got == float(want), (owner, row["name"], text, want)
+        checked += 1
+    assert checked >= 1
 
 
 def test_api_rows_point_to_the_generated_page():

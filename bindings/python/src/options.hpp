@@ -29,14 +29,31 @@ std::vector<motionlab::OptionSpec> specs_of(const motionlab::OptionTable<O>& t) 
   return out;
 }
 
+// o.name from a Python value through the table; None leaves an optional unset.
+template <class O>
+void set_option(const motionlab::OptionTable<O>& t, O& o, const std::string& name, pybind11::handle v) {
+  const motionlab::OptionSpec& spec = t.spec(name);
+  if (v.is_none() && spec.optional) return;
+  t.set(o, name, option_value(spec, v));
+}
+
+// Every keyword argument through the table, then its rules.
 template <class O>
 O options_from_kwargs(const motionlab::OptionTable<O>& t, const pybind11::kwargs& kw, O o = {}) {
-  for (auto item : kw) {
-    const std::string name = pybind11::str(item.first);
-    t.set(o, name, option_value(t.spec(name), item.second));
-  }
+  for (auto item : kw) set_option(t, o, pybind11::str(item.first), item.second);
   t.validate(o);
   return o;
+}
+
+// A named parameter whose default is the table's (so a signature keeps its
+// positional order and shows the default, which is written only in the core):
+//   m.def("f", [](py::handle tol) {...}, option_arg(ik_option_table(), "tol"));
+template <class O>
+pybind11::arg_v option_arg(const motionlab::OptionTable<O>& t, const char* name) {
+  const auto* f = t.find(name);
+  if (f == nullptr || !f->spec.refused.empty()) throw std::logic_error(std::string(name) + ": not in the table");
+  auto v = f->get(O{});
+  return pybind11::arg_v(name, v ? option_object(*v) : pybind11::none());
 }
 
 // The options as a dict (unset optionals as None; resolve them first to show their values).
