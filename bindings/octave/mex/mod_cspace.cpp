@@ -1,6 +1,7 @@
 // MEX commands of the C-space maps, the C-space potential and the fitness space.
 #include <cmath>
 
+#include "mex_args.hpp"
 #include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/cspace.hpp"
@@ -20,9 +21,7 @@ void cmd_cspace_axis(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   need_args(nrhs, 0, 1, "cspace_axis");
   int n = 256;
   if (nrhs > 0) {
-    const double v = arg_scalar(prhs[0], "resolution");
-    if (v != std::floor(v) || std::abs(v) > 2147483647.0) invalid("resolution", "must be an integer");
-    n = static_cast<int>(v);
+    n = int_value(arg_scalar(prhs[0], "resolution"), "resolution");
   }
   plhs[0] = to_mx(MatX(cspace_axis(n).transpose()));
 }
@@ -62,7 +61,8 @@ void cmd_cspace_potential(int nlhs, mxArray* plhs[], int nrhs, const mxArray* pr
   Options opts(nrhs, prhs, 2);
   opts.check_known({"resolution", "samples_per_link"});
   const PlanarArm arm = arm_from_struct(prhs[0], "arm");
-  const LineObstacleField f = lfield_from_struct(prhs[1], "field");
+  const auto fa = lfield_arg(prhs[1], "field");
+  const LineObstacleField& f = fa->value;
   const int n = int_option(opts, "resolution", 256);
   plhs[0] = to_mx(cspace_potential(arm, f, n, int_option(opts, "samples_per_link", 16)));
   if (nlhs > 1) plhs[1] = to_mx(MatX(cspace_axis(n).transpose()));
@@ -74,7 +74,8 @@ void cmd_fitness_space(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   Options opts(nrhs, prhs, 3);
   opts.check_known({"resolution", "samples_per_link"});
   const PlanarArm arm = arm_from_struct(prhs[0], "arm");
-  const LineObstacleField f = lfield_from_struct(prhs[1], "field");
+  const auto fa = lfield_arg(prhs[1], "field");
+  const LineObstacleField& f = fa->value;
   const Vec2 goal = arg_vector(prhs[2], "goal", 2);
   const FitnessSpace fs =
       fitness_space(arm, f, goal, int_option(opts, "resolution", 256), int_option(opts, "samples_per_link", 16));

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 
+#include "mex_args.hpp"
 #include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/cuckoo.hpp"
@@ -55,6 +56,10 @@ class HandleObjective : public Objective {
   Eigen::Index dim_;
 };
 
+}  // namespace
+
+namespace motionlab_mex {
+
 std::unique_ptr<Objective> cost_arg(const mxArray* a, Eigen::Index dim) {
   if (a != nullptr && mxIsClass(a, "function_handle"))
     return std::make_unique<HandleObjective>(a, dim);
@@ -70,27 +75,14 @@ std::unique_ptr<Objective> cost_arg(const mxArray* a, Eigen::Index dim) {
   invalid("cost", "must be a function handle or the name of a test function");
 }
 
-std::uint64_t seed_option(const Options& opts, std::uint64_t dflt) {
-  const mxArray* a = opts.get("seed");
-  if (a == nullptr) return dflt;
-  const double s = arg_scalar(a, "seed");
-  if (s < 0 || s != std::floor(s) || s > 9007199254740992.0)
-    invalid("seed", "must be a non-negative integer");
-  return static_cast<std::uint64_t>(s);
-}
-
-mxArray* vec_mx(const std::vector<double>& v) {
+static mxArray* vec_mx(const std::vector<double>& v) {
   return to_mx(MatX(Eigen::Map<const VecX>(v.data(), static_cast<Eigen::Index>(v.size()))));
 }
 
 
-void run_cuckoo(CuckooVariant variant, const char* cmd, int nlhs, mxArray* plhs[], int nrhs,
-                const mxArray* prhs[]) {
-  (void)nlhs;
-  if (nrhs < 3) need_args(nrhs, 3, 3, cmd);
-  const VecX lower = arg_vector(prhs[1], "lower");
-  const VecX upper = arg_vector(prhs[2], "upper");
-  Options opts(nrhs, prhs, 3);
+// Every option of ml_coa / ml_mcoa / ml_emcoa (and MlCOA/...); an unknown
+// one is an error.
+CuckooOptions cuckoo_options_from(const Options& opts, CuckooVariant variant) {
   CuckooOptions o;
   std::vector<std::string> known = {"population", "max_eggs", "min_eggs", "alpha", "max_population",
                                     "clusters", "kmeans_iterations", "max_iterations",
@@ -121,16 +113,33 @@ void run_cuckoo(CuckooVariant variant, const char* cmd, int nlhs, mxArray* plhs[
     known.push_back("motion_coefficient");
   }
   opts.check_known(known);
-  CuckooOptimizer opt(lower, upper, variant, o);
-  std::unique_ptr<Objective> cost = cost_arg(prhs[0], lower.size());
-  const CuckooResult& r = opt.run(*cost);
-  plhs[0] = make_struct({{"best", to_mx(MatX(r.best))},
+  return o;
+}
+
+mxArray* cuckoo_result_struct(const CuckooResult& r) {
+  return make_struct({{"best", to_mx(MatX(r.best))},
                          {"best_cost", to_mx(r.best_cost)},
                          {"evaluations", to_mx(static_cast<double>(r.evaluations))},
                          {"iterations", to_mx(static_cast<double>(r.iterations))},
                          {"history", vec_mx(r.history)},
                          {"mc_history", vec_mx(r.mc_history)},
                          {"status", to_mx(std::string(to_string(r.status)))}});
+}
+
+}  // namespace motionlab_mex
+
+namespace {
+
+void run_cuckoo(CuckooVariant variant, const char* cmd, int nlhs, mxArray* plhs[], int nrhs,
+                const mxArray* prhs[]) {
+  (void)nlhs;
+  if (nrhs < 3) need_args(nrhs, 3, 3, cmd);
+  const VecX lower = arg_vector(prhs[1], "lower");
+  const VecX upper = arg_vector(prhs[2], "upper");
+  Options opts(nrhs, prhs, 3);
+  CuckooOptimizer opt(lower, upper, variant, cuckoo_options_from(opts, variant));
+  std::unique_ptr<Objective> cost = cost_arg(prhs[0], lower.size());
+  plhs[0] = cuckoo_result_struct(opt.run(*cost));
 }
 
 void cmd_coa(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
@@ -143,12 +152,12 @@ void cmd_emcoa(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   run_cuckoo(CuckooVariant::emcoa, "emcoa", nlhs, plhs, nrhs, prhs);
 }
 
-// ml_ga(cost, lower, upper, ...): real-coded GA inside the box.
-void cmd_ga(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
-  if (nrhs < 3) need_args(nrhs, 3, 3, "ga");
-  const VecX lower = arg_vector(prhs[1], "lower");
-  const VecX upper = arg_vector(prhs[2], "upper");
-  Options opts(nrhs, prhs, 3);
+}  // namespace
+
+namespace motionlab_mex {
+
+// Every option of ml_ga (and MlGA); an unknown one is an error.
+GAOptions ga_options_from(const Options& opts) {
   opts.check_known({"population", "generations", "selection", "tournament_size", "crossover",
                     "crossover_prob", "mutation_prob", "mutation_sigma", "blend_alpha", "elites",
                     "target_cost", "seed"});
@@ -177,16 +186,32 @@ void cmd_ga(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
     else if (v == "blend") o.crossover = Crossover::blend;
     else invalid("crossover", "expected 'single_point', 'uniform' or 'blend', got '" + v + "'");
   }
-  GeneticAlgorithm ga = GeneticAlgorithm::real(lower, upper, o);
-  std::unique_ptr<Objective> cost = cost_arg(prhs[0], lower.size());
-  const GAResult& r = ga.run(*cost);
-  plhs[0] = make_struct(
+  return o;
+}
+
+mxArray* ga_result_struct(const GAResult& r) {
+  return make_struct(
       {{"best", to_mx(MatX(r.best))},
        {"best_cost", to_mx(r.best_cost)},
        {"history", vec_mx(r.history)},
        {"evaluations", to_mx(static_cast<double>(r.evaluations))},
        {"generations", to_mx(static_cast<double>(r.generations))},
        {"status", to_mx(std::string(to_string(r.status)))}});
+}
+
+}  // namespace motionlab_mex
+
+namespace {
+
+// ml_ga(cost, lower, upper, ...): real-coded GA inside the box.
+void cmd_ga(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
+  if (nrhs < 3) need_args(nrhs, 3, 3, "ga");
+  const VecX lower = arg_vector(prhs[1], "lower");
+  const VecX upper = arg_vector(prhs[2], "upper");
+  Options opts(nrhs, prhs, 3);
+  GeneticAlgorithm ga = GeneticAlgorithm::real(lower, upper, ga_options_from(opts));
+  std::unique_ptr<Objective> cost = cost_arg(prhs[0], lower.size());
+  plhs[0] = ga_result_struct(ga.run(*cost));
 }
 
 void cmd_emcoa_mc(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {

@@ -1,8 +1,10 @@
 // MEX commands of the potential field and the gradient-descent planner.
 // A field travels through Octave as a plain struct (goal, obstacles, zeta,
-// d, eta, rho0) and is rebuilt, and so re-validated, on every call.
+// d, eta, rho0) and is rebuilt, and so re-validated, on every call; an
+// MlPotentialField object is the live field (field_arg).
 #include <cmath>
 
+#include "mex_args.hpp"
 #include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/field.hpp"
@@ -12,27 +14,30 @@ using namespace motionlab_mex;
 
 namespace motionlab_mex {
 
-static const mxArray* struct_field(const mxArray* s, const char* field) {
-  const mxArray* v = mxGetField(s, 0, field);
-  if (v == nullptr) invalid("f", std::string("missing field '") + field + "' (make it with ml_potential_field)");
-  return v;
-}
-
-PotentialField field_from_struct(const mxArray* s) {
+PotentialField field_from_struct(const mxArray* s, const char* name) {
   if (s == nullptr || !mxIsStruct(s) || mxGetNumberOfElements(s) != 1)
-    invalid("f", "must be a potential-field struct (from ml_potential_field)");
-  const Vec2 goal = arg_vector(struct_field(s, "goal"), "f.goal", 2);
-  const mxArray* o = struct_field(s, "obstacles");
-  MatX obs = mxGetNumberOfElements(o) == 0 ? MatX(0, 2) : MatX(arg_matrix(o, "f.obstacles"));
-  return PotentialField(goal, obs, arg_scalar(struct_field(s, "zeta"), "f.zeta"),
-                        arg_scalar(struct_field(s, "d"), "f.d"), arg_scalar(struct_field(s, "eta"), "f.eta"),
-                        arg_scalar(struct_field(s, "rho0"), "f.rho0"));
+    invalid(name, "must be a potential-field struct (from ml_potential_field) or an MlPotentialField");
+  const std::string n(name);
+  auto field = [&](const char* f) { return struct_field(s, f, n, "ml_potential_field"); };
+  const Vec2 goal = arg_vector(field("goal"), (n + ".goal").c_str(), 2);
+  const mxArray* o = field("obstacles");
+  MatX obs = mxGetNumberOfElements(o) == 0 ? MatX(0, 2) : MatX(arg_matrix(o, (n + ".obstacles").c_str()));
+  return PotentialField(goal, obs, arg_scalar(field("zeta"), (n + ".zeta").c_str()),
+                        arg_scalar(field("d"), (n + ".d").c_str()), arg_scalar(field("eta"), (n + ".eta").c_str()),
+                        arg_scalar(field("rho0"), (n + ".rho0").c_str()));
 }
 
-int int_option(const Options& opts, const char* name, int dflt) {
-  const double v = opts.scalar(name, dflt);
-  if (v != std::floor(v) || std::abs(v) > 2147483647.0) invalid(name, "must be an integer");
-  return static_cast<int>(v);
+mxArray* pfield_struct(const PotentialField& f) {
+  return make_struct({{"goal", to_mx(MatX(f.goal().transpose()))},
+                      {"obstacles", to_mx(f.obstacles())},
+                      {"zeta", to_mx(f.zeta())},
+                      {"d", to_mx(f.d())},
+                      {"eta", to_mx(f.eta())},
+                      {"rho0", to_mx(f.rho0())}});
+}
+
+ObjectArg<FieldObject> pfield_arg(const mxArray* a, const char* name) {
+  return ObjectArg<FieldObject>(a, name, [](const mxArray* s, const char* n) { return field_from_struct(s, n); });
 }
 
 GradientOptions gradient_options(const Options& opts) {
@@ -41,10 +46,7 @@ GradientOptions gradient_options(const Options& opts) {
   o.goal_tol = opts.scalar("goal_tol", o.goal_tol);
   o.max_iter = int_option(opts, opts.spelled("max_iterations", "max_iter"), o.max_iter);
   o.escape = opts.flag("escape", o.escape);
-  const double seed = opts.scalar("seed", 0.0);
-  if (seed < 0 || seed != std::floor(seed) || seed > 9007199254740992.0)
-    invalid("seed", "must be a non-negative integer");
-  o.seed = static_cast<std::uint64_t>(seed);
+  o.seed = seed_option(opts, 0);
   o.n_walk = int_option(opts, "n_walk", o.n_walk);
   o.max_escapes = int_option(opts, "max_escapes", o.max_escapes);
   return o;
@@ -88,12 +90,7 @@ void cmd_potential_field(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) 
   MatX obs = mxGetNumberOfElements(prhs[1]) == 0 ? MatX(0, 2) : MatX(arg_matrix(prhs[1], "obstacles"));
   PotentialField f(goal, obs, opts.scalar("zeta", 1.0), opts.scalar("d", 20.0), opts.scalar("eta", 2e4),
                    opts.scalar("rho0", 15.0));
-  plhs[0] = make_struct({{"goal", to_mx(MatX(f.goal().transpose()))},
-                         {"obstacles", to_mx(f.obstacles())},
-                         {"zeta", to_mx(f.zeta())},
-                         {"d", to_mx(f.d())},
-                         {"eta", to_mx(f.eta())},
-                         {"rho0", to_mx(f.rho0())}});
+  plhs[0] = pfield_struct(f);
 }
 
 // Evaluates the field at the rows of P (m x 2) for ml_field_potential and
@@ -102,7 +99,8 @@ void evaluate_points(int nrhs, const mxArray* prhs[], const char* cmd, bool want
   if (nrhs < 2) need_args(nrhs, 2, 2, cmd);
   Options opts(nrhs, prhs, 2);
   opts.check_known({"part"});
-  const PotentialField f = field_from_struct(prhs[0]);
+  const auto fa = pfield_arg(prhs[0], "f");
+  const PotentialField& f = fa->value;
   const ConstMap P = arg_matrix(prhs[1], "P", -1, 2);
   const FieldPart part = part_option(opts);
   const Eigen::Index m = P.rows();
@@ -130,7 +128,8 @@ void cmd_field_force(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
 // [U, Fx, Fy] = ml_field_grid(f, xs, ys), each numel(ys) x numel(xs)
 void cmd_field_grid(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   need_args(nrhs, 3, 3, "field_grid");
-  const PotentialField f = field_from_struct(prhs[0]);
+  const auto fa = pfield_arg(prhs[0], "f");
+  const PotentialField& f = fa->value;
   const auto xs = arg_vector(prhs[1], "xs");
   const auto ys = arg_vector(prhs[2], "ys");
   require_nonempty(xs, "xs");
@@ -151,7 +150,8 @@ void cmd_plan_gradient(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 2) need_args(nrhs, 2, 2, "plan_gradient");
   Options opts(nrhs, prhs, 2);
   opts.check_known({"step", "goal_tol", "max_iterations", "max_iter", "escape", "seed", "n_walk", "max_escapes"});
-  const PotentialField f = field_from_struct(prhs[0]);
+  const auto fa = pfield_arg(prhs[0], "f");
+  const PotentialField& f = fa->value;
   const Vec2 start = arg_vector(prhs[1], "start", 2);
   plhs[0] = gradient_path_struct(plan_gradient(f, start, gradient_options(opts)));
 }

@@ -1,6 +1,7 @@
 // MEX commands of the fuzzy-GA two-arm planner: two_arm_cell, plan_fugatp.
 // A cell travels through Octave as a struct with the two arm structs; a case
 // as a struct (start_a, goal_a, start_b, goal_b, mode), see ml_p000_case.
+#include "mex_args.hpp"
 #include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/fugatp.hpp"
@@ -10,9 +11,7 @@ using namespace motionlab_mex;
 namespace {
 
 const mxArray* struct_field(const mxArray* s, const char* name, const char* f) {
-  const mxArray* v = mxGetField(s, 0, f);
-  if (v == nullptr) motionlab::invalid(name, std::string("missing field '") + f + "'");
-  return v;
+  return motionlab_mex::struct_field(s, f, name);
 }
 
 motionlab::TwoArmCell cell_from_struct(const mxArray* s) {
@@ -113,10 +112,9 @@ static void cmd_plan_fugatp(int, mxArray* plhs[], int nrhs, const mxArray* prhs[
   const auto c = case_from_struct(prhs[1], cell);
   const Options opts(nrhs, prhs, 2);
   const motionlab::FugatpOptions o = fugatp_options(opts, {"seed", "dt"});
-  const int seed = int_option(opts, "seed", 0);
-  if (seed < 0) motionlab::invalid("seed", "must be >= 0");
+  const std::uint64_t seed = seed_option(opts, 0);
   const double dt = opts.scalar("dt", 0.05);
-  const auto r = motionlab::plan_fugatp(cell, c, o, static_cast<std::uint64_t>(seed));
+  const auto r = motionlab::plan_fugatp(cell, c, o, seed);
   const auto tr = r.trajectory(dt);
   mxArray* traj = make_struct({{"times", to_mx(Eigen::MatrixXd(tr.times))},
                                {"q", to_mx(tr.q)},

@@ -1,10 +1,12 @@
 // MEX commands of the fuzzy engine. A fuzzy system travels through Octave as
 // a plain struct whose field `fll` holds its FLL text (the other fields,
 // name/inputs/outputs/rules/defuzzifier, are for reading); every command
-// rebuilds the system from that text, which is exact (FLL round trip), and
-// keeps the last one built so repeated calls with the same text parse once.
+// rebuilds the system from that text, which is exact (FLL round trip). An
+// MlFuzzySystem object holds the system itself and parses it once.
 #include <memory>
 
+#include "mex_args.hpp"
+#include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/fuzzy.hpp"
 
@@ -19,7 +21,11 @@ mxArray* cellstr(const std::vector<std::string>& v) {
   return c;
 }
 
-mxArray* system_struct(const FuzzySystem& f) {
+}  // namespace
+
+namespace motionlab_mex {
+
+mxArray* fuzzy_struct(const FuzzySystem& f) {
   std::vector<std::string> in, out, rules;
   for (const auto& v : f.inputs()) in.push_back(v.name);
   for (const auto& v : f.outputs()) out.push_back(v.name);
@@ -32,21 +38,21 @@ mxArray* system_struct(const FuzzySystem& f) {
                       {"defuzzifier", to_mx(std::string(to_string(f.defuzzifier())))}});
 }
 
-// The system of a struct from ml_fuzzy_system (one-entry cache by text).
-FuzzySystem& system_from_struct(const mxArray* s) {
-  static std::string cached_text;
-  static std::unique_ptr<FuzzySystem> cached;
+// The system of a struct from ml_fuzzy_system, parsed from its FLL text.
+FuzzySystem fuzzy_from_struct(const mxArray* s, const char* name) {
   if (s == nullptr || !mxIsStruct(s) || mxGetNumberOfElements(s) != 1)
-    invalid("fs", "must be a fuzzy-system struct (from ml_fuzzy_system)");
-  const mxArray* t = mxGetField(s, 0, "fll");
-  if (t == nullptr) invalid("fs", "missing field 'fll' (make it with ml_fuzzy_system)");
-  const std::string text = arg_string(t, "fs.fll");
-  if (!cached || text != cached_text) {
-    cached.reset();
-    cached = std::make_unique<FuzzySystem>(FuzzySystem::from_fll(text));
-    cached_text = text;
-  }
-  return *cached;
+    invalid(name, "must be a fuzzy-system struct (from ml_fuzzy_system) or an MlFuzzySystem");
+  return FuzzySystem::from_fll(
+      arg_string(struct_field(s, "fll", name, "ml_fuzzy_system"), (std::string(name) + ".fll").c_str()));
+}
+
+}  // namespace motionlab_mex
+
+namespace {
+
+// A system argument: a struct (parsed for this call) or an MlFuzzySystem.
+ObjectArg<FuzzyObject> fuzzy_arg(const mxArray* a) {
+  return ObjectArg<FuzzyObject>(a, "fs", [](const mxArray* s, const char* n) { return fuzzy_from_struct(s, n); });
 }
 
 const mxArray* field_of(const mxArray* s, mwIndex k, const char* field, const std::string& where) {
@@ -95,7 +101,7 @@ void add_variables(FuzzySystem& f, const mxArray* s, bool output, const char* ar
 
 void cmd_fuzzy_system(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs == 1) {
-    plhs[0] = system_struct(FuzzySystem::from_fll(arg_string(prhs[0], "fll")));
+    plhs[0] = fuzzy_struct(FuzzySystem::from_fll(arg_string(prhs[0], "fll")));
     return;
   }
   need_args(nrhs, 3, 5, "fuzzy_system");
@@ -106,23 +112,24 @@ void cmd_fuzzy_system(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   Options opts(nrhs, prhs, 3);
   opts.check_known({"name"});
   if (const mxArray* n = opts.get("name")) f.set_name(arg_string(n, "name"));
-  plhs[0] = system_struct(f);
+  plhs[0] = fuzzy_struct(f);
 }
 
 void cmd_fuzzy_correction_unit(int, mxArray* plhs[], int nrhs, const mxArray*[]) {
   need_args(nrhs, 0, 0, "fuzzy_correction_unit");
-  plhs[0] = system_struct(correction_unit());
+  plhs[0] = fuzzy_struct(correction_unit());
 }
 
 void cmd_fuzzy_to_fll(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   need_args(nrhs, 1, 1, "fuzzy_to_fll");
-  plhs[0] = to_mx(system_from_struct(prhs[0]).to_fll());
+  plhs[0] = to_mx(fuzzy_arg(prhs[0])->value.to_fll());
 }
 
 // [Y, fired, activations] = fuzzy_evaluate(fs, X, 'defuzzifier', d)
 void cmd_fuzzy_evaluate(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 2) need_args(nrhs, 2, 2, "fuzzy_evaluate");
-  FuzzySystem& f = system_from_struct(prhs[0]);
+  const auto fa = fuzzy_arg(prhs[0]);
+  FuzzySystem& f = fa->value;
   const int ni = f.num_inputs(), no = f.num_outputs(), nr = f.num_rules();
   // NaN is left to the core, whose message names the input variable.
   const ConstMap X = arg_matrix(prhs[1], "X", -1, ni, false);
@@ -159,7 +166,8 @@ void cmd_fuzzy_evaluate(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs
 
 void cmd_fuzzy_membership(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   need_args(nrhs, 4, 4, "fuzzy_membership");
-  const FuzzySystem& f = system_from_struct(prhs[0]);
+  const auto fa = fuzzy_arg(prhs[0]);
+  const FuzzySystem& f = fa->value;
   const std::string var = arg_string(prhs[1], "variable"), term = arg_string(prhs[2], "term");
   const ConstMap x = arg_matrix(prhs[3], "x");
   f.membership(var, term, 0.0);  // names are checked even for an empty x

@@ -2,9 +2,12 @@
 // a plain struct: occupied and unknown (height x width logical, ROW 1 IS THE
 // LOWEST y, as in the core and Python), resolution, origin [x y], width,
 // height. Cells are 1-based [row col] pairs, so m.occupied(row, col) indexes
-// them directly. The map is rebuilt, and so re-validated, on every call.
+// them directly. A struct is rebuilt, and so re-validated, on every call;
+// an MlGridMap object (map_arg) is the live map, whose clearance and
+// inflated copies are computed once and reused by later calls.
 #include <cmath>
 
+#include "mex_args.hpp"
 #include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/grid.hpp"
@@ -15,10 +18,7 @@ using namespace motionlab_mex;
 namespace motionlab_mex {
 
 static const mxArray* map_field(const mxArray* s, const char* field, const char* name) {
-  const mxArray* v = mxGetField(s, 0, field);
-  if (v == nullptr)
-    invalid(name, std::string("missing field '") + field + "' (make it with ml_grid_map or ml_grid_map_load)");
-  return v;
+  return struct_field(s, field, name, "ml_grid_map or ml_grid_map_load");
 }
 
 // Logical (or numeric 0/1) height x width array -> per-cell flags.
@@ -44,7 +44,7 @@ static void flags(const mxArray* a, const char* name, std::vector<bool>& out, mw
 
 GridMap map_from_struct(const mxArray* s, const char* name) {
   if (s == nullptr || !mxIsStruct(s) || mxGetNumberOfElements(s) != 1)
-    invalid(name, "must be a grid-map struct (from ml_grid_map or ml_grid_map_load)");
+    invalid(name, "must be a grid-map struct (from ml_grid_map or ml_grid_map_load) or an MlGridMap");
   std::vector<bool> occ, unk;
   mwSize h, w, h2, w2;
   flags(map_field(s, "occupied", name), (std::string(name) + ".occupied").c_str(), occ, h, w);
@@ -65,6 +65,31 @@ GridMap map_from_struct(const mxArray* s, const char* name) {
       if (st != CellState::free) m.set_state(static_cast<int>(r), static_cast<int>(c), st);
     }
   return m;
+}
+
+const MatX& MapObject::clearance() {
+  if (!clearance_) {
+    clearance_ = std::make_unique<MatX>(value.clearance());
+    ++clearance_computations;
+  }
+  return *clearance_;
+}
+
+const GridMap& MapObject::inflated(double radius, const char* name) {
+  require_finite(radius, name);
+  require_nonnegative(radius, name);
+  if (radius == 0.0) return value;
+  for (const auto& e : inflated_)
+    if (e.first == radius) return e.second;
+  // A few radii are kept: a student tries one or two robot sizes.
+  if (inflated_.size() >= 4) inflated_.erase(inflated_.begin());
+  inflated_.emplace_back(radius, value.inflate(radius));
+  ++inflations;
+  return inflated_.back().second;
+}
+
+ObjectArg<MapObject> map_arg(const mxArray* a, const char* name) {
+  return ObjectArg<MapObject>(a, name, [](const mxArray* s, const char* n) { return map_from_struct(s, n); });
 }
 
 mxArray* map_struct(const GridMap& m) {
@@ -135,26 +160,28 @@ void cmd_grid_map_load(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
 // ml_map_save(m, yaml_path)
 void cmd_map_save(int, mxArray*[], int nrhs, const mxArray* prhs[]) {
   need_args(nrhs, 2, 2, "map_save");
-  map_from_struct(prhs[0], "m").save(arg_string(prhs[1], "path"));
+  map_arg(prhs[0], "m")->value.save(arg_string(prhs[1], "path"));
 }
 
 // m2 = ml_map_inflate(m, radius)
 void cmd_map_inflate(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   need_args(nrhs, 2, 2, "map_inflate");
-  const GridMap m = map_from_struct(prhs[0], "m");
-  plhs[0] = map_struct(m.inflate(arg_scalar(prhs[1], "radius")));
+  const auto m = map_arg(prhs[0], "m");
+  const double radius = arg_scalar(prhs[1], "radius");
+  plhs[0] = map_struct(m.live() ? m->inflated(radius, "radius") : m->value.inflate(radius));
 }
 
 // D = ml_map_clearance(m): height x width metres
 void cmd_map_clearance(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   need_args(nrhs, 1, 1, "map_clearance");
-  plhs[0] = to_mx(map_from_struct(prhs[0], "m").clearance());
+  plhs[0] = to_mx(map_arg(prhs[0], "m")->clearance());
 }
 
 // C = ml_map_to_cell(m, P): n x 2 world points -> 1-based [row col]
 void cmd_map_to_cell(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   need_args(nrhs, 2, 2, "map_to_cell");
-  const GridMap m = map_from_struct(prhs[0], "m");
+  const auto ma = map_arg(prhs[0], "m");
+  const GridMap& m = ma->value;
   const ConstMap P = arg_matrix(prhs[1], "P", -1, 2);
   MatX C(P.rows(), 2);
   for (Eigen::Index i = 0; i < P.rows(); ++i) {
@@ -168,7 +195,8 @@ void cmd_map_to_cell(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
 // P = ml_map_to_world(m, C): 1-based [row col] -> cell centres
 void cmd_map_to_world(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   need_args(nrhs, 2, 2, "map_to_world");
-  const GridMap m = map_from_struct(prhs[0], "m");
+  const auto ma = map_arg(prhs[0], "m");
+  const GridMap& m = ma->value;
   const CellMat C = cells_arg(prhs[1], "C");
   MatX P(C.rows(), 2);
   for (Eigen::Index i = 0; i < C.rows(); ++i) P.row(i) = m.to_world(C(i, 0), C(i, 1)).transpose();
@@ -178,7 +206,8 @@ void cmd_map_to_world(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
 // b = ml_map_is_occupied(m, P): n x 1 logical
 void cmd_map_is_occupied(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   need_args(nrhs, 2, 2, "map_is_occupied");
-  const GridMap m = map_from_struct(prhs[0], "m");
+  const auto ma = map_arg(prhs[0], "m");
+  const GridMap& m = ma->value;
   const ConstMap P = arg_matrix(prhs[1], "P", -1, 2);
   mxArray* out = mxCreateLogicalMatrix(static_cast<mwSize>(P.rows()), 1);
   mxLogical* o = mxGetLogicals(out);
@@ -189,7 +218,8 @@ void cmd_map_is_occupied(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) 
 // b = ml_map_polyline_collides(m, P)
 void cmd_map_polyline_collides(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   need_args(nrhs, 2, 2, "map_polyline_collides");
-  const GridMap m = map_from_struct(prhs[0], "m");
+  const auto ma = map_arg(prhs[0], "m");
+  const GridMap& m = ma->value;
   plhs[0] = mxCreateLogicalScalar(m.polyline_collides(arg_matrix(prhs[1], "P", -1, 2)));
 }
 

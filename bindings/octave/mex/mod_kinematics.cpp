@@ -3,6 +3,7 @@
 // and is rebuilt, and so validated, on every call.
 #include <cstring>
 
+#include "mex_args.hpp"
 #include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/kinematics.hpp"
@@ -14,12 +15,7 @@ namespace motionlab_mex {
 motionlab::PlanarArm arm_from_struct(const mxArray* a, const char* name) {
   if (a == nullptr || !mxIsStruct(a) || mxGetNumberOfElements(a) != 1)
     motionlab::invalid(name, "must be an arm struct made by ml_planar_arm");
-  auto field = [&](const char* f) {
-    const mxArray* v = mxGetField(a, 0, f);
-    if (v == nullptr)
-      motionlab::invalid(name, std::string("missing field '") + f + "' (make it with ml_planar_arm)");
-    return v;
-  };
+  auto field = [&](const char* f) { return struct_field(a, f, name, "ml_planar_arm"); };
   const auto L = arg_vector(field("lengths"), "lengths");
   const auto b = arg_vector(field("base"), "base", 2);
   const double phi0 = arg_scalar(field("base_angle"), "base_angle");

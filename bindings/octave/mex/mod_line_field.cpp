@@ -1,6 +1,7 @@
 // MEX commands of the line-obstacle field. A field travels through Octave as
 // a plain struct (segments, goal, s, r, beta, m) and is rebuilt, and so
 // re-validated, on every call.
+#include "mex_args.hpp"
 #include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/geometry.hpp"
@@ -14,18 +15,28 @@ namespace motionlab_mex {
 // Also used by mod_cspace.cpp (declared there).
 LineObstacleField lfield_from_struct(const mxArray* s, const char* name) {
   if (s == nullptr || !mxIsStruct(s) || mxGetNumberOfElements(s) != 1)
-    invalid(name, "must be a line-obstacle field struct (from ml_line_obstacle_field)");
-  auto field = [&](const char* f) {
-    const mxArray* v = mxGetField(s, 0, f);
-    if (v == nullptr) invalid(name, std::string("missing field '") + f + "' (make it with ml_line_obstacle_field)");
-    return v;
-  };
+    invalid(name, "must be a line-obstacle field struct (from ml_line_obstacle_field) or an MlLineObstacleField");
+  auto field = [&](const char* f) { return struct_field(s, f, name, "ml_line_obstacle_field"); };
   const mxArray* seg = field("segments");
   const MatX segs = mxGetNumberOfElements(seg) == 0 ? MatX(0, 4) : MatX(arg_matrix(seg, "segments", -1, 4));
   const Vec2 goal = arg_vector(field("goal"), "goal", 2);
   const LineFieldParams p{arg_scalar(field("s"), "s"), arg_scalar(field("r"), "r"), arg_scalar(field("beta"), "beta"),
                           arg_scalar(field("m"), "m")};
   return LineObstacleField(segs, goal, p);
+}
+
+mxArray* lfield_struct(const LineObstacleField& f) {
+  const LineFieldParams& p = f.params();
+  return make_struct({{"segments", to_mx(f.segments_matrix())},
+                      {"goal", to_mx(MatX(f.goal().transpose()))},
+                      {"s", to_mx(p.s)},
+                      {"r", to_mx(p.r)},
+                      {"beta", to_mx(p.beta)},
+                      {"m", to_mx(p.m)}});
+}
+
+ObjectArg<LineFieldObject> lfield_arg(const mxArray* a, const char* name) {
+  return ObjectArg<LineFieldObject>(a, name, [](const mxArray* s, const char* n) { return lfield_from_struct(s, n); });
 }
 
 }  // namespace motionlab_mex
@@ -46,12 +57,7 @@ void cmd_line_obstacle_field(int, mxArray* plhs[], int nrhs, const mxArray* prhs
   for (Eigen::Index i = 0; i < segs.rows(); ++i)
     if (point_segment_distance(goal, Vec2(segs(i, 0), segs(i, 1)), Vec2(segs(i, 2), segs(i, 3))).distance == 0.0)
       invalid("goal", "lies on obstacle segment " + std::to_string(i));
-  plhs[0] = make_struct({{"segments", to_mx(f.segments_matrix())},
-                         {"goal", to_mx(MatX(f.goal().transpose()))},
-                         {"s", to_mx(p.s)},
-                         {"r", to_mx(p.r)},
-                         {"beta", to_mx(p.beta)},
-                         {"m", to_mx(p.m)}});
+  plhs[0] = lfield_struct(f);
 }
 
 // [V, G, W] = ml_lfield_potential(f, P, 'part', p): V m x 1, gradient G and
@@ -60,7 +66,8 @@ void cmd_lfield_potential(int nlhs, mxArray* plhs[], int nrhs, const mxArray* pr
   if (nrhs < 2) need_args(nrhs, 2, 2, "lfield_potential");
   Options opts(nrhs, prhs, 2);
   opts.check_known({"part"});
-  const LineObstacleField f = lfield_from_struct(prhs[0], "f");
+  const auto fa = lfield_arg(prhs[0], "f");
+  const LineObstacleField& f = fa->value;
   const ConstMap P = arg_matrix(prhs[1], "P", -1, 2);
   const FieldPart part = part_option(opts);
   const Eigen::Index m = P.rows();
@@ -80,7 +87,8 @@ void cmd_lfield_grid(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 3) need_args(nrhs, 3, 3, "lfield_grid");
   Options opts(nrhs, prhs, 3);
   opts.check_known({"part"});
-  const LineObstacleField f = lfield_from_struct(prhs[0], "f");
+  const auto fa = lfield_arg(prhs[0], "f");
+  const LineObstacleField& f = fa->value;
   const auto xs = arg_vector(prhs[1], "xs");
   const auto ys = arg_vector(prhs[2], "ys");
   require_nonempty(xs, "xs");

@@ -1,9 +1,11 @@
 // MEX commands of the mobile base: mecanum kinematics, the path follower,
 // the LiDAR and the replanning loop. A Mecanum base and a LiDAR travel
 // through Octave as plain structs and are rebuilt, and so re-validated, on
-// every call; so are grid maps (the struct of ml_grid_map, see mod_grid.cpp).
+// every call; so are grid maps given as structs (an MlGridMap is used live,
+// see mod_grid.cpp).
 #include <cmath>
 
+#include "mex_args.hpp"
 #include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/mobile.hpp"
@@ -14,20 +16,10 @@ using namespace motionlab_mex;
 
 namespace {
 
-std::uint64_t seed_value(const mxArray* a, const char* name) {
-  const double v = arg_scalar(a, name);
-  if (v < 0 || v != std::floor(v) || v > 9007199254740992.0) invalid(name, "must be a non-negative integer");
-  return static_cast<std::uint64_t>(v);
-}
-
 Lidar lidar_from_struct(const mxArray* s) {
   if (s == nullptr || !mxIsStruct(s) || mxGetNumberOfElements(s) != 1)
     invalid("lidar", "must be a LiDAR struct (from ml_lidar)");
-  auto field = [&](const char* f) {
-    const mxArray* v = mxGetField(s, 0, f);
-    if (v == nullptr) invalid("lidar", std::string("missing field '") + f + "' (make it with ml_lidar)");
-    return v;
-  };
+  auto field = [&](const char* f) { return struct_field(s, f, "lidar", "ml_lidar"); };
   return Lidar(arg_scalar(field("range_min"), "lidar.range_min"), arg_scalar(field("range_max"), "lidar.range_max"),
                arg_scalar(field("fov"), "lidar.fov"), arg_scalar(field("step"), "lidar.step"),
                arg_scalar(field("rate"), "lidar.rate"), arg_scalar(field("noise_sigma"), "lidar.noise_sigma"),
@@ -46,10 +38,9 @@ void cmd_lidar(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   const Options opts(nrhs, prhs, 0);
   opts.check_known({"range_min", "range_max", "fov", "step", "rate", "noise_sigma", "seed"});
   const Lidar d;
-  const mxArray* sd = opts.get("seed");
   const Lidar l(opts.scalar("range_min", d.range_min()), opts.scalar("range_max", d.range_max()),
                 opts.scalar("fov", d.fov()), opts.scalar("step", d.step()), opts.scalar("rate", d.rate()),
-                opts.scalar("noise_sigma", d.noise_sigma()), sd ? seed_value(sd, "seed") : 0);
+                opts.scalar("noise_sigma", d.noise_sigma()), seed_option(opts, 0));
   plhs[0] = lidar_struct(l);
 }
 
@@ -57,7 +48,8 @@ void cmd_lidar(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
 void cmd_lidar_scan(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   need_args(nrhs, 3, 3, "lidar_scan");
   Lidar l = lidar_from_struct(prhs[0]);
-  const GridMap m = map_from_struct(prhs[1], "m");
+  const auto ma = map_arg(prhs[1], "m");
+  const GridMap& m = ma->value;
   const Vec3 pose = arg_vector(prhs[2], "pose", 3);
   const LidarScan s = l.scan(m, pose);
   MatX cells(s.cells.rows(), 2);
@@ -71,15 +63,16 @@ void cmd_lidar_scan(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
 // ml_navigate(world, known, start, goal, 'planner', 'astar', 'seed', 0, ...)
 void cmd_navigate(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 4) invalid("navigate", "expected world, known, start, goal and name/value options");
-  const GridMap world = map_from_struct(prhs[0], "world");
-  const GridMap known = map_from_struct(prhs[1], "known");
+  const auto world_arg = map_arg(prhs[0], "world");
+  const auto known_arg = map_arg(prhs[1], "known");
+  const GridMap& world = world_arg->value;
+  const GridMap& known = known_arg->value;
   const Vec2 start = arg_vector(prhs[2], "start", 2), goal = arg_vector(prhs[3], "goal", 2);
   const Options opts(nrhs, prhs, 4);
   opts.check_known({"planner", "seed", "robot_radius", "body_radius", "v_max", "a_max", "dt", "goal_tol", "max_time",
                     "max_replans", "lidar"});
   NavigateOptions o;
-  const mxArray* sd = opts.get("seed");
-  o.seed = sd ? seed_value(sd, "seed") : 0;
+  o.seed = seed_option(opts, 0);
   o.robot_radius = opts.scalar("robot_radius", o.robot_radius);
   o.body_radius = opts.scalar("body_radius", o.body_radius);
   o.v_max = opts.scalar("v_max", o.v_max);
@@ -122,9 +115,7 @@ Mecanum mecanum_from_struct(const mxArray* s) {
   if (s == nullptr || !mxIsStruct(s) || mxGetNumberOfElements(s) != 1)
     invalid("base", "must be a mecanum struct (from ml_mecanum)");
   auto field = [&](const char* f) {
-    const mxArray* v = mxGetField(s, 0, f);
-    if (v == nullptr) invalid("base", std::string("missing field '") + f + "' (make it with ml_mecanum)");
-    return arg_scalar(v, (std::string("base.") + f).c_str());
+    return arg_scalar(struct_field(s, f, "base", "ml_mecanum"), (std::string("base.") + f).c_str());
   };
   return Mecanum(field("r"), field("half_wheelbase"), field("half_track"));
 }

@@ -3,6 +3,7 @@
 // rebuilt on every call (inflation + distance transform, O(cells)).
 #include <cmath>
 
+#include "mex_args.hpp"
 #include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/pathcost.hpp"
@@ -13,9 +14,7 @@ using namespace motionlab_mex;
 namespace {
 
 const mxArray* cost_field(const mxArray* s, const char* field) {
-  const mxArray* v = mxGetField(s, 0, field);
-  if (v == nullptr) invalid("c", std::string("missing field '") + field + "' (make it with ml_via_point_cost)");
-  return v;
+  return struct_field(s, field, "c", "ml_via_point_cost");
 }
 
 int k_value(double v) {
@@ -37,7 +36,8 @@ void cmd_via_point_cost(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 3) need_args(nrhs, 3, 3, "via_point_cost");
   Options opts(nrhs, prhs, 3);
   opts.check_known({"k", "r_o", "gamma", "c_coll", "inflate"});
-  const GridMap m = map_from_struct(prhs[0], "m");
+  const auto ma = map_arg(prhs[0], "m");
+  const GridMap& m = ma->value;
   const Vec2 start = arg_vector(prhs[1], "start", 2), goal = arg_vector(prhs[2], "goal", 2);
   ViaPointCost::require_free_endpoints(m, start, goal);  // docs/models/conventions.md: invalid input for a user, as in Python
   const ViaPointCost c(m, start, goal,

@@ -1,4 +1,5 @@
 // MEX command of paper 001's pipeline (field path -> IK -> joint spline).
+#include "mex_args.hpp"
 #include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/pipeline.hpp"
@@ -14,7 +15,8 @@ static void cmd_plan_arm_trajectory(int, mxArray* plhs[], int nrhs, const mxArra
   opts.check_known({"n_nodes", "elbow", "v_max", "step", "goal_tol", "max_iterations", "max_iter", "escape", "seed",
                     "n_walk", "max_escapes"});
   const PlanarArm arm = arm_from_struct(prhs[0], "arm");
-  const PotentialField f = field_from_struct(prhs[1]);
+  const auto fa = pfield_arg(prhs[1], "f");
+  const PotentialField& f = fa->value;
   const Vec2 start = arg_vector(prhs[2], "start", 2);
   ArmTrajectoryOptions o;
   o.plan = gradient_options(opts);

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "mex_args.hpp"
 #include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/render.hpp"
@@ -372,6 +373,15 @@ struct AnyField {
 
 AnyField field_arg(const mxArray* a, const char* name) {
   AnyField f;
+  if (is_handle_object(a)) {  // a live field: drawn from a copy
+    if (mxIsClass(a, "MlLineObstacleField")) {
+      f.line = true;
+      f.lf = std::make_unique<LineObstacleField>(lfield_arg(a, name)->value);
+    } else {
+      f.pf = std::make_unique<PotentialField>(pfield_arg(a, name)->value);
+    }
+    return f;
+  }
   if (a != nullptr && mxIsStruct(a) && mxGetField(a, 0, "segments") != nullptr) {
     f.line = true;
     f.lf = std::make_unique<LineObstacleField>(lfield_from_struct(a, name));
@@ -597,7 +607,8 @@ void cmd_plot_path(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
       return q;
     });
   } else if (const mxArray* ma = c.opts.get("map")) {
-    const GridMap m = map_from_struct(ma, "map");
+    const auto map = map_arg(ma, "map");
+    const GridMap& m = map->value;
     p = make_plot(c, "path", "x [m]", "y [m]", m.lower().x(), m.upper().x(), m.lower().y(), m.upper().y(), false);
     draw_map(*p.ax, m, inflate);
     draw_paths(p);
@@ -611,7 +622,8 @@ void cmd_plot_path(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
 // plot_map(m, [file], 'path', P, 'start', s, 'goal', g, 'inflate', r, 'labels', L, + common)
 void cmd_plot_map(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   Call c = split_call(nrhs, prhs, 1, "plot_map", known({"path", "start", "goal", "inflate", "labels"}));
-  const GridMap m = map_from_struct(prhs[0], "m");
+  const auto ma = map_arg(prhs[0], "m");
+  const GridMap& m = ma->value;
   const auto paths = paths_arg(c.opts.get("path"), "path");
   std::vector<std::string> labels;
   for (const auto& q : paths) labels.push_back(q.second);

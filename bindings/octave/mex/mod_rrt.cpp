@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 
+#include "mex_args.hpp"
 #include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/rrt.hpp"
@@ -48,11 +49,6 @@ mxArray* robot_struct(const Robot& r) {
                       {"I2", to_mx(p.I2)}});
 }
 
-int int_opt(const Options& opts, const char* name, int dflt) {
-  const double v = opts.scalar(name, dflt);
-  if (v != std::floor(v) || std::abs(v) > 2147483647.0) invalid(name, "must be an integer");
-  return static_cast<int>(v);
-}
 
 // Gains: scalar (times identity), vector (diagonal) or dof x dof matrix.
 MatX gain_opt(const Options& opts, const char* name, int dof) {
@@ -78,7 +74,7 @@ RRTOptions rrt_options(const Options& opts, int dof, bool rrt) {
   o.Kd = gain_opt(opts, "Kd", dof);
   o.goal_tol = opts.scalar("goal_tol", o.goal_tol);
   o.goal_vel_tol = opts.scalar("goal_vel_tol", o.goal_vel_tol);
-  o.max_nodes = int_opt(opts, "max_nodes", rrt ? 1000 : 5000);
+  o.max_nodes = int_option(opts, "max_nodes", rrt ? 1000 : 5000);
   if (const mxArray* a = opts.get("actuator_limit")) {
     VecX lim = mxGetNumberOfElements(a) == 1 ? VecX::Constant(dof, arg_scalar(a, "actuator_limit"))
                                              : VecX(arg_vector(a, "actuator_limit", dof));
@@ -87,18 +83,15 @@ RRTOptions rrt_options(const Options& opts, int dof, bool rrt) {
     o.step.u_min = -lim;
   }
   if (rrt) {
-    o.max_iterations = int_opt(opts, "max_iterations", 0);
-    const double seed = opts.scalar("seed", 0.0);
-    if (seed < 0 || seed != std::floor(seed) || seed > 9007199254740992.0)
-      invalid("seed", "must be a non-negative integer");
-    o.seed = static_cast<std::uint64_t>(seed);
+    o.max_iterations = int_option(opts, "max_iterations", 0);
+    o.seed = seed_option(opts, 0);
     if (const mxArray* a = opts.get("lower")) o.lower = arg_vector(a, "lower", 2 * dof);
     if (const mxArray* a = opts.get("upper")) o.upper = arg_vector(a, "upper", 2 * dof);
     if (const mxArray* a = opts.get("weights")) o.weights = arg_vector(a, "weights", 2 * dof);
     o.goal_bias = opts.scalar("goal_bias", o.goal_bias);
     o.random_input = opts.flag("random_input", o.random_input);
   } else {
-    o.max_levels = int_opt(opts, "max_levels", o.max_levels);
+    o.max_levels = int_option(opts, "max_levels", o.max_levels);
   }
   return o;
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 
+#include "mex_args.hpp"
 #include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/timestep.hpp"
@@ -16,10 +17,7 @@ using namespace motionlab_mex;
 namespace motionlab_mex {
 
 static const mxArray* robot_field(const mxArray* s, const char* field, const char* name) {
-  const mxArray* v = mxGetField(s, 0, field);
-  if (v == nullptr)
-    invalid(name, std::string("missing field '") + field + "' (make it with ml_point_robot or ml_two_link_dynamics)");
-  return v;
+  return struct_field(s, field, name, "ml_point_robot or ml_two_link_dynamics");
 }
 
 static MatX circles_arg(const mxArray* a, const char* name) {
