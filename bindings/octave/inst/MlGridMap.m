@@ -20,9 +20,9 @@ classdef MlGridMap < MlObject
 %     i = m.cache_info()                 has_clearance_cache, clearance_computations,
 %                                        inflations, cached_inflations
 %   Properties (read-only): width, height, resolution, origin.
-%   delete(m) or clear m frees it; after `clear mex` an old object is a
-%   clear error (motionlab:invalidArgument, "stale handle"): make it again
-%   (see MlObject).
+%   delete(m) or clear m frees it; after `clear functions` an old object
+%   is a clear error (motionlab:invalidArgument, "stale handle"): make it
+%   again (see MlObject).
 %
 %   Example:
 %     occ = false(40, 60); occ(10:30, 28:32) = true;
@@ -112,4 +112,4 @@ end
 %!error <^resolution:> MlGridMap (false (3), 0)
 %!error <^m:> MlGridMap (struct ('a', 1))
 %!error <MlGridMap: not enough input arguments> MlGridMap ()
-%!error <^m: the MlGridMap was deleted> m = MlGridMap (false (3), 1); delete (m); m.clearance ()
+%!error <^m: the object was deleted> m = MlGridMap (false (3), 1); delete (m); m.clearance ()

@@ -46,7 +46,7 @@ std::unique_ptr<Registry>& registry_slot() {
   return r;
 }
 
-// Freed before the MEX is unloaded (clear mex, clear all, exit).
+// Freed before the MEX is unloaded (clear all, clear functions, exit).
 void free_registry() { registry_slot().reset(); }
 
 Registry& registry() {
@@ -60,7 +60,7 @@ Registry& registry() {
 
 struct Raw {
   double session, id;
-  bool empty;  // the object's delete method ran (it clears handle_)
+  bool empty;  // a bare MlObject(), which holds no native object
 };
 
 bool is_raw(const mxArray* a) {
@@ -98,19 +98,19 @@ std::map<double, std::unique_ptr<Object>>::iterator find(const mxArray* a, const
   found = false;
   const Raw r = raw_of(a, name, expected);
   if (r.empty) {
-    if (strict) invalid(name, std::string("the ") + mxGetClassName(a) + " was deleted (delete was called on it)");
+    if (strict) invalid(name, std::string("the ") + mxGetClassName(a) + " holds no native object");
     return reg.objects.end();
   }
   if (r.session != reg.session) {
     if (strict)
       invalid(name, "stale handle " + id_text(r.id) +
-                        ": it belongs to an earlier load of the MEX, whose objects were freed by clear mex or clear all;"
-                        " make the object again");
+                        ": it belongs to an earlier load of the MEX, whose objects were freed when it was cleared"
+                        " (clear all, clear functions); make the object again");
     return reg.objects.end();
   }
   auto it = reg.objects.find(r.id);
   if (it == reg.objects.end()) {
-    if (strict) invalid(name, "handle " + id_text(r.id) + " was deleted already");
+    if (strict) invalid(name, "the object was deleted (handle " + id_text(r.id) + " is freed)");
     return it;
   }
   found = true;

@@ -4,11 +4,14 @@
 // The registry owns each object under an integer id and a type tag. Octave
 // holds the handle [session id] in the hidden property `handle_` of the
 // classdef object; the class's delete method frees it. `session` is a
-// random number drawn when the registry is made: `clear mex` / `clear all`
-// unload the MEX and free the registry with every object in it, and a
-// handle kept from before (an object variable that survived `clear mex`)
-// then names an earlier session and is a clear error instead of reaching a
-// new object that happens to reuse its id.
+// random number drawn when the registry is made: `clear all`, `clear
+// functions` or `clear motionlab_mex` unload the MEX and free the registry
+// with every object in it (mexAtExit), and a handle kept from before (an
+// object variable that survived `clear functions`) then names an earlier
+// session and is a clear error instead of reaching a new object that
+// happens to reuse its id. Ids are never reused within a session, so a
+// freed handle stays an error too. (Octave 7's `clear mex` leaves this MEX
+// loaded; its objects then stay alive.)
 //
 // Every failure (no handle, a freed or stale one, an object of another
 // type) is std::invalid_argument naming the argument, so the gateway
