@@ -171,6 +171,22 @@ T = {
  'ml_two_link_dynamics', {[1.2 0.9 0.3]}, {'num0:circles'}, {'m1', 'pos'; 'l1', 'pos'; 'r1', 'pos'; 'I1', 'pos'}, 1
  'ml_via_point_cost', {ml_grid_map(false(8), 1), [1 1], [7 7]}, {'struct:m', 'num:start', 'num:goal'}, ...
    {'k', 'posint'; 'r_o', 'num'; 'gamma', 'num'; 'c_coll', 'num'; 'inflate', 'num'}, 3
+ 'MlObject', {}, {}, {}, 0
+ 'MlGridMap', {occ, 0.5}, {'', 'pos:resolution'}, {}, 2
+ 'MlPotentialField', {[100 100], [30 10; 30 50; 50 10]}, {'num:goal', 'num0:obstacles'}, {'zeta', 'pos'; 'd', 'pos'; 'eta', 'pos'; 'rho0', 'pos'}, 2
+ 'MlLineObstacleField', {[1.2 -1.0 1.2 -0.4], [1.7 0.5]}, {'num0:segments', 'num:goal'}, {'s', 'pos'; 'r', 'pos'; 'beta', 'num'; 'm', 'num'}, 2
+ 'MlFuzzySystem', {fin, fout, frules}, {'struct0:inputs', 'struct0:outputs', 'str:rules'}, {'name', 'text'}, 3
+ 'MlOptimizer', {'emcoa', -5 * ones(1, 2), 5 * ones(1, 2), 'max_iterations', 3}, {'str:kind', 'num:lower', 'num:upper', '', ''}, ...
+   {'b', 'num'; 'mc_cap', 'num'; 'sigma', 'num'; 'clusters', 'posint'; 'seed', 'posint'}, 3
+ 'MlCOA', {-5 * ones(1, 2), 5 * ones(1, 2), 'max_iterations', 3}, {'num:lower', 'num:upper', '', ''}, ...
+   {'population', 'posint'; 'max_eggs', 'posint'; 'alpha', 'num'; 'seed', 'posint'; 'variance_tol', 'num'; 'motion_coefficient', 'num'; 'target_cost', 'nf'}, 2
+ 'MlMCOA', {-5 * ones(1, 2), 5 * ones(1, 2), 'max_iterations', 3}, {'num:lower', 'num:upper', '', ''}, ...
+   {'sigma', 'num'; 'motion_coefficient', 'num'; 'min_eggs', 'posint'; 'max_population', 'int'; 'kmeans_iterations', 'posint'}, 2
+ 'MlEMCOA', {-5 * ones(1, 2), 5 * ones(1, 2), 'max_iterations', 3}, {'num:lower', 'num:upper', '', ''}, ...
+   {'b', 'num'; 'mc_cap', 'num'; 'sigma', 'num'; 'clusters', 'posint'}, 2
+ 'MlGA', {-5 * ones(1, 2), 5 * ones(1, 2), 'generations', 3}, {'num:lower', 'num:upper', '', ''}, ...
+   {'population', 'posint'; 'generations', 'posint'; 'selection', 'str'; 'crossover', 'str'; 'crossover_prob', 'num'; ...
+    'mutation_prob', 'num'; 'mutation_sigma', 'num'; 'elites', 'posint'; 'seed', 'posint'; 'tournament_size', 'posint'}, 2
 };
 
 % ---- hand-written cases: {wrapper, label, thunk, ids, fragment} -----------
@@ -489,6 +505,29 @@ E = {
  'ml_plot_quiver', 'option name as file', @() ml_plot_quiver(fld, 'title'), inv, 'options'
  'ml_plot_map', 'path three columns', @() ml_plot_map(m5, 'path', [1 2 3]), inv, 'path'
  'ml_plot_map', 'labels without paths', @() ml_plot_map(m5, 'labels', 'a'), inv, 'labels'
+ 'MlGridMap', 'struct without occupied', @() MlGridMap(rmfield(m5, 'occupied')), inv, 'm'
+ 'MlGridMap', 'missing file', @() MlGridMap(fullfile(d, 'missing.yaml')), inv, 'path'
+ 'MlGridMap', 'a fuzzy object given as the map', @() ml_astar(MlFuzzySystem(fs), [0.5 0.5], [4.5 2.5]), inv, 'm'
+ 'MlGridMap', 'a deleted map', @() ml_map_clearance(hostile_deleted(MlGridMap(occ, 1))), inv, 'm'
+ 'MlGridMap', 'a bare MlObject as the map', @() ml_map_clearance(MlObject()), inv, 'm'
+ 'MlGridMap', 'inflate negative', @() MlGridMap(occ, 1).astar([0.5 0.5], [4.5 0.5], 'inflate', -1), inv, 'inflate'
+ 'MlGridMap', 'inflate method NaN', @() MlGridMap(occ, 1).inflate(NaN), inv, 'radius'
+ 'MlPotentialField', 'struct without goal', @() MlPotentialField(rmfield(fld, 'goal')), inv, 'f'
+ 'MlPotentialField', 'a map object as the field', @() ml_field_potential(MlGridMap(occ, 1), [0 0]), inv, 'f'
+ 'MlLineObstacleField', 'struct with NaN goal', @() MlLineObstacleField(setfield(lf, 'goal', [NaN 0])), inv, 'goal'
+ 'MlFuzzySystem', 'struct without fll', @() MlFuzzySystem(rmfield(fs, 'fll')), inv, 'fs'
+ 'MlFuzzySystem', 'X wrong width', @() MlFuzzySystem(fs).evaluate([1 2]), inv, 'X'
+ 'MlFuzzySystem', 'a deleted system', @() ml_fuzzy_evaluate(hostile_deleted(MlFuzzySystem(fs)), [1 0.8 0.5]), inv, 'fs'
+ 'MlOptimizer', 'kind unknown', @() MlOptimizer('pso', [0 0], [1 1]), inv, 'kind'
+ 'MlOptimizer', 'run seed negative', @() MlEMCOA([0 0], [1 1], 'max_iterations', 1).run('sphere', -1), inv, 'seed'
+ 'MlOptimizer', 'run seed fraction', @() MlGA([0 0], [1 1], 'generations', 1).run('sphere', 0.5), inv, 'seed'
+ 'MlOptimizer', 'run cost unknown', @() MlCOA([0 0], [1 1], 'max_iterations', 1).run('nosuch'), inv, 'cost'
+ 'MlOptimizer', 'run cost a number', @() MlMCOA([0 0], [1 1], 'max_iterations', 1).run(5), inv, 'cost'
+ 'MlOptimizer', 'run cost handle errors', @() MlGA([0 0], [1 1], 'generations', 1).run(@(X) undefined_thing_here(X)), 'motionlab:runtimeError', 'cost'
+ 'MlOptimizer', 'a map object as the optimiser', @() motionlab_mex('optimizer_run', MlGridMap(occ, 1), 'sphere'), inv, 'opt'
+ 'MlObject', 'delete twice through the MEX', @() hostile_delete_twice(MlGridMap(occ, 1)), inv, 'h'
+ 'MlObject', 'stale handle', @() motionlab_mex('object_delete', [0 0] + 1), inv, 'h'
+ 'MlObject', 'handle a string', @() motionlab_mex('object_delete', 'abc'), inv, 'h'
 };
 
 % ---- exact messages: the core's text (the Python ValueError is the same) with
@@ -505,7 +544,8 @@ X = {
 };
 
 % ---- run ------------------------------------------------------------------
-wrappers = dir(fullfile(inst, 'ml_*.m'));
+% the ml_* wrappers and the handle classes (Ml*.m, whose constructors are checked)
+wrappers = [dir(fullfile(inst, 'ml_*.m')); dir(fullfile(inst, 'Ml*.m'))];
 names = cellfun(@(s) s(1:end - 2), {wrappers.name}, 'UniformOutput', false);
 failures = {};
 missing = setdiff(names, T(:, 1));
@@ -529,6 +569,9 @@ for i = 1:size(T, 1)
   end
   text = fileread(fullfile(inst, [name '.m']));
   first = strtok(text, sprintf('\n'));
+  if strncmp(first, 'classdef', 8)   % a class: its constructor's signature
+    first = regexp(text, ['function obj = ' name '\([^)]*\)'], 'match', 'once');
+  end
   takes_options = ~isempty(strfind(first, 'varargin'));
   cases = hostile_mutations(fn, args, T{i, 3}, T{i, 4}, T{i, 5}, takes_options);
   for k = 1:size(cases, 1)

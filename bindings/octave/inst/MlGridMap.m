@@ -37,19 +37,20 @@ classdef MlGridMap < MlObject
     origin = [0 0];
   end
   methods
-    function obj = MlGridMap(varargin)
+    function obj = MlGridMap(a, resolution, origin)
       if nargin < 1
         error ('Octave:invalid-fun-call', 'MlGridMap: not enough input arguments (0 given, 1 needed); usage: m = MlGridMap(occupied, resolution) or MlGridMap(path) or MlGridMap(s)');
       end
-      a = varargin{1};
       if nargin == 1 && ischar (a)
         s = ml_grid_map_load(a);
       elseif nargin == 1 && isa (a, 'MlGridMap')
         s = a.to_struct();
       elseif nargin == 1
         s = a;  % a struct: checked by the MEX, which names it 'm'
+      elseif nargin == 2
+        s = ml_grid_map(a, resolution);
       else
-        s = ml_grid_map(varargin{:});
+        s = ml_grid_map(a, resolution, origin);
       end
       obj.handle_ = motionlab_mex('map_object', s);
       obj.width = s.width; obj.height = s.height;
