@@ -3,8 +3,8 @@
 # installs it with `pkg install` into a throwaway package prefix and package
 # list (the user's Octave packages are neither read nor written), loads it
 # with `pkg load motionlab` in a fresh Octave, checks that every ml_*
-# wrapper and the MEX come from that prefix, and runs every wrapper's %!
-# test blocks; any failure fails the check.
+# wrapper, every Ml* handle class and the MEX come from that prefix, and
+# runs the %! test blocks of each; any failure fails the check.
 # Nothing is compiled again: build/ (or $MOTIONLAB_BUILD_DIR) is installed
 # into build/octave-package/prefix, and the package's Makefile links its
 # static core (MOTIONLAB_PREFIX) and the gateway objects build/ compiled from
@@ -69,7 +69,7 @@ mex_file = which('motionlab_mex');
 if ~strncmp(mex_file, root, numel(root))
   error('motionlab_mex is %s, not from the scratch prefix', mex_file);
 end
-d = dir('$here/bindings/octave/inst/ml_*.m');
+d = [dir('$here/bindings/octave/inst/ml_*.m'); dir('$here/bindings/octave/inst/Ml*.m')];
 names = sort(regexprep({d.name}, '\.m\$', ''));
 bad = {}; total = 0;
 for k = 1:numel(names)

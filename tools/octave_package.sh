@@ -2,7 +2,8 @@
 # Writes the Octave package dist/motionlab-VERSION.tar.gz (VERSION is the
 # project() version of CMakeLists.txt), in Octave's package layout:
 #   DESCRIPTION, COPYING (LICENSE), INDEX (the ml_* functions by module),
-#   inst/ (the ml_*.m wrappers), src/Makefile + the core and gateway sources.
+#   inst/ (the ml_*.m wrappers and the Ml*.m handle classes), src/Makefile +
+#   the core and gateway sources.
 # `pkg install` runs the Makefile, which compiles the MEX with mkoctfile; with
 # MOTIONLAB_PREFIX set it links an installed core instead (see the Makefile).
 #   bash tools/octave_package.sh            # -> dist/motionlab-VERSION.tar.gz
@@ -28,7 +29,7 @@ mkdir -p "$pk/inst" "$pk/src/mex" "$pk/src/core/include/motionlab" "$pk/src/core
 
 sed -e "s/@VERSION@/$version/" -e "s/@DATE@/$date/" "$oct/package/DESCRIPTION.in" >"$pk/DESCRIPTION"
 cp "$here/LICENSE" "$pk/COPYING"
-cp "$oct"/inst/ml_*.m "$pk/inst/"
+cp "$oct"/inst/ml_*.m "$oct"/inst/Ml*.m "$pk/inst/"
 cp "$oct/package/Makefile" "$pk/src/Makefile"
 # The MEX links the core and the offscreen renderer (mod_render.cpp: the
 # ml_plot_* figures); the Makefile leaves the renderer out where libpng is
@@ -50,12 +51,13 @@ declare -A title=(
   [astar]="Grid search" [pathcost]="Via-point path cost (paper 003)"
   [mobile]="Mobile base, LiDAR and navigation (paper 003)" [geometry]="Geometry"
   [lcp]="Linear complementarity" [timestep]="Complementarity time stepping (paper 004)"
-  [rrt]="Kinodynamic planning (paper 004)" [render]="Figures (motionlab's renderer)")
+  [rrt]="Kinodynamic planning (paper 004)" [render]="Figures (motionlab's renderer)"
+  [objects]="Objects that live (handle classes)")
 # Wrappers written in Octave alone (no gateway command of their own).
 declare -A module_of=([ml_p000_case]=fugatp)
 declare -A members=()
 order=(kinematics ik spline field line_field contour cspace pipeline fuzzy fugatp cuckoo
-       grid astar pathcost mobile geometry lcp timestep rrt render)
+       grid astar pathcost mobile geometry lcp timestep rrt render objects)
 for f in "$oct"/inst/ml_*.m; do
   fn="$(basename "$f" .m)"
   mod="${module_of[$fn]:-}"
@@ -69,6 +71,8 @@ for f in "$oct"/inst/ml_*.m; do
   [ -n "${title[$mod]:-}" ] || fail "module '$mod' (of $fn) has no INDEX title in tools/octave_package.sh"
   members[$mod]="${members[$mod]:-} $fn"
 done
+# The handle classes (inst/Ml*.m) have a category of their own.
+for f in "$oct"/inst/Ml*.m; do members[objects]="${members[objects]:-} $(basename "$f" .m)"; done
 {
   echo "motionlab >> Motion planning of manipulators and mobile robots"
   for mod in "${order[@]}"; do

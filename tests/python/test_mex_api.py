@@ -15,7 +15,8 @@ SOURCES = sorted(MEX.glob("*.cpp")) + sorted(MEX.glob("*.hpp"))
 
 # MATLAB's documented C Matrix API and MEX library (R2017b separate-complex
 # API, plus the typed accessors of R2018a), as listed in its external
-# interfaces reference.
+# interfaces reference. mxGetProperty reads a public property of a classdef
+# object (the handle classes' handle_, bindings/octave/mex/handles.cpp).
 DOCUMENTED = set("""
 mxArray mxREAL mxCOMPLEX mxLogical mxChar mxClassID mxComplexity
 mxDOUBLE_CLASS mxSINGLE_CLASS mxLOGICAL_CLASS mxCHAR_CLASS mxCELL_CLASS mxSTRUCT_CLASS
@@ -41,6 +42,7 @@ mexFunction mexErrMsgTxt mexErrMsgIdAndTxt mexWarnMsgTxt mexWarnMsgIdAndTxt mexP
 mexCallMATLAB mexCallMATLABWithTrap mexEvalString mexEvalStringWithTrap mexGetVariable
 mexGetVariablePtr mexPutVariable mexAtExit mexLock mexUnlock mexIsLocked
 mexMakeArrayPersistent mexMakeMemoryPersistent mexFunctionName mexIsGlobal
+mxGetProperty
 """.split())
 
 NAME = re.compile(r"\b(?:mx|mex)[A-Z][A-Za-z0-9_]*")
