@@ -154,6 +154,13 @@ motionlab_mex('object_delete', hu);
 ml_assert_error(@() motionlab_mex('object_delete', hu), inv, 'h: the object was deleted');
 ml_assert_error(@() u.potential([0 1]), inv, 'f: the object was deleted');
 clear u;                                      % its delete finds nothing to free: no error
+% an optimiser whose native object is freed by its own cost function while
+% it runs finishes that run (the MEX holds it until then) and is gone after
+og = MlGA([0 0], [1 1], 'generations', 3);
+hg = og.handle_;
+r = og.run(@(X) sum(X.^2, 1) + 0 * motionlab_mex('object_release', hg), 1);
+assert(strcmp(r.status, 'completed') && r.generations == 3);
+ml_assert_error(@() og.run('sphere'), inv, 'opt: the object was deleted');
 % a handle of another session (another load of the MEX) is stale
 ml_assert_error(@() motionlab_mex('object_delete', [h(1) + 1, h(2)]), inv, sprintf('h: stale handle %d', h(2)));
 ml_assert_error(@() motionlab_mex('object_delete', [0.5 1]), inv, 'h: is not a motionlab handle');

@@ -32,7 +32,7 @@ namespace {
 struct Registry {
   double session;
   double next_id = 1;
-  std::map<double, std::unique_ptr<Object>> objects;
+  std::map<double, std::shared_ptr<Object>> objects;
   Registry() {
     // A fresh number per load of the MEX (see handles.hpp); 2^31 values
     // make a collision with the session of an old handle unlikely.
@@ -92,7 +92,7 @@ std::string id_text(double id) { return std::to_string(static_cast<long long>(id
 
 // The registry's entry of `a`, or end() for a freed handle of this session;
 // a stale (earlier-session) or deleted object is an error when `strict`.
-std::map<double, std::unique_ptr<Object>>::iterator find(const mxArray* a, const char* name, const char* expected,
+std::map<double, std::shared_ptr<Object>>::iterator find(const mxArray* a, const char* name, const char* expected,
                                                          bool strict, bool& found) {
   Registry& reg = registry();
   found = false;
@@ -139,14 +139,16 @@ mxArray* new_handle(std::unique_ptr<Object> o) {
   return h;
 }
 
-Object& get_object(const mxArray* a, ObjectType tag, const char* name) {
+std::shared_ptr<Object> get_shared(const mxArray* a, ObjectType tag, const char* name) {
   bool found;
   auto it = find(a, name, class_name(tag), true, found);
-  Object& o = *it->second;
-  if (o.type() != tag)
-    invalid(name, std::string("is an ") + class_name(o.type()) + ", expected an " + class_name(tag));
+  const std::shared_ptr<Object>& o = it->second;
+  if (o->type() != tag)
+    invalid(name, std::string("is an ") + class_name(o->type()) + ", expected an " + class_name(tag));
   return o;
 }
+
+Object& get_object(const mxArray* a, ObjectType tag, const char* name) { return *get_shared(a, tag, name); }
 
 bool free_handle(const mxArray* a, const char* name, bool strict) {
   bool found;

@@ -57,6 +57,11 @@ bool is_handle_object(const mxArray* a);
 // object of another type than `tag`.
 Object& get_object(const mxArray* a, ObjectType tag, const char* name);
 
+// The same, shared: a command that calls back into Octave (an optimiser
+// running a cost function handle) keeps the object alive through it, even
+// if the callback deletes the Octave object.
+std::shared_ptr<Object> get_shared(const mxArray* a, ObjectType tag, const char* name);
+
 template <class B>
 B& get(const mxArray* a, const char* name) {
   return static_cast<B&>(get_object(a, B::tag, name));

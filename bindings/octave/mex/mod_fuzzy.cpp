@@ -56,9 +56,7 @@ ObjectArg<FuzzyObject> fuzzy_arg(const mxArray* a) {
 }
 
 const mxArray* field_of(const mxArray* s, mwIndex k, const char* field, const std::string& where) {
-  const mxArray* v = mxGetField(s, k, field);
-  if (v == nullptr) invalid(where, std::string("needs a field '") + field + "'");
-  return v;
+  return struct_field(s, field, where, nullptr, k);
 }
 
 // inputs / outputs: struct arrays with fields name, range [lo hi], terms

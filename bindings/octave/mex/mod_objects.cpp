@@ -80,7 +80,9 @@ void cmd_optimizer_object(int, mxArray* plhs[], int nrhs, const mxArray* prhs[])
 // r = optimizer_run(opt, cost [, seed]): without a seed, the one of the options.
 void cmd_optimizer_run(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   need_args(nrhs, 2, 3, "optimizer_run");
-  OptimizerObject& o = get<OptimizerObject>(prhs[0], "opt");
+  // Pinned: the cost handle may delete the optimiser object while it runs.
+  const std::shared_ptr<Object> pin = get_shared(prhs[0], ObjectType::optimizer, "opt");
+  OptimizerObject& o = static_cast<OptimizerObject&>(*pin);
   std::unique_ptr<Objective> cost = cost_arg(prhs[1], o.dim);
   const bool seeded = nrhs > 2;
   const std::uint64_t seed = seeded ? seed_value(prhs[2], "seed") : 0;
