@@ -57,6 +57,8 @@ assert(isequal(m.inflate(0.15).to_struct(), ml_map_inflate(s, 0.15)));
 c1 = ml_via_point_cost(m, starts(1, :), goal, 'k', 3);
 c2 = ml_via_point_cost(s, starts(1, :), goal, 'k', 3);
 assert(isequal(c1, c2));
+Xc = [0 1 2 2 3 3; 1 2 1 3 4 2];
+assert(isequal(ml_cost_evaluate(setfield(c2, 'map', m), Xc), ml_cost_evaluate(c2, Xc)));   % c.map may be the object
 lid = ml_lidar('noise_sigma', 0.01, 'seed', 5);
 assert(isequal(ml_lidar_scan(lid, m, [0 2.5 0.3]), ml_lidar_scan(lid, s, [0 2.5 0.3])));
 nav_s = ml_grid_map(false(20, 40), 0.05);

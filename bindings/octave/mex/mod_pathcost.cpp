@@ -25,7 +25,7 @@ int k_value(double v) {
 ViaPointCost cost_from_struct(const mxArray* s) {
   if (s == nullptr || !mxIsStruct(s) || mxGetNumberOfElements(s) != 1)
     invalid("c", "must be a via-point cost struct (from ml_via_point_cost)");
-  return ViaPointCost(map_from_struct(cost_field(s, "map"), "c.map"), arg_vector(cost_field(s, "start"), "c.start", 2),
+  return ViaPointCost(map_arg(cost_field(s, "map"), "c.map")->value, arg_vector(cost_field(s, "start"), "c.start", 2),
                       arg_vector(cost_field(s, "goal"), "c.goal", 2), k_value(arg_scalar(cost_field(s, "k"), "c.k")),
                       arg_scalar(cost_field(s, "r_o"), "c.r_o"), arg_scalar(cost_field(s, "gamma"), "c.gamma"),
                       arg_scalar(cost_field(s, "c_coll"), "c.c_coll"), arg_scalar(cost_field(s, "inflate"), "c.inflate"));

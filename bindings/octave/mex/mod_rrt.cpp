@@ -49,7 +49,6 @@ mxArray* robot_struct(const Robot& r) {
                       {"I2", to_mx(p.I2)}});
 }
 
-
 // Gains: scalar (times identity), vector (diagonal) or dof x dof matrix.
 MatX gain_opt(const Options& opts, const char* name, int dof) {
   const mxArray* a = opts.get(name);
