@@ -1,6 +1,6 @@
 """Peer benchmark (optional): paper 001's figures 5 (3-D potential mesh with
 the path), 6 (contour lines, path, colour bar) and 7 (force quiver) at
-1024 x 768, drawn by our offscreen renderer (``motionlab.figures.p001``) and
+1024 x 768, drawn by our offscreen renderer (``motionlab.papers.p001.figures``) and
 by matplotlib's Agg backend drawing the same content (same grids, levels,
 arrows, markers, legend; figure 5 with mplot3d's plot_surface).
 
@@ -19,7 +19,7 @@ import numpy as np
 
 import _common as C
 import motionlab as ml
-from motionlab.figures import p001
+from motionlab.papers.p001 import figures as p001
 
 W, H = 1024, 768
 
@@ -41,11 +41,11 @@ def _scene(ax, sc, path=None, z=None):
 def mpl_fig(n):
     from matplotlib.figure import Figure
 
-    sc, f, start, path = p001._field_setup()
+    sc, f, start, path = p001.field_setup()
     fig = Figure(figsize=(W / 100, H / 100), dpi=100)
     x0, x1, y0, y1 = sc["domain"]
     if n == 5:
-        xs, ys, U, _, _ = p001._grid(f, sc, 121)
+        xs, ys, U, _, _ = p001.field_grid(f, sc, 121)
         Z = np.minimum(U, p001.U_CAP)
         ax = fig.add_subplot(projection="3d")
         X, Y = np.meshgrid(xs, ys)
@@ -64,7 +64,7 @@ def mpl_fig(n):
         ax.set_xlabel("x"), ax.set_ylabel("y"), ax.set_zlabel("U")
         ax.legend(loc="upper right")
     elif n == 6:
-        xs, ys, U, _, _ = p001._grid(f, sc, 241)
+        xs, ys, U, _, _ = p001.field_grid(f, sc, 241)
         ax = fig.add_subplot()
         cs = ax.contour(xs, ys, np.minimum(U, p001.U_CAP), levels=np.linspace(50.0, p001.U_CAP, 30),
                         cmap="viridis", vmin=0, vmax=p001.U_CAP, linewidths=1.2)
@@ -75,7 +75,7 @@ def mpl_fig(n):
         ax.set_xlabel("x"), ax.set_ylabel("y")
         ax.legend(loc="lower right")
     else:
-        xs, ys, U, Fx, Fy = p001._grid(f, sc, 31)
+        xs, ys, U, Fx, Fy = p001.field_grid(f, sc, 31)
         X, Y = np.meshgrid(xs, ys)
         mag = np.hypot(Fx, Fy)
         ok = np.isfinite(mag) & (mag > 0)

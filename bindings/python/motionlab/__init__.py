@@ -4,7 +4,9 @@ The algorithms live in the C++ extension ``motionlab._core``; this package
 re-exports them and adds what a classroom needs around them: ``scenarios``
 (the papers' data), ``render`` (offscreen figures), ``figures`` and
 ``report`` (the papers' figures and tables), ``exercises`` (lesson checkers),
-``experiments`` (seeded parameter sweeps, in-process, on a process pool or Dask).
+``experiments`` (seeded parameter sweeps, in-process, on a process pool or
+Dask). Everything specific to one paper lives in its own package,
+``motionlab.papers.pNNN``, which the generic modules find by scanning.
 
 >>> import motionlab as ml
 >>> arm = ml.PlanarArm([60.0, 60.0], base=(100.0, 0.0))
@@ -22,5 +24,10 @@ except ImportError:  # pragma: no cover
     render = None
 from . import figures, report  # noqa: E402  (figures imports render lazily)
 from . import experiments  # noqa: E402  (pandas, tqdm and dask are imported when a sweep runs)
+from . import papers  # noqa: E402
+
+# Every paper's modules, imported once the generic modules above are whole:
+# importing them registers their figures and exercises.
+papers.load()
 
 __version__ = _core.__version__

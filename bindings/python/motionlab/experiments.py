@@ -24,18 +24,20 @@ a worker that dies and (with ``timeout=``) a task that hangs each cost one
 row, marked by its ``status`` ("error", "crashed", "timeout"), never the
 sweep. :func:`summary` counts the resumed, rerun and failed rows.
 
-Built-in tasks for the papers: :func:`p003_global_plan` (one plan with GA,
-COA, MCOA, EMCOA or A* on a paper-003 map, then driven),
-:func:`p000_fugatp_case` (the fuzzy-GA planner on one case of paper 000) and
-:func:`p004_rrt` (a kinodynamic RRT on an example of paper 004).
+The papers' own tasks live in their packages (``motionlab/papers/pNNN/
+tasks.py``: the functions its ``__all__`` names); :func:`tasks` finds them
+by scanning ``motionlab.papers``, and each is reachable here too as
+``pNNN_<name>``. Any module-level function with that signature is a task.
 
->>> import motionlab.experiments as ex
->>> g = ex.grid(scenario="two_walls", algorithm=["emcoa", "mcoa"], max_iterations=5)
->>> df = ex.run(ex.p003_global_plan, g, seeds=2, progress=False)
->>> df[["algorithm", "seed", "status"]].values.tolist()[:2]
-[['emcoa', 0, 'reached'], ['emcoa', 1, 'reached']]
->>> len(df), df.to_csv(index=False).splitlines()[0].split(",")[:4]
-(4, ['scenario', 'algorithm', 'max_iterations', 'seed'])
+>>> import motionlab as ml, motionlab.experiments as ex
+>>> def search(b, seed):   # one short EMCOA run on the 2-D sphere function
+...     r = ml.EMCOA([-5.0, -5.0], [5.0, 5.0], b=b, max_iterations=5).run(ml.Sphere(2), seed=seed)
+...     return {"cost": r.best_cost, "status": r.status.name}
+>>> df = ex.run(search, ex.grid(b=[0.5, 1.0]), seeds=2, progress=False)
+>>> df[["b", "seed", "status"]].values.tolist()[:2]
+[[0.5, 0, 'completed'], [0.5, 1, 'completed']]
+>>> len(df), df.to_csv(index=False).splitlines()[0].split(",")[:3]
+(4, ['b', 'seed', 'cost'])
 
 Checkpoints and faults
 ----------------------
@@ -112,7 +114,7 @@ import time
 import zlib
 from typing import Any, Callable, Dict, Iterable, Iterator, List, Mapping, Optional, Sequence, Union
 
-__all__ = ["Grid", "grid", "run", "summary", "read_checkpoint", "default_workers", "p003_global_plan", "p000_fugatp_case", "p004_rrt"]
+__all__ = ["Grid", "grid", "run", "summary", "read_checkpoint", "default_workers", "tasks"]
 
 #: Columns every result table ends with, after the grid coordinates, the seed and the outputs.
 RUN_COLUMNS = ("status", "error", "wall_time")
@@ -972,11 +974,13 @@ def run(task: Callable[..., Mapping[str, Any]], grid: Union[Grid, Mapping[str, A
     checkpoint. ``df.attrs`` records the task, the executor and the counts
     that :func:`summary` reports.
 
-    >>> import motionlab.experiments as ex
-    >>> df = ex.run(ex.p004_rrt, ex.grid(example=2, variant=["euler", "complementarity"], budget=20),
-    ...             seeds=[3, 4], progress=False)
-    >>> df[["variant", "seed"]].values.tolist()
-    [['euler', 3], ['euler', 4], ['complementarity', 3], ['complementarity', 4]]
+    >>> import motionlab as ml, motionlab.experiments as ex
+    >>> def search(b, seed):
+    ...     r = ml.EMCOA([-5.0, -5.0], [5.0, 5.0], b=b, max_iterations=5).run(ml.Sphere(2), seed=seed)
+    ...     return {"cost": r.best_cost, "status": r.status.name}
+    >>> df = ex.run(search, ex.grid(b=[0.5, 2.0]), seeds=[3, 4], progress=False)
+    >>> df["b"].tolist(), df["seed"].tolist()
+    ([0.5, 0.5, 2.0, 2.0], [3, 4, 3, 4])
     >>> list(df.columns[-3:]), df.attrs["executor"]
     (['status', 'error', 'wall_time'], 'in-process')
     """
@@ -1079,8 +1083,11 @@ def summary(df) -> Dict[str, Any]:
     restarts after a worker died, and failed rows rerun with
     ``rerun_failed``) and ``checkpoint_seconds`` (time spent writing rows).
 
-    >>> import motionlab.experiments as ex
-    >>> s = ex.summary(ex.run(ex.p004_rrt, ex.grid(example=2, budget=10), seeds=2, progress=False))
+    >>> import motionlab as ml, motionlab.experiments as ex
+    >>> def search(b, seed):
+    ...     r = ml.EMCOA([-5.0, -5.0], [5.0, 5.0], b=b, max_iterations=5).run(ml.Sphere(2), seed=seed)
+    ...     return {"cost": r.best_cost, "status": r.status.name}
+    >>> s = ex.summary(ex.run(search, ex.grid(b=1.0), seeds=2, progress=False))
     >>> s["rows"], s["failed"], s["resumed"], s["executed"]
     (2, 0, 0, 2)
     """
@@ -1103,12 +1110,16 @@ def read_checkpoint(checkpoint) -> "Any":
     by an interrupted write is dropped (``attrs['dropped_bytes']``), a
     damaged one is an error naming ``checkpoint``.
 
-    >>> import os, tempfile, motionlab.experiments as ex
+    >>> import os, tempfile
+    >>> import motionlab as ml, motionlab.experiments as ex
+    >>> def search(b, seed):
+    ...     r = ml.EMCOA([-5.0, -5.0], [5.0, 5.0], b=b, max_iterations=5).run(ml.Sphere(2), seed=seed)
+    ...     return {"cost": r.best_cost, "status": r.status.name}
     >>> path = os.path.join(tempfile.mkdtemp(), "sweep.jsonl")
-    >>> _ = ex.run(ex.p004_rrt, ex.grid(example=2, budget=10), seeds=2, progress=False, checkpoint=path)
+    >>> _ = ex.run(search, ex.grid(b=1.0), seeds=2, progress=False, checkpoint=path)
     >>> back = ex.read_checkpoint(path)
     >>> len(back), back.attrs["total"], back.attrs["task"]
-    (2, 2, 'motionlab.experiments.p004_rrt')
+    (2, 2, 'motionlab.experiments.search')
     """
     path = _check_checkpoint_arg(checkpoint)
     if not os.path.isfile(path):
@@ -1120,174 +1131,36 @@ def read_checkpoint(checkpoint) -> "Any":
                   dict(task=head["task"], seeds=head["seeds"], total=len(jobs), dropped_bytes=dropped,
                        checkpoint=path))
 
+
 # ------------------------------------------------------------ paper tasks
-_P003_ALIASES = {"a*": "astar"}
-
-
-def _p003_algorithm(algorithm) -> str:
-    from . import p003
-
-    a = str(algorithm).lower()
-    a = _P003_ALIASES.get(a, a)
-    if a not in p003.METHODS:
-        raise ValueError(f"algorithm: unknown planner {algorithm!r} (one of {p003.METHODS} or 'A*')")
-    return a
-
-
-def _p003_check(scenario="u_shape", algorithm="emcoa", **settings):
-    from . import p003, scenarios
-
-    if scenario not in p003.env_names():
-        raise ValueError(f"scenario: unknown paper-003 map {scenario!r} (one of {p003.env_names()})")
-    a = _p003_algorithm(algorithm)
-    if not settings:
-        return
-    if scenario.startswith("u_shape_unknown"):
-        raise ValueError(f"{next(iter(settings))}: the settings of the planner inside navigate (scenario "
-                         f"{scenario!r}) are the paper's and cannot be changed")
-    if a in ("astar", "astar_length"):
-        raise ValueError(f"{next(iter(settings))}: A* has no optimiser settings (sweep them for GA/COA/MCOA/"
-                         "EMCOA only: add a separate ex.grid(algorithm='astar'))")
-    for k, v in settings.items():
-        try:  # building the optimiser once checks the name and the value
-            p003.optimizer(a, [0.0], [1.0], **{k: v})
-        except TypeError:
-            raise ValueError(f"{k}: not a setting of {a.upper()}") from None
-        except ValueError as e:
-            raise ValueError(str(e) if str(e).startswith(k) else f"{k}: {e}") from None
-
-
-def p003_global_plan(scenario: str = "u_shape", algorithm: str = "emcoa", seed: int = 0, **settings) -> dict:
-    """Paper 003, one run: plan from start to goal on a map with ``algorithm``
-    (``"ga"``, ``"coa"``, ``"mcoa"``, ``"emcoa"``, ``"astar"``/``"A*"`` - the
-    costmap A* - or ``"astar_length"``, the textbook A*) and drive the plan
-    with the holonomic base (``p003.run_once``). ``scenario`` is one of
-    ``p003.env_names()``: a map of ``scenarios.p003.names()``, or
-    ``"u_shape_unknown/A"`` .. ``"/E"`` (``"u_shape_unknown"`` = E), driven
-    with LiDAR and replanning. ``settings`` go to the optimiser (``b``,
-    ``population``, ``max_iterations``, ``generations``, ``immigration`` ...).
-
-    Outputs: ``success`` (collision-free and, when driven, reached),
-    ``time`` (traversed, s) and ``length`` (m) (NaN unless success),
-    ``cost`` (``p003.path_cost`` of the plan, or of the executed trajectory
-    on the true map, NaN when that run failed), ``evaluations`` (cost evaluations; A*: expanded nodes; NaN
-    when driven by navigate), ``cpu_time`` (s per global plan),
-    ``replans``, ``collided`` and ``status``.
+def tasks() -> Dict[str, Callable[..., Mapping[str, Any]]]:
+    """Every paper's sweep tasks by name, ``pNNN_<name>``: the functions
+    named in the ``__all__`` of each ``motionlab/papers/pNNN/tasks.py``
+    (found by scanning ``motionlab.papers``, so a new paper's tasks appear
+    without an edit here). Each is also an attribute of this module.
 
     >>> import motionlab.experiments as ex
-    >>> r = ex.p003_global_plan("u_shape", "A*")
-    >>> r["success"], r["status"], round(r["length"], 2) > 4
-    (True, 'reached', True)
+    >>> name, task = next(iter(ex.tasks().items()))
+    >>> getattr(ex, name) is task, name.startswith(task.__module__.split(".")[2] + "_")
+    (True, True)
     """
-    from . import p003
+    from . import papers
 
-    _p003_check(scenario, algorithm, **settings)
-    row = p003.run_once(scenario, _p003_algorithm(algorithm), seed, **settings)
-    return {k: row[k] for k in ("success", "time", "length", "cost", "evaluations", "cpu_time", "replans",
-                                "collided", "status")}
-
-
-p003_global_plan.check = _p003_check
-
-
-def _p000_check(dof="7dof", kind="static", case="I", **options):
-    from . import scenarios
-
-    if kind not in ("static", "dynamic"):
-        raise ValueError(f"kind: expected 'static' or 'dynamic', got {kind!r}")
-    try:
-        scenarios.p000.case(dof, kind, case)
-    except ValueError as e:  # scenarios.p000.case calls them dof, mode and name; the task says dof, kind, case
-        msg = str(e)
-        for theirs, ours in (("mode:", "kind:"), ("name:", "case:")):
-            if msg.startswith(theirs):
-                msg = ours + msg[len(theirs):]
-        raise ValueError(msg) from None
-    v = options.get("variant", "enhanced")
-    if v not in ("enhanced", "paper"):
-        raise ValueError(f"variant: expected 'enhanced' (our planner) or 'paper' (the paper's structure), got {v!r}")
+    out: Dict[str, Callable[..., Mapping[str, Any]]] = {}
+    for paper in papers.names():
+        for mod in papers.modules(paper, "tasks"):
+            for n in getattr(mod, "__all__", ()):
+                out[f"{paper}_{n}"] = getattr(mod, n)
+    return out
 
 
-def p000_fugatp_case(dof: str = "7dof", kind: str = "static", case: str = "I", seed: int = 0, **options) -> dict:
-    """Paper 000, one run: the fuzzy-GA planner (``plan_fugatp``) on a case
-    of tables 1, 2 and 4 (``scenarios.p000.case(dof, kind, case)``);
-    ``options`` go to the planner, e.g. ``variant="paper"`` (the paper's
-    structure) or ``"enhanced"`` (the default), ``fuzzy=False``.
-
-    Outputs: ``reached`` (bool), ``segments``, ``min_distance`` (smallest
-    link-link distance over the motion), ``evaluations``, ``seconds``
-    (wall time of the planner call), ``s_per_segment``, ``status``,
-    ``route`` (``"cw"`` / ``"ccw"``: the way A's shoulder turns from start
-    to end, which tells apart the two ways round B of the bimodal cases)
-    and ``max_correction_deg`` (largest fuzzy correction of one joint in one
-    segment, either arm).
-
-    >>> import motionlab.experiments as ex
-    >>> r = ex.p000_fugatp_case("3dof", "static", "I", seed=0)
-    >>> r["reached"], r["segments"] > 0, r["min_distance"] > 0
-    (True, True, True)
-    """
-    from . import _core, scenarios
-
-    _p000_check(dof, kind, case, **options)
-    c = scenarios.p000.case(dof, kind, case)
-    t0 = time.perf_counter()
-    r = _core.plan_fugatp(c.cell, c, seed=seed, **options)
-    t = time.perf_counter() - t0
-    md = r.min_distance
-    qa = r.q_a
-    turn = float(qa[-1, 0] - qa[0, 0])
-    corr = max([float(abs(x).max()) for x in (r.dq_fuzzy_a, r.dq_fuzzy_b) if x.size] or [0.0])
-    return {"reached": r.status.name == "reached", "segments": int(r.segments),
-            "min_distance": float(md.min()) if len(md) else math.nan, "evaluations": int(r.evaluations),
-            "seconds": t, "s_per_segment": t / max(int(r.segments), 1), "status": r.status.name,
-            "route": "ccw" if turn > 0 else "cw", "max_correction_deg": math.degrees(corr)}
+def __getattr__(name: str):
+    # ``experiments.pNNN_<name>``: a paper's task (see tasks()).
+    task = tasks().get(name) if not name.startswith("_") else None
+    if task is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    return task
 
 
-def _p004_check(example=2, variant="complementarity", dt=2.0, budget=100, scene=None, **options):
-    if example not in (1, 2) or isinstance(example, bool):
-        raise ValueError(f"example: must be 1 or 2 (got {example!r})")
-    if variant not in ("euler", "complementarity"):
-        raise ValueError(f"variant: expected 'euler' (the basic RRT) or 'complementarity', got {variant!r}")
-    if isinstance(dt, bool) or not isinstance(dt, numbers.Real) or not (dt > 0 and math.isfinite(dt)):
-        raise ValueError(f"dt: must be a positive finite duration (got {dt!r})")
-    if isinstance(budget, bool) or not isinstance(budget, numbers.Integral) or budget < 1:
-        raise ValueError(f"budget: must be a positive number of tree nodes (got {budget!r})")
-    from . import scenarios
-
-    if scene is not None and scene not in scenarios.p004.VARIANTS[example]:
-        raise ValueError(f"scene: example {example} has the scenes {list(scenarios.p004.VARIANTS[example])} "
-                         f"(got {scene!r})")
-
-
-def p004_rrt(example: int = 2, variant: str = "complementarity", dt: float = 2.0, budget: int = 100,
-             seed: int = 0, scene: Optional[str] = None, **options) -> dict:
-    """Paper 004, one run: a kinodynamic RRT (``KinoRRT``) on example 1 or 2
-    with ``variant`` ``"euler"`` (the basic RRT) or ``"complementarity"``,
-    input duration ``dt`` (s) and a budget of ``budget`` tree nodes;
-    ``scene`` names a variant of the example (``scenarios.p004.VARIANTS``;
-    None = the default, for example 2 the narrow passages); ``options`` go
-    to ``KinoRRT`` (e.g. ``input_set="both_signs"``).
-
-    Outputs: ``success``, ``nodes``, ``iterations``, ``propagations``,
-    ``rejected`` and ``status``.
-
-    >>> import motionlab.experiments as ex
-    >>> r = ex.p004_rrt(2, "complementarity", dt=2.0, budget=30, seed=0)
-    >>> sorted(r)
-    ['iterations', 'nodes', 'propagations', 'rejected', 'status', 'success']
-    """
-    from . import _core, scenarios
-
-    _p004_check(example, variant, dt, budget, scene)
-    e = scenarios.p004.example(example, scene)
-    rrt = _core.KinoRRT(e["robot"], e["start"], e["goal"], propagation=variant, seed=seed, max_nodes=int(budget),
-                        **scenarios.p004.rrt_options(e, dt=float(dt), **options))
-    r = rrt.plan()
-    return {"success": r.status == _core.PlanStatus.reached, "nodes": int(r.n_nodes),
-            "iterations": int(r.iterations), "propagations": int(r.propagations), "rejected": int(r.rejected),
-            "status": r.status.name}
-
-
-p004_rrt.check = _p004_check
-p000_fugatp_case.check = _p000_check
+def __dir__():
+    return sorted(set(globals()) | set(tasks()))

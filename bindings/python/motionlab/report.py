@@ -14,12 +14,21 @@ import platform
 from pathlib import Path
 from typing import List
 
-PAPERS = {
-    "p001": "Two-link planar arm: potential-field path, Jacobian IK, cubic splines (seed 001)",
-    "p000": "Fuzzy-GA planner for two arms sharing a workspace (seed 000)",
-    "p003": "Evolutionary mobile-robot planning: A*, GA, cuckoo optimisation (seed 003)",
-    "p004": "Complementarity time stepping and kinodynamic RRT (seed 004)",
-}
+
+
+def paper_title(paper: str) -> str:
+    """The heading of a paper's section: the ``TITLE`` its package declares
+    (``motionlab.papers``), else the paper's name.
+
+    >>> from motionlab import report
+    >>> report.paper_title("p004")
+    'Complementarity time stepping and kinodynamic RRT (seed 004)'
+    >>> report.paper_title("p999")
+    'p999'
+    """
+    from . import papers
+
+    return papers.info(paper).title if paper in papers.names() else paper
 
 
 def _num(v):
@@ -77,7 +86,7 @@ def write(results: List, out: Path, quick: bool = False, formats=("png",)) -> No
     for r in results:
         by_paper.setdefault(r.item.paper, []).append(r)
     for paper, rs in by_paper.items():
-        title = PAPERS.get(paper, paper)
+        title = paper_title(paper)
         md += [f"## {paper}: {title}", ""]
         hp.append(f"<h2>{html.escape(paper)}: {html.escape(title)}</h2>")
         # The claims table opens the paper's section: what holds, before the detail.

@@ -12,9 +12,12 @@ True
 
 The checkers compute the expected answer with motionlab itself *or* from the
 closed form named in the task, so a student can also use them to test their
-own implementation. Each lesson's exercises live in their own module
-(``_l01`` ... ``_l05``); a malformed answer (nothing, text, NaN, a wrong
-shape) gives a ``Feedback`` that says what is expected, never an exception.
+own implementation. A lesson's exercises live with the paper it teaches,
+in ``motionlab/papers/pNNN/exercises.py`` (or ``exercises_<topic>.py``),
+registered with the decorator ``exercise`` of ``motionlab.exercises._registry``
+and found by scanning ``motionlab.papers`` (:func:`paper` names the paper of
+a lesson); a malformed answer (nothing, text, NaN, a wrong shape) gives a
+``Feedback`` that says what is expected, never an exception.
 """
 from __future__ import annotations
 
@@ -23,7 +26,16 @@ from typing import List, Tuple
 from ._registry import EXERCISES as _EXERCISES
 from ._registry import Exercise, Feedback, Malformed
 
-__all__ = ["Feedback", "Exercise", "check", "list_exercises", "task", "hint", "lessons"]
+__all__ = ["Feedback", "Exercise", "check", "list_exercises", "task", "hint", "lessons", "paper"]
+
+
+def _registered():
+    """The registry, after importing every paper's exercise modules (each
+    registers its exercises on import; a paper added later is found too)."""
+    from .. import papers
+
+    papers.load("exercises")
+    return _EXERCISES
 
 
 def list_exercises(lesson: str = "") -> List[Tuple[str, str]]:
@@ -33,7 +45,7 @@ def list_exercises(lesson: str = "") -> List[Tuple[str, str]]:
     >>> [k for k, _ in ml.exercises.list_exercises("05")][:2]
     ['05.1', '05.2']
     """
-    return [(k, e.task) for k, e in sorted(_EXERCISES.items()) if k.startswith(lesson)]
+    return [(k, e.task) for k, e in sorted(_registered().items()) if k.startswith(lesson)]
 
 
 def lessons() -> List[str]:
@@ -43,7 +55,22 @@ def lessons() -> List[str]:
     >>> ml.exercises.lessons()
     ['01', '02', '03', '04', '05']
     """
-    return sorted({k.split(".")[0] for k in _EXERCISES})
+    return sorted({k.split(".")[0] for k in _registered()})
+
+
+def paper(lesson: str) -> str:
+    """The paper whose package holds a lesson's exercises.
+
+    >>> import motionlab as ml
+    >>> ml.exercises.paper("03"), ml.exercises.paper("04")
+    ('p000', 'p003')
+    """
+    from .. import papers
+
+    found = {papers.paper_of(e.checker.__module__) for k, e in _registered().items() if k.split(".")[0] == lesson}
+    if len(found) != 1:
+        raise ValueError(f"lesson: no exercises for lesson {lesson!r}; lessons with exercises: {', '.join(lessons())}")
+    return found.pop()
 
 
 def task(key: str) -> str:
@@ -67,9 +94,10 @@ def hint(key: str) -> str:
 
 
 def _get(key: str) -> Exercise:
-    if key not in _EXERCISES:
-        raise ValueError(f"exercise: unknown exercise {key!r}; known: {', '.join(sorted(_EXERCISES))}")
-    return _EXERCISES[key]
+    reg = _registered()
+    if key not in reg:
+        raise ValueError(f"exercise: unknown exercise {key!r}; known: {', '.join(sorted(reg))}")
+    return reg[key]
 
 
 def check(key: str, answer) -> Feedback:
@@ -94,7 +122,3 @@ def check(key: str, answer) -> Feedback:
     except Exception as err:   # a checker must never let a student's input crash the cell
         ok, msg = False, f"could not read the answer ({type(err).__name__}: {err}).{expects} {ex.task}"
     return Feedback(key, bool(ok), msg)
-
-
-# Registering happens on import; one module per lesson.
-from . import _l01, _l02, _l03, _l04, _l05  # noqa: E402,F401

@@ -1,8 +1,12 @@
 """Every figure and table of the papers, regenerated from the core.
 
-Each paper has a module here (``p001`` ...) whose functions are registered
-with :func:`item`. :func:`run` produces them all into a folder and writes the
-report (``index.html`` and ``report.md``) with the paper's values beside ours.
+Each paper's figure modules live in its package (``motionlab/papers/pNNN/
+figures.py`` or ``figures_<topic>.py``) and register their functions with
+:func:`item` and :func:`claims` when imported; :func:`items` finds them by
+scanning ``motionlab.papers``, so a new paper needs no edit here. They are
+also shown here as ``pNNN`` / ``pNNN_<topic>`` (``motionlab.figures.p001``).
+:func:`run` produces every item into a folder and writes the report
+(``index.html`` and ``report.md``) with the paper's values beside ours.
 
 >>> import motionlab.figures as mf
 >>> [i.name for i in mf.items("p001")][:2]
@@ -175,15 +179,28 @@ def items(paper: Optional[str] = None) -> List[Item]:
 
 
 def _import_papers():
-    """Imports every paper module of this package (``pNNN.py`` or ``pNNN_topic.py``);
-    each registers its items."""
-    import importlib
-    import pkgutil
+    """Imports every paper's figure modules (``motionlab.papers``); each
+    registers its items on import."""
+    from .. import papers
 
-    for info in pkgutil.iter_modules(__path__):
-        n = info.name
-        if n[0] == "p" and n[1:4].isdigit() and (len(n) == 4 or n[4] == "_"):
-            importlib.import_module(f"{__name__}.{info.name}")
+    papers.load("figures")
+
+
+def __getattr__(name: str):
+    # ``figures.pNNN`` / ``figures.pNNN_<topic>``: a paper's figure module.
+    from .. import papers
+
+    mod = papers.view("figures", name) if not name.startswith("_") else None
+    if mod is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    globals()[name] = mod  # found once; later lookups are plain attributes
+    return mod
+
+
+def __dir__():
+    from .. import papers
+
+    return sorted(set(globals()) | set(papers.views("figures")))
 
 
 #: What the figure command writes for every figure unless told otherwise.
@@ -268,4 +285,3 @@ def run(out="figures/out", quick: bool = False, papers=None, progress: bool = Tr
         results.append(produce(it, out, quick=quick, formats=formats, dpi=dpi))
     report.write(results, out, quick=quick, formats=formats)
     return results
-_import_papers()  # every paper module registers its items

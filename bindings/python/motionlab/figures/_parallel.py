@@ -19,16 +19,16 @@ from __future__ import annotations
 from pathlib import Path
 from typing import List
 
-#: The papers by their measured figure-command time (``--profile``), longest
-#: first: started first, the long ones do not end up running alone at the end.
-#: A paper not listed goes last.
-LONGEST_FIRST = ("p004", "p003", "p000", "p001")
-
-
 def paper_order(papers) -> List[str]:
-    """``papers`` in the order they are started (:data:`LONGEST_FIRST`)."""
-    rank = {p: i for i, p in enumerate(LONGEST_FIRST)}
-    return sorted(papers, key=lambda p: (rank.get(p, len(rank)), p))
+    """``papers`` in the order they are started: by the ``FIGURE_COST`` each
+    paper's package declares (its measured figure-command time, ``--profile``),
+    longest first, so the long ones do not end up running alone at the end;
+    a paper that declares none (or is unknown) goes last."""
+    from .. import papers as found
+
+    known = set(found.names())
+    cost = {p: found.info(p).figure_cost if p in known else 0.0 for p in papers}
+    return sorted(papers, key=lambda p: (-cost[p], p))
 
 
 def _run_paper(paper: str, out: str, quick: bool, formats, dpi) -> list:  # pragma: no cover (a worker)

@@ -1,16 +1,17 @@
 """The papers' scenarios as data, loaded from the files in ``data/``.
 
-One namespace per paper: ``p001`` is defined here; the other papers live in
-their own modules of this package (``p000.py``, ``p003.py``, ``p004.py``) and
-are imported automatically, so adding a paper needs no edit here.
+This module holds the loader every paper uses (:func:`data_dir`,
+:func:`load_yaml`); each paper's own scenario module lives in its package,
+``motionlab/papers/pNNN/scenario.py``, and is shown here as ``pNNN``
+(found by scanning ``motionlab.papers``), so adding a paper needs no edit
+here.
 
 >>> import motionlab as ml
 >>> sc = ml.scenarios.p001.load()
 >>> sc["field"]["goal"]
 [100.0, 100.0]
->>> f = ml.scenarios.p001.field()      # the PotentialField of paper table 3
->>> f.goal.tolist()
-[100.0, 100.0]
+>>> ml.scenarios.p003.__name__
+'motionlab.papers.p003.scenario'
 """
 from __future__ import annotations
 
@@ -53,57 +54,21 @@ def load_yaml(relpath: str) -> dict:
     return copy.deepcopy(_load_cached(relpath))
 
 
-class _P001:
-    """Paper 001: two-link planar arm, potential field, IK and cubic splines."""
-
-    file = "p001/scenario.yaml"
-
-    def load(self) -> dict:
-        return load_yaml(self.file)
-
-    def field(self, name: str = "field", **overrides):
-        """``PotentialField`` of a named field scenario (``"field"`` = paper table 3, or ``"trap"``)."""
-        from .. import _core
-
-        sc = self.load()
-        if not isinstance(name, str) or name not in ("field", "trap"):
-            raise ValueError(f"name: unknown p001 field scenario {name!r} (use 'field' or 'trap')")
-        base = sc["field"]
-        spec = dict(base)
-        spec.update(sc[name])
-        params = {k: spec[k] for k in ("zeta", "d", "eta", "rho0")}
-        params.update(overrides)
-        return _core.PotentialField(spec["goal"], spec["obstacles"], **params)
-
-    def start(self, name: str = "field"):
-        import numpy as np
-
-        if not isinstance(name, str) or name not in ("field", "trap"):
-            raise ValueError(f"name: unknown p001 field scenario {name!r} (use 'field' or 'trap')")
-        sc = self.load()
-        return np.asarray(sc[name]["start"], dtype=float)
-
-    def arm(self):
-        """The two-link arm that follows the path (our choice: base (100, 0), L1 = L2 = 60)."""
-        from .. import _core
-
-        a = self.load()["arm"]
-        return _core.PlanarArm(a["lengths"], base=tuple(a["base"]), base_angle=a["base_angle"])
+__all__ = ["load_yaml", "data_dir"]
 
 
-p001 = _P001()
+def __getattr__(name: str):
+    # ``scenarios.pNNN``: the scenario module of paper NNN's package.
+    from .. import papers
 
-__all__ = ["p001", "load_yaml", "data_dir"]
-
-
-def _import_papers():
-    import importlib
-    import pkgutil
-
-    for info in pkgutil.iter_modules(__path__):
-        if len(info.name) == 4 and info.name[0] == "p" and info.name[1:].isdigit():
-            globals()[info.name] = importlib.import_module(f"{__name__}.{info.name}")
-            __all__.append(info.name)
+    mod = papers.view("scenario", name) if not name.startswith("_") else None
+    if mod is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    globals()[name] = mod  # found once; later lookups are plain attributes
+    return mod
 
 
-_import_papers()
+def __dir__():
+    from .. import papers
+
+    return sorted(set(globals()) | set(papers.views("scenario")))

@@ -3,7 +3,7 @@
 Each function takes ``quick`` (smaller grids and images, for the tests) and
 returns a renderer figure and notes for the report.
 
->>> from motionlab.figures import p000_cspace
+>>> from motionlab.papers.p000 import figures_cspace as p000_cspace
 >>> [name for name in dir(p000_cspace) if name.startswith("fig")]
 ['fig01_line_field_surface', 'fig02_arm_cspace', 'fig03_potential_workspace_cspace', 'fig04_fitness_space', 'fig05_cspace_3dof']
 """
@@ -11,12 +11,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import _core as core
-from .. import scenarios
-from . import item
-from .style import mark_goal
+from ... import _core as core
+from . import scenario
+from ...figures import item
+from ...figures.style import mark_goal
 
-P000 = scenarios.p000
+P000 = scenario
 DEG = 180.0 / np.pi
 
 
@@ -25,7 +25,7 @@ def _size(quick):
 
 
 def _figure(quick):
-    from .. import render
+    from ... import render
 
     w, h = _size(quick)
     return render.Figure(width=w, height=h)
@@ -121,7 +121,7 @@ def fig01_line_field_surface(quick=False):
     n = f"{len(xs)} x {len(ys)}"
     Z = f.grid(xs, ys)
     zmax = float(np.ceil(Z.max()))
-    from .. import render
+    from ... import render
 
     w, h = _size(quick)
     fig = render.Figure(width=w, height=round(0.84 * h))  # the box beside its legend is wider than tall
@@ -271,7 +271,7 @@ def fitness_maxima(quick=False):
     >>> max(cells(ik.elbow_up), cells(ik.elbow_down)) <= 1.0
     True
     """
-    from . import shared
+    from ...figures import shared
 
     def compute():
         sc = P000.cspace2()

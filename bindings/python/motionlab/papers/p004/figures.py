@@ -15,12 +15,12 @@ import functools
 
 import numpy as np
 
-from .. import _core as core
-from .. import scenarios
-from . import Claim, Table, claims, item, shared
-from .style import mark_goal, mark_start, rounded
+from ... import _core as core
+from . import scenario, tasks
+from ...figures import Claim, Table, claims, item, shared
+from ...figures.style import mark_goal, mark_start, rounded
 
-P004 = scenarios.p004
+P004 = scenario
 
 
 def _size(quick):
@@ -99,7 +99,7 @@ def _draw_circles(ax, ex):
       "Path of the point robot through the narrow passage between sawtooth obstacles, driven by a "
       "single force toward the goal; the robot slides along the teeth.")
 def fig02_point_robot_path(quick=False):
-    from .. import render
+    from ... import render
 
     ex, r = _example1_run()
     w, h = _size(quick)
@@ -153,7 +153,7 @@ def fig03_point_robot_velocity(quick=False):
       "C-space of the 2R arm: free space in white, the configurations of the collision-free trajectory "
       "as black squares, start S and goal G.")
 def fig05_arm_cspace_path(quick=False):
-    from .. import render
+    from ... import render
 
     ex, r = _example2_run()
     w, h = _size(quick)
@@ -245,7 +245,7 @@ def fig08_joint2_inputs(quick=False):
 
 
 def _snapshots(quick, part):
-    from .. import render
+    from ... import render
 
     ex, r = _example2_run()
     rows = _snapshot_rows(r, 8)
@@ -399,7 +399,7 @@ def rrt_sweep(quick=False):
     >>> sorted(df["variant"].unique())
     ['complementarity', 'euler']
     """
-    from .. import experiments as ex
+    from ... import experiments as ex
 
     seeds, base = _sweep_sizes(quick)
     budgets = sorted(set(_budgets(base).items()), key=lambda kv: (kv[0][0], kv[1]))
@@ -410,7 +410,7 @@ def rrt_sweep(quick=False):
                 p = {"example": n, "variant": prop, "dt": dt, "budget": b}
                 if p not in points:  # at dt = 2 s the two budgets coincide: run it once
                     points.append(p)
-    return ex.run(ex.p004_rrt, ex.Grid(points), seeds=seeds, n_workers=ex.default_workers(), progress=False,
+    return ex.run(tasks.rrt, ex.Grid(points), seeds=seeds, n_workers=ex.default_workers(), progress=False,
                   raise_errors=True)
 
 

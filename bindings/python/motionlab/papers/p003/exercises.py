@@ -1,11 +1,16 @@
-"""Lesson 04 (paper 003): maps and A*, via-point paths, the optimisers, the mecanum base."""
+"""Lesson 04 (paper 003): maps and A*, via-point paths, the optimisers, the mecanum base.
+
+>>> import motionlab as ml
+>>> ml.exercises.check("04.1", 0.6).correct      # not the length of the 8-neighbour path
+False
+"""
 from __future__ import annotations
 
 import math
 
 import numpy as np
 
-from ._registry import Malformed, exercise, floats, num, rel_close
+from ...exercises._registry import Malformed, exercise, floats, num, rel_close
 
 _WHEELS = ["front-left", "front-right", "rear-left", "rear-right"]
 
@@ -17,7 +22,7 @@ _WHEELS = ["front-left", "front-right", "rear-left", "rear-right"]
           "Count the cells in x and y; diagonal moves cost sqrt(2) cells, straight moves one.",
           expects="one number (a length in metres)")
 def _ex04_1(answer):
-    from .. import _core
+    from ... import _core
 
     v = num(answer, "one number (a length in metres)")
     grid = _core.GridMap(np.zeros((20, 20), dtype=bool), 0.1)
@@ -42,7 +47,7 @@ def _ex04_1(answer):
           "Put v_x = v_y and omega = 0 into the inverse matrix of section 6 (or call ml.Mecanum().inverse).",
           expects="two integer wheel indices from 0 to 3")
 def _ex04_2(answer):
-    from .. import _core
+    from ... import _core
 
     a = floats(answer, "two integer wheel indices from 0 to 3").ravel()
     if a.size != 2 or np.any(np.abs(a - np.round(a)) > 1e-9):
@@ -71,7 +76,7 @@ def _ex04_2(answer):
           "cos(2 pi 0.5) = cos(pi) = -1; do not leave out the constant 10 n.",
           expects="one number (the function value)")
 def _ex04_3(answer):
-    from .. import _core
+    from ... import _core
 
     v = num(answer, "one number (the function value)")
     n = 10
@@ -93,7 +98,7 @@ def _ex04_3(answer):
           "What is fixed and what moves? And how many numbers is one point in the plane?",
           expects="one integer (a count of variables)")
 def _ex04_4(answer):
-    from .. import _core
+    from ... import _core
 
     v = num(answer, "one integer (a count of variables)")
     grid = _core.GridMap(np.zeros((10, 10), dtype=bool), 0.5)

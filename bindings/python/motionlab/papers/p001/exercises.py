@@ -1,12 +1,17 @@
-"""Lesson 01 (paper 001, the two-link arm): kinematics, IK, splines, fields."""
+"""Lesson 01 (paper 001, the two-link arm): kinematics, IK, splines, fields.
+
+>>> import motionlab as ml
+>>> ml.exercises.check("01.1", (190.0, 51.96)).correct
+True
+"""
 from __future__ import annotations
 
 import math
 
 import numpy as np
 
-from ._registry import exercise as _exercise
-from ._registry import Malformed, floats, mat, num, vec
+from ...exercises._registry import exercise as _exercise
+from ...exercises._registry import Malformed, floats, mat, num, vec
 
 
 def _vec(answer, n, what):
@@ -82,7 +87,7 @@ def _ex01_3(answer):
            "The maximum can be inside a segment, not only at the nodes.",
            expects="one positive number (seconds)")
 def _ex01_4(answer):
-    from .. import _core
+    from ... import _core
 
     ts = num(answer, "one node spacing in seconds")
     if not math.isfinite(ts) or ts <= 0:
@@ -104,7 +109,7 @@ def _ex01_4(answer):
            "Where do the attractive and repulsive forces point in exactly opposite directions?",
            expects="two numbers (x, y)")
 def _ex01_5(answer):
-    from .. import _core
+    from ... import _core
 
     ox, oy = _vec(answer, 2, "(x, y)")
     if math.hypot(ox, oy) < 1e-9 or math.hypot(ox - 100, oy - 100) < 1e-9:

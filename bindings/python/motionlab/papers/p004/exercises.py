@@ -1,9 +1,14 @@
-"""Lesson 05 (paper 004): LCPs and Lemke, contact time stepping, kinodynamic planning."""
+"""Lesson 05 (paper 004): LCPs and Lemke, contact time stepping, kinodynamic planning.
+
+>>> import motionlab as ml
+>>> ml.exercises.check("05.1", (2.5, 0.0)).correct
+True
+"""
 from __future__ import annotations
 
 import numpy as np
 
-from ._registry import close, exercise, num, rel_close, vec
+from ...exercises._registry import close, exercise, num, rel_close, vec
 
 _M = np.array([[2.0, 1.0], [1.0, 2.0]])
 _Q = np.array([-5.0, 1.0])
@@ -15,7 +20,7 @@ _Q = np.array([-5.0, 1.0])
           "Try the index sets: which z_i may be positive? Check every w_i and z_i for its sign.",
           expects="two numbers z = (z1, z2)")
 def _ex05_1(answer):
-    from .. import _core
+    from ... import _core
 
     z = vec(answer, 2, "two numbers z = (z1, z2)")
     want = np.asarray(_core.lcp_lemke(_M, _Q).z, float)
@@ -47,7 +52,7 @@ def _murty(n):
           "After z0 enters, Lemke's method visits 2^n - 1 complementary bases on this family.",
           expects="one integer (a pivot count)")
 def _ex05_2(answer):
-    from .. import _core
+    from ... import _core
 
     v = num(answer, "one integer (a pivot count)")
     n = 5

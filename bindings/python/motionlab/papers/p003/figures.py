@@ -9,7 +9,7 @@ figures and the claims read the same sweeps through ``figures.shared``, so
 each number of the report comes from one run. Every path is scored by one
 function, ``p003.path_cost`` (eq. 7 on the map the path was driven on).
 
->>> from motionlab.figures import p003 as f
+>>> from motionlab.papers.p003 import figures as f
 >>> [n for n in dir(f) if n.startswith(("fig", "table"))]
 ['fig06_emcoa_vs_mcoa', 'fig07_emcoa_vs_ga_zigzag', 'fig08_three_planners', 'fig09_replanning', 'table03_known_map', 'table04_unknown_map', 'table05_immigration']
 """
@@ -19,18 +19,11 @@ import math
 
 import numpy as np
 
-from .. import _core as core
-from .. import scenarios
-from . import Claim, Table, claims, item, shared
-from .style import mark_goal, mark_start, rounded
-
-
-def _runner():
-    # Imported on use: ``python -m motionlab.p003`` must not find the module
-    # already imported by the package (motionlab imports the figures).
-    from .. import p003
-
-    return p003
+from ... import _core as core
+from . import scenario
+from ...figures import Claim, Table, claims, item, shared
+from ...figures.style import mark_goal, mark_start, rounded
+from . import runner, tasks
 
 
 COLORS = {"emcoa": "C3", "mcoa": "C0", "ga": "C2", "coa": "C4", "astar": "C1", "astar_length": "C5"}
@@ -56,7 +49,7 @@ def map_image(known, world=None, robot_radius=0.2):
     Returns (xs, ys, Z) with Z[i, j] at (xs[j], ys[i]).
 
     >>> import motionlab as ml
-    >>> from motionlab.figures import p003 as f
+    >>> from motionlab.papers.p003 import figures as f
     >>> xs, ys, Z = f.map_image(ml.scenarios.p003.env("two_walls").map)
     >>> Z.shape == (len(ys), len(xs)), sorted(set(Z.ravel().tolist()))
     (True, [0.25, 0.82, 1.0])
@@ -80,7 +73,7 @@ def _axes(fig, env, title, rect=(0.1, 0.11, 0.86, 0.81)):
 
 
 def _draw_map(ax, env, world=None):
-    xs, ys, Z = map_image(env.map, world, _runner().SETTINGS["robot_radius"])
+    xs, ys, Z = map_image(env.map, world, runner.SETTINGS["robot_radius"])
     ax.heatmap(xs, ys, Z, colormap="gray", vmin=0.0, vmax=1.0)
 
 
@@ -100,13 +93,13 @@ def plans(env_name, method, quick, **overrides):
     seeds (30, quick: 3), computed once per run (``figures.shared``); A* is
     deterministic and planned once.
 
-    >>> from motionlab.figures import p003 as f
+    >>> from motionlab.papers.p003 import figures as f
     >>> [p.seed for p in f.plans("two_walls", "astar", quick=True)]
     [0]
     """
     seeds = [0] if method in ("astar", "astar_length") else _seeds(quick)
     return shared(("p003", "plans", env_name, method, _key(overrides), quick),
-                  lambda: [_runner().plan_global(env_name, method, s, **overrides) for s in seeds])
+                  lambda: [runner.plan_global(env_name, method, s, **overrides) for s in seeds])
 
 
 def representative(ps):
@@ -114,7 +107,7 @@ def representative(ps):
     and, when some seed failed, the failing plan of median cost (None when
     every seed succeeded). Without a success the median is over all plans.
 
-    >>> from motionlab.figures import p003 as f
+    >>> from motionlab.papers.p003 import figures as f
     >>> m, bad = f.representative(f.plans("two_walls", "astar", quick=True))
     >>> m.seed, bad is None
     (0, True)
@@ -127,9 +120,9 @@ def representative(ps):
 
 
 def _paths_figure(env_name, methods, title, quick, overrides=None, show_failure=()):
-    from .. import render
+    from ... import render
 
-    env = scenarios.p003.env(env_name)
+    env = scenario.env(env_name)
     w, h = _size(quick)
     fig = render.Figure(width=w, height=h)
     ax = _axes(fig, env, title)
@@ -190,11 +183,11 @@ def turning_points(env, robot_radius=0.2):
     the furthest later point seen in a straight line on the inflated map): a
     rough lower bound on the via points a collision-free polyline needs.
 
-    >>> from motionlab.figures import p003 as f
+    >>> from motionlab.papers.p003 import figures as f
     >>> f.turning_points("two_walls") <= 6
     True
     """
-    env = scenarios.p003.env(env) if isinstance(env, str) else env
+    env = scenario.env(env) if isinstance(env, str) else env
     inf = env.map.inflate(robot_radius)
     P = np.asarray(core.astar(inf, env.start, env.goal).path)
     i, n = 0, 0
@@ -216,7 +209,7 @@ def fig08_three_planners(quick=False):
     fig, notes = _paths_figure("u_shape", ["emcoa", "ga", "astar", "astar_length"],
                                f"u_shape: EMCOA, GA (pop. 600), A* (median-cost seed of {n})", quick,
                                show_failure=("ga",))
-    k = _runner().SETTINGS["via_points"]
+    k = runner.SETTINGS["via_points"]
     return fig, (f"Map u_shape (ours). A*: the costmap variant (each move also pays the eq. 7 clearance term, "
                  f"r_o = 0.6 m, as the paper's ROS costmap did) and the textbook length-only A*; both are "
                  f"deterministic. The string-pulled A* path needs {turning_points('u_shape')} turning points, the "
@@ -225,12 +218,12 @@ def fig08_three_planners(quick=False):
 
 # ------------------------------------------------------------- unknown map
 def unknown_rows(quick):
-    """Rows of the navigate sweep on scenarios A-E (``p003.compare``), once per run."""
-    from .. import experiments as ex
+    """Rows of the navigate sweep on scenarios A-E (``tasks.compare``), once per run."""
+    from ... import experiments as ex
 
     def run():
-        return _runner().compare(envs=list(_runner().UNKNOWN), methods=list(TABLE_METHODS),
-                                 seeds=len(_seeds(quick)), progress=False, n_workers=ex.default_workers())
+        return tasks.compare(envs=list(runner.UNKNOWN), methods=list(TABLE_METHODS),
+                             seeds=len(_seeds(quick)), progress=False, n_workers=ex.default_workers())
 
     return shared(("p003", "unknown", quick), run)
 
@@ -246,26 +239,26 @@ def _median_seed(rows):
       "unmapped object; scenarios A-E (none, {2}, {2,4}, {2,4,5}, {2,4,5,6} present) give the yellow, green, "
       "blue, purple and red paths.")
 def fig09_replanning(quick=False):
-    from .. import render
+    from ... import render
 
     rows = unknown_rows(quick)
-    sc_e = scenarios.p003.scenario("E")
+    sc_e = scenario.scenario("E")
     w, h = _size(quick)
     fig = render.Figure(width=w, height=h)
     ax = _axes(fig, sc_e, "u_shape_unknown: EMCOA, executed paths of scenarios A-E")
     _draw_map(ax, sc_e, world=sc_e.world)
     colors = {"A": "y", "B": "g", "C": "b", "D": "m", "E": "r"}
     notes = []
-    for letter in scenarios.p003.SCENARIOS:
+    for letter in scenario.SCENARIOS:
         rs = [r for r in rows if r["env"] == f"u_shape_unknown/{letter}" and r["method"] == "emcoa"]
         ok = sum(bool(r["success"]) for r in rs)
         seed = _median_seed(rs)
-        sc = scenarios.p003.scenario(letter)
+        sc = scenario.scenario(letter)
         if seed is None:
             notes.append(f"{letter}: EMCOA reached the goal in none of {len(rs)} seeds; nothing drawn.")
             continue
         r = core.navigate(sc.world, sc.map, sc.start, sc.goal, planner="emcoa", seed=seed,
-                          robot_radius=_runner().SETTINGS["robot_radius"])
+                          robot_radius=runner.SETTINGS["robot_radius"])
         ax.line(r.trajectory[:, 1:3], color=colors[letter], width=2.5,
                 label=f"{letter}: {ok}/{len(rs)} ok; seed {seed}: {r.length:.2f} m, {r.replans} replans")
         pts = np.array([ev.pose[:2] for ev in r.log[1:]]) if r.replans else np.zeros((0, 2))
@@ -303,7 +296,7 @@ def summary_row(label, rows):
     """One table row from run rows (dicts with success, time, length, cost,
     replans, cpu_time): time, length and cost over the successful runs.
 
-    >>> from motionlab.figures import p003 as f
+    >>> from motionlab.papers.p003 import figures as f
     >>> r = f.summary_row("X", [{"success": True, "time": 2.0, "length": 1.0, "cost": 3.0, "replans": 1,
     ...                          "cpu_time": 0.01}, {"success": False, "time": float("nan"),
     ...                          "length": float("nan"), "cost": float("nan"), "replans": 0, "cpu_time": 0.03}])
@@ -344,7 +337,7 @@ def known_rows(env_name, quick):
       "Known u_shape room, best of 30 runs: EMCOA 21.46 s / 6.68 m, GA 32.67 s / 10.48 m, A* 24.81 s / 8.13 m.")
 def table03_known_map(quick=False):
     rows = known_rows("u_shape", quick)
-    p3, cpu = _runner().PAPER_TABLE3, _runner().PAPER_CPU
+    p3, cpu = runner.PAPER_TABLE3, runner.PAPER_CPU
     out = [summary_row(NAMES[m], [r for r in rows if r["method"] == m])
            + ([p3[m][0], p3[m][1], cpu[m], "best of 30 runs"] if m in p3 else ["", "", "", "not in the paper"])
            for m in TABLE_METHODS]
@@ -367,11 +360,11 @@ def table03_known_map(quick=False):
       "Partially unknown u_shape room: EMCOA 23.46 s / 7.31 m; GA fails (> 45 s, no path); A* 30.82 s / 8.39 m.")
 def table04_unknown_map(quick=False):
     rows = unknown_rows(quick)
-    p4 = _runner().PAPER_TABLE4
+    p4 = runner.PAPER_TABLE4
     note4 = {"emcoa": "scenario E", "ga": "scenario E: failed (over 45 s, no path)",
              "astar": "scenario E (printed 839, read 8.39 m)"}
     out = []
-    for letter in scenarios.p003.SCENARIOS:
+    for letter in scenario.SCENARIOS:
         for m in TABLE_METHODS:
             rs = [r for r in rows if r["env"] == f"u_shape_unknown/{letter}" and r["method"] == m]
             if letter == "E" and m in p4:
@@ -401,7 +394,7 @@ IMMIGRATION_ENVS = ("u_shape", "zigzag", "two_walls")
 def immigration_rows(quick):
     """Per (map, planner, form): the plans with ``immigration="eq3"`` and
     ``"direct"``; the form of ``p003.SETTINGS`` reuses the figures' plans."""
-    default = _runner().SETTINGS["cuckoo"]["immigration"]
+    default = runner.SETTINGS["cuckoo"]["immigration"]
     out = []
     for env_name in IMMIGRATION_ENVS:
         for m in ("emcoa", "mcoa"):
@@ -422,7 +415,7 @@ def table05_immigration(quick=False):
         out.append([env_name, NAMES[m], form, len(ok), len(ps), rounded(len(ok) / len(ps), DECIMALS["fraction"]),
                     rounded(float(np.median(c)), DECIMALS["cost"]) if c else math.nan,
                     rounded(min(c), DECIMALS["cost"]) if c else math.nan, "none: our study of eq. 3"])
-    default = _runner().SETTINGS["cuckoo"]["immigration"]
+    default = runner.SETTINGS["cuckoo"]["immigration"]
     notes = (f"Known maps, {len(_seeds(quick))} seeds per row; cost = eq. 7 over the successful plans. eq3: the "
              "paper's eq. 3 with its factor (the distance to the nearer face of the box, in metres); direct: "
              f"without it. The tables and figures use '{default}'.")
@@ -442,19 +435,19 @@ def route_crossings(seeds=range(1000, 1010)):
     radius - whether the unmapped objects stand in the way. Seeds 1000+ are
     used by no test and no figure.
 
-    >>> from motionlab.figures import p003 as f
+    >>> from motionlab.papers.p003 import figures as f
     >>> c = f.route_crossings(seeds=[1000])
     >>> sorted(c), c["E"]["astar"] in (0.0, 1.0)
     (['B', 'C', 'D', 'E'], True)
     """
-    p3 = _runner()
-    e = scenarios.p003.env("u_shape_unknown")
+    p3 = runner
+    e = scenario.env("u_shape_unknown")
     em = [p3.plan_global(e, "emcoa", s) for s in seeds]
     a = p3.plan_global(e, "astar")
     rr = p3.SETTINGS["robot_radius"]
     out = {}
     for letter in "BCDE":
-        w = scenarios.p003.scenario(letter).world.inflate(rr)
+        w = scenario.scenario(letter).world.inflate(rr)
         out[letter] = {"emcoa": float(np.mean([w.polyline_collides(p.path) for p in em])),
                        "astar": float(w.polyline_collides(a.path)), "seeds": len(em)}
     return out

@@ -5,7 +5,7 @@ paper's table 2 in both readings) and the claims table.
 Every function takes ``quick`` (smaller grids and images, for the tests) and
 returns a figure (plus notes for the report) or a :class:`Table`.
 
->>> from motionlab.figures import p001
+>>> from motionlab.papers.p001 import figures as p001
 >>> t = p001.table03_scenario()
 >>> t.rows[0]
 ['obstacle 1', 30.0, 10.0, 30, 10]
@@ -14,10 +14,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import _core as core
-from .. import scenarios
-from . import Claim, Table, claims, item, shared
-from .style import MPL_GOAL, MPL_START, mark_goal, mark_start, rounded
+from ... import _core as core
+from . import scenario
+from ...figures import Claim, Table, claims, item, shared
+from ...figures.style import MPL_GOAL, MPL_START, mark_goal, mark_start, rounded
 
 # Display cap for the potential: the repulsive part is unbounded at a point
 # obstacle, so pictures clip it (the values themselves are not changed).
@@ -28,9 +28,17 @@ def _size(quick):
     return (512, 384) if quick else (1024, 768)
 
 
-def _field_setup():
-    sc = scenarios.p001.load()["field"]
-    f = scenarios.p001.field()
+def field_setup():
+    """The field scenario of figures 5-7 and its gradient path:
+    (scenario dict, ``PotentialField``, start, ``plan_gradient`` result).
+
+    >>> from motionlab.papers.p001 import figures
+    >>> sc, f, start, path = figures.field_setup()
+    >>> path.status.name, start.tolist()
+    ('reached', [0.0, 0.0])
+    """
+    sc = scenario.load()["field"]
+    f = scenario.field()
     start = np.asarray(sc["start"], float)
     path = core.plan_gradient(f, start, step=sc["step"], goal_tol=sc["goal_tol"])
     return sc, f, start, path
@@ -58,8 +66,16 @@ def grid_axis(lo, hi, n, through=()):
     return xs
 
 
-def _grid(f, sc, n):
-    """The potential and the force on a grid of about n x n nodes through the obstacles."""
+def field_grid(f, sc, n):
+    """The potential and the force on a grid of about n x n nodes through the
+    obstacles: (xs, ys, U, Fx, Fy), with U[i, j] at (xs[j], ys[i]).
+
+    >>> from motionlab.papers.p001 import figures
+    >>> sc, f, _, _ = figures.field_setup()
+    >>> xs, ys, U, Fx, Fy = figures.field_grid(f, sc, 11)
+    >>> U.shape == (len(ys), len(xs)), bool(30.0 in xs and 50.0 in ys)
+    (True, True)
+    """
     x0, x1, y0, y1 = sc["domain"]
     obs = np.asarray(sc["obstacles"], float)
     xs = grid_axis(x0, x1, n, obs[:, 0])
@@ -111,7 +127,7 @@ def _dist_to_polyline(X, P):
 def paper_nodes(reading=None):
     """The paper's table 2 nodes as points: ``"literal"`` (x, y) as printed, or
     ``"swapped"`` (y, x), the reading our scenario uses (``None``: the scenario's)."""
-    pn = scenarios.p001.load()["paper_path_nodes"]
+    pn = scenario.load()["paper_path_nodes"]
     reading = reading or pn["reading"]
     if reading not in ("literal", "swapped"):
         raise ValueError(f"reading: expected 'literal' or 'swapped', got {reading!r}")
@@ -140,12 +156,12 @@ def _gain_scan():
     """Every gain pair of the scenario's ``table2_scan``: does the path reach the
     goal, how far does it leave the diagonal, how close does it come to the
     paper's nodes in each reading, and can the step after (5, 5) go to (6, 4)?"""
-    sc = scenarios.p001.load()
+    sc = scenario.load()
     fsc, grid = sc["field"], sc["table2_scan"]
     rows = []
     for eta in grid["eta"]:
         for rho0 in grid["rho0"]:
-            f = scenarios.p001.field(eta=eta, rho0=rho0)
+            f = scenario.field(eta=eta, rho0=rho0)
             s = _path_summary(f, fsc)
             F = f.force(np.array([5.0, 5.0]))
             rows.append(dict(eta=float(eta), rho0=float(rho0), reached=s["path"].status.name == "reached",
@@ -158,8 +174,8 @@ def _gain_scan():
 
 
 def _table2_data():
-    sc = scenarios.p001.load()["field"]
-    return dict(summary=_path_summary(scenarios.p001.field(), sc), scan=_gain_scan())
+    sc = scenario.load()["field"]
+    return dict(summary=_path_summary(scenario.field(), sc), scan=_gain_scan())
 
 
 def _t2():
@@ -175,7 +191,7 @@ def fig03_spline_profiles(quick=False):
     # backend, so a notebook's inline plotting is left as it was.
     from matplotlib.figure import Figure
 
-    s = scenarios.p001.load()["spline"]
+    s = scenario.load()["spline"]
     ts = core.min_node_spacing(s["p0"], s["v0"], s["p1"], s["p2"], s["v2"], s["v_max"])
     c = core.two_cubic(s["p0"], s["v0"], s["p1"], s["p2"], s["v2"], ts)
     t = np.linspace(0.0, 2.0 * ts, 200 if quick else 800)
@@ -202,7 +218,7 @@ def fig03_spline_profiles(quick=False):
 
 # --------------------------------------------------------------------- fig 4
 def _ik_targets():
-    sc, f, start, path = _field_setup()
+    sc, f, start, path = field_setup()
     P = path.path
     mid = P[len(P) // 2]
     return np.vstack([P[0], mid, P[-1]]), path
@@ -211,12 +227,12 @@ def _ik_targets():
 @item("p001", "fig", 4, "arm_poses",
       "The arm at its start, intermediate and final positions, elbow-up and elbow-down solutions.")
 def fig04_arm_poses(quick=False):
-    arm = scenarios.p001.arm()
+    arm = scenario.arm()
     targets, _ = _ik_targets()
     L1, L2 = arm.lengths
     s = core.ik_halfangle(L1, L2, targets, base=tuple(arm.base), base_angle=arm.base_angle)
     w, h = _size(quick)
-    from .. import render
+    from ... import render
 
     fig = render.Figure(width=w, height=h)
     ax = fig.axes(rect=(0.08, 0.1, 0.86, 0.8), xlim=(-40, 240), ylim=(-90, 150),
@@ -247,10 +263,10 @@ def fig04_arm_poses(quick=False):
 @item("p001", "fig", 5, "potential_mesh",
       "3-D mesh of the potential with the obstacles, the start, the goal and the end effector's path.")
 def fig05_potential_mesh(quick=False):
-    from .. import render
+    from ... import render
 
-    sc, f, start, path = _field_setup()
-    xs, ys, U, _, _ = _grid(f, sc, 41 if quick else 121)
+    sc, f, start, path = field_setup()
+    xs, ys, U, _, _ = field_grid(f, sc, 41 if quick else 121)
     Z = np.minimum(U, U_CAP)
     w, h = _size(quick)
     fig = render.Figure(width=w, height=h)
@@ -300,10 +316,10 @@ def obstacle_peaks(xs, ys, Z, obs):
 # --------------------------------------------------------------------- fig 6
 def contour_figure(quick=False, width=None, height=None):
     """Fig. 6 composition, shared by the figure runner and the render benchmark."""
-    from .. import render
+    from ... import render
 
-    sc, f, start, path = _field_setup()
-    xs, ys, U, _, _ = _grid(f, sc, 61 if quick else 241)
+    sc, f, start, path = field_setup()
+    xs, ys, U, _, _ = field_grid(f, sc, 61 if quick else 241)
     w, h = _size(quick)
     fig = render.Figure(width=width or w, height=height or h)
     x0, x1, y0, y1 = sc["domain"]
@@ -325,7 +341,7 @@ def contour_figure(quick=False, width=None, height=None):
 def fig06_potential_contour(quick=False):
     fig, path = contour_figure(quick)
     sm = _t2()["summary"]
-    f = scenarios.p001.field()
+    f = scenario.field()
     return fig, (f"Gradient descent with step 1 and goal tolerance 1, gains eta = {f.eta:g}, rho0 = {f.rho0:g} "
                  f"(our choices, see table 2): status {path.status.name}, {len(path.path)} points, "
                  f"{path.iterations} iterations. The path bends {sm['side']}, up to "
@@ -337,9 +353,9 @@ def fig06_potential_contour(quick=False):
 @item("p001", "fig", 7, "force_quiver",
       "Quiver plot of the force field (the negative gradient) with the obstacles.")
 def fig07_force_quiver(quick=False):
-    from .. import render
+    from ... import render
 
-    sc, f, start, path = _field_setup()
+    sc, f, start, path = field_setup()
     n = 16 if quick else 30
     x0, x1, y0, y1 = sc["domain"]
     # arrows at the centres of n x n cells, each centred on its cell, so no
@@ -375,11 +391,11 @@ def fig07_force_quiver(quick=False):
 def fig09_path_start(quick=False):
     from matplotlib.figure import Figure
 
-    sc = scenarios.p001.load()["field"]
+    sc = scenario.load()["field"]
     sm = _t2()["summary"]
-    weak = core.plan_gradient(scenarios.p001.field(eta=2e4, rho0=15.0), np.asarray(sc["start"], float),
+    weak = core.plan_gradient(scenario.field(eta=2e4, rho0=15.0), np.asarray(sc["start"], float),
                               step=sc["step"], goal_tol=sc["goal_tol"])
-    f = scenarios.p001.field()
+    f = scenario.field()
     w, h = _size(quick)
     fig = Figure(figsize=(w / 100, h / 100), dpi=100)
     obs = np.asarray(sc["obstacles"], float)
@@ -438,9 +454,9 @@ def ik_tracking_errors(spacing, iterate=False):
     reached from the previous configuration by one undamped Jacobian update
     (``iterate=False``, what a non-iterated method leaves) or iterated to the
     scenario's tolerance. Returns ([xerr1, yerr1, xerr2, yerr2], actual spacing)."""
-    sc = scenarios.p001.load()
-    arm = scenarios.p001.arm()
-    _, _, _, path = _field_setup()
+    sc = scenario.load()
+    arm = scenario.arm()
+    _, _, _, path = field_setup()
     nodes, h = nodes_at_spacing(path.path, spacing)
     L1, L2 = arm.lengths
     trk = sc["ik_tracking"]
@@ -457,7 +473,7 @@ def ik_tracking_errors(spacing, iterate=False):
 
 
 def _spacing_sweep():
-    trk = scenarios.p001.load()["ik_tracking"]
+    trk = scenario.load()["ik_tracking"]
     rows = [(h, e) for e, h in (ik_tracking_errors(s) for s in trk["spacing_sweep"])]
     H = np.array([r[0] for r in rows])
     E = np.array([r[1] for r in rows])
@@ -479,7 +495,7 @@ IK_COLUMNS = ["xerr1_lu", "yerr1_lu", "xerr2_lu", "yerr2_lu"]
 
 
 def _paper_ik():
-    pe = scenarios.p001.load()["paper_ik_errors"]
+    pe = scenario.load()["paper_ik_errors"]
     return [pe["xerr1"], pe["yerr1"], pe["xerr2"], pe["yerr2"]]
 
 
@@ -487,7 +503,7 @@ def _paper_ik():
       "Position errors of the Jacobian IK at the intermediate and final nodes: "
       "xerr1 0.0190, yerr1 0.0432, xerr2 0.0107, yerr2 0.0664.")
 def table01_ik_errors(quick=False):
-    trk = scenarios.p001.load()["ik_tracking"]
+    trk = scenario.load()["ik_tracking"]
     d = _sweep()["default"]
     h = d["spacing"]
     # errors to 1e-6 (the paper prints 4 decimals); the iterated ones are below the tolerance and show as 0
@@ -562,7 +578,7 @@ def _reading_text():
 @item("p001", "table", 2, "path_nodes",
       "A subset of the path nodes from the potential field: x 2..10, y 2, 3, 4, 5, 4, 4, 4, 4, 4.")
 def table02_path_nodes(quick=False):
-    sc = scenarios.p001.load()
+    sc = scenario.load()
     d = _t2()
     sm, scan = d["summary"], d["scan"]
     P = sm["path"].path[1:10]
@@ -570,7 +586,7 @@ def table02_path_nodes(quick=False):
     dist = _dist_to_polyline(swp, sm["path"].path)
     rows = [[k + 1, rounded(P[k, 0], 4), rounded(P[k, 1], 4), int(lit[k, 0]), int(lit[k, 1]), int(swp[k, 0]),
              int(swp[k, 1]), rounded(dist[k], 4)] for k in range(len(P))]
-    f = scenarios.p001.field()
+    f = scenario.field()
     n_turn = sum(r["literal_turn"] for r in scan["rows"])
     b = scan["best"]
     la = sm["leave_at"]
@@ -591,7 +607,7 @@ def table02_path_nodes(quick=False):
 @item("p001", "table", 3, "scenario",
       "Trial obstacle positions (30, 10), (30, 50), (50, 10); start (0, 0), goal (100, 100).")
 def table03_scenario(quick=False):
-    sc = scenarios.p001.load()["field"]
+    sc = scenario.load()["field"]
     paper_rows = [[30, 10], [30, 50], [50, 10], [0, 0], [100, 100]]  # the paper's table 3
     ours = [(f"obstacle {i + 1}", x, y) for i, (x, y) in enumerate(sc["obstacles"])]
     ours += [("start", *sc["start"]), ("goal", *sc["goal"])]
@@ -607,7 +623,7 @@ def _spline_checks():
     the via node, and the peak speed over the curve against v_max."""
     import numpy.polynomial.polynomial as npp
 
-    s = scenarios.p001.load()["spline"]
+    s = scenario.load()["spline"]
     ts = core.min_node_spacing(s["p0"], s["v0"], s["p1"], s["p2"], s["v2"], s["v_max"])
     c = core.two_cubic(s["p0"], s["v0"], s["p1"], s["p2"], s["v2"], ts)
     a = np.asarray(c.coeffs)  # (2, 4), absolute time, ascending powers
@@ -624,7 +640,7 @@ def _spline_checks():
 def _halfangle_vs_acos():
     """Largest round-trip error |fk(ik(x)) - x| of the half-angle IK and of the
     law of cosines (acos for both angles) for targets just inside the reach."""
-    L1, L2 = scenarios.p001.arm().lengths
+    L1, L2 = scenario.arm().lengths
     arm0 = core.PlanarArm([L1, L2])
     th = np.linspace(-3.0, 3.0, 41)
     worst_h = worst_a = 0.0
@@ -642,9 +658,9 @@ def _halfangle_vs_acos():
 
 
 def _trap_escape(n_seeds=20):
-    sc = scenarios.p001.load()["field"]
-    trap = scenarios.p001.field("trap")
-    st = scenarios.p001.start("trap")
+    sc = scenario.load()["field"]
+    trap = scenario.field("trap")
+    st = scenario.start("trap")
     plain = core.plan_gradient(trap, st, step=sc["step"], goal_tol=sc["goal_tol"])
     ok = sum(core.plan_gradient(trap, st, step=sc["step"], goal_tol=sc["goal_tol"], escape=True,
                                 seed=k).status.name == "reached" for k in range(n_seeds))
@@ -660,8 +676,8 @@ def claims_p001(quick=False):
     d = sw["default"]
     one, it = np.asarray(d["one"]), np.asarray(d["iterated"])
     pe = np.asarray(_paper_ik())
-    f = scenarios.p001.field()
-    sc = scenarios.p001.load()
+    f = scenario.field()
+    sc = scenario.load()
     n_turn = sum(r["literal_turn"] for r in scan["rows"])
     sp = _spline_checks()
     hh, ha = _halfangle_vs_acos()

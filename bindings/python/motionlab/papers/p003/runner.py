@@ -1,30 +1,30 @@
-"""Paper 003 end to end: the four global planners behind one call, the
-traversal of a plan by the holonomic base, and the 30-seed comparison of
-docs/models/p003.md (tables 3 and 4).
+"""Paper 003 end to end: the four global planners behind one call and the
+traversal of a plan by the holonomic base (the runs behind tables 3 and 4
+of docs/models/p003.md).
 
 ``plan_global(env, method, seed)`` plans once on an environment's known map
 with ``"astar"`` (the costmap A*, the paper's global planner),
 ``"astar_length"`` (the textbook A*), ``"ga"``, ``"coa"``, ``"mcoa"`` or
 ``"emcoa"`` and returns a :class:`GlobalPlanResult`. Every path is scored by
 one function, :func:`path_cost` (the via-point cost of docs/models/p003.md).
-``compare(...)`` runs every method over many seeds on a known map (plan,
-then drive the plan) or on ``u_shape_unknown`` / ``u_shape_unknown/A`` ..
-``/E`` (drive with LiDAR and replanning) and writes one CSV row per run;
-``summarize`` turns the rows into success rate, mean +- sd and best.
+``run_once(...)`` is one run of the comparison on a known map (plan, then
+drive the plan) or on ``u_shape_unknown`` / ``u_shape_unknown/A`` .. ``/E``
+(drive with LiDAR and replanning); the seed comparison itself is
+``motionlab.papers.p003.tasks.compare``, whose rows ``write_csv`` stores and
+``summarize`` turns into success rate, mean +- sd and best.
 
 >>> import motionlab as ml
->>> from motionlab import p003
+>>> from motionlab.papers.p003 import runner as p003
 >>> r = p003.plan_global("u_shape", "astar")
 >>> r.status, r.collision_free, round(r.length, 2) > 4.0
 ('reached', True, True)
 
-From a shell: ``python -m motionlab.p003 compare --seeds 30 --out results.csv``
-(add ``--workers 2`` for a local process pool, ``--client tcp://host:8786``
-for a Dask cluster).
+From a shell: ``python -m motionlab.papers.p003 compare --seeds 30 --out
+results.csv`` (add ``--workers 2`` for a local process pool, ``--client
+tcp://host:8786`` for a Dask cluster).
 """
 from __future__ import annotations
 
-import argparse
 import csv
 import dataclasses
 import math
@@ -34,8 +34,8 @@ from typing import List, Optional, Sequence
 
 import numpy as np
 
-from . import _core as core
-from . import scenarios
+from ... import _core as core
+from . import scenario
 
 METHODS = ("astar", "astar_length", "ga", "coa", "mcoa", "emcoa")
 #: The maps of scenarios.p003.names() and the five scenarios of the unknown map.
@@ -91,10 +91,10 @@ class GlobalPlanResult:
 
 def _env(env):
     if isinstance(env, str):
-        if env not in scenarios.p003.names():
-            raise ValueError(f"env: unknown p003 environment {env!r} (one of {scenarios.p003.names()})")
-        return scenarios.p003.env(env)
-    if not isinstance(env, scenarios.p003.Environment):
+        if env not in scenario.names():
+            raise ValueError(f"env: unknown p003 environment {env!r} (one of {scenario.names()})")
+        return scenario.env(env)
+    if not isinstance(env, scenario.Environment):
         raise ValueError(f"env: expected an environment name or a scenarios.p003.Environment, got {env!r}")
     return env
 
@@ -108,7 +108,7 @@ def _method(method, allowed, what="planner"):
 def via_point_cost(env, start=None, goal=None):
     """The via-point cost of an environment with the paper's settings.
 
-    >>> from motionlab import p003
+    >>> from motionlab.papers.p003 import runner as p003
     >>> c = p003.via_point_cost("u_shape")
     >>> c.dim
     12
@@ -123,7 +123,7 @@ def via_point_cost(env, start=None, goal=None):
 def optimizer(method: str, lower, upper, **overrides):
     """The GA or cuckoo optimiser of ``method`` with the paper's settings.
 
-    >>> from motionlab import p003
+    >>> from motionlab.papers.p003 import runner as p003
     >>> type(p003.optimizer("emcoa", [0, 0], [1, 1])).__name__
     'EMCOA'
     """
@@ -149,7 +149,8 @@ def path_cost(map, path, decimate: bool = False):
     trajectory sampled every control step), so the clearance term samples
     about one point per cell as it does for a planned path.
 
-    >>> from motionlab import p003, scenarios
+    >>> from motionlab import scenarios
+    >>> from motionlab.papers.p003 import runner as p003
     >>> e = scenarios.p003.env("u_shape")
     >>> t = p003.path_cost(e.map, [e.start, [0.0, -1.0], e.goal])
     >>> t.cost > t.length, t.samples > 10
@@ -185,7 +186,7 @@ def plan_global(env, method: str = "emcoa", seed: "int | np.random.Generator | n
     ``immigration="direct"``). ``cost`` is :func:`path_cost` of the path for
     every method.
 
-    >>> from motionlab import p003
+    >>> from motionlab.papers.p003 import runner as p003
     >>> r = p003.plan_global("two_walls", "emcoa", seed=1, max_iterations=10)
     >>> r.method, r.path.shape[1], len(r.history)
     ('emcoa', 2, 11)
@@ -234,11 +235,11 @@ def env_names() -> list:
     """What ``run_once`` and ``compare`` accept: the shipped maps and the
     scenarios ``u_shape_unknown/A`` .. ``/E`` (``u_shape_unknown`` alone is E).
 
-    >>> from motionlab import p003
+    >>> from motionlab.papers.p003 import runner as p003
     >>> p003.env_names()[-1]
     'u_shape_unknown/E'
     """
-    return scenarios.p003.names() + list(UNKNOWN)
+    return scenario.names() + list(UNKNOWN)
 
 
 def run_once(env_name: str, method: str, seed: int, **overrides) -> dict:
@@ -257,7 +258,7 @@ def run_once(env_name: str, method: str, seed: int, **overrides) -> dict:
     ``CSV_COLUMNS`` the row holds ``evaluations`` (NaN when driven by
     navigate).
 
-    >>> from motionlab import p003
+    >>> from motionlab.papers.p003 import runner as p003
     >>> row = p003.run_once("u_shape", "astar", 0)
     >>> row["success"], row["time"] > row["length"] / 0.3, row["cost"] >= row["length"]
     (True, True, True)
@@ -270,7 +271,7 @@ def run_once(env_name: str, method: str, seed: int, **overrides) -> dict:
         if overrides:
             raise ValueError(f"{next(iter(overrides))}: navigate plans with the paper's settings; they cannot be "
                              f"changed for {env_name!r}")
-        sc = scenarios.p003.scenario(env_name[-1] if "/" in env_name else "E")
+        sc = scenario.scenario(env_name[-1] if "/" in env_name else "E")
         n = core.navigate(sc.world, sc.map, sc.start, sc.goal, planner=method, seed=seed, robot_radius=rr)
         ok = n.status == core.PlanStatus.reached and not n.collided
         cost = path_cost(sc.world, n.trajectory[:, 1:3], decimate=True).cost if ok else math.nan
@@ -278,7 +279,7 @@ def run_once(env_name: str, method: str, seed: int, **overrides) -> dict:
                 "time": n.time if ok else math.nan, "length": n.length if ok else math.nan, "cost": cost,
                 "cpu_time": n.planning_time / max(1, len(n.log)), "replans": n.replans, "collided": n.collided,
                 "evaluations": math.nan}
-    if env_name in scenarios.p003.names():
+    if env_name in scenario.names():
         p = plan_global(env_name, method, seed, **overrides)
         row = {"env": env_name, "method": method, "seed": seed, "success": p.collision_free, "status": p.status,
                "cpu_time": p.cpu_time, "replans": 0, "collided": False, "cost": p.cost,
@@ -290,51 +291,6 @@ def run_once(env_name: str, method: str, seed: int, **overrides) -> dict:
             row.update(time=math.nan, length=math.nan)
         return row
     raise ValueError(f"env_name: expected one of {env_names()}, got {env_name!r}")
-
-
-def compare(envs: Sequence[str] = ("u_shape", "u_shape_unknown"),
-            methods: Sequence[str] = ("emcoa", "mcoa", "ga", "astar"), seeds: int = 30,
-            out: Optional[str] = None, progress: bool = True, n_workers: Optional[int] = None,
-            client=None) -> List[dict]:
-    """Runs every (env, method, seed) with seeds 0 .. seeds-1 and returns the
-    rows (columns ``CSV_COLUMNS``) in that order; writes them to the CSV
-    ``out`` when given. ``cpu_time`` is the CPU time of one global plan (for
-    navigate: the mean over its planner calls). The runs go through
-    ``motionlab.experiments`` (task ``p003_global_plan``): ``n_workers`` runs
-    them in a local process pool, ``client`` on a Dask cluster, with the
-    same rows.
-
-    >>> from motionlab import p003
-    >>> rows = p003.compare(envs=["u_shape"], methods=["astar"], seeds=2, progress=False)
-    >>> len(rows), sorted(rows[0]) == sorted(p003.CSV_COLUMNS)
-    (2, True)
-    """
-    from . import experiments as ex
-
-    if isinstance(envs, str) or not all(isinstance(e, str) for e in _iter_or_none(envs, "envs")):
-        raise ValueError(f"envs: expected a list of environment names, got {envs!r}")
-    if isinstance(methods, str) or not all(isinstance(m, str) for m in _iter_or_none(methods, "methods")):
-        raise ValueError(f"methods: expected a list of planner names, got {methods!r}")
-    for m in methods:
-        if m not in METHODS:
-            raise ValueError(f"methods: unknown planner {m!r} (one of {METHODS})")
-    for e in envs:
-        if e not in env_names():
-            raise ValueError(f"envs: unknown map {e!r} (one of {env_names()})")
-    if isinstance(seeds, bool) or not isinstance(seeds, (int, np.integer)) or int(seeds) < 1:
-        raise ValueError(f"seeds: must be an integer of at least 1 (got {seeds!r})")
-    if not isinstance(progress, (bool, np.bool_)):
-        raise ValueError(f"progress: expected True or False, got {progress!r}")
-    if out is not None and (not isinstance(out, (str, os.PathLike)) or "\0" in os.fspath(out)):
-        raise ValueError(f"out: expected a file path or None, got {out!r}")
-    g = ex.grid(scenario=list(envs), algorithm=list(methods))
-    df = ex.run(ex.p003_global_plan, g, seeds=int(seeds), n_workers=n_workers, client=client, progress=bool(progress),
-                raise_errors=True, desc="p003 compare")
-    df = df.rename(columns={"scenario": "env", "algorithm": "method"})
-    rows = [{k: r[k] for k in CSV_COLUMNS} for r in df.to_dict("records")]
-    if out is not None:
-        write_csv(rows, out)
-    return rows
 
 
 def _iter_or_none(x, name):
@@ -358,7 +314,7 @@ def write_csv(rows: List[dict], path) -> None:
     """Writes comparison rows with the columns ``CSV_COLUMNS``.
 
     >>> import os, tempfile
-    >>> from motionlab import p003
+    >>> from motionlab.papers.p003 import runner as p003
     >>> path = os.path.join(tempfile.mkdtemp(), "rows.csv")
     >>> p003.write_csv([], path); open(path).read().split(",")[:2]
     ['env', 'method']
@@ -378,7 +334,7 @@ def summarize(rows: List[dict]) -> List[dict]:
     time and length over the successful runs (NaN when none), and of cpu_time
     over all runs (planning costs time whether or not it succeeds).
 
-    >>> from motionlab import p003
+    >>> from motionlab.papers.p003 import runner as p003
     >>> rows = [{"env": "e", "method": "m", "success": True, "time": t, "length": 1.0, "cpu_time": 0.1}
     ...         for t in (1.0, 3.0)]
     >>> s = p003.summarize(rows)[0]
@@ -403,30 +359,3 @@ def summarize(rows: List[dict]) -> List[dict]:
             d[f"{q}_best"] = float(v.min()) if len(v) else math.nan
         out.append(d)
     return out
-
-
-def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m motionlab.p003", description=__doc__.split("\n\n")[0])
-    sub = ap.add_subparsers(dest="cmd", required=True)
-    c = sub.add_parser("compare", help="the 30-seed comparison of docs/models/p003.md")
-    c.add_argument("--seeds", type=int, default=30)
-    c.add_argument("--out", default="results.csv")
-    c.add_argument("--envs", nargs="+", default=["u_shape", "u_shape_unknown"])
-    c.add_argument("--methods", nargs="+", default=["emcoa", "mcoa", "ga", "astar"])
-    c.add_argument("--workers", type=int, default=None, help="run in a local pool of N processes")
-    c.add_argument("--client", default=None, help="run on the Dask scheduler at this address (tcp://host:port)")
-    if argv is not None and (isinstance(argv, str) or not all(isinstance(a, str) for a in _iter_or_none(argv, "argv"))):
-        raise ValueError(f"argv: expected a list of strings, got {argv!r}")
-    args = ap.parse_args(argv)
-    rows = compare(args.envs, args.methods, args.seeds, out=args.out, n_workers=args.workers, client=args.client)
-    for s in summarize(rows):
-        print(f"{s['env']:16s} {s['method']:6s} success {100 * s['success_rate']:5.1f} %  "
-              f"time {s['time_mean']:7.2f} +- {s['time_sd']:5.2f} (best {s['time_best']:6.2f}) s  "
-              f"length {s['length_mean']:5.2f} +- {s['length_sd']:4.2f} (best {s['length_best']:5.2f}) m  "
-              f"cpu {1000 * s['cpu_time_mean']:7.1f} ms")
-    print(f"rows written to {args.out}")
-    return 0
-
-
-if __name__ == "__main__":  # pragma: no cover
-    raise SystemExit(main())

@@ -1,11 +1,16 @@
-"""Lesson 03 (paper 000): the GA step, the fuzzy units, the two-arm planner."""
+"""Lesson 03 (paper 000): the GA step, the fuzzy units, the two-arm planner.
+
+>>> import motionlab as ml
+>>> ml.exercises.check("03.1", -0.1).correct     # not the encoded increment
+False
+"""
 from __future__ import annotations
 
 import math
 
 import numpy as np
 
-from ._registry import close, exercise, num, rel_close, vec
+from ...exercises._registry import close, exercise, num, rel_close, vec
 
 _BITS = [1, 0, 1, 1, 1]
 _Q = (0.3, 0.6, 0.9)
@@ -22,7 +27,7 @@ _KAPPA = 0.5
           "ml.GA.binary(1, 5, m_inc).decode(bits) checks it.",
           expects="one number (an angle in radians)")
 def _ex03_1(answer):
-    from .. import _core
+    from ... import _core
 
     v = num(answer, "one number (an angle in radians)")
     m_inc = math.radians(3.0) / 15
@@ -78,7 +83,7 @@ def _fitness_parts():
           "ml.fugatp_fitness(arm, q, goal) computes it.",
           expects="one number (the fitness f)")
 def _ex03_3(answer):
-    from .. import _core
+    from ... import _core
 
     v = num(answer, "one number (the fitness f)")
     arm = _core.PlanarArm([0.7, 0.7, 0.7])

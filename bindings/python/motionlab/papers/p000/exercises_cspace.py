@@ -1,19 +1,24 @@
-"""Lesson 02 (paper 000): line-obstacle fields, C-space, the GA's fitness space."""
+"""Lesson 02 (paper 000): line-obstacle fields, C-space, the GA's fitness space.
+
+>>> import motionlab as ml
+>>> [k for k, _ in ml.exercises.list_exercises("02.")][:2], ml.exercises.paper("02")
+(['02.1', '02.2'], 'p000')
+"""
 from __future__ import annotations
 
 import math
 
 import numpy as np
 
-from ._registry import exercise, mat, num, rel_close, wrap
+from ...exercises._registry import exercise, mat, num, rel_close, wrap
 
 _MID = np.array([5.0, 5.0])                 # midpoint of the segment (3, 7)-(7, 3)
 _NORMAL = np.array([1.0, 1.0]) / math.sqrt(2.0)
 
 
 def _field():
-    from .. import scenarios
-    return scenarios.p000.line_field()
+    from . import scenario
+    return scenario.line_field()
 
 
 def _segment_distance(p, a, b):
@@ -82,7 +87,7 @@ def _ex02_2(answer):
           "Use the half-angle (or law-of-cosines) IK of lesson 1 and check each pose with the arm's fk.",
           expects="a 2x2 array [[q1, q2], [q1, q2]] in radians")
 def _ex02_3(answer):
-    from .. import _core
+    from ... import _core
 
     a = mat(answer, (2, 2), "[[q1, q2], [q1, q2]] in radians")
     s = _core.ik_halfangle(1.0, 1.0, [1.7, 0.5])

@@ -4,7 +4,7 @@ Our planner's times are wall-clock seconds measured here, on this machine,
 in C++; the paper's are MATLAB seconds from about 2006. Only the orders of
 magnitude compare, and the segment counts (steps of at most dq_max per joint).
 
->>> from motionlab.figures import p000_planner
+>>> from motionlab.papers.p000 import figures_planner as p000_planner
 >>> t = p000_planner.table05_dynamic(quick=True)
 >>> [(r[0], r[1]) for r in t.rows][:2]
 [('7dof dynamic I', 'paper'), ('7dof dynamic I', 'enhanced')]
@@ -15,12 +15,12 @@ import time
 
 import numpy as np
 
-from .. import _core as core
-from .. import scenarios
-from . import Table, claims, item
-from .style import mark_goal, rounded
+from ... import _core as core
+from . import scenario, tasks
+from ...figures import Table, claims, item
+from ...figures.style import mark_goal, rounded
 
-_P000 = scenarios.p000
+_P000 = scenario
 
 
 def _size(quick):
@@ -68,7 +68,7 @@ def _median_seed(df, dof, mode, name, config):
       "One step of the planner: the arm's current pose, the GA's estimate of the next pose, and the pose "
       "after the fuzzy correction, which moves the links away from the other arm.")
 def fig12_planner_step(quick=False):
-    from .. import render
+    from ... import render
 
     case = _P000.case("3dof", "static", "II")
     seed = _median_seed(sweep(quick), "3dof", "static", "II", "paper")
@@ -127,7 +127,7 @@ def fig12_planner_step(quick=False):
 @item("p000", "fig", 13, "static_case_III",
       "7-dof static case III: the path of arm A around the frozen arm B, and the joint angle profiles.")
 def fig13_static_case_III(quick=False):
-    from .. import render
+    from ... import render
 
     case = _P000.case("7dof", "static", "III")
     r, _ = _plan(case, seed=0)
@@ -161,7 +161,7 @@ def fig13_static_case_III(quick=False):
 @item("p000", "fig", 14, "dynamic_case_I",
       "7-dof dynamic case I: both arms move at once and pass each other; snapshots along the motion.")
 def fig14_dynamic_case_I(quick=False):
-    from .. import render
+    from ... import render
 
     case = _P000.case("7dof", "dynamic", "I")
     r, _ = _plan(case, seed=0)
@@ -205,13 +205,13 @@ def sweep(quick=False):
     >>> sorted(df["config"].unique())
     ['enhanced', 'paper', 'paper, no fuzzy']
     """
-    from . import shared
+    from ...figures import shared
 
     def compute():
         # The seeds of every case run as one sweep (motionlab.experiments), in
         # a process pool when MOTIONLAB_WORKERS (the figure command's
         # --workers) asks.
-        from .. import experiments as ex
+        from ... import experiments as ex
 
         seeds = 1 if quick else 30
         cfgs = [("paper", {"variant": "paper"}), ("enhanced", {"variant": "enhanced"}),
@@ -219,7 +219,7 @@ def sweep(quick=False):
         frames = []
         for label, opts in cfgs:
             g = ex.Grid([dict(dof=dof, kind=mode, case=name, **opts) for dof, mode, name in _P000.cases()])
-            d = ex.run(ex.p000_fugatp_case, g, seeds=seeds, n_workers=ex.default_workers(), progress=False,
+            d = ex.run(tasks.fugatp_case, g, seeds=seeds, n_workers=ex.default_workers(), progress=False,
                        raise_errors=True)
             d["config"] = label
             frames.append(d)
@@ -384,8 +384,8 @@ def claims_p000(quick=False):
     >>> any(c.claim.startswith("fuzzy units avoid") for c in rows)
     True
     """
-    from . import Claim
-    from .p000_cspace import fitness_maxima
+    from ...figures import Claim
+    from .figures_cspace import fitness_maxima
 
     df = sweep(quick)
     out = []

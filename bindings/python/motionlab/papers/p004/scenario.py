@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import load_yaml
+from ...scenarios import load_yaml
 
 FILE = "p004/examples.yaml"
 
@@ -62,7 +62,7 @@ def example(n: int, variant: str | None = None) -> dict:
     >>> ml.scenarios.p004.example(2, "open")["circles"].shape
     (3, 3)
     """
-    from .. import _core
+    from ... import _core
 
     if isinstance(n, bool) or not isinstance(n, int) or n not in (1, 2):
         raise ValueError(f"n: must be 1 or 2 (got {n!r})")

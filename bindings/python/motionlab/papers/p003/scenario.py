@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import data_dir, load_yaml
+from ...scenarios import data_dir, load_yaml
 
 _NAMES = ["zigzag", "two_walls", "u_shape", "u_shape_unknown"]
 SCENARIOS = ["A", "B", "C", "D", "E"]
@@ -83,7 +83,7 @@ def paint(grid, shape: dict, value: str | None = None) -> int:
     >>> ml.scenarios.p003.paint(g, {"name": "box", "rect": [0.0, 0.0, 0.5, 0.2]})
     10
     """
-    from .. import _core
+    from ... import _core
 
     if not isinstance(grid, _core.GridMap):
         raise ValueError(f"grid: expected a GridMap, got {type(grid).__name__}")
@@ -130,7 +130,7 @@ def render(desc: dict, exclude_ids=()):
     >>> ml.scenarios.p003.render(d).width
     160
     """
-    from .. import _core
+    from ... import _core
 
     if not isinstance(desc, dict):
         raise ValueError(f"desc: expected a description dict (see description()), got {type(desc).__name__}")
@@ -165,7 +165,7 @@ def render(desc: dict, exclude_ids=()):
 
 @functools.lru_cache(maxsize=None)
 def _load_map(filename: str):
-    from .. import _core
+    from ... import _core
 
     return _core.GridMap.load(str(data_dir() / "p003" / filename))
 

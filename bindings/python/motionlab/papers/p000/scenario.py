@@ -5,7 +5,7 @@ ones of docs/models/p000.md and are marked in the files.
 """
 from __future__ import annotations
 
-from . import load_yaml  # noqa: F401
+from ...scenarios import load_yaml  # noqa: F401
 
 # ---- C-space and fitness scenarios (docs/models/p000.md-2) ----------------------------
 
@@ -23,7 +23,7 @@ def cspace_data() -> dict:
 
 
 def _arm(a):
-    from .. import _core
+    from ... import _core
 
     return _core.PlanarArm(a["lengths"], base=tuple(a["base"]), base_angle=a["base_angle"])
 
@@ -37,7 +37,7 @@ def line_field(**overrides):
     >>> f.repulsive((5.0, 5.0)), f.attractive((10.0, 13.0))
     (6.4, 3.0)
     """
-    from .. import _core
+    from ... import _core
 
     sc = cspace_data()["line_field"]
     params = {k: sc[k] for k in ("s", "r", "beta", "m")}
@@ -57,7 +57,7 @@ def cspace2() -> dict:
     """
     import numpy as np
 
-    from .. import _core
+    from ... import _core
 
     sc = cspace_data()["cspace2"]
     segs = np.asarray(sc["segments"], float)
@@ -134,7 +134,7 @@ def cell(dof: str | int = "7dof"):
     >>> c.arm_b.base.tolist(), round(c.arm_b.base_angle, 6)
     ([3.6, 0.0], 3.141593)
     """
-    from .. import _core
+    from ... import _core
 
     key = _dof_key(dof)
     spec = _cases_data()["cells"][key]
