@@ -1,6 +1,6 @@
 """Benchmark (printed, never asserted): CPU time of one global plan on the
 u_shape map for A*, GA, MCOA and EMCOA through the Python API
-(motionlab.p003.plan_global), beside the paper's times on a 1.66 GHz Atom
+(motionlab.papers.p003.runner.plan_global), beside the paper's times on a 1.66 GHz Atom
 (EMCOA 2.5 s, GA 2.4 s, A* 6 s). Targets on this machine: EMCOA <= 50 ms,
 A* <= 5 ms. Also the same cuckoo run with the cost as a Python callable, to
 show what crossing the binding for every population costs.
@@ -13,7 +13,7 @@ import time
 import numpy as np
 
 import motionlab as ml
-from motionlab import p003
+from motionlab.papers.p003 import runner as p003
 
 
 def main(seeds: int = 10) -> None:

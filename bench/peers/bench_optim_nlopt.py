@@ -1,5 +1,5 @@
 """Peer benchmark (optional): global optimisers on paper 003's via-point
-cost of the ``u_shape`` map (``motionlab.p003.via_point_cost``: k = 6 via
+cost of the ``u_shape`` map (``motionlab.papers.p003.runner.via_point_cost``: k = 6 via
 points, 12 variables, r_o = 0.6, C_coll = 1000, robot radius 0.2): NLopt's
 ESCH, CRS2 (GN_CRS2_LM) and ISRES through the ``nlopt`` Python package
 against our GA, COA, MCOA and EMCOA with the paper's settings
@@ -26,7 +26,7 @@ import time
 import numpy as np
 
 import _common as C
-from motionlab import p003
+from motionlab.papers.p003 import runner as p003
 
 BUDGET = 10_000
 CUCKOO_ITERATIONS = 90

@@ -81,13 +81,21 @@ def module_names(modname):
     return out
 
 
-PY_MODULES = {
-    "motionlab.scenarios": "scenarios",
-    "motionlab.scenarios.p000": "scenarios.p000",
-    "motionlab.scenarios.p003": "scenarios.p003",
-    "motionlab.scenarios.p004": "scenarios.p004",
-    "motionlab.p003": "p003",
-}
+def _paper_modules():
+    """Each paper's scenario module (spelled ``scenarios.pNNN.x``, as users reach it)
+    and paper 003's runner (spelled ``p003.x``), found by scanning ``motionlab.papers``."""
+    from motionlab import papers
+
+    out = {}
+    for p in papers.names():
+        m = papers.module(p, "scenario")
+        if m is not None:
+            out[m.__name__] = f"scenarios.{p}"
+    out["motionlab.papers.p003.runner"] = "p003"
+    return out
+
+
+PY_MODULES = {"motionlab.scenarios": "scenarios", **_paper_modules()}
 
 
 @pytest.mark.parametrize("name", core_names())
@@ -111,12 +119,12 @@ def test_python_module_names_documented(modname):
         pytest.importorskip(modname)
     short = PY_MODULES.get(modname, "experiments")
     missing = [n for n in module_names(modname) if not documented(f"{short}.{n}")]
-    # motionlab.p003 is spelled 'p003.x', never 'scenarios.p003.x'
+    # paper 003's runner is spelled 'p003.x', never 'scenarios.p003.x'
     assert not missing, f"{modname}: {missing} missing from docs/api.md"
 
 
 def test_p001_scenario_helpers_documented():
-    names = _public(n for n in dir(ml.scenarios.p001))
+    names = module_names("motionlab.papers.p001.scenario") + ["file"]
     missing = [n for n in names if not documented(f"scenarios.p001.{n}")]
     assert not missing, missing
 

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 import motionlab as ml
-from motionlab import p003
+from motionlab.papers.p003 import runner as p003
 from test_determinism import digest
 
 

@@ -24,7 +24,7 @@ import numpy as np
 import pytest
 
 import motionlab as ml
-from motionlab import p003
+from motionlab.papers.p003 import runner as p003
 
 ROOT = Path(__file__).resolve().parents[2]
 SEEDS = (3, 11)

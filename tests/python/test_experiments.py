@@ -10,7 +10,7 @@ import pytest
 
 import motionlab as ml
 import motionlab.experiments as ex
-from motionlab import p003
+from motionlab.papers.p003 import runner as p003
 
 
 # Module-level tasks, so spawned workers can import them by reference.

@@ -306,10 +306,10 @@ def test_fig5_identical_obstacles_peak_alike(n):
     # equal: the grid passes through each of them (U is infinite there, drawn
     # clipped at U_CAP), whatever the node count.
     p1 = mf.p001
-    sc, f, _, _ = p1._field_setup()
+    sc, f, _, _ = p1.field_setup()
     obs = np.asarray(sc["obstacles"], float)
     for m in (n, n + 2, 9):
-        xs, ys, U, _, _ = p1._grid(f, sc, m)
+        xs, ys, U, _, _ = p1.field_grid(f, sc, m)
         peaks = p1.obstacle_peaks(xs, ys, np.minimum(U, p1.U_CAP), obs)
         np.testing.assert_allclose(peaks, p1.U_CAP, rtol=1e-12)
         for x, y in obs:

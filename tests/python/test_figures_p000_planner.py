@@ -4,7 +4,7 @@ import pytest
 
 import motionlab as ml
 import motionlab.figures as mf
-from motionlab.figures import p000_planner as fp
+from motionlab.papers.p000 import figures_planner as fp
 
 NAMES = ["p000_fig12_planner_step", "p000_fig13_static_case_III", "p000_fig14_dynamic_case_I",
          "p000_table03_static", "p000_table05_dynamic", "p000_claims"]

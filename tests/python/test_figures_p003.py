@@ -10,8 +10,8 @@ from scipy import ndimage
 
 import motionlab as ml
 import motionlab.figures as mf
-from motionlab.figures import p003 as f
-from motionlab import p003
+from motionlab.papers.p003 import figures as f
+from motionlab.papers.p003 import runner as p003
 
 pytestmark = pytest.mark.skipif(ml.render is None, reason="renderer not built")
 

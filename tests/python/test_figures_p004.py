@@ -4,7 +4,7 @@ import pytest
 
 import motionlab as ml
 import motionlab.figures as mf
-from motionlab.figures import p004
+from motionlab.papers.p004 import figures as p004
 
 EXPECTED = [
     "p004_fig02_point_robot_path.png", "p004_fig03_point_robot_velocity.png", "p004_fig05_arm_cspace_path.png",

@@ -2,7 +2,7 @@
 
 For each public function, constructor and method (enumerated from
 ``motionlab._core``, ``motionlab._core._render``, ``motionlab.scenarios.*``
-and ``motionlab.p003``) an entry in ``ENTRIES`` says how to draw its
+and paper 003's ``runner`` and ``tasks``) an entry in ``ENTRIES`` says how to draw its
 nearly-valid arguments; each example either keeps them all, or swaps one or
 several of them for something hostile (see ``_hostile.py``). The property:
 the call returns a valid result (enum statuses are members, no NaN from
@@ -32,9 +32,10 @@ from hypothesis import HealthCheck, Phase, example, given, settings
 from hypothesis import strategies as st
 
 import motionlab as ml
-import motionlab.p003 as p003
+from motionlab.papers.p003 import runner as p003
+from motionlab.papers.p003 import tasks as p003_tasks
 import motionlab.render as mr
-from motionlab import _core, scenarios
+from motionlab import _core, papers, scenarios
 
 from _hostile import (Entry, check_call, hostile, ints, mat, num, point, pos, vec)
 
@@ -545,7 +546,7 @@ add("p003.plan_global", target=f(p003.plan_global),
 add("p003.run_once", target=f(p003.run_once),
     args=dict(env_name=choice("u_shape", "zz"), method=choice("astar", "zz"), seed=SEED),
     nonfinite=("time", "length"), weight=0.1)
-add("p003.compare", target=f(p003.compare),
+add("p003.compare", target=f(p003_tasks.compare),
     args=dict(envs=st.just(["u_shape"]), methods=choice(["astar"], ["zz"]), seeds=ints(0, 1), out=st.none(),
               progress=st.just(False)), nonfinite=("*",), weight=0.1)
 _ROW = st.fixed_dictionaries({"env": choice("e"), "method": choice("m", "n"), "seed": ints(0, 3), "success": st.booleans(),
@@ -559,7 +560,7 @@ add("p003.summarize", target=f(p003.summarize), args=dict(rows=st.lists(_ROW, mi
 add("p003.write_csv", target=f(p003.write_csv), args=dict(rows=st.lists(_ROW, max_size=3),
                                                           path=choice("/nonexistent/dir/x.csv")),
     exceptions=(OSError,))
-add("p003.main", target=f(p003.main), args=dict(argv=st.just(["compare", "--seeds", "0"])),
+add("p003.main", target=f(p003_tasks.main), args=dict(argv=st.just(["compare", "--seeds", "0"])),
     names=("seeds", "envs", "methods"), exceptions=(SystemExit,))  # argparse exits on unknown options
 
 # Public names that are not entry points of their own, with the reason.
@@ -567,6 +568,8 @@ EXCLUDED = {
     "scenarios.p000.ArmCase": "frozen dataclass record; validated where it is used (plan_fugatp)",
     "scenarios.p003.Environment": "dataclass record of already-validated maps",
     "p003.GlobalPlanResult": "result dataclass",
+    "p003.global_plan": "a sweep task (motionlab.experiments); its check() and the errors are tested in "
+                        "test_experiments.py",
 }
 
 
@@ -599,8 +602,8 @@ def public_entry_points():
     """Every public callable of the package, named as in ENTRIES."""
     names = []
 
-    def scan_module(mod, prefix, own_only):
-        for n in getattr(mod, "__all__", None) or dir(mod):
+    def scan_module(mod, prefix, own_only, every=False):
+        for n in (None if every else getattr(mod, "__all__", None)) or dir(mod):
             if n.startswith("_"):
                 continue
             o = getattr(mod, n)
@@ -618,11 +621,12 @@ def public_entry_points():
     scan_module(_core, "", False)
     scan_module(_core._render, "render.", False)
     scan_module(scenarios, "scenarios.", True)
-    for k in ("load", "field", "start", "arm"):
-        names.append(f"scenarios.p001.{k}")
-    for paper in ("p000", "p003", "p004"):
-        scan_module(getattr(scenarios, paper), f"scenarios.{paper}.", True)
+    for paper in papers.names():  # every paper's scenario module, found as the package finds them
+        mod = papers.module(paper, "scenario")
+        if mod is not None:
+            scan_module(mod, f"scenarios.{paper}.", True)
     scan_module(p003, "p003.", True)
+    scan_module(p003_tasks, "p003.", True, every=True)  # its __all__ lists the sweep tasks only
     return sorted(set(names))
 
 

@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 import motionlab as ml
-from motionlab import p003
+from motionlab.papers.p003 import runner as p003
+from motionlab.papers.p003 import tasks
 
 
 def _densely_free(inflated, path):
@@ -61,16 +62,16 @@ def test_plan_global_validation():
     with pytest.raises(ValueError, match="^b:"):
         p003.run_once("u_shape_unknown", "emcoa", 0, b=0.5)
     with pytest.raises(ValueError, match="^envs:"):
-        p003.compare(envs=["kitchen"], seeds=1, progress=False)
+        tasks.compare(envs=["kitchen"], seeds=1, progress=False)
     with pytest.raises(ValueError, match="^methods:"):
-        p003.compare(methods=["rrt"], seeds=1, progress=False)
+        tasks.compare(methods=["rrt"], seeds=1, progress=False)
     with pytest.raises(ValueError, match="^seeds:"):
-        p003.compare(seeds=0, progress=False)
+        tasks.compare(seeds=0, progress=False)
 
 
 def test_compare_csv_columns_and_rows(tmp_path):
     out = tmp_path / "r.csv"
-    rows = p003.compare(envs=["u_shape", "u_shape_unknown"], methods=["astar", "mcoa"], seeds=2, out=str(out),
+    rows = tasks.compare(envs=["u_shape", "u_shape_unknown"], methods=["astar", "mcoa"], seeds=2, out=str(out),
                         progress=False)
     assert len(rows) == 2 * 2 * 2
     with open(out, newline="") as fh:
@@ -115,8 +116,8 @@ def test_run_once_plans_any_known_map():
 
 def test_compare_in_a_process_pool_gives_the_same_rows():
     kw = dict(envs=["u_shape", "u_shape_unknown"], methods=["emcoa", "astar"], seeds=2, progress=False)
-    a = p003.compare(**kw)
-    b = p003.compare(**kw, n_workers=2)
+    a = tasks.compare(**kw)
+    b = tasks.compare(**kw, n_workers=2)
     strip = lambda rows: [{k: v for k, v in r.items() if k != "cpu_time"} for r in rows]  # noqa: E731
     assert [(r["env"], r["method"], r["seed"]) for r in b] == [(e, m, s) for e in kw["envs"] for m in kw["methods"]
                                                                for s in range(2)]
@@ -125,7 +126,7 @@ def test_compare_in_a_process_pool_gives_the_same_rows():
 
 def test_command_line(tmp_path):
     out = tmp_path / "c.csv"
-    res = subprocess.run([sys.executable, "-m", "motionlab.p003", "compare", "--seeds", "2", "--envs", "u_shape",
+    res = subprocess.run([sys.executable, "-m", "motionlab.papers.p003", "compare", "--seeds", "2", "--envs", "u_shape",
                           "--methods", "astar", "--out", str(out), "--workers", "2"], capture_output=True, text=True,
                          timeout=120)
     assert res.returncode == 0, res.stderr
@@ -144,16 +145,16 @@ def test_command_line(tmp_path):
         (lambda: p003.plan_global("two_walls", np.zeros(0)), "method"),  # was numpy's truth-value error
         (lambda: p003.run_once(np.zeros(0), "astar", 0), "env_name"),
         (lambda: p003.run_once("u_shape", "zz", 0), "method"),
-        (lambda: p003.compare(envs=["u_shape"], methods=["astar"], seeds="2"), "seeds"),
-        (lambda: p003.compare(envs=["u_shape"], methods=["astar"], seeds=2.5), "seeds"),
-        (lambda: p003.compare(envs=None, methods=["astar"], seeds=1), "envs"),
-        (lambda: p003.compare(envs=["u_shape"], methods="astar", seeds=1), "methods"),
-        (lambda: p003.compare(envs=["u_shape"], methods=["astar"], seeds=1, out=3), "out"),
+        (lambda: tasks.compare(envs=["u_shape"], methods=["astar"], seeds="2"), "seeds"),
+        (lambda: tasks.compare(envs=["u_shape"], methods=["astar"], seeds=2.5), "seeds"),
+        (lambda: tasks.compare(envs=None, methods=["astar"], seeds=1), "envs"),
+        (lambda: tasks.compare(envs=["u_shape"], methods="astar", seeds=1), "methods"),
+        (lambda: tasks.compare(envs=["u_shape"], methods=["astar"], seeds=1, out=3), "out"),
         (lambda: p003.summarize(None), "rows"),
         (lambda: p003.summarize([{"env": "e"}]), "rows"),  # was a KeyError
         (lambda: p003.write_csv([], 1j), "path"),
         (lambda: p003.write_csv([], "a\0b.csv"), "path"),  # was "embedded null byte" from open()
-        (lambda: p003.main(5), "argv"),
+        (lambda: tasks.main(5), "argv"),
     ],
 )
 def test_runner_names_the_bad_argument(call, arg):
@@ -164,7 +165,7 @@ def test_runner_names_the_bad_argument(call, arg):
 def test_compare_progress_must_be_a_bool():
     # found by fuzzing: an empty array raised numpy's truth-value error
     with pytest.raises(ValueError, match="^progress"):
-        p003.compare(envs=["u_shape"], methods=["astar"], seeds=1, progress=np.zeros(0))
+        tasks.compare(envs=["u_shape"], methods=["astar"], seeds=1, progress=np.zeros(0))
 
 
 def test_astar_variants_and_the_one_path_cost():

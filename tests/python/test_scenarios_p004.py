@@ -68,7 +68,7 @@ def test_example2_open_circles_only_touch_link2():
 
 def test_example2_passages_by_cspace_sampling():
     # free width at start and goal below 0.3 rad; the open variant has none at the start
-    from motionlab.figures import p004
+    from motionlab.papers.p004 import figures as p004
 
     ex = P004.example(2)
     for q in (ex["start"][:2], ex["goal"][:2]):

@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 import motionlab as ml
-from motionlab import p003
+from motionlab.papers.p003 import runner as p003
 
 sys.path.insert(0, str(Path(__file__).parent))
 from test_determinism import digest  # noqa: E402
@@ -216,7 +216,7 @@ DAEMON = """
 import threading, time
 import numpy as np
 import motionlab as ml
-from motionlab import p003
+from motionlab.papers.p003 import runner as p003
 started = threading.Barrier({n} + 1)
 def work(k):
     f = ml.PotentialField(goal=[100, 100], obstacles=[[30, 10], [30, 50], [50, 10]])
