@@ -1,6 +1,6 @@
 """Cost of checkpointing a sweep: the paper-003 table-3 sweep (``p003_global_plan``
 on ``u_shape`` with EMCOA, MCOA, GA and A*, 30 seeds, the grid of
-figures/p003.py's table 3) run in-process with and without ``checkpoint=``.
+papers/p003/figures.py's table 3) run in-process with and without ``checkpoint=``.
 
 Prints, per repeat and as medians: the sweep's wall time either way, the
 time spent inside the checkpoint writer per row (encode, checksum, one

@@ -1,4 +1,4 @@
-"""``python -m motionlab.figures [--out DIR] [--quick] [--paper p001 ...] [--format png,svg,pdf] [--dpi N]
+"""``python -m motionlab.figures [--out DIR] [--quick] [--paper pNNN ...] [--format png,svg,pdf] [--dpi N]
 [--workers N] [--jobs N] [--profile]``"""
 import argparse
 import os
@@ -12,7 +12,10 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m motionlab.figures", description=__doc__)
     ap.add_argument("--out", default="figures/out", help="output folder (default figures/out)")
     ap.add_argument("--quick", action="store_true", help="reduced sizes (what the tests use)")
-    ap.add_argument("--paper", action="append", help="only these papers (p001, p000, p003, p004)")
+    from .. import papers
+
+    ap.add_argument("--paper", action="append",
+                    help=f"only these papers (repeat the option; found: {', '.join(papers.names())})")
     ap.add_argument("--no-progress", action="store_true")
     ap.add_argument("--workers", type=int, default=None,
                     help="run the papers' seed sweeps in a pool of N processes (sets MOTIONLAB_WORKERS; "

@@ -95,7 +95,8 @@ def package(paper: str) -> ModuleType:
     >>> papers.package("p004").__name__
     'motionlab.papers.p004'
     """
-    return importlib.import_module(f"{__name__}.{_check(paper)}")
+    mod = sys.modules.get(f"{__name__}.{paper}") if isinstance(paper, str) else None
+    return mod if mod is not None else importlib.import_module(f"{__name__}.{_check(paper)}")
 
 
 def info(paper: str) -> PaperInfo:
