@@ -19,7 +19,7 @@ import time
 import numpy as np
 
 import motionlab as ml
-from motionlab.figures import p001
+from motionlab.papers.p001 import figures as p001
 
 
 def time_it(fn, repeats):

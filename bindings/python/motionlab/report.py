@@ -15,7 +15,6 @@ from pathlib import Path
 from typing import List
 
 
-
 def paper_title(paper: str) -> str:
     """The heading of a paper's section: the ``TITLE`` its package declares
     (``motionlab.papers``), else the paper's name.
