@@ -421,3 +421,16 @@ def test_04_5_median_over_successful_runs():
     assert ml.exercises.check("04.5", ok[len(ok) // 2]).correct
     _hint("04.5", sorted(length for _, length in runs)[2], "colliding runs")
     _hint("04.5", sum(ok) / len(ok), "mean of the successful")
+
+
+def test_each_lesson_belongs_to_the_paper_that_declares_it():
+    # a lesson's exercises live in one paper package, the one whose LESSONS name the lesson
+    from motionlab import papers
+
+    declared = {lesson: p for p in papers.names() for lesson in papers.info(p).lessons}
+    assert sorted(declared) == ml.exercises.lessons() == ["01", "02", "03", "04", "05"]
+    for lesson, p in declared.items():
+        assert ml.exercises.paper(lesson) == p
+    assert (ml.exercises.paper("03"), ml.exercises.paper("04")) == ("p000", "p003")
+    with pytest.raises(ValueError, match="^lesson"):
+        ml.exercises.paper("00")
