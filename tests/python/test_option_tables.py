@@ -9,7 +9,6 @@ import math
 import re
 import shutil
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -18,8 +17,16 @@ import motionlab as ml
 from motionlab import _core
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "tools"))
-import option_docs  # noqa: E402
+
+def _load_option_docs():
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("option_docs", ROOT / "tools" / "option_docs.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+option_docs = _load_option_docs()
 
 TABLES = _core._option_tables()
 
@@ -174,7 +181,9 @@ def _bad_values(row):
                 out.append((repr(lo), lo))
         return out
     if kind == "seed":
-        return [("-1", -1), ("0.5", 0.5)]
+        # A float is no seed in Python (the seed rule of docs/api.md), while
+        # Octave's integers are doubles: only a negative one is worded alike.
+        return [("-1", -1)]
     if kind == "choice":
         return [("'nope'", "nope")]
     return [("2", 2)]

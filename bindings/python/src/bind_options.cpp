@@ -22,6 +22,10 @@ std::map<std::string, std::vector<OptionSpec>>& tables() {
 
 OptionValue option_value(const OptionSpec& spec, py::handle v) {
   PyObject* p = v.ptr();
+  // Seeds follow to_seed's rule (Generators and SeedSequences; a bool or a
+  // float is no seed in Python, while Octave's integers are doubles).
+  if (spec.kind == OptionKind::seed && (PyBool_Check(p) || !PyLong_Check(p)))
+    return OptionValue{to_seed(v, spec.name)};
   if (PyBool_Check(p)) return OptionValue{p == Py_True};
   if (PyUnicode_Check(p)) return OptionValue{v.cast<std::string>()};
   if (PyFloat_Check(p)) return OptionValue{PyFloat_AsDouble(p)};
@@ -42,7 +46,6 @@ OptionValue option_value(const OptionSpec& spec, py::handle v) {
     if (py::isinstance(v, np.attr("bool_"))) return OptionValue{v.cast<bool>()};
     if (py::isinstance(v, np.attr("integer"))) return option_value(spec, py::reinterpret_borrow<py::object>(v).attr("__index__")());
     if (py::isinstance(v, np.attr("floating"))) return OptionValue{v.cast<double>()};
-    if (spec.kind == OptionKind::seed) return OptionValue{to_seed(v, spec.name)};  // Generator, SeedSequence
   }
   option_type_error(spec, std::string(py::repr(v)));
 }
