@@ -74,10 +74,9 @@ int main() {
     GAOptions o;
     o.population = 50;
     o.generations = 220;
-    o.crossover = Crossover::blend;
     auto ga = GeneticAlgorithm::real(lo, hi, o);
     bench("GA real blend 50x220", [&](std::uint64_t s, double& c, double& e, double& it) {
-      const GAResult& r = ga.run(*f, s);
+      const GAResult r = ga.run(*f, s);
       c = r.best_cost;
       e = static_cast<double>(r.evaluations);
       it = r.generations;

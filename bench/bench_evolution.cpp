@@ -23,15 +23,16 @@ static double cpu_us() {
   return t.tv_sec * 1e6 + t.tv_nsec * 1e-3;
 }
 
-static void bench(const char* name, GeneticAlgorithm& ga, const Objective& f, int runs) {
+static void bench(const char* name, const GeneticAlgorithm& ga, const Objective& f, int runs) {
   std::vector<double> us, cpu;
   double sink = 0.0;
   std::int64_t evals = 0;
-  ga.run(f, 0);  // warm-up: sizes the buffers
+  GAWorkspace ws;
+  ga.run(f, 0, ws);  // warm-up: sizes the buffers
   for (int r = 0; r < runs; ++r) {
     const auto t0 = Clock::now();
     const double c0 = cpu_us();
-    const GAResult& res = ga.run(f, static_cast<std::uint64_t>(r));
+    const GAResult res = ga.run(f, static_cast<std::uint64_t>(r), ws);
     cpu.push_back(cpu_us() - c0);
     us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
     sink += res.best_cost;
@@ -58,8 +59,7 @@ int main() {
   auto bin13 = GeneticAlgorithm::binary(13, 5, VecX::Constant(13, 1.0 / 15.0), o);
   FunctionObjective zero13(13, [](const Eigen::Ref<const MatX>&, Eigen::Ref<VecX> c) { c.setZero(); });
   bench("binary 13 x 5 bits (unpacked), zero cost", bin13, zero13, runs);
-  GAOptions rb = o;
-  rb.crossover = Crossover::blend;
+  GAOptions rb = o;  // real coding: blend crossover unless set
   auto real7 = GeneticAlgorithm::real(VecX::Constant(7, -1), VecX::Constant(7, 1), rb);
   bench("real 7-D blend, sphere 7-D", real7, s7, runs);
   bench("real 7-D blend, zero cost (engine only)", real7, zero, runs);

@@ -10,28 +10,70 @@ namespace motionlab {
 const char* to_string(GAStatus s) { return s == GAStatus::completed ? "completed" : "target_reached"; }
 
 
-void validate(const GAOptions& o, Coding coding) {
-  require(o.population >= 2, "population", "must be at least 2 (got " + fmt(o.population) + ")");
-  // a bound on what gets allocated, so a typo is an error rather than bad_alloc
-  require(o.population <= 1000000, "population", "must be at most 1000000 (got " + fmt(o.population) + ")");
-  require(o.generations >= 0, "generations",
-          "must be non-negative (got " + fmt(o.generations) + ")");
-  require(o.tournament_size >= 1, "tournament_size",
-          "must be at least 1 (got " + fmt(o.tournament_size) + ")");
-  require_finite(o.crossover_prob, "crossover_prob");
-  require(o.crossover_prob >= 0.0 && o.crossover_prob <= 1.0, "crossover_prob",
-          "must lie in [0, 1] (got " + fmt(o.crossover_prob) + ")");
-  require_finite(o.mutation_prob, "mutation_prob");
-  require(o.mutation_prob <= 1.0, "mutation_prob",
-          "must be <= 1 (got " + fmt(o.mutation_prob) + "; negative means the default)");
-  require_nonnegative(o.mutation_sigma, "mutation_sigma");
-  require_nonnegative(o.blend_alpha, "blend_alpha");
-  require(o.elites >= 0 && o.elites < o.population, "elites",
-          "must lie in [0, population - 1] (got " + fmt(o.elites) + ")");
-  require(!std::isnan(o.target_cost), "target_cost", "must not be NaN");
-  if (coding == Coding::binary && o.crossover == Crossover::blend) {
-    invalid("crossover", "blend crossover needs a real-coded GA (use single_point or uniform)");
+const char* to_string(Selection s) { return s == Selection::tournament ? "tournament" : "roulette"; }
+const char* to_string(Crossover c) {
+  return c == Crossover::single_point ? "single_point" : c == Crossover::uniform ? "uniform" : "blend";
+}
+const char* to_string(Coding c) { return c == Coding::binary ? "binary" : "real"; }
+
+namespace {
+
+OptionTable<GAOptions> make_table(Coding coding) {
+  using O = GAOptions;
+  const bool bin = coding == Coding::binary;
+  OptionTable<O> t(bin ? "GA.binary" : "GA.real");
+  // The upper bound of population limits what gets allocated, so a typo is an
+  // error rather than bad_alloc.
+  t.add("population", &O::population, "individuals per generation", within(2, 1000000))
+      .add("generations", &O::generations, "generations to run", non_negative())
+      .choice("selection", &O::selection, {"tournament", "roulette"}, "how parents are picked")
+      .add("tournament_size", &O::tournament_size, "contenders per tournament", at_least(1))
+      .choice("crossover", &O::crossover, {"single_point", "uniform", "blend"},
+              bin ? "recombination of two parents' bits (blend needs real coding)"
+                  : "recombination of two parents' genes (blend: BLX-alpha)",
+              bin ? "'single_point'" : "'blend'")
+      .add("crossover_prob", &O::crossover_prob, "probability that a pair recombines", within(0, 1));
+  if (bin) {
+    t.add("cut_at_substring", &O::cut_at_substring, "single-point cuts fall between variables only")
+        .add("mutation_prob", &O::mutation_prob, "bit-flip probability per bit", within(0, 1),
+             "1 / (n_vars * bits)")
+        .refuse("mutation_sigma", "binary coding flips bits; mutation_sigma is the real coding's Gaussian step")
+        .refuse("blend_alpha", "binary coding has no blend crossover (blend_alpha is real coding's)");
+  } else {
+    t.refuse("cut_at_substring", "real coding has no substrings: its single-point cuts fall between genes")
+        .add("mutation_prob", &O::mutation_prob, "Gaussian mutation probability per gene", within(0, 1), "1 / dim")
+        .add("mutation_sigma", &O::mutation_sigma, "Gaussian step as a fraction of upper - lower", non_negative())
+        .add("blend_alpha", &O::blend_alpha, "BLX-alpha's widening of the parents' interval", non_negative());
   }
+  t.add("elites", &O::elites, "best individuals copied unchanged (at most population - 1)", non_negative())
+      .add("target_cost", &O::target_cost, "stop once the best cost reaches it", extended(any_value()))
+      .add("seed", &O::seed, "seed of the run's generator")
+      .rule([](const O& o) {
+        require(o.elites < o.population, "elites",
+                "must lie in [0, population - 1] (got " + fmt(o.elites) + ")");
+      });
+  if (bin)
+    t.rule([](const O& o) {
+      if (o.crossover == Crossover::blend)
+        invalid("crossover", "blend crossover needs a real-coded GA (use single_point or uniform)");
+    });
+  return t;
+}
+
+}  // namespace
+
+const OptionTable<GAOptions>& ga_option_table(Coding coding) {
+  static const OptionTable<GAOptions> tables[2] = {make_table(Coding::binary), make_table(Coding::real)};
+  return tables[static_cast<int>(coding)];
+}
+
+void validate(const GAOptions& o, Coding coding) { ga_option_table(coding).validate(o); }
+
+GAOptions resolved(const GAOptions& opt, Coding coding, Eigen::Index genes) {
+  GAOptions o = opt;
+  if (!o.crossover) o.crossover = coding == Coding::real ? Crossover::blend : Crossover::single_point;
+  if (!o.mutation_prob) o.mutation_prob = 1.0 / static_cast<double>(std::max<Eigen::Index>(genes, 1));
+  return o;
 }
 
 GeneticAlgorithm GeneticAlgorithm::binary(int n_vars, int bits, const VecX& scale,
@@ -53,7 +95,7 @@ GeneticAlgorithm GeneticAlgorithm::binary(int n_vars, int bits, const VecX& scal
   ga.upper_ = umax * scale;
   ga.lower_ = -ga.upper_;
   ga.opt_ = opt;
-  ga.prepare();
+  ga.build_tables();
   return ga;
 }
 
@@ -71,7 +113,7 @@ GeneticAlgorithm GeneticAlgorithm::real(const VecX& lower, const VecX& upper,
   ga.lower_ = lower;
   ga.upper_ = upper;
   ga.opt_ = opt;
-  ga.prepare();
+  ga.build_tables();
   return ga;
 }
 
@@ -102,40 +144,40 @@ VecX GeneticAlgorithm::decode(const std::vector<std::uint8_t>& bits) const {
   return out;
 }
 
-void GeneticAlgorithm::prepare() {
-  const int P = opt_.population;
-  if (P != prepared_pop_) {
-    const std::size_t L = coding_ == Coding::binary ? static_cast<std::size_t>(n_) * bits_ : 0;
-    packed_ = coding_ == Coding::binary && L <= 64;
-    const std::size_t Lb = packed_ ? 0 : L;
-    chrom_.assign(Lb * P, 0);
-    child_chrom_.assign(Lb * P, 0);
-    word_.assign(packed_ ? P : 0, 0);
-    child_word_.assign(packed_ ? P : 0, 0);
-    if (packed_ && bits_ <= 8 && substring_value_.empty()) {
-      // bits and scale are fixed at construction, so this is built once.
-      const int F = 1 << bits_;
-      substring_value_.resize(static_cast<std::size_t>(n_) * F);
-      for (Eigen::Index i = 0; i < n_; ++i)
-        for (int f = 0; f < F; ++f) {
-          const double v = static_cast<double>(f & (F / 2 - 1)) * scale_[i];
-          substring_value_[static_cast<std::size_t>(i) * F + f] = (f & (F / 2)) ? -v : v;
-        }
-    }
-    X_.resize(n_, P);
-    childX_.resize(n_, P);
-    cost_.resize(P);
-    child_cost_.resize(P);
-    parents_.assign(P + 1, 0);
-    order_.assign(P, 0);
-    weights_.resize(P);
-    result_.best.resize(n_);
-    prepared_pop_ = P;
+// What depends on the configuration alone: the packed layout and the
+// substring value table (bits and scale are fixed at construction).
+void GeneticAlgorithm::build_tables() {
+  packed_ = coding_ == Coding::binary && static_cast<std::size_t>(n_) * bits_ <= 64;
+  substring_value_.clear();
+  if (packed_ && bits_ <= 8) {
+    const int F = 1 << bits_;
+    substring_value_.resize(static_cast<std::size_t>(n_) * F);
+    for (Eigen::Index i = 0; i < n_; ++i)
+      for (int f = 0; f < F; ++f) {
+        const double v = static_cast<double>(f & (F / 2 - 1)) * scale_[i];
+        substring_value_[static_cast<std::size_t>(i) * F + f] = (f & (F / 2)) ? -v : v;
+      }
   }
-  if (opt_.generations != prepared_generations_) {
-    result_.history.reserve(static_cast<std::size_t>(opt_.generations) + 1);
-    prepared_generations_ = opt_.generations;
-  }
+}
+
+// Sizes ws for this GA and population (a no-op when it already fits).
+void GeneticAlgorithm::prepare(GAWorkspace& ws, int P) const {
+  const std::size_t L = coding_ == Coding::binary ? static_cast<std::size_t>(n_) * bits_ : 0;
+  const std::size_t Lb = packed_ ? 0 : L;
+  if (ws.X.rows() == n_ && ws.X.cols() == P && ws.chrom.size() == Lb * P &&
+      ws.word.size() == (packed_ ? static_cast<std::size_t>(P) : 0))
+    return;
+  ws.chrom.assign(Lb * P, 0);
+  ws.child_chrom.assign(Lb * P, 0);
+  ws.word.assign(packed_ ? P : 0, 0);
+  ws.child_word.assign(packed_ ? P : 0, 0);
+  ws.X.resize(n_, P);
+  ws.childX.resize(n_, P);
+  ws.cost.resize(P);
+  ws.child_cost.resize(P);
+  ws.parents.assign(P + 1, 0);
+  ws.order.assign(P, 0);
+  ws.weights.resize(P);
 }
 
 namespace {
@@ -248,34 +290,55 @@ void check_costs(const Eigen::Ref<const VecX>& c) {
 
 }  // namespace
 
-void GeneticAlgorithm::evaluate_population(const Objective& cost, Eigen::Index first,
-                                           Eigen::Index count, MatX& X, VecX& c) {
-  if (count <= 0) return;
-  cost.evaluate(X.middleCols(first, count), c.segment(first, count));
-  check_costs(c.segment(first, count));
+GAResult GeneticAlgorithm::run(const Objective& cost) const { return run(cost, opt_.seed); }
+
+GAResult GeneticAlgorithm::run(const Objective& cost, std::uint64_t seed) const {
+  thread_local GAWorkspace mine;
+  if (!mine.busy) return run(cost, seed, mine);
+  GAWorkspace nested;  // a cost that runs a GA itself
+  return run(cost, seed, nested);
 }
 
-const GAResult& GeneticAlgorithm::run(const Objective& cost) { return run(cost, opt_.seed); }
-
-const GAResult& GeneticAlgorithm::run(const Objective& cost, std::uint64_t seed) {
+GAResult GeneticAlgorithm::run(const Objective& cost, std::uint64_t seed, GAWorkspace& ws) const {
   validate(opt_, coding_);
   require(cost.dim() == n_, "cost",
           "dimension " + fmt(cost.dim()) + " does not match the GA's " + fmt(n_));
-  prepare();
+  require(!ws.busy, "ws", "is in use by another run");
+  struct Busy {
+    bool& b;
+    explicit Busy(bool& f) : b(f) { b = true; }
+    ~Busy() { b = false; }
+  } busy(ws.busy);
+  const GAOptions o = resolved_options();
+  const GAOptions& opt_ = o;  // the resolved options below
+  prepare(ws, o.population);
+  std::mt19937_64& rng_ = ws.rng;
   rng_.seed(seed);
   Draws draw(rng_);
+  MatX &X_ = ws.X, &childX_ = ws.childX;
+  VecX &cost_ = ws.cost, &child_cost_ = ws.child_cost, &weights_ = ws.weights;
+  std::vector<std::uint64_t> &word_ = ws.word, &child_word_ = ws.child_word;
+  std::vector<std::uint8_t> &chrom_ = ws.chrom, &child_chrom_ = ws.child_chrom;
+  std::vector<int>& order_ = ws.order;
+  std::uint64_t* flip_cdf_ = ws.flip_cdf;
+  auto evaluate_population = [&cost](Eigen::Index first, Eigen::Index count, MatX& X, VecX& c) {
+    if (count <= 0) return;
+    cost.evaluate(X.middleCols(first, count), c.segment(first, count));
+    check_costs(c.segment(first, count));
+  };
 
   const int P = opt_.population;
   const int E = opt_.elites;
   const bool bin = coding_ == Coding::binary;
   const bool packed = packed_;
   const Eigen::Index L = bin ? n_ * bits_ : n_;  // genes per chromosome
-  const double pm = opt_.mutation_prob >= 0.0 ? opt_.mutation_prob : 1.0 / static_cast<double>(L);
+  const double pm = *opt_.mutation_prob;
+  const Crossover crossover = *opt_.crossover;
   // Mutation of chromosomes of <= 64 genes draws whole masks from the
   // Binomial(L, pm) table; longer ones draw the geometric gaps between
   // mutated genes.
   const bool mask_mutation = pm > 0.0 && pm < 1.0 && L <= 64;
-  if (mask_mutation && (flip_genes_ != L || flip_p_ != pm)) {
+  if (mask_mutation && (ws.flip_genes != L || ws.flip_p != pm)) {
     // pmf_k = C(L,k) pm^k (1-pm)^(L-k), built in logs so that extreme pm
     // cannot underflow the recurrence; normalised against rounding.
     const double lq = std::log1p(-pm), lr = std::log(pm) - lq;
@@ -292,8 +355,8 @@ const GAResult& GeneticAlgorithm::run(const Objective& cost, std::uint64_t seed)
       flip_cdf_[k] = threshold32(run_sum / acc);
     }
     for (Eigen::Index k = L; k <= 64; ++k) flip_cdf_[k] = std::uint64_t{1} << 32;
-    flip_genes_ = L;
-    flip_p_ = pm;
+    ws.flip_genes = L;
+    ws.flip_p = pm;
   }
   const double inv_log_keep = pm > 0.0 && pm < 1.0 ? 1.0 / std::log1p(-pm) : 0.0;
   auto skip = [&]() -> Eigen::Index {
@@ -334,8 +397,9 @@ const GAResult& GeneticAlgorithm::run(const Objective& cost, std::uint64_t seed)
                             // onto the L used bits keeps the subset uniform
   };
   rnd::NormalPairs normal;
-  GAResult& R = result_;
-  R.history.clear();
+  GAResult R;
+  R.best.resize(n_);
+  R.history.reserve(static_cast<std::size_t>(opt_.generations) + 1);
   R.evaluations = 0;
   R.generations = 0;
   R.status = GAStatus::completed;
@@ -357,7 +421,7 @@ const GAResult& GeneticAlgorithm::run(const Objective& cost, std::uint64_t seed)
     for (int j = 0; j < P; ++j)
       for (Eigen::Index i = 0; i < n_; ++i) X_(i, j) = rnd::uniform(rng_, lower_[i], upper_[i]);
   }
-  evaluate_population(cost, 0, P, X_, cost_);
+  evaluate_population(0, P, X_, cost_);
   R.evaluations += P;
 
   auto record = [&]() {
@@ -456,7 +520,7 @@ const GAResult& GeneticAlgorithm::run(const Objective& cost, std::uint64_t seed)
         std::uint64_t c1 = pa, c2 = pb;
         if (cross) {
           std::uint64_t swap;  // positions taken from the other parent
-          if (opt_.crossover == Crossover::single_point) {
+          if (crossover == Crossover::single_point) {
             int cut;
             if (opt_.cut_at_substring && n_ >= 2)
               cut = b * static_cast<int>(1 + draw.index(static_cast<std::uint32_t>(n_ - 1)));
@@ -486,7 +550,7 @@ const GAResult& GeneticAlgorithm::run(const Objective& cost, std::uint64_t seed)
         std::copy_n(pa, L, c1);
         if (two) std::copy_n(pb, L, c2);
         if (cross) {
-          if (opt_.crossover == Crossover::single_point) {
+          if (crossover == Crossover::single_point) {
             Eigen::Index cut;
             if (opt_.cut_at_substring && n_ >= 2)
               cut = bits_ * static_cast<Eigen::Index>(
@@ -527,14 +591,14 @@ const GAResult& GeneticAlgorithm::run(const Objective& cost, std::uint64_t seed)
         std::copy_n(xa, n_, c1);
         if (two) std::copy_n(xb, n_, c2);
         if (cross) {
-          if (opt_.crossover == Crossover::blend) {
+          if (crossover == Crossover::blend) {
             for (Eigen::Index i = 0; i < n_; ++i) {
               const double lo = std::min(xa[i], xb[i]), hi = std::max(xa[i], xb[i]);
               const double d = opt_.blend_alpha * (hi - lo);
               c1[i] = rnd::uniform(rng_, lo - d, hi + d);
               if (two) c2[i] = rnd::uniform(rng_, lo - d, hi + d);
             }
-          } else if (opt_.crossover == Crossover::single_point) {
+          } else if (crossover == Crossover::single_point) {
             if (n_ >= 2) {
               const Eigen::Index cut =
                   1 + static_cast<Eigen::Index>(draw.index(static_cast<std::uint32_t>(n_ - 1)));
@@ -570,7 +634,7 @@ const GAResult& GeneticAlgorithm::run(const Objective& cost, std::uint64_t seed)
       }
     }
 
-    evaluate_population(cost, E, P - E, childX_, child_cost_);
+    evaluate_population(E, P - E, childX_, child_cost_);
     R.evaluations += P - E;
     // The children become the population (O(1) swaps, no allocation).
     X_.swap(childX_);

@@ -92,7 +92,7 @@ void validate_options(const FugatpOptions& o) {
   g.generations = o.generations;
   g.tournament_size = o.tournament;
   g.crossover_prob = o.crossover;
-  g.mutation_prob = o.mutation;
+  if (o.mutation >= 0.0) g.mutation_prob = o.mutation;
   g.elites = o.elitism;
   validate(g, Coding::binary);
 }
@@ -542,7 +542,7 @@ FugatpResult plan_fugatp(const TwoArmCell& cell, const FugatpCase& problem, cons
   go.generations = o.generations;
   go.tournament_size = o.tournament;
   go.crossover_prob = o.crossover;
-  go.mutation_prob = o.mutation;
+  if (o.mutation >= 0.0) go.mutation_prob = o.mutation;
   go.elites = o.elitism;
   go.cut_at_substring = true;
   const double levels = static_cast<double>((1 << (o.bits - 1)) - 1);
@@ -583,7 +583,8 @@ FugatpResult plan_fugatp(const TwoArmCell& cell, const FugatpCase& problem, cons
   PlanStatus status = PlanStatus::max_iterations;
   int k = 0;
   const double clear = 0.5 * (o.r + o.s);
-  auto plan_arm = [&](ArmPlanner& ap, GeneticAlgorithm& ga, StepCost& cost, const Pose& other,
+  GAWorkspace ws_a, ws_b;  // one per arm: each keeps its sizes, so no step allocates
+  auto plan_arm = [&](ArmPlanner& ap, const GeneticAlgorithm& ga, GAWorkspace& ws, StepCost& cost, const Pose& other,
                       Eigen::Index n_other, std::uint64_t step_seed, FugatpArmTrace& tr, bool other_settled) {
     fk(*ap.arm, ap.q.data(), ap.pose);
     double fade = 1.0;
@@ -604,7 +605,7 @@ FugatpResult plan_fugatp(const TwoArmCell& cell, const FugatpCase& problem, cons
       double w = (other_settled ? o.apf_weight_settled : o.apf_weight) * fade;
       if (w > 0.0 && min_link_distance(ap.pose, ap.n, other, n_other) > lp.s + ap.motion_bound) w = 0.0;
       cost.set(ap.q, ap.ga_goal(), to_goal ? ap.lambda_ext : 0.0, &other, n_other, lp, w);
-      const GAResult& g = ga.run(cost, step_seed);
+      const GAResult g = ga.run(cost, step_seed, ws);
       ap.dq_ga = g.best;
       res.evaluations += g.evaluations;
     } else {
@@ -658,8 +659,8 @@ FugatpResult plan_fugatp(const TwoArmCell& cell, const FugatpCase& problem, cons
     // gave way, and dynamic III cycled).
     const double settle_b = std::max(o.goal_tol, 0.1 * pb.start_error);
     const double settle_a = std::max(o.goal_tol, 0.1 * pa.start_error);
-    plan_arm(pa, ga_a, cost_a, other_b, B.n(), mix(s0 ^ 0xA), res.a, !dyn || res.b.error[k] < settle_b);
-    if (dyn) plan_arm(pb, ga_b, cost_b, other_a, A.n(), mix(s0 ^ 0xB), res.b, res.a.error[k] < settle_a);
+    plan_arm(pa, ga_a, ws_a, cost_a, other_b, B.n(), mix(s0 ^ 0xA), res.a, !dyn || res.b.error[k] < settle_b);
+    if (dyn) plan_arm(pb, ga_b, ws_b, cost_b, other_a, A.n(), mix(s0 ^ 0xB), res.b, res.a.error[k] < settle_a);
     // Apply the increments together (equal priority).
     pa.q += res.a.dq.row(k).transpose();
     if (dyn) pb.q += res.b.dq.row(k).transpose();

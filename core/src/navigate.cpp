@@ -363,11 +363,10 @@ GlobalPlan plan_on(const GridMap& map, const GridMap& inflated, const Vec2& star
     o.population = s.ga_population;
     o.generations = s.ga_generations;
     o.crossover_prob = s.ga_crossover_prob;
-    o.crossover = Crossover::blend;
     o.selection = Selection::tournament;
     o.seed = seed;
     GeneticAlgorithm ga = GeneticAlgorithm::real(cost.lower(), cost.upper(), o);
-    const GAResult& r = ga.run(cost);
+    const GAResult r = ga.run(cost);
     best = r.best;
     out.cost = r.best_cost;
     out.evaluations = r.evaluations;

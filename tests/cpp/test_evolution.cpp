@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstdlib>
 #include <new>
+#include <thread>
 
 #include "motionlab/evolution.hpp"
 #include "motionlab/objectives.hpp"
@@ -383,6 +384,64 @@ TEST(GA, Validation) {
   expect_invalid([&] { ga.run(nan); }, "cost");
   // The object still works after a failed run.
   EXPECT_EQ(ga.run(Sphere(2), 1).evaluations, 30 + 25 * 29);
+}
+
+// ---- the option tables ----
+TEST(GA, OptionTablesPerCoding) {
+  // Each coding refuses the other's options, with the reason.
+  GAOptions o;
+  const auto& real = ga_option_table(Coding::real);
+  const auto& bin = ga_option_table(Coding::binary);
+  expect_invalid([&] { bin.set(o, "mutation_sigma", OptionValue{0.2}); }, "mutation_sigma");
+  expect_invalid([&] { bin.set(o, "blend_alpha", OptionValue{0.2}); }, "blend_alpha");
+  expect_invalid([&] { real.set(o, "cut_at_substring", OptionValue{false}); }, "cut_at_substring");
+  bin.set(o, "cut_at_substring", OptionValue{false});
+  EXPECT_FALSE(o.cut_at_substring);
+  // Unset optionals mean the coding's defaults: blend (real) or single_point
+  // (binary) crossover, mutation 1 / genes.
+  EXPECT_EQ(*GeneticAlgorithm::real(box(4, 0), box(4, 1)).resolved_options().crossover, Crossover::blend);
+  const GeneticAlgorithm b = GeneticAlgorithm::binary(3, 5, box(3, 1));
+  EXPECT_EQ(*b.resolved_options().crossover, Crossover::single_point);
+  EXPECT_DOUBLE_EQ(*b.resolved_options().mutation_prob, 1.0 / 15.0);
+  // An unset option runs as its resolved value, bit for bit.
+  GAOptions blend;
+  blend.crossover = Crossover::blend;
+  blend.mutation_prob = 0.25;
+  const GAResult d = GeneticAlgorithm::real(box(4, -2), box(4, 2)).run(Rastrigin(4), 9);
+  const GAResult e = GeneticAlgorithm::real(box(4, -2), box(4, 2), blend).run(Rastrigin(4), 9);
+  EXPECT_EQ(d.history, e.history);
+  // Rules: elites below population; binary coding has no blend crossover.
+  o = GAOptions();
+  o.elites = o.population;
+  expect_invalid([&] { validate(o, Coding::real); }, "elites");
+  expect_invalid([&] { GeneticAlgorithm::binary(2, 5, box(2, 1), blend); }, "crossover");
+}
+
+// run() is const: one GA runs in two threads at once, each as it runs alone.
+TEST(GA, ConstRunIsReentrant) {
+  GAOptions o;
+  o.generations = 40;
+  const GeneticAlgorithm ga = GeneticAlgorithm::binary(5, 6, box(5, 0.1), o);
+  const GeneticAlgorithm real = GeneticAlgorithm::real(box(3, -1), box(3, 1), o);
+  std::vector<double> want_a, want_b;
+  for (std::uint64_t s = 0; s < 8; ++s) {
+    want_a.push_back(ga.run(Rastrigin(5), s).best_cost);
+    want_b.push_back(real.run(Sphere(3), s).best_cost);
+  }
+  std::vector<double> got_a(8), got_b(8);
+  std::thread t1([&] { for (std::uint64_t s = 0; s < 8; ++s) got_a[s] = ga.run(Rastrigin(5), s).best_cost; });
+  std::thread t2([&] { for (std::uint64_t s = 0; s < 8; ++s) got_b[s] = real.run(Sphere(3), s).best_cost; });
+  t1.join();
+  t2.join();
+  EXPECT_EQ(got_a, want_a);
+  EXPECT_EQ(got_b, want_b);
+  // A cost that runs the same GA itself (a nested run uses its own workspace).
+  FunctionObjective nested(3, [&](const Eigen::Ref<const MatX>&, Eigen::Ref<VecX> c) {
+    c.setConstant(real.run(Sphere(3), 1).best_cost);
+  });
+  GAOptions small;
+  small.generations = 2;
+  EXPECT_EQ(GeneticAlgorithm::real(box(3, -1), box(3, 1), small).run(nested, 0).best_cost, want_b[1]);
 }
 
 // ---- mutation statistics against the Binomial closed form ----

@@ -183,7 +183,7 @@ def test_options_and_validation():
 
 def test_population_bound_is_an_argument_error():
     # 1e9 individuals used to be accepted (and allocated on run)
-    with pytest.raises(ValueError, match="^population: must be at most"):
+    with pytest.raises(ValueError, match=r"^population: must lie in \[2, 1000000\]"):
         ml.GA.real([0], [1], population=10 ** 9)
 
 

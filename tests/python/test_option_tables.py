@@ -35,6 +35,8 @@ FRONT_ENDS = {
     "EMCOA": (lambda **kw: ml.EMCOA([0, 0], [1, 1], **kw), "ml_emcoa('sphere', [0 0], [1 1]{})", "ml_emcoa", None),
 
     # evolution.hpp, fugatp.hpp, navigate.hpp
+    "GA.real": (lambda **kw: ml.GA.real([0, 0], [1, 1], **kw), "ml_ga('sphere', [0 0], [1 1]{})", "ml_ga", None),
+    "GA.binary": (lambda **kw: ml.GA.binary(2, 5, 1.0, **kw), None, None, None),
 
 
     # ik.hpp, field.hpp, line_field.hpp, pipeline.hpp, spline.hpp
@@ -213,14 +215,16 @@ def test_octave_errors_equal_python_for_every_option(tmp_path):
             FRONT_ENDS[owner][0](**{name: py_v})
         want.append(str(e.value))
         assert str(e.value).startswith(name + ": "), str(e.value)
+    # A table without an Octave front end (Octave call None) is checked in Python only.
+    both = [(c, w) for c, w in zip(CASES, want) if FRONT_ENDS[c[0]][1] is not None]
     lines = [f"addpath('{ROOT / 'bindings' / 'octave' / 'inst'}'); addpath('{mex}');"]
-    for owner, name, oct_v, _ in CASES:
+    for (owner, name, oct_v, _), _w in both:
         call = FRONT_ENDS[owner][1].format(f", '{name}', {oct_v}")
         lines.append(f"try, {call}; printf('NO ERROR\\n'); catch e, printf('%s|%s\\n', e.identifier, e.message); end")
     script = tmp_path / "options.m"
     script.write_text("\n".join(lines) + "\n")
     out = subprocess.run([octave, "--no-gui", "-q", str(script)], capture_output=True, text=True, timeout=300)
     got = [line for line in out.stdout.splitlines() if line.startswith("motionlab:") or line == "NO ERROR"]
-    assert len(got) == len(CASES), out.stdout + out.stderr
-    for (owner, name, oct_v, _), w, g in zip(CASES, want, got):
+    assert len(got) == len(both), out.stdout + out.stderr
+    for ((owner, name, oct_v, _), w), g in zip(both, got):
         assert g == "motionlab:invalidArgument|" + w, f"{owner} {name}={oct_v}: Octave said {g!r}, Python {w!r}"

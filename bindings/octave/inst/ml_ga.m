@@ -6,12 +6,13 @@ function r = ml_ga(cost, lower, upper, varargin)
 %   cost   function handle called with a dim x m matrix (one candidate per
 %          COLUMN) returning m costs, or 'sphere', 'rastrigin', 'rosenbrock',
 %          'ackley'.
-%   Options (defaults): 'population' 30, 'generations' 25, 'selection'
-%   'tournament' or 'roulette', 'tournament_size' 2, 'crossover' 'blend'
-%   (BLX-alpha), 'uniform' or 'single_point', 'crossover_prob' 0.9,
-%   'mutation_prob' -1 (1/dim), 'mutation_sigma' 0.1 (fraction of
-%   upper - lower), 'blend_alpha' 0.5, 'elites' 1, 'target_cost' -Inf,
-%   'seed' 0. (The binary coding is available from Python as ml.GA.binary.)
+%   Options (defaults; the GA.real table of docs/options.md): 'population'
+%   30, 'generations' 25, 'selection' 'tournament' or 'roulette',
+%   'tournament_size' 2, 'crossover' 'blend' (BLX-alpha), 'uniform' or
+%   'single_point', 'crossover_prob' 0.9, 'mutation_prob' (unset: 1/dim),
+%   'mutation_sigma' 0.1 (fraction of upper - lower), 'blend_alpha' 0.5,
+%   'elites' 1, 'target_cost' -Inf, 'seed' 0 (the binary coding, with
+%   'cut_at_substring', is available from Python as ml.GA.binary).
 %   Result struct: best (dim x 1), best_cost, history (best cost of each
 %   generation, generations+1 x 1), evaluations (= population +
 %   generations*(population - elites)), generations, status

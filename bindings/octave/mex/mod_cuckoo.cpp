@@ -119,38 +119,10 @@ void cmd_ga(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 3) need_args(nrhs, 3, 3, "ga");
   const VecX lower = arg_vector(prhs[1], "lower");
   const VecX upper = arg_vector(prhs[2], "upper");
-  Options opts(nrhs, prhs, 3);
-  opts.check_known({"population", "generations", "selection", "tournament_size", "crossover",
-                    "crossover_prob", "mutation_prob", "mutation_sigma", "blend_alpha", "elites",
-                    "target_cost", "seed"});
-  GAOptions o;
-  o.crossover = Crossover::blend;  // the real-coded default
-  o.population = int_option(opts, "population", o.population);
-  o.generations = int_option(opts, "generations", o.generations);
-  o.tournament_size = int_option(opts, "tournament_size", o.tournament_size);
-  o.crossover_prob = opts.scalar("crossover_prob", o.crossover_prob);
-  o.mutation_prob = opts.scalar("mutation_prob", o.mutation_prob);
-  o.mutation_sigma = opts.scalar("mutation_sigma", o.mutation_sigma);
-  o.blend_alpha = opts.scalar("blend_alpha", o.blend_alpha);
-  o.elites = int_option(opts, "elites", o.elites);
-  if (const mxArray* t = opts.get("target_cost")) o.target_cost = arg_scalar(t, "target_cost", false);
-  o.seed = seed_option(opts, o.seed);
-  if (const mxArray* s = opts.get("selection")) {
-    const std::string v = arg_string(s, "selection");
-    if (v == "tournament") o.selection = Selection::tournament;
-    else if (v == "roulette") o.selection = Selection::roulette;
-    else invalid("selection", "expected 'tournament' or 'roulette', got '" + v + "'");
-  }
-  if (const mxArray* c = opts.get("crossover")) {
-    const std::string v = arg_string(c, "crossover");
-    if (v == "single_point") o.crossover = Crossover::single_point;
-    else if (v == "uniform") o.crossover = Crossover::uniform;
-    else if (v == "blend") o.crossover = Crossover::blend;
-    else invalid("crossover", "expected 'single_point', 'uniform' or 'blend', got '" + v + "'");
-  }
+  const GAOptions o = options_from_pairs(ga_option_table(Coding::real), Options(nrhs, prhs, 3));
   GeneticAlgorithm ga = GeneticAlgorithm::real(lower, upper, o);
   std::unique_ptr<Objective> cost = cost_arg(prhs[0], lower.size());
-  const GAResult& r = ga.run(*cost);
+  const GAResult r = ga.run(*cost);
   plhs[0] = make_struct(
       {{"best", to_mx(MatX(r.best))},
        {"best_cost", to_mx(r.best_cost)},

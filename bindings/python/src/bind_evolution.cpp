@@ -7,6 +7,7 @@
 #include "motionlab/evolution.hpp"
 #include "motionlab/objectives.hpp"
 #include "nogil.hpp"
+#include "options.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -89,29 +90,6 @@ std::shared_ptr<const Objective> objective_arg(py::handle cost, Eigen::Index dim
                                                vectorized);
 }
 
-// Options given by name (**kwargs), with errors naming the option.
-double opt_double(py::handle v, const std::string& key) {
-  if (py::isinstance<py::bool_>(v)) throw py::value_error(key + ": expected a number, got a bool");
-  double d;
-  try {
-    d = v.cast<double>();
-  } catch (const py::cast_error&) {
-    throw py::value_error(key + ": expected a number");
-  }
-  if (std::isnan(d)) throw py::value_error(key + ": must not be NaN");
-  return d;
-}
-
-bool opt_bool(py::handle v, const std::string& key) {
-  if (!py::isinstance<py::bool_>(v)) throw py::value_error(key + ": expected True or False");
-  return v.cast<bool>();
-}
-
-std::string opt_string(py::handle v, const std::string& key) {
-  if (!py::isinstance<py::str>(v)) throw py::value_error(key + ": expected a string");
-  return v.cast<std::string>();
-}
-
 // A bound vector given as an array or a scalar (broadcast to n when n > 0).
 VecX bound_arg(py::handle obj, const char* name, Eigen::Index n) {
   auto a = as_array(obj, name);
@@ -122,62 +100,6 @@ VecX bound_arg(py::handle obj, const char* name, Eigen::Index n) {
 }  // namespace motionlab_py
 
 namespace {
-
-const char* to_string(Selection s) { return s == Selection::tournament ? "tournament" : "roulette"; }
-const char* to_string(Crossover c) {
-  return c == Crossover::single_point ? "single_point" : c == Crossover::uniform ? "uniform" : "blend";
-}
-
-GAOptions ga_options(const py::kwargs& kw, GAOptions o) {
-  for (auto item : kw) {
-    const std::string k = py::str(item.first);
-    py::handle v = item.second;
-    if (k == "population") o.population = to_int(v, k);
-    else if (k == "generations") o.generations = to_int(v, k);
-    else if (k == "selection") {
-      const std::string s = opt_string(v, k);
-      if (s == "tournament") o.selection = Selection::tournament;
-      else if (s == "roulette") o.selection = Selection::roulette;
-      else throw py::value_error("selection: expected 'tournament' or 'roulette', got '" + s + "'");
-    } else if (k == "tournament_size") o.tournament_size = to_int(v, k);
-    else if (k == "crossover") {
-      const std::string s = opt_string(v, k);
-      if (s == "single_point") o.crossover = Crossover::single_point;
-      else if (s == "uniform") o.crossover = Crossover::uniform;
-      else if (s == "blend") o.crossover = Crossover::blend;
-      else
-        throw py::value_error("crossover: expected 'single_point', 'uniform' or 'blend', got '" + s +
-                              "'");
-    } else if (k == "crossover_prob") o.crossover_prob = opt_double(v, k);
-    else if (k == "cut_at_substring") o.cut_at_substring = opt_bool(v, k);
-    else if (k == "mutation_prob") o.mutation_prob = opt_double(v, k);
-    else if (k == "mutation_sigma") o.mutation_sigma = opt_double(v, k);
-    else if (k == "blend_alpha") o.blend_alpha = opt_double(v, k);
-    else if (k == "elites") o.elites = to_int(v, k);
-    else if (k == "target_cost") o.target_cost = opt_double(v, k);
-    else if (k == "seed") o.seed = to_seed(v, k);
-    else throw py::value_error(k + ": unknown GA option");
-  }
-  return o;
-}
-
-py::dict ga_options_dict(const GAOptions& o) {
-  py::dict d;
-  d["population"] = o.population;
-  d["generations"] = o.generations;
-  d["selection"] = to_string(o.selection);
-  d["tournament_size"] = o.tournament_size;
-  d["crossover"] = to_string(o.crossover);
-  d["crossover_prob"] = o.crossover_prob;
-  d["cut_at_substring"] = o.cut_at_substring;
-  d["mutation_prob"] = o.mutation_prob;
-  d["mutation_sigma"] = o.mutation_sigma;
-  d["blend_alpha"] = o.blend_alpha;
-  d["elites"] = o.elites;
-  d["target_cost"] = o.target_cost;
-  d["seed"] = o.seed;
-  return d;
-}
 
 std::string ga_result_repr(const GAResult& r) {
   std::ostringstream s;
@@ -343,22 +265,17 @@ initial population), ``evaluations`` (exactly
                              "ml.GA.real([0], [1], generations=3).run(ml.Sphere(1)).generations\n3")
       .def("__repr__", &ga_result_repr);
 
+  publish("GA.real", specs_of(ga_option_table(Coding::real)));
+  publish("GA.binary", specs_of(ga_option_table(Coding::binary)));
   py::class_<GeneticAlgorithm>(m, "GA", R"doc(
 Genetic algorithm minimising a cost, binary-coded (``GA.binary``: one
 substring per variable, first bit the sign, the rest an unsigned magnitude
 ``u``, value ``±u * scale``) or real-coded inside a box (``GA.real``: blend
 crossover and Gaussian mutation, clipped).
 
-Options by name (defaults): ``population=30``, ``generations=25``,
-``selection="tournament"`` or ``"roulette"``, ``tournament_size=2``,
-``crossover="single_point"`` (binary default), ``"uniform"`` or ``"blend"``
-(real only, and the real-coded default),
-``crossover_prob=0.9``, ``cut_at_substring=True`` (binary single-point cuts
-between variables only), ``mutation_prob=-1`` (per bit / per gene; negative
-means 1/(total bits) or 1/dim), ``mutation_sigma=0.1`` (fraction of
-``upper - lower``), ``blend_alpha=0.5``, ``elites=1``, ``target_cost=-inf``
-(early stop), ``seed=0``. Roulette on a minimisation weighs individual ``i``
-by ``(c_max - c_i) + (c_max - c_min) / population``.
+Options by name: ``GA.real`` and ``GA.binary`` list theirs with defaults and
+ranges (``docs/options.md``). Roulette on a minimisation weighs individual
+``i`` by ``(c_max - c_i) + (c_max - c_min) / population``.
 
 >>> import motionlab as ml
 >>> ga = ml.GA.real([-5] * 3, [5] * 3, population=40, generations=60, crossover="blend")
@@ -376,48 +293,42 @@ True
             const int b = to_int(bits, "bits");
             require(n >= 1, "n_vars", "must be at least 1 (got " + fmt(n) + ")");
             VecX s = bound_arg(scale, "scale", n);
-            return GeneticAlgorithm::binary(n, b, s, ga_options(kw, GAOptions{}));
+            return GeneticAlgorithm::binary(n, b, s, options_from_kwargs(ga_option_table(Coding::binary), kw));
           },
           py::arg("n_vars"), py::arg("bits"), py::arg("scale"),
-          R"doc(Binary-coded GA: ``n_vars`` substrings of ``bits`` bits; ``scale`` (scalar or
+          with_options_doc(R"doc(Binary-coded GA: ``n_vars`` substrings of ``bits`` bits; ``scale`` (scalar or
 (n_vars,)) is the value of one magnitude step, so ``|x_i| <= (2**(bits-1) - 1) * scale_i``.
 
 >>> import motionlab as ml
 >>> ga = ml.GA.binary(2, 5, 0.5)
 >>> ga.upper.tolist()
 [7.5, 7.5]
-)doc")
+)doc", specs_of(ga_option_table(Coding::binary))))
       .def_static(
           "real",
           [](py::handle lower, py::handle upper, const py::kwargs& kw) {
             VecX lo = to_vector(lower, "lower");
             VecX hi = bound_arg(upper, "upper", lo.size());
-            GAOptions o;
-            o.crossover = Crossover::blend;  // the real-coded default (docs/models/p003.md)
-            return GeneticAlgorithm::real(lo, hi, ga_options(kw, o));
+            return GeneticAlgorithm::real(lo, hi, options_from_kwargs(ga_option_table(Coding::real), kw));
           },
           py::arg("lower"), py::arg("upper"),
-          R"doc(Real-coded GA inside the box [lower, upper]; ``crossover`` defaults to
-``"blend"`` here (BLX-alpha), ``"uniform"`` and ``"single_point"`` swap genes.
+          with_options_doc(R"doc(Real-coded GA inside the box [lower, upper]; ``crossover`` is
+``"blend"`` (BLX-alpha) unless set, ``"uniform"`` and ``"single_point"`` swap genes.
 
 >>> import motionlab as ml
 >>> ml.GA.real([0, 0], [1, 2], generations=10).dim
 2
-)doc")
+)doc", specs_of(ga_option_table(Coding::real))))
       .def(
           "run",
-          [](GeneticAlgorithm& ga, py::handle cost, py::object seed, bool vectorized) {
+          [](const GeneticAlgorithm& ga, py::handle cost, py::object seed, bool vectorized) {
             bool native = false;
             auto obj = objective_arg(cost, ga.dim(), vectorized, native);
             const std::uint64_t s = seed.is_none() ? ga.options().seed : to_seed(seed, "seed");
-            // A run writes into the optimiser's buffers, and two Python threads
-            // may run one optimiser at once (the GIL is released, or switched
-            // in a Python cost): each run works on its own copy.
-            GeneticAlgorithm local(ga);
-            if (native) {
-              return without_gil([&] { return local.run(*obj, s); });  // copy out of the reused buffer
-            }
-            return local.run(*obj, s);
+            // run() is const and works in the calling thread's workspace, so
+            // two Python threads may run one GA at once.
+            if (native) return without_gil([&] { return ga.run(*obj, s); });
+            return ga.run(*obj, s);
           },
           py::arg("cost"), py::arg("seed") = py::none(), py::arg("vectorized") = true,
           R"doc(Minimise ``cost``: an ``ml.Objective`` (native, fast) or a Python callable,
@@ -458,7 +369,7 @@ the first bit is the sign (1 = negative), the rest the magnitude, MSB first.
       .def_property_readonly(
           "coding",
           [](const GeneticAlgorithm& g) {
-            return std::string(g.coding() == Coding::binary ? "binary" : "real");
+            return std::string(to_string(g.coding()));
           },
           "'binary' or 'real'.\n\n>>> import motionlab as ml\n>>> ml.GA.binary(1, 3, 1.0).coding\n'binary'")
       .def_property_readonly("bits", &GeneticAlgorithm::bits,
@@ -477,9 +388,10 @@ the first bit is the sign (1 = negative), the rest the magnitude, MSB first.
           "Value of one magnitude step per variable (binary coding; empty for real coding).\n\n"
           ">>> import motionlab as ml\n>>> ml.GA.binary(2, 3, [0.5, 2.0]).scale.tolist()\n[0.5, 2.0]")
       .def_property_readonly(
-          "options", [](const GeneticAlgorithm& g) { return ga_options_dict(g.options()); },
-          "The options as a dict (a copy).\n\n>>> import motionlab as ml\n>>> "
-          "ml.GA.real([0], [1], elites=2).options['elites']\n2")
+          "options",
+          [](const GeneticAlgorithm& g) { return options_dict(ga_option_table(g.coding()), g.resolved_options()); },
+          "The options as a dict (a copy, with the defaults resolved).\n\n>>> import motionlab as ml\n>>> "
+          "ml.GA.real([0], [1], elites=2).options['elites']\n2\n>>> ml.GA.binary(2, 5, 1.0).options['mutation_prob']\n0.1")
       .def("__repr__", [](const GeneticAlgorithm& g) {
         std::ostringstream s;
         s << "GA(" << (g.coding() == Coding::binary ? "binary" : "real") << ", dim=" << g.dim();

@@ -32,11 +32,13 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <random>
 #include <vector>
 
 #include "motionlab/common.hpp"
 #include "motionlab/objective.hpp"
+#include "motionlab/option_table.hpp"
 #include "motionlab/random.hpp"  // rnd:: portable draws
 
 namespace motionlab {
@@ -46,20 +48,26 @@ enum class Selection { tournament, roulette };
 // BLX-alpha and only meaningful for real coding.
 enum class Crossover { single_point, uniform, blend };
 enum class Coding { binary, real };
+// "tournament", "single_point", "binary" ... (the option tables' names).
+const char* to_string(Selection s);
+const char* to_string(Crossover c);
+const char* to_string(Coding c);
 
 struct GAOptions {
   int population = 30;
   int generations = 25;
   Selection selection = Selection::tournament;
   int tournament_size = 2;
-  Crossover crossover = Crossover::single_point;
+  // Unset: what the coding is built for, blend (BLX-alpha) for real coding
+  // and single_point for binary coding (docs/models/p000.md, p003.md).
+  std::optional<Crossover> crossover;
   double crossover_prob = 0.9;
   // Binary single-point crossover cuts only between substrings (variables)
   // when true, anywhere between two bits when false (or with one variable).
   bool cut_at_substring = true;
-  // Binary: probability per bit, < 0 means 1/(total bits).
-  // Real: probability per gene, < 0 means 1/dim.
-  double mutation_prob = -1.0;
+  // Binary: probability per bit, unset means 1/(total bits).
+  // Real: probability per gene, unset means 1/dim.
+  std::optional<double> mutation_prob;
   // Real: Gaussian sigma as a fraction of (upper - lower).
   double mutation_sigma = 0.1;
   double blend_alpha = 0.5;
@@ -69,8 +77,20 @@ struct GAOptions {
   std::uint64_t seed = 0;
 };
 
-// Throws std::invalid_argument naming the offending field ("population", ...).
+// The options each coding accepts, with ranges, defaults and docs (the one
+// contract of GA.real / GA.binary keywords and ml_ga's name/value pairs).
+// Real coding refuses cut_at_substring; binary coding refuses mutation_sigma
+// and blend_alpha, and its rules refuse blend crossover.
+const OptionTable<GAOptions>& ga_option_table(Coding coding);
+
+// Throws std::invalid_argument naming the offending field ("population", ...):
+// the coding's table.
 void validate(const GAOptions& opt, Coding coding);
+
+// The options with every unset optional replaced by what it means for this
+// coding and chromosome: crossover blend (real) or single_point (binary),
+// mutation_prob 1 / genes (genes = dim, or n_vars * bits).
+GAOptions resolved(const GAOptions& opt, Coding coding, Eigen::Index genes);
 
 // Why a run stopped: completed = all generations ran (the normal end: a GA
 // has no convergence test), target_reached = the best cost fell to
@@ -91,27 +111,53 @@ struct GAResult {
   int generations = 0;  // generations actually run (fewer on an early stop)
 };
 
+// The buffers of one run. A workspace reused for runs of the same sizes
+// makes the generation loop allocation-free; GeneticAlgorithm::run without
+// one uses a workspace of the calling thread.
+struct GAWorkspace {
+  std::mt19937_64 rng;
+  // Binary chromosomes of at most 64 bits are packed into one word each, bit
+  // i of the chromosome at word bit 63 - i, so a substring is one shift and
+  // mask away; longer chromosomes use one byte per bit (chrom).
+  std::vector<std::uint64_t> word, child_word;   // binary, packed: one per individual
+  std::vector<std::uint8_t> chrom, child_chrom;  // binary, unpacked: pop x (n*bits)
+  MatX X, childX;                                // dim x pop, decoded / real genes
+  VecX cost, child_cost;
+  std::vector<int> parents, order;
+  VecX weights;
+  // Cumulative Binomial(genes, p) table (as 32-bit thresholds) for the
+  // number of mutated genes per child (used when genes <= 64), cached for
+  // the last (genes, p).
+  std::uint64_t flip_cdf[65] = {};
+  Eigen::Index flip_genes = -1;
+  double flip_p = -1.0;
+  bool busy = false;  // a run is using it (a cost that itself runs a GA)
+};
+
+// A GA's configuration: coding, sizes, bounds and options. run() is const
+// and returns its result by value, so one GA can run in several threads at
+// once, each with its own workspace.
 class GeneticAlgorithm {
  public:
   // Binary: n variables of `bits` bits each (see the file comment).
   static GeneticAlgorithm binary(int n_vars, int bits, const VecX& scale,
                                  const GAOptions& opt = {});
-  // Real-coded inside [lower, upper] (clipped). opt.crossover is used as
-  // given: set Crossover::blend for BLX-alpha (the Python and Octave front
-  // ends default to blend for real coding; GAOptions' default single_point
-  // suits the binary coding of docs/models/p000.md).
+  // Real-coded inside [lower, upper] (clipped). An unset opt.crossover is
+  // blend (BLX-alpha); single_point and uniform swap whole genes.
   static GeneticAlgorithm real(const VecX& lower, const VecX& upper, const GAOptions& opt = {});
 
-  // Runs with options().seed unless a seed is given. Reuses internal buffers:
-  // a second run with the same sizes allocates nothing in the generation loop.
-  // The returned reference stays valid until the next run. One object must
-  // not run in two threads at once (use one GA per thread).
-  const GAResult& run(const Objective& cost);
-  const GAResult& run(const Objective& cost, std::uint64_t seed);
+  // Runs with options().seed unless a seed is given. Same seed, same result.
+  GAResult run(const Objective& cost) const;
+  GAResult run(const Objective& cost, std::uint64_t seed) const;
+  GAResult run(const Objective& cost, std::uint64_t seed, GAWorkspace& ws) const;
 
   GAOptions& options() { return opt_; }
   const GAOptions& options() const { return opt_; }
+  // The options with the coding's meaning of every unset optional.
+  GAOptions resolved_options() const { return resolved(opt_, coding_, genes()); }
   Eigen::Index dim() const { return n_; }
+  // Genes per chromosome: n_vars * bits (binary) or dim (real).
+  Eigen::Index genes() const { return coding_ == Coding::binary ? n_ * bits_ : n_; }
   Coding coding() const { return coding_; }
   int bits() const { return bits_; }
   const VecX& scale() const { return scale_; }
@@ -127,39 +173,18 @@ class GeneticAlgorithm {
 
  private:
   GeneticAlgorithm() = default;
-  void prepare();
-  void evaluate_population(const Objective& cost, Eigen::Index first, Eigen::Index count,
-                           MatX& X, VecX& c);
+  void build_tables();
+  void prepare(GAWorkspace& ws, int population) const;
 
   Coding coding_ = Coding::real;
   Eigen::Index n_ = 0;
   int bits_ = 0;
   VecX scale_, lower_, upper_;
   GAOptions opt_;
-  GAResult result_;
-
-  // Work buffers, sized once per (population, dim).
-  // Binary chromosomes of at most 64 bits are packed into one word each, bit
-  // i of the chromosome at word bit 63 - i, so a substring is one shift and
-  // mask away; longer chromosomes use one byte per bit (chrom_).
-  bool packed_ = false;
-  std::vector<std::uint64_t> word_, child_word_;   // binary, packed: one per individual
-  std::vector<std::uint8_t> chrom_, child_chrom_;  // binary, unpacked: pop x (n*bits)
+  bool packed_ = false;  // binary chromosomes of <= 64 bits, one word each
   // Packed with bits <= 8: value of every substring of every variable
   // (n x 2^bits), so decoding is one table load per variable.
   std::vector<double> substring_value_;
-  MatX X_, childX_;                                // dim x pop, decoded / real genes
-  VecX cost_, child_cost_;
-  std::vector<int> parents_, order_;
-  VecX weights_;
-  std::mt19937_64 rng_;
-  int prepared_pop_ = -1, prepared_generations_ = -1;
-  // Cumulative Binomial(genes, p) table (as 32-bit thresholds) for the
-  // number of mutated genes per child (used when genes <= 64), cached for
-  // the last (genes, p).
-  std::uint64_t flip_cdf_[65] = {};
-  Eigen::Index flip_genes_ = -1;
-  double flip_p_ = -1.0;
 };
 
 }  // namespace motionlab
