@@ -58,44 +58,67 @@ FugatpOptions effective_options(const FugatpOptions& in) {
   return o;
 }
 
-void validate_options(const FugatpOptions& o) {
-  require(o.variant == FugatpVariant::enhanced || o.variant == FugatpVariant::paper, "variant",
-          "must be 'enhanced' or 'paper'");
-  require(o.bits >= 2 && o.bits <= 16, "bits", "must be in 2..16");
-  require_finite(o.dq_max, "dq_max");
-  require_finite(o.lambda_ext, "lambda_ext");
-  require_nonnegative(o.lambda_ext, "lambda_ext");
-  require_finite(o.kappa, "kappa");
-  require(o.kappa >= 0.0 && o.kappa <= 1.0, "kappa", "must be in [0, 1]");
-  require_finite(o.correction_gain, "correction_gain");
-  require(o.correction_gain > 0.0 && o.correction_gain <= 10.0, "correction_gain", "must be in (0, 10]");
-  require_positive(o.fd_step, "fd_step");
-  require_positive(o.goal_tol, "goal_tol");
-  require(o.max_segments >= 1, "max_segments", "must be >= 1");
-  require(o.stall_window >= 1, "stall_window", "must be >= 1");
-  require_finite(o.stall_tol, "stall_tol");
-  require_nonnegative(o.stall_tol, "stall_tol");
-  require(o.escape_window >= 0, "escape_window", "must be >= 0");
-  require(o.escape_segments >= 1, "escape_segments", "must be >= 1");
-  require(o.max_escapes >= 0, "max_escapes", "must be >= 0");
-  require_finite(o.retract_fraction, "retract_fraction");
-  require(o.retract_fraction >= 0.0 && o.retract_fraction < 1.0, "retract_fraction", "must be in [0, 1)");
-  require_finite(o.apf_weight, "apf_weight");
-  require_nonnegative(o.apf_weight, "apf_weight");
-  require_finite(o.apf_weight_settled, "apf_weight_settled");
-  require_nonnegative(o.apf_weight_settled, "apf_weight_settled");
-  require_finite(o.detour, "detour");
-  require_nonnegative(o.detour, "detour");
-  validate(field_params(o));
-  GAOptions g;
-  g.population = o.population;
-  g.generations = o.generations;
-  g.tournament_size = o.tournament;
-  g.crossover_prob = o.crossover;
-  if (o.mutation >= 0.0) g.mutation_prob = o.mutation;
-  g.elites = o.elitism;
-  validate(g, Coding::binary);
+OptionTable<FugatpOptions> make_table() {
+  using O = FugatpOptions;
+  OptionTable<O> t("plan_fugatp");
+  const OptionRange below_one{0.0, 1.0, false, true};  // [0, 1)
+  t.choice("variant", &O::variant, {"enhanced", "paper"},
+           "planner structure (paper: eq. 4 and the fuzzy units only; applied before the other options)")
+      .add("fuzzy", &O::fuzzy, "fuzzy correction units (false: no collision avoidance)")
+      .add("ga", &O::ga, "GA step (false: the fuzzy units alone, which have no goal)")
+      // A bound on the trace allocated up front, so a typo is an error rather than bad_alloc.
+      .add("max_segments", &O::max_segments, "segment budget", within(1, 1000000))
+      .add("bits", &O::bits, "bits per joint of the GA (1 sign + bits-1 magnitude)", within(2, 16))
+      .add("dq_max", &O::dq_max, "largest GA increment per joint, radians", positive(),
+           "3 degrees (at most 3 joints), 1 degree (more)")
+      .add("lambda_ext", &O::lambda_ext, "weight of eq. 4's extension term", non_negative())
+      .add("apf_weight", &O::apf_weight, "GA obstacle term against a moving arm (ours; 0 = eq. 4 alone)", non_negative())
+      .add("apf_weight_settled", &O::apf_weight_settled, "GA obstacle term against a settled arm (ours)", non_negative())
+      .add("population", &O::population, "GA population per step", within(2, 1000000))
+      .add("generations", &O::generations, "GA generations per step", non_negative())
+      .add("tournament", &O::tournament, "GA tournament size", at_least(1))
+      .add("crossover", &O::crossover, "GA single-point crossover probability", within(0, 1))
+      .add("mutation", &O::mutation, "GA bit-flip probability", within(0, 1), "1 / (n bits)")
+      .add("elitism", &O::elitism, "GA elites (at most population - 1)", non_negative())
+      .add("kappa", &O::kappa, "distal propagation weight", within(0, 1))
+      .add("correction_gain", &O::correction_gain, "units' output scale, in dq_max", within_open_closed(0, 10))
+      .add("fd_step", &O::fd_step, "finite-difference step of d APF / d q_i, radians", positive())
+      .add("guard", &O::guard, "contact guard, in units of r (ours; 0 = off)", non_negative())
+      .add("s", &O::s, "influence distance of the link-link field", positive())
+      .add("r", &O::r, "contact distance of the link-link field (below s)", positive())
+      .add("beta", &O::beta, "slope of the link-link field", positive())
+      .add("m", &O::m, "cap of the link-link field (above beta)")
+      .add("goal_tol", &O::goal_tol, "end-effector error that counts as reached", positive())
+      .add("stall_window", &O::stall_window, "segments without progress before a stall stop", at_least(1))
+      .add("stall_tol", &O::stall_tol, "progress that resets the stall window", non_negative())
+      .add("escape_window", &O::escape_window, "segments without progress before an escape (ours; 0 = off)",
+           non_negative())
+      .add("escape_segments", &O::escape_segments, "segments of one escape", at_least(1))
+      .add("max_escapes", &O::max_escapes, "escapes per arm", non_negative())
+      .add("retract_fraction", &O::retract_fraction, "escape aim: base + fraction (tip - base)", below_one)
+      .add("detour", &O::detour, "detour distance round the other arm's tip (ours; 0 = off)", non_negative())
+      .add("fuzzy_gate", &O::fuzzy_gate, "a unit corrects only when the GA's step raises its APF (ours)")
+      .add("goal_fade", &O::goal_fade, "obstacle term and corrections fade near the goal (ours)")
+      .rule([](const O& o) {
+        require(o.elitism < o.population, "elitism",
+                "must lie in [0, population - 1] (got " + fmt(o.elitism) + ")");
+        validate(field_params(o));  // r < s, m > beta
+      });
+  return t;
 }
+
+}  // namespace
+
+const OptionTable<FugatpOptions>& fugatp_option_table() {
+  static const OptionTable<FugatpOptions> t = make_table();
+  return t;
+}
+
+void validate(const FugatpOptions& o) { fugatp_option_table().validate(o); }
+
+namespace {
+
+void validate_options(const FugatpOptions& o) { validate(o); }
 
 // Joint points of an arm in struct-of-arrays form (n+1 points), plus each
 // link's bounding circle (centre, half length) once bounds() has run.
@@ -216,7 +239,7 @@ struct ArmPlanner {
     n = a.n();
     goal = g;
     aim = g;
-    dq_max = o.dq_max > 0.0 ? o.dq_max : default_dq_max(n);
+    dq_max = o.dq_max.value_or(default_dq_max(n));
     // No point of the arm moves farther than sum_k dq_max * (length from
     // joint k to the tip) in one segment (chord <= arc).
     motion_bound = 0.0;
@@ -542,7 +565,7 @@ FugatpResult plan_fugatp(const TwoArmCell& cell, const FugatpCase& problem, cons
   go.generations = o.generations;
   go.tournament_size = o.tournament;
   go.crossover_prob = o.crossover;
-  if (o.mutation >= 0.0) go.mutation_prob = o.mutation;
+  go.mutation_prob = o.mutation;
   go.elites = o.elitism;
   go.cut_at_substring = true;
   const double levels = static_cast<double>((1 << (o.bits - 1)) - 1);

@@ -97,6 +97,26 @@ TEST(FugatpCell, PaperCellsPutBsZeroTipAtItsTableGoal) {
   expect_invalid([] { two_arm_cell_paper(5); }, "dof");
 }
 
+// The option table's ranges and rules (the one contract of both front ends).
+TEST(FugatpOptions, TableRangesAndRules) {
+  auto bad = [](auto edit, const char* name) {
+    FugatpOptions o;
+    edit(o);
+    expect_invalid([&] { validate(o); }, name);
+  };
+  bad([](FugatpOptions& o) { o.dq_max = 0.0; }, "dq_max");       // unset, not 0, is the default
+  bad([](FugatpOptions& o) { o.mutation = 1.5; }, "mutation");
+  bad([](FugatpOptions& o) { o.elitism = o.population; }, "elitism");
+  bad([](FugatpOptions& o) { o.r = o.s; }, "r");                   // the field's r < s
+  bad([](FugatpOptions& o) { o.retract_fraction = 1.0; }, "retract_fraction");
+  bad([](FugatpOptions& o) { o.max_segments = 0; }, "max_segments");
+  validate(fugatp_options(FugatpVariant::paper));
+  FugatpOptions o;
+  fugatp_option_table().set(o, "variant", OptionValue{std::string("paper")});
+  EXPECT_EQ(o.variant, FugatpVariant::paper);
+  expect_invalid([&] { fugatp_option_table().set(o, "variant", OptionValue{std::string("fast")}); }, "variant");
+}
+
 TEST(FugatpCell, MinDistanceOfPerpendicularArms) {
   // A straight up along x = 0; B straight along y = 0 from 3.6 to 1.5: the
   // nearest points are A's base (0, 0) and B's tip (1.5, 0).

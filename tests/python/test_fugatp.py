@@ -98,7 +98,7 @@ def test_fuzzy_off_collides_and_ga_off_stalls():
     assert r.status.name == "collision"
     assert r.min_distance[-1] <= 0.1
     with pytest.raises(ValueError, match="fuzzy_gate"):
-        ml.plan_fugatp(case.cell, case, fuzzy_gate=1)
+        ml.plan_fugatp(case.cell, case, fuzzy_gate=2)  # 0 and 1 are accepted as false and true (Octave spells them so)
     r = ml.plan_fugatp(case.cell, case, seed=0, ga=False)
     assert r.status.name in ("local_minimum", "oscillation")
 

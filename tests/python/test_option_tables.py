@@ -37,6 +37,10 @@ FRONT_ENDS = {
     # evolution.hpp, fugatp.hpp, navigate.hpp
     "GA.real": (lambda **kw: ml.GA.real([0, 0], [1, 1], **kw), "ml_ga('sphere', [0 0], [1 1]{})", "ml_ga", None),
     "GA.binary": (lambda **kw: ml.GA.binary(2, 5, 1.0, **kw), None, None, None),
+    "plan_fugatp": (lambda **kw: (lambda c: ml.plan_fugatp(c.cell, c, **{"max_segments": 1, **kw}))(
+                        ml.scenarios.p000.case("3dof", "static", "I")),
+                    "ml_plan_fugatp(ml_p000_case('3dof', 'static', 'I').cell, ml_p000_case('3dof', 'static', 'I'), "
+                    "'max_segments', 1{})", "ml_plan_fugatp", "plan_fugatp"),
 
 
     # ik.hpp, field.hpp, line_field.hpp, pipeline.hpp, spline.hpp
@@ -61,7 +65,10 @@ def test_defaults_of_the_table_are_the_structs():
     # The table reads defaults from the options struct, so a constructed
     # optimiser reports them back (unset optionals resolved).
     for owner, (make, *_) in FRONT_ENDS.items():
-        opts = make().options
+        made = make()
+        if not hasattr(made, "options"):
+            continue  # a function's result: its keyword defaults are held to the stub instead
+        opts = made.options
         for row in TABLES[owner]:
             if row["refused"] or row["optional"]:
                 continue

@@ -5,15 +5,13 @@ function r = ml_plan_fugatp(cell, case_, varargin)
 %   cell: struct from ml_two_arm_cell; case: struct with start_a, goal_a,
 %   start_b, goal_b (radians; end-effector goals) and mode ('static': B
 %   frozen, 'dynamic': both arms move), e.g. from ml_p000_case.
-%   Options (name/value): seed, variant ('enhanced', the default: with our
-%   additions; 'paper': the simple GA on eq. 4 plus the fuzzy units only,
-%   with kappa 1, correction_gain 4, s 0.35 unless given), fuzzy, ga,
-%   max_segments, bits, dq_max, lambda_ext, apf_weight, apf_weight_settled,
-%   population, generations, tournament, crossover, mutation, elitism,
-%   kappa, correction_gain, guard, s, r, beta, m, goal_tol, stall_window,
-%   escape_window, escape_segments, max_escapes, retract_fraction, detour,
-%   fuzzy_gate, goal_fade, and dt
-%   (segment duration of r.trajectory, default 0.05 s).
+%   Options (name/value): seed (default 0), dt (segment duration of
+%   r.trajectory, default 0.05 s) and the planner's options, the
+%   plan_fugatp table of docs/options.md (names, defaults, ranges), e.g.
+%   'variant' 'enhanced' (with our additions; 'paper': the simple GA on
+%   eq. 4 plus the fuzzy units only, with kappa 1, correction_gain 4,
+%   s 0.35 unless given), 'max_segments' 3000, 'bits' 5, 'population' 30,
+%   'generations' 25, 'goal_tol' 0.01, fuzzy, ga, dq_max, kappa, ...
 %   Returns a struct: status ('reached', 'collision', 'oscillation',
 %   'local_minimum' or 'max_iterations'), segments, q_a, q_b ((segments+1)
 %   x n), dq_ga_a/b, dq_fuzzy_a/b, dq_a/b (segments x n), error_a/b,

@@ -1,6 +1,7 @@
 // MEX commands of the fuzzy-GA two-arm planner: two_arm_cell, plan_fugatp.
 // A cell travels through Octave as a struct with the two arm structs; a case
 // as a struct (start_a, goal_a, start_b, goal_b, mode), see ml_p000_case.
+#include "mex_options.hpp"
 #include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/fugatp.hpp"
@@ -59,51 +60,16 @@ static void cmd_two_arm_cell(int, mxArray* plhs[], int nrhs, const mxArray* prhs
   plhs[0] = make_struct({{"arm_a", arm_struct(a)}, {"arm_b", arm_struct(b)}});
 }
 
-// The planner's name/value options (every FugatpOptions field by name);
-// `extra` names further options the caller reads itself.
-static motionlab::FugatpOptions fugatp_options(const Options& opts, std::vector<std::string> extra = {}) {
-  std::vector<std::string> known = {"fuzzy", "ga", "max_segments", "bits", "dq_max", "lambda_ext", "apf_weight",
-                                    "apf_weight_settled", "population", "generations", "tournament", "crossover",
-                                    "mutation", "elitism", "kappa", "guard", "s", "r", "beta", "m", "goal_tol",
-                                    "stall_window", "escape_window", "escape_segments", "max_escapes",
-                                    "retract_fraction", "detour", "fuzzy_gate", "goal_fade", "variant",
-                                    "correction_gain"};
-  known.insert(known.end(), extra.begin(), extra.end());
-  opts.check_known(known);
-  // The variant selects the defaults that the other options then override.
+// The planner's name/value options through the core's table. The variant
+// first: it selects the defaults (fugatp_options) the other options override.
+static motionlab::FugatpOptions fugatp_options(const Options& opts) {
+  const auto& t = motionlab::fugatp_option_table();
   motionlab::FugatpOptions o;
-  if (const mxArray* v = opts.get("variant")) o = motionlab::fugatp_options(motionlab::fugatp_variant(arg_string(v, "variant")));
-  o.fuzzy = opts.flag("fuzzy", o.fuzzy);
-  o.ga = opts.flag("ga", o.ga);
-  o.max_segments = int_option(opts, "max_segments", o.max_segments);
-  o.bits = int_option(opts, "bits", o.bits);
-  o.dq_max = opts.scalar("dq_max", o.dq_max);
-  o.lambda_ext = opts.scalar("lambda_ext", o.lambda_ext);
-  o.apf_weight = opts.scalar("apf_weight", o.apf_weight);
-  o.apf_weight_settled = opts.scalar("apf_weight_settled", o.apf_weight_settled);
-  o.population = int_option(opts, "population", o.population);
-  o.generations = int_option(opts, "generations", o.generations);
-  o.tournament = int_option(opts, "tournament", o.tournament);
-  o.crossover = opts.scalar("crossover", o.crossover);
-  o.mutation = opts.scalar("mutation", o.mutation);
-  o.elitism = int_option(opts, "elitism", o.elitism);
-  o.kappa = opts.scalar("kappa", o.kappa);
-  o.correction_gain = opts.scalar("correction_gain", o.correction_gain);
-  o.guard = opts.scalar("guard", o.guard);
-  o.s = opts.scalar("s", o.s);
-  o.r = opts.scalar("r", o.r);
-  o.beta = opts.scalar("beta", o.beta);
-  o.m = opts.scalar("m", o.m);
-  o.goal_tol = opts.scalar("goal_tol", o.goal_tol);
-  o.stall_window = int_option(opts, "stall_window", o.stall_window);
-  o.escape_window = int_option(opts, "escape_window", o.escape_window);
-  o.escape_segments = int_option(opts, "escape_segments", o.escape_segments);
-  o.max_escapes = int_option(opts, "max_escapes", o.max_escapes);
-  o.retract_fraction = opts.scalar("retract_fraction", o.retract_fraction);
-  o.detour = opts.scalar("detour", o.detour);
-  o.fuzzy_gate = opts.flag("fuzzy_gate", o.fuzzy_gate);
-  o.goal_fade = opts.flag("goal_fade", o.goal_fade);
-  return o;
+  if (const mxArray* v = opts.get("variant")) {
+    t.set(o, "variant", option_value(t.spec("variant"), v));
+    o = motionlab::fugatp_options(o.variant);
+  }
+  return options_from_pairs(t, opts, o);
 }
 
 // plan_fugatp(cell, case, name/value options) -> result struct
@@ -112,7 +78,10 @@ static void cmd_plan_fugatp(int, mxArray* plhs[], int nrhs, const mxArray* prhs[
   const auto cell = cell_from_struct(prhs[0]);
   const auto c = case_from_struct(prhs[1], cell);
   const Options opts(nrhs, prhs, 2);
-  const motionlab::FugatpOptions o = fugatp_options(opts, {"seed", "dt"});
+  Options planner = opts;  // seed and dt are the command's, not the planner's options
+  planner.values.erase("seed");
+  planner.values.erase("dt");
+  const motionlab::FugatpOptions o = fugatp_options(planner);
   const int seed = int_option(opts, "seed", 0);
   if (seed < 0) motionlab::invalid("seed", "must be >= 0");
   const double dt = opts.scalar("dt", 0.05);

@@ -6,6 +6,7 @@
 #include "convert.hpp"
 #include "motionlab/fugatp.hpp"
 #include "nogil.hpp"
+#include "options.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -45,67 +46,15 @@ FugatpCase case_arg(const TwoArmCell& cell, py::handle c) {
   return p;
 }
 
-int int_option(py::handle v, const std::string& name) {
-  if (py::isinstance<py::bool_>(v) || !py::isinstance<py::int_>(v))
-    throw py::value_error(name + ": expected an integer");
-  return v.cast<int>();
-}
-
-// Keyword options -> FugatpOptions; unknown names are an error naming them.
-// "variant" first: it selects the defaults the other options then override.
-void apply_options(FugatpOptions& o, const py::kwargs& kw) {
+// The variant first: it selects the defaults (fugatp_options) that the
+// other options then override.
+FugatpOptions base_options(const py::kwargs& kw) {
+  FugatpOptions o;
   if (kw.contains("variant")) {
-    py::handle v = kw["variant"];
-    if (!py::isinstance<py::str>(v)) throw py::value_error("variant: must be 'enhanced' or 'paper'");
-    const FugatpOptions base = fugatp_options(fugatp_variant(v.cast<std::string>()));
-    const bool fuzzy = o.fuzzy, ga = o.ga;
-    const int max_segments = o.max_segments;
-    o = base;
-    o.fuzzy = fuzzy;
-    o.ga = ga;
-    o.max_segments = max_segments;
+    set_option(fugatp_option_table(), o, "variant", kw["variant"]);
+    o = fugatp_options(o.variant);
   }
-  for (auto item : kw) {
-    const std::string k = py::str(item.first);
-    py::handle v = item.second;
-    auto real = [&](double& field) { field = to_scalar(v, k.c_str()); };
-    auto integer = [&](int& field) { field = int_option(v, k); };
-    auto boolean = [&](bool& field) {
-      if (!py::isinstance<py::bool_>(v)) throw py::value_error(k + ": must be True or False");
-      field = v.cast<bool>();
-    };
-    if (k == "variant") continue;
-    if (k == "bits") integer(o.bits);
-    else if (k == "dq_max") real(o.dq_max);
-    else if (k == "lambda_ext") real(o.lambda_ext);
-    else if (k == "apf_weight") real(o.apf_weight);
-    else if (k == "apf_weight_settled") real(o.apf_weight_settled);
-    else if (k == "population") integer(o.population);
-    else if (k == "generations") integer(o.generations);
-    else if (k == "tournament") integer(o.tournament);
-    else if (k == "crossover") real(o.crossover);
-    else if (k == "mutation") real(o.mutation);
-    else if (k == "elitism") integer(o.elitism);
-    else if (k == "kappa") real(o.kappa);
-    else if (k == "correction_gain") real(o.correction_gain);
-    else if (k == "fd_step") real(o.fd_step);
-    else if (k == "guard") real(o.guard);
-    else if (k == "s") real(o.s);
-    else if (k == "r") real(o.r);
-    else if (k == "beta") real(o.beta);
-    else if (k == "m") real(o.m);
-    else if (k == "goal_tol") real(o.goal_tol);
-    else if (k == "stall_window") integer(o.stall_window);
-    else if (k == "stall_tol") real(o.stall_tol);
-    else if (k == "escape_window") integer(o.escape_window);
-    else if (k == "escape_segments") integer(o.escape_segments);
-    else if (k == "max_escapes") integer(o.max_escapes);
-    else if (k == "retract_fraction") real(o.retract_fraction);
-    else if (k == "detour") real(o.detour);
-    else if (k == "fuzzy_gate") boolean(o.fuzzy_gate);
-    else if (k == "goal_fade") boolean(o.goal_fade);
-    else throw py::value_error(k + ": unknown option of plan_fugatp");
-  }
+  return o;
 }
 
 std::string result_repr(const FugatpResult& r) {
@@ -120,6 +69,8 @@ std::string result_repr(const FugatpResult& r) {
 }  // namespace
 
 static void init_fugatp(py::module_& m) {
+  const auto& table = fugatp_option_table();
+  publish("plan_fugatp", specs_of(table));
   py::class_<TwoArmCell>(m, "TwoArmCell", R"doc(
 Two planar arms sharing one workspace (docs/models/p000.md). Each arm sees the
 other's links as moving segment obstacles.
@@ -218,18 +169,19 @@ is the smallest link-link distance after segment k.
 
   m.def(
       "plan_fugatp",
-      [](const TwoArmCell& cell, py::handle c, Seed seed, bool fuzzy, bool ga, int max_segments,
+      [](const TwoArmCell& cell, py::handle c, Seed seed, py::handle fuzzy, py::handle ga, py::handle max_segments,
          py::kwargs kw) {
         FugatpCase p = case_arg(cell, c);
-        FugatpOptions o;
-        o.fuzzy = fuzzy;
-        o.ga = ga;
-        o.max_segments = max_segments;
-        apply_options(o, kw);
+        const auto& t = fugatp_option_table();
+        FugatpOptions o = base_options(kw);
+        set_option(t, o, "fuzzy", fuzzy);
+        set_option(t, o, "ga", ga);
+        set_option(t, o, "max_segments", max_segments);
+        o = options_from_kwargs(t, kw, o);
         return without_gil([&] { return plan_fugatp(cell, p, o, seed); });
       },
-      py::arg("cell"), py::arg("case"), py::arg("seed") = 0, py::arg("fuzzy") = true, py::arg("ga") = true,
-      py::arg("max_segments") = 3000, R"doc(
+      py::arg("cell"), py::arg("case"), py::arg("seed") = 0, option_arg(table, "fuzzy"), option_arg(table, "ga"),
+      option_arg(table, "max_segments"), with_options_doc(R"doc(
 Plans both arms of ``cell`` with the fuzzy-GA planner (docs/models/p000.md sections 3-5).
 
 ``case`` is a dict or an object with ``start_a``, ``goal_a``, ``start_b``,
@@ -241,13 +193,8 @@ guard), ``ga=False`` removes the GA (the units alone have no goal).
 the fuzzy units, with kappa 1, correction_gain 4 and s 0.35 unless given);
 ``"enhanced"`` (the default) adds our GA obstacle term, detour, gate, fade,
 escape and contact guard. An unknown variant is a ValueError naming it.
-Further keyword options: bits, dq_max, lambda_ext, apf_weight, correction_gain,
-apf_weight_settled, population,
-generations, tournament, crossover, mutation, elitism, kappa, fd_step,
-guard, s, r, beta, m, goal_tol, stall_window, stall_tol, escape_window,
-escape_segments, max_escapes, retract_fraction, detour, fuzzy_gate,
-goal_fade (see fugatp.hpp). A goal out
-of reach is a ValueError naming ``goal_a`` / ``goal_b``.
+The further keyword options are listed below (``docs/options.md``). A goal
+out of reach is a ValueError naming ``goal_a`` / ``goal_b``.
 
 >>> import motionlab as ml
 >>> case = ml.scenarios.p000.case("3dof", "static", "II")
@@ -256,7 +203,7 @@ of reach is a ValueError naming ``goal_a`` / ``goal_b``.
 ('reached', True)
 >>> ml.plan_fugatp(case.cell, case, seed=0, variant="paper").status.name
 'reached'
-)doc");
+)doc", specs_of(table)));
 
   m.def(
       "fugatp_fitness",
@@ -276,8 +223,7 @@ Fitness of one pose in the simple-GA step (eq. 4, reconstructed):
   m.def(
       "fugatp_link_apf",
       [](const PlanarArm& arm, py::handle q, const PlanarArm& other, py::handle q_other, py::kwargs kw) {
-        FugatpOptions o;
-        apply_options(o, kw);
+        const FugatpOptions o = options_from_kwargs(fugatp_option_table(), kw, base_options(kw));
         return to_numpy(fugatp_link_apf(arm, to_vector(q, "q", arm.n()), other,
                                         to_vector(q_other, "q_other", other.n()), o));
       },
@@ -296,8 +242,7 @@ the largest line-obstacle potential of a link-pair distance (links i..n-1 of ``a
       "fugatp_correction",
       [](const PlanarArm& arm, py::handle q, py::handle goal, double start_error, const PlanarArm& other,
          py::handle q_other, py::kwargs kw) {
-        FugatpOptions o;
-        apply_options(o, kw);
+        const FugatpOptions o = options_from_kwargs(fugatp_option_table(), kw, base_options(kw));
         VecX qq = to_vector(q, "q", arm.n()), qo = to_vector(q_other, "q_other", other.n());
         Vec2 g = to_vector(goal, "goal", 2);
         MatX inputs;

@@ -62,12 +62,14 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "motionlab/common.hpp"
 #include "motionlab/plan_status.hpp"
 #include "motionlab/kinematics.hpp"
+#include "motionlab/option_table.hpp"
 
 namespace motionlab {
 
@@ -127,10 +129,10 @@ struct FugatpOptions {
   // fuzzy_gate, guard) are ignored; start from fugatp_options(paper) for
   // the paper variant's values of kappa, correction_gain and s.
   FugatpVariant variant = FugatpVariant::enhanced;
-  // GA (simple-GABTP step). dq_max <= 0 selects the default per arm (docs/models/p000.md):
+  // GA (simple-GABTP step). An unset dq_max is the default per arm (docs/models/p000.md):
   // 3 degrees for arms with at most 3 joints, 1 degree otherwise.
   int bits = 5;                // b bits per joint: 1 sign bit + (b-1) magnitude bits
-  double dq_max = 0.0;         // largest |dq_i| of the GA, radians (m_inc = dq_max / (2^(b-1) - 1))
+  std::optional<double> dq_max;  // largest |dq_i| of the GA, radians (m_inc = dq_max / (2^(b-1) - 1))
   double lambda_ext = 0.05;    // weight of the "keep the arm extended" term of eq. 4
   // Weight of the obstacle term added to the GA cost (our addition, see the
   // file comment): weight * max over link pairs of Po / Po(r). 0 = eq. 4 alone.
@@ -149,7 +151,7 @@ struct FugatpOptions {
   int generations = 25;
   int tournament = 2;
   double crossover = 0.9;      // single-point crossover at substring boundaries
-  double mutation = -1.0;      // bit-flip probability; < 0 means 1 / (n b)
+  std::optional<double> mutation;  // bit-flip probability; unset means 1 / (n b)
   int elitism = 1;
   // Fuzzy correction units.
   bool fuzzy = true;           // false: dq = dq_GA (no collision avoidance at all)
@@ -199,6 +201,14 @@ struct FugatpOptions {
   // obstacle term and fuzzy correction scale down linearly to 0 at the goal.
   bool goal_fade = true;
 };
+
+// The planner's options with ranges, defaults (FugatpOptions(), the enhanced
+// variant's) and docs: the one contract of plan_fugatp's keywords and
+// ml_plan_fugatp's name/value pairs. A front end applies `variant` first
+// (fugatp_options(variant)) and the other options over it.
+const OptionTable<FugatpOptions>& fugatp_option_table();
+// Throws std::invalid_argument naming the offending option (the table).
+void validate(const FugatpOptions& options);
 
 // Per-arm record of a run; k = number of segments, n = dof of the arm.
 struct FugatpArmTrace {
