@@ -302,13 +302,13 @@ void LemkeSolver::run(Form& f, const Mat& M, const Eigen::Ref<const VecX>& q, Lc
 void LemkeSolver::solve(const Eigen::Ref<const MatX>& M, const Eigen::Ref<const VecX>& q, LcpResult& out,
                         int max_pivots) {
   check_problem(M, q);
-  if (max_pivots < 1) invalid("max_pivots", "must be at least 1 (got " + fmt(max_pivots) + ")");
+  validate(LemkeOptions{max_pivots});
   solve_impl(M, q, out, max_pivots);
 }
 
 void LemkeSolver::solve_row_major(const RowMajorRef& M, const Eigen::Ref<const VecX>& q, LcpResult& out, int max_pivots) {
   check_problem(M, q);
-  if (max_pivots < 1) invalid("max_pivots", "must be at least 1 (got " + fmt(max_pivots) + ")");
+  validate(LemkeOptions{max_pivots});
   solve_impl(M, q, out, max_pivots);
 }
 
@@ -317,6 +317,26 @@ void LemkeSolver::solve_unchecked(const Eigen::Ref<const MatX>& M, const Eigen::
   solve_impl(M, q, out, max_pivots);
 }
 
+// int budgets: the upper end keeps a front end's integer inside int.
+const OptionTable<LemkeOptions>& lcp_lemke_option_table() {
+  static const OptionTable<LemkeOptions> t = OptionTable<LemkeOptions>("lcp_lemke").add(
+      "max_pivots", &LemkeOptions::max_pivots, "pivot budget (z0 entering counts)", within(1, 2147483647));
+  return t;
+}
+
+const OptionTable<PgsOptions>& lcp_pgs_option_table() {
+  using O = PgsOptions;
+  static const OptionTable<O> t =
+      OptionTable<O>("lcp_pgs")
+          .add("omega", &O::omega, "over-relaxation factor", OptionRange{0.0, 2.0, true, true})
+          .add("tol", &O::tol, "stop once max |min(z, w)| <= tol", positive())
+          .add("max_iterations", &O::max_iterations, "sweep budget", within(1, 2147483647));
+  return t;
+}
+
+void validate(const LemkeOptions& o) { lcp_lemke_option_table().validate(o); }
+void validate(const PgsOptions& o) { lcp_pgs_option_table().validate(o); }
+
 LcpResult lcp_lemke(const Eigen::Ref<const MatX>& M, const Eigen::Ref<const VecX>& q, int max_pivots) {
   LemkeSolver s;
   LcpResult r;
@@ -324,13 +344,20 @@ LcpResult lcp_lemke(const Eigen::Ref<const MatX>& M, const Eigen::Ref<const VecX
   return r;
 }
 
+LcpResult lcp_lemke(const Eigen::Ref<const MatX>& M, const Eigen::Ref<const VecX>& q, const LemkeOptions& o) {
+  return lcp_lemke(M, q, o.max_pivots);
+}
+
 LcpResult lcp_pgs(const Eigen::Ref<const MatX>& M, const Eigen::Ref<const VecX>& q, double omega, double tol,
                   int max_iter) {
+  return lcp_pgs(M, q, PgsOptions{omega, tol, max_iter});
+}
+
+LcpResult lcp_pgs(const Eigen::Ref<const MatX>& M, const Eigen::Ref<const VecX>& q, const PgsOptions& options) {
   check_problem(M, q);
-  require_finite(omega, "omega");
-  if (!(omega > 0.0 && omega < 2.0)) invalid("omega", "must lie in (0, 2) (got " + fmt(omega) + ")");
-  require_positive(tol, "tol");
-  if (max_iter < 1) invalid("max_iterations", "must be at least 1 (got " + fmt(max_iter) + ")");
+  validate(options);
+  const double omega = options.omega, tol = options.tol;
+  const int max_iter = options.max_iterations;
   const Eigen::Index n = q.size();
   for (Eigen::Index i = 0; i < n; ++i)
     if (!(M(i, i) > 0.0))

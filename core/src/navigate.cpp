@@ -114,6 +114,27 @@ bool nearest_free(const GridMap& m, const Vec2& p, double reach, Vec2& out) {
 
 }  // namespace
 
+const OptionTable<NavigateOptions>& navigate_option_table() {
+  using O = NavigateOptions;
+  static const OptionTable<O> t = [] {
+    OptionTable<O> t("navigate");
+    t.add("seed", &O::seed, "seed of the LiDAR noise and of the planner calls (seed + call index)")
+        .add("robot_radius", &O::robot_radius, "inflation of the planning map, m", non_negative())
+        .add("body_radius", &O::body_radius, "the robot's body for the check against the true map, m", non_negative())
+        .add("v_max", &O::v_max, "speed limit, m/s", positive())
+        .add("a_max", &O::a_max, "acceleration limit, m/s^2", positive())
+        .add("dt", &O::dt, "simulation step and trajectory sampling, s", positive())
+        .add("goal_tol", &O::goal_tol, "distance from the goal that counts as reached, m", non_negative())
+        .add("max_time", &O::max_time, "simulated time budget, s", positive())
+        .add("max_replans", &O::max_replans, "replans after the initial plan", within(0, 1000000000))
+        .rule([](const O& o) { require(o.max_time / o.dt < 1e8, "dt", "too small for max_time"); });
+    return t;
+  }();
+  return t;
+}
+
+void validate(const NavigateOptions& o) { navigate_option_table().validate(o); }
+
 NavigationResult navigate(const GridMap& world_map, const GridMap& known_map, const Vec2& start, const Vec2& goal,
                           const GlobalPlanner& planner, const NavigateOptions& o) {
   // ---- validation, before any work
@@ -124,15 +145,7 @@ NavigationResult navigate(const GridMap& world_map, const GridMap& known_map, co
   require_finite(start, "start");
   require_finite(goal, "goal");
   require(static_cast<bool>(planner), "planner", "must be a callable planner");
-  require_nonnegative(o.robot_radius, "robot_radius");
-  require_nonnegative(o.body_radius, "body_radius");
-  require_positive(o.v_max, "v_max");
-  require_positive(o.a_max, "a_max");
-  require_positive(o.dt, "dt");
-  require_nonnegative(o.goal_tol, "goal_tol");
-  require_positive(o.max_time, "max_time");
-  require(o.max_time / o.dt < 1e8, "dt", "too small for max_time");
-  require(o.max_replans >= 0, "max_replans", "must be non-negative (got " + fmt(o.max_replans) + ")");
+  validate(o);
 
   NavigationResult res;
   res.known = known_map;

@@ -231,6 +231,13 @@ TEST(Navigate, Validation) {
   o = NavigateOptions();
   o.robot_radius = kNaN;
   expect_invalid([&] { navigate(w, w, Vec2(1, 3), Vec2(9, 3), dijkstra, o); }, "robot_radius");
+  // The table's rule: more than 1e8 steps of dt in max_time is an error naming dt.
+  o = NavigateOptions();
+  o.dt = 1e-7;
+  expect_invalid([&] { validate(o); }, "dt");
+  o.max_time = 5.0;
+  validate(o);
+  expect_invalid([&] { navigate_option_table().set(o, "max_replans", OptionValue{-1.0}); }, "max_replans");
   expect_invalid([&] {
     navigate(w, w, Vec2(1, 3), Vec2(9, 3), [](const PlanRequest&, MatX& P) {
       P = MatX::Zero(3, 3);

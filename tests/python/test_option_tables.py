@@ -12,6 +12,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import motionlab as ml
@@ -41,6 +42,14 @@ FRONT_ENDS = {
                         ml.scenarios.p000.case("3dof", "static", "I")),
                     "ml_plan_fugatp(ml_p000_case('3dof', 'static', 'I').cell, ml_p000_case('3dof', 'static', 'I'), "
                     "'max_segments', 1{})", "ml_plan_fugatp", "plan_fugatp"),
+    "navigate": (lambda **kw: ml.navigate(ml.GridMap(np.zeros((40, 100), bool), 0.05),
+                                          ml.GridMap(np.zeros((40, 100), bool), 0.05), (0.5, 1.0), (4.5, 1.0), **kw),
+                 "ml_navigate(ml_grid_map(false(40, 100), 0.05), ml_grid_map(false(40, 100), 0.05), [0.5 1], [4.5 1]{})",
+                 "ml_navigate", "navigate"),
+    "lcp_lemke": (lambda **kw: ml.lcp_lemke([[2, 1], [1, 2]], [-5, -6], **kw), "ml_lcp_lemke([2 1; 1 2], [-5; -6]{})",
+                  None, "lcp_lemke"),  # one option: the help quotes too few defaults for the check
+    "lcp_pgs": (lambda **kw: ml.lcp_pgs([[2, 1], [1, 2]], [-5, -6], **kw), "ml_lcp_pgs([2 1; 1 2], [-5; -6]{})",
+                "ml_lcp_pgs", "lcp_pgs"),
 
 
     # ik.hpp, field.hpp, line_field.hpp, pipeline.hpp, spline.hpp

@@ -1,7 +1,8 @@
 function r = ml_lcp_pgs(M, q, varargin)
 % ML_LCP_PGS  Projected Gauss-Seidel for the linear complementarity problem.
 %   r = ml_lcp_pgs(M, q)
-%   r = ml_lcp_pgs(M, q, 'omega', 1.0, 'tol', 1e-10, 'max_iterations', 10000)
+%   r = ml_lcp_pgs(M, q, 'omega', 1, 'tol', 1e-10, 'max_iterations', 10000)
+%   (the defaults; the lcp_pgs table of docs/options.md gives the ranges)
 %
 %   Sweeps z(i) <- max(0, z(i) - omega*(M(i,:)*z + q(i))/M(i,i)) until
 %   max(abs(min(z, w))) <= tol. For symmetric positive semidefinite M with a

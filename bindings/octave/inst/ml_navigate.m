@@ -1,12 +1,13 @@
 function r = ml_navigate(world_map, known_map, start, goal, varargin)
 % ML_NAVIGATE  Drive the mobile robot through a partially known map, replanning on what the LiDAR sees.
 %   r = ml_navigate(world_map, known_map, start, goal)
-%   r = ml_navigate(world_map, known_map, start, goal, 'planner', 'emcoa', 'seed', 1, ...)
+%   r = ml_navigate(world_map, known_map, start, goal, 'planner', 'emcoa', 'seed', 0, ...)
 %   world_map: the truth (grid-map struct); known_map: the robot's prior map
-%   (same size). Options: 'planner' ('astar' default, 'ga', 'coa', 'mcoa',
-%   'emcoa'), 'seed', 'robot_radius' (0.2), 'body_radius' (0.15), 'v_max'
-%   (0.3), 'a_max' (0.5), 'dt' (0.05), 'goal_tol' (0.1), 'max_time' (300),
-%   'max_replans' (50), 'lidar' (struct from ml_lidar).
+%   (same size). Options: 'planner' ('astar' default, 'astar_length', 'ga',
+%   'coa', 'mcoa', 'emcoa'), 'lidar' (struct from ml_lidar) and the navigate
+%   table of docs/options.md (names, defaults, ranges): 'seed' 0,
+%   'robot_radius' 0.2, 'body_radius' 0.15, 'v_max' 0.3, 'a_max' 0.5,
+%   'dt' 0.05, 'goal_tol' 0.1, 'max_time' 300 and 'max_replans' 50;
 %   Returns a struct: status ('reached', 'no_path', 'collision' or
 %   'max_iterations'), trajectory (rows t, x, y, heading), time, length,
 %   replans, log (struct array: time, pose, reason 'initial'/'blocked',

@@ -2,6 +2,7 @@
 // Each returns struct(z, w, status, pivots, residual, complementarity).
 #include <cmath>
 
+#include "mex_options.hpp"
 #include "mexutil.hpp"
 #include "motionlab/lcp.hpp"
 
@@ -19,12 +20,6 @@ mxArray* lcp_struct(const LcpResult& r) {
                       {"complementarity", to_mx(r.complementarity)}});
 }
 
-int count_option(const Options& o, const char* name, int dflt) {
-  const double v = o.scalar(name, dflt);
-  if (v != std::floor(v) || v < 1 || v > 2147483647.0) invalid(name, "must be a positive integer");
-  return static_cast<int>(v);
-}
-
 // M and q as they come: a non-square or mismatched M / q is reported by the core.
 MatX arg_M(const mxArray* a) { return arg_matrix(a, "M", -1, -1, false); }
 VecX arg_q(const mxArray* a) { return arg_vector(a, "q", -1, false); }
@@ -33,17 +28,19 @@ VecX arg_q(const mxArray* a) { return arg_vector(a, "q", -1, false); }
 
 static void cmd_lcp_lemke(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 2) need_args(nrhs, 2, 2, "lcp_lemke");
-  const Options o(nrhs, prhs, 2);
-  o.check_known({"max_pivots"});
-  plhs[0] = lcp_struct(lcp_lemke(arg_M(prhs[0]), arg_q(prhs[1]), count_option(o, "max_pivots", kLemkeMaxPivots)));
+  const LemkeOptions o = options_from_pairs(lcp_lemke_option_table(), Options(nrhs, prhs, 2));
+  plhs[0] = lcp_struct(lcp_lemke(arg_M(prhs[0]), arg_q(prhs[1]), o));
 }
 
 static void cmd_lcp_pgs(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 2) need_args(nrhs, 2, 2, "lcp_pgs");
-  const Options o(nrhs, prhs, 2);
-  o.check_known({"omega", "tol", "max_iterations", "max_iter"});
-  plhs[0] = lcp_struct(lcp_pgs(arg_M(prhs[0]), arg_q(prhs[1]), o.scalar("omega", 1.0), o.scalar("tol", 1e-10),
-                               count_option(o, o.spelled("max_iterations", "max_iter"), 10000)));
+  Options opts(nrhs, prhs, 2);
+  if (std::string(opts.spelled("max_iterations", "max_iter")) == "max_iter") {  // the old spelling, renamed
+    opts.values["max_iterations"] = opts.values["max_iter"];
+    opts.values.erase("max_iter");
+  }
+  const PgsOptions o = options_from_pairs(lcp_pgs_option_table(), opts);
+  plhs[0] = lcp_struct(lcp_pgs(arg_M(prhs[0]), arg_q(prhs[1]), o));
 }
 
 static void cmd_lcp_enum(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {

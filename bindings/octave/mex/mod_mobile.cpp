@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "mex_types.hpp"
+#include "mex_options.hpp"
 #include "mexutil.hpp"
 #include "motionlab/mobile.hpp"
 #include "motionlab/navigate.hpp"
@@ -75,21 +76,10 @@ void cmd_navigate(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   const GridMap known = map_from_struct(prhs[1], "known");
   const Vec2 start = arg_vector(prhs[2], "start", 2), goal = arg_vector(prhs[3], "goal", 2);
   const Options opts(nrhs, prhs, 4);
-  opts.check_known({"planner", "seed", "robot_radius", "body_radius", "v_max", "a_max", "dt", "goal_tol", "max_time",
-                    "max_replans", "lidar"});
-  NavigateOptions o;
-  const mxArray* sd = opts.get("seed");
-  o.seed = sd ? seed_value(sd, "seed") : 0;
-  o.robot_radius = opts.scalar("robot_radius", o.robot_radius);
-  o.body_radius = opts.scalar("body_radius", o.body_radius);
-  o.v_max = opts.scalar("v_max", o.v_max);
-  o.a_max = opts.scalar("a_max", o.a_max);
-  o.dt = opts.scalar("dt", o.dt);
-  o.goal_tol = opts.scalar("goal_tol", o.goal_tol);
-  o.max_time = opts.scalar("max_time", o.max_time);
-  const double mr = opts.scalar("max_replans", o.max_replans);
-  if (mr < 0 || mr != std::floor(mr) || mr > 1e9) invalid("max_replans", "must be a non-negative integer");
-  o.max_replans = static_cast<int>(mr);
+  Options numeric = opts;  // planner and lidar are not numbers: read beside the table
+  numeric.values.erase("planner");
+  numeric.values.erase("lidar");
+  NavigateOptions o = options_from_pairs(navigate_option_table(), numeric);
   if (const mxArray* l = opts.get("lidar")) o.lidar = lidar_from_struct(l);
   const std::string method = opts.get("planner") ? arg_string(opts.get("planner"), "planner") : "astar";
   const NavigationResult r = navigate(world, known, start, goal, make_global_planner(method), o);

@@ -862,7 +862,8 @@ def navigate(world_map: "GridMap", known_map: "GridMap", start: ArrayLike, goal:
              planner: Union[str, PlannerCallable] = "astar", seed: SeedLike = 0, *, robot_radius: float = 0.2,
              body_radius: float = 0.15, v_max: float = 0.3, a_max: float = 0.5, dt: float = 0.05,
              goal_tol: float = 0.1, max_time: float = 300.0, max_replans: int = 50,
-             lidar: Optional["Lidar"] = None) -> NavigationResult: ...
+             lidar: Optional["Lidar"] = None,
+             **options: Any) -> NavigationResult: ...  # **options: unknown names are the table's error
 
 # ---- lcp -------------------------------------------------------------------
 class LCPStatus(_Pybind11Enum):
@@ -891,10 +892,12 @@ class LcpResult:
     @property
     def complementarity(self) -> float: ...
 
-def lcp_lemke(M: ArrayLike, q: ArrayLike, max_pivots: int = 10000) -> LcpResult: ...
+def lcp_lemke(M: ArrayLike, q: ArrayLike, max_pivots: int = 10000,
+              **options: Any) -> LcpResult: ...  # **options: unknown names are the table's error
 def lcp_pgs(M: ArrayLike, q: ArrayLike, omega: float = 1.0, tol: float = 1e-10,
             max_iterations: int = 10000, *,
-            max_iter: Optional[int] = None) -> LcpResult: ...  # max_iter: deprecated spelling
+            max_iter: Optional[int] = None,
+            **options: Any) -> LcpResult: ...  # max_iter: deprecated spelling
 def lcp_enum(M: ArrayLike, q: ArrayLike) -> LcpResult: ...
 
 # ---- contact ---------------------------------------------------------------

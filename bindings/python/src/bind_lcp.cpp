@@ -4,6 +4,7 @@
 #include "convert.hpp"
 #include "motionlab/lcp.hpp"
 #include "nogil.hpp"
+#include "options.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -53,6 +54,10 @@ std::string lcp_repr(const LcpResult& r) {
 }  // namespace
 
 static void init_lcp(py::module_& m) {
+  const auto& lemke_table = lcp_lemke_option_table();
+  const auto& pgs_table = lcp_pgs_option_table();
+  publish("lcp_lemke", specs_of(lemke_table));
+  publish("lcp_pgs", specs_of(pgs_table));
   py::enum_<LCPStatus>(m, "LCPStatus",
                        "Outcome of an LCP solver: ``solved``, ``ray_termination`` (Lemke found no\n"
                        "solution, e.g. the problem is infeasible), ``max_iterations`` (budget used\n"
@@ -98,8 +103,14 @@ as ``iterations``), ``residual`` = max |min(z, w)| and
 
   m.def(
       "lcp_lemke",
-      [](py::handle M_, py::handle q_, int max_pivots) { return lemke_in_place(M_, q_, max_pivots); },
-      py::arg("M"), py::arg("q"), py::arg("max_pivots") = kLemkeMaxPivots, R"doc(
+      [](py::handle M_, py::handle q_, py::handle max_pivots, const py::kwargs& kw) {
+        const auto& t = lcp_lemke_option_table();
+        LemkeOptions o;
+        set_option(t, o, "max_pivots", max_pivots);
+        o = options_from_kwargs(t, kw, o);  // any other name is the table's unknown-option error
+        return lemke_in_place(M_, q_, o.max_pivots);
+      },
+      py::arg("M"), py::arg("q"), option_arg(lemke_table, "max_pivots"), with_options_doc(R"doc(
 Lemke's complementary pivoting for ``z >= 0, w = M z + q >= 0, z . w = 0``,
 with the covering vector of ones and the lexicographic ratio test (no
 cycling). ``q >= 0`` returns ``z = 0`` without pivoting. Ends ``solved``,
@@ -110,19 +121,25 @@ infeasible) or ``max_iterations``.
 >>> r = ml.lcp_lemke([[1, 2, 0], [0, 1, 2], [2, 0, 1]], [-1, -1, -1])
 >>> r.status.name, r.z.round(12).tolist()
 ('solved', [0.333333333333, 0.333333333333, 0.333333333333])
-)doc");
+)doc", specs_of(lemke_table)));
 
   m.def(
       "lcp_pgs",
-      [](py::handle M_, py::handle q_, double omega, double tol, int max_iterations, py::handle max_iter) {
-        const int iters = deprecated_max_iter(max_iter) ? to_int(max_iter, "max_iter") : max_iterations;
+      [](py::handle M_, py::handle q_, py::handle omega, py::handle tol, py::handle max_iterations,
+         py::handle max_iter, const py::kwargs& kw) {
+        const auto& t = lcp_pgs_option_table();
+        PgsOptions o;
+        set_option(t, o, "omega", omega);
+        set_option(t, o, "tol", tol);
+        set_option(t, o, "max_iterations", deprecated_max_iter(max_iter) ? max_iter : max_iterations);
+        o = options_from_kwargs(t, kw, o);  // any other name is the table's unknown-option error
         MatX M;
         VecX q;
         problem_args(M_, q_, M, q);
-        return without_gil([&] { return lcp_pgs(M, q, omega, tol, iters); });
+        return without_gil([&] { return lcp_pgs(M, q, o); });
       },
-      py::arg("M"), py::arg("q"), py::arg("omega") = 1.0, py::arg("tol") = 1e-10, py::arg("max_iterations") = 10000,
-      py::kw_only(), py::arg("max_iter") = py::none(), R"doc(
+      py::arg("M"), py::arg("q"), option_arg(pgs_table, "omega"), option_arg(pgs_table, "tol"),
+      option_arg(pgs_table, "max_iterations"), py::kw_only(), py::arg("max_iter") = py::none(), with_options_doc(R"doc(
 Projected Gauss-Seidel with over-relaxation ``omega`` in (0, 2): sweeps
 ``z_i <- max(0, z_i - omega (M z + q)_i / M_ii)`` until
 ``max |min(z, w)| <= tol``. Meant for symmetric positive semidefinite ``M``
@@ -133,7 +150,7 @@ At most ``max_iterations`` sweeps (``max_iter``: its deprecated spelling).
 >>> r = ml.lcp_pgs([[2, 1], [1, 2]], [-5, -6], tol=1e-12)
 >>> r.status.name, r.z.round(6).tolist(), r.iterations > 1
 ('solved', [1.333333, 2.333333], True)
-)doc");
+)doc", specs_of(pgs_table)));
 
   m.def(
       "lcp_enum",

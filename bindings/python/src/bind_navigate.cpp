@@ -4,6 +4,7 @@
 #include "convert.hpp"
 #include "motionlab/navigate.hpp"
 #include "nogil.hpp"
+#include "options.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -36,6 +37,8 @@ std::string result_repr(const NavigationResult& r) {
 }  // namespace
 
 static void init_navigate(py::module_& m) {
+  const auto& table = navigate_option_table();
+  publish("navigate", specs_of(table));
   py::enum_<ReplanReason>(m, "ReplanReason", R"doc(
 Why ``navigate`` called the global planner: ``initial`` (the first plan) or
 ``blocked`` (the rest of the plan crossed an obstacle the LiDAR had just seen).
@@ -100,18 +103,21 @@ at the end, a ``GridMap``).
       "navigate",
       [](const GridMap& world, const GridMap& known, py::handle start, py::handle goal, py::object planner,
          py::handle seed, py::handle robot_radius, py::handle body_radius, py::handle v_max, py::handle a_max,
-         py::handle dt, py::handle goal_tol, py::handle max_time, py::handle max_replans, py::object lidar) {
+         py::handle dt, py::handle goal_tol, py::handle max_time, py::handle max_replans, py::object lidar,
+         const py::kwargs& kw) {
         const Vec2 s = to_vector(start, "start", 2), g = to_vector(goal, "goal", 2);
+        const auto& t = navigate_option_table();
         NavigateOptions o;
-        o.seed = to_seed(seed);
-        o.robot_radius = to_scalar(robot_radius, "robot_radius");
-        o.body_radius = to_scalar(body_radius, "body_radius");
-        o.v_max = to_scalar(v_max, "v_max");
-        o.a_max = to_scalar(a_max, "a_max");
-        o.dt = to_scalar(dt, "dt");
-        o.goal_tol = to_scalar(goal_tol, "goal_tol");
-        o.max_time = to_scalar(max_time, "max_time");
-        o.max_replans = to_int(max_replans, "max_replans");
+        set_option(t, o, "seed", seed);
+        set_option(t, o, "robot_radius", robot_radius);
+        set_option(t, o, "body_radius", body_radius);
+        set_option(t, o, "v_max", v_max);
+        set_option(t, o, "a_max", a_max);
+        set_option(t, o, "dt", dt);
+        set_option(t, o, "goal_tol", goal_tol);
+        set_option(t, o, "max_time", max_time);
+        set_option(t, o, "max_replans", max_replans);
+        o = options_from_kwargs(t, kw, o);  // any other name is the table's unknown-option error
         if (!lidar.is_none()) {
           if (!py::isinstance<Lidar>(lidar)) throw py::value_error("lidar: expected a motionlab.Lidar");
           o.lidar = lidar.cast<Lidar>();
@@ -128,9 +134,10 @@ at the end, a ``GridMap``).
         return without_gil([&] { return navigate(world, known, s, g, p, o); });
       },
       py::arg("world_map"), py::arg("known_map"), py::arg("start"), py::arg("goal"), py::arg("planner") = "astar",
-      py::arg("seed") = 0, py::kw_only(), py::arg("robot_radius") = 0.2, py::arg("body_radius") = 0.15,
-      py::arg("v_max") = 0.3, py::arg("a_max") = 0.5, py::arg("dt") = 0.05, py::arg("goal_tol") = 0.1,
-      py::arg("max_time") = 300.0, py::arg("max_replans") = 50, py::arg("lidar") = py::none(), R"doc(
+      option_arg(table, "seed"), py::kw_only(), option_arg(table, "robot_radius"), option_arg(table, "body_radius"),
+      option_arg(table, "v_max"), option_arg(table, "a_max"), option_arg(table, "dt"), option_arg(table, "goal_tol"),
+      option_arg(table, "max_time"), option_arg(table, "max_replans"), py::arg("lidar") = py::none(),
+      with_options_doc(R"doc(
 Drives the mobile robot from ``start`` to ``goal`` through ``world_map`` (the
 truth) knowing only ``known_map`` at first. The robot follows the global
 plan (speed <= v_max, acceleration <= a_max); every LiDAR period it scans
@@ -152,7 +159,7 @@ noise is seeded with ``seed``.
 >>> r = ml.navigate(w, w, (0.5, 1.0), (4.5, 1.0), planner=lambda m, s, g: np.array([s, g]))
 >>> r.status.name, round(r.length, 6), r.replans, r.collided
 ('reached', 4.0, 0, False)
-)doc");
+)doc", specs_of(table)));
 }
 
 MOTIONLAB_BIND(86, init_navigate)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "motionlab/common.hpp"
+#include "motionlab/option_table.hpp"
 
 namespace motionlab {
 
@@ -111,13 +112,31 @@ class LemkeSolver {
   int pcap_ = 0;
 };
 
+// The solvers' settings, each with its option table (the one contract of
+// the Python keywords and the Octave name/value pairs).
+struct LemkeOptions {
+  int max_pivots = kLemkeMaxPivots;  // pivot budget (z0 entering counts)
+};
+struct PgsOptions {
+  double omega = 1.0;          // over-relaxation, in (0, 2)
+  double tol = 1e-10;          // stop once |min(z, w)|_inf <= tol
+  int max_iterations = 10000;  // sweep budget
+};
+const OptionTable<LemkeOptions>& lcp_lemke_option_table();
+const OptionTable<PgsOptions>& lcp_pgs_option_table();
+// Throw std::invalid_argument naming the offending option (the tables).
+void validate(const LemkeOptions& options);
+void validate(const PgsOptions& options);
+
 LcpResult lcp_lemke(const Eigen::Ref<const MatX>& M, const Eigen::Ref<const VecX>& q,
                     int max_pivots = kLemkeMaxPivots);
+LcpResult lcp_lemke(const Eigen::Ref<const MatX>& M, const Eigen::Ref<const VecX>& q, const LemkeOptions& options);
 
 // Projected Gauss-Seidel: z_i <- max(0, z_i - omega (M z + q)_i / M_ii),
 // sweeping i = 0..n-1, until |min(z, w)|_inf <= tol. omega in (0, 2).
 LcpResult lcp_pgs(const Eigen::Ref<const MatX>& M, const Eigen::Ref<const VecX>& q, double omega = 1.0,
                   double tol = 1e-10, int max_iter = 10000);
+LcpResult lcp_pgs(const Eigen::Ref<const MatX>& M, const Eigen::Ref<const VecX>& q, const PgsOptions& options);
 
 // Tries every complementary index set (by increasing size) and returns the
 // first that solves the problem; n <= kEnumMaxN.

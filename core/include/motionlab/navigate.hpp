@@ -37,6 +37,7 @@
 #include "motionlab/plan_status.hpp"
 #include "motionlab/grid.hpp"
 #include "motionlab/mobile.hpp"
+#include "motionlab/option_table.hpp"
 
 namespace motionlab {
 
@@ -83,6 +84,13 @@ struct NavigateOptions {
   Lidar lidar = Lidar();       // its rate sets the scan period; its noise is seeded by `seed`
   std::uint64_t seed = 0;
 };
+
+// The loop's numeric options with ranges, defaults and docs (the one
+// contract of navigate's keywords and ml_navigate's name/value pairs; the
+// lidar is an object and travels beside them).
+const OptionTable<NavigateOptions>& navigate_option_table();
+// Throws std::invalid_argument naming the offending option (the table).
+void validate(const NavigateOptions& options);
 
 struct NavigationResult {
   PlanStatus status = PlanStatus::max_iterations;
