@@ -11,6 +11,7 @@ import shutil
 import subprocess
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import motionlab as ml
@@ -42,6 +43,20 @@ FRONT_ENDS = {
     "EMCOA": (lambda **kw: ml.EMCOA([0, 0], [1, 1], **kw), "ml_emcoa('sphere', [0 0], [1 1]{})", "ml_emcoa", None),
 
     # evolution.hpp, fugatp.hpp, navigate.hpp
+    "GA.real": (lambda **kw: ml.GA.real([0, 0], [1, 1], **kw), "ml_ga('sphere', [0 0], [1 1]{})", "ml_ga", None),
+    "GA.binary": (lambda **kw: ml.GA.binary(2, 5, 1.0, **kw), None, None, None),
+    "plan_fugatp": (lambda **kw: (lambda c: ml.plan_fugatp(c.cell, c, **{"max_segments": 1, **kw}))(
+                        ml.scenarios.p000.case("3dof", "static", "I")),
+                    "ml_plan_fugatp(ml_p000_case('3dof', 'static', 'I').cell, ml_p000_case('3dof', 'static', 'I'), "
+                    "'max_segments', 1{})", "ml_plan_fugatp", "plan_fugatp"),
+    "navigate": (lambda **kw: ml.navigate(ml.GridMap(np.zeros((40, 100), bool), 0.05),
+                                          ml.GridMap(np.zeros((40, 100), bool), 0.05), (0.5, 1.0), (4.5, 1.0), **kw),
+                 "ml_navigate(ml_grid_map(false(40, 100), 0.05), ml_grid_map(false(40, 100), 0.05), [0.5 1], [4.5 1]{})",
+                 "ml_navigate", "navigate"),
+    "lcp_lemke": (lambda **kw: ml.lcp_lemke([[2, 1], [1, 2]], [-5, -6], **kw), "ml_lcp_lemke([2 1; 1 2], [-5; -6]{})",
+                  None, "lcp_lemke"),  # one option: the help quotes too few defaults for the check
+    "lcp_pgs": (lambda **kw: ml.lcp_pgs([[2, 1], [1, 2]], [-5, -6], **kw), "ml_lcp_pgs([2 1; 1 2], [-5; -6]{})",
+                "ml_lcp_pgs", "lcp_pgs"),
 
 
     # ik.hpp, field.hpp, line_field.hpp, pipeline.hpp, spline.hpp
@@ -66,7 +81,10 @@ def test_defaults_of_the_table_are_the_structs():
     # The table reads defaults from the options struct, so a constructed
     # optimiser reports them back (unset optionals resolved).
     for owner, (make, *_) in FRONT_ENDS.items():
-        opts = make().options
+        made = make()
+        if not hasattr(made, "options"):
+            continue  # a function's result: its keyword defaults are held to the stub instead
+        opts = made.options
         for row in TABLES[owner]:
             if row["refused"] or row["optional"]:
                 continue
@@ -222,14 +240,16 @@ def test_octave_errors_equal_python_for_every_option(tmp_path):
             FRONT_ENDS[owner][0](**{name: py_v})
         want.append(str(e.value))
         assert str(e.value).startswith(name + ": "), str(e.value)
+    # A table without an Octave front end (Octave call None) is checked in Python only.
+    both = [(c, w) for c, w in zip(CASES, want) if FRONT_ENDS[c[0]][1] is not None]
     lines = [f"addpath('{ROOT / 'bindings' / 'octave' / 'inst'}'); addpath('{mex}');"]
-    for owner, name, oct_v, _ in CASES:
+    for (owner, name, oct_v, _), _w in both:
         call = FRONT_ENDS[owner][1].format(f", '{name}', {oct_v}")
         lines.append(f"try, {call}; printf('NO ERROR\\n'); catch e, printf('%s|%s\\n', e.identifier, e.message); end")
     script = tmp_path / "options.m"
     script.write_text("\n".join(lines) + "\n")
     out = subprocess.run([octave, "--no-gui", "-q", str(script)], capture_output=True, text=True, timeout=300)
     got = [line for line in out.stdout.splitlines() if line.startswith("motionlab:") or line == "NO ERROR"]
-    assert len(got) == len(CASES), out.stdout + out.stderr
-    for (owner, name, oct_v, _), w, g in zip(CASES, want, got):
+    assert len(got) == len(both), out.stdout + out.stderr
+    for ((owner, name, oct_v, _), w), g in zip(both, got):
         assert g == "motionlab:invalidArgument|" + w, f"{owner} {name}={oct_v}: Octave said {g!r}, Python {w!r}"
