@@ -20,14 +20,47 @@ constexpr Eigen::Index kChunk = 256;
 constexpr Eigen::Index kBlock = 32;
 }  // namespace
 
+const OptionTable<PotentialFieldParams>& potential_field_option_table() {
+  using P = PotentialFieldParams;
+  static const OptionTable<P> t = OptionTable<P>("PotentialField")
+                                      .add("zeta", &P::zeta, "attractive gain", positive())
+                                      .add("d", &P::d, "distance from the goal where the bowl becomes a cone", positive())
+                                      .add("eta", &P::eta, "repulsive gain", positive())
+                                      .add("rho0", &P::rho0, "distance of influence of an obstacle, from its rim",
+                                           positive());
+  return t;
+}
+
+void validate(const PotentialFieldParams& p) { potential_field_option_table().validate(p); }
+
+const OptionTable<GradientOptions>& gradient_option_table() {
+  using O = GradientOptions;
+  // Every iteration stores a path point: 1e7 of them are 160 MB, 1e9 would
+  // not fit. The other counts share that bound, which keeps them in an int.
+  constexpr double kMaxSteps = 10000000;
+  static const OptionTable<O> t =
+      OptionTable<O>("plan_gradient")
+          .add("step", &O::step, "length of every step", positive())
+          .add("goal_tol", &O::goal_tol, "reached when |x - goal| < goal_tol", positive())
+          .add("max_iterations", &O::max_iter, "descent plus random-walk steps", within(0, kMaxSteps))
+          .add("escape", &O::escape, "random-walk escape from a stuck point")
+          .add("seed", &O::seed, "seed of the random walks")
+          .add("n_walk", &O::n_walk, "steps per random walk", within(1, kMaxSteps))
+          .add("max_escapes", &O::max_escapes, "most random walks", within(0, kMaxSteps))
+          .add("oscillation_lag", &O::oscillation_lag,
+               "oscillation: back within step/2 of a point visited this many steps earlier", within(1, kMaxSteps))
+          .add("progress_window", &O::progress_window,
+               "local minimum: no step/2 of progress towards the goal in this many steps", within(1, kMaxSteps));
+  return t;
+}
+
+void validate(const GradientOptions& o) { gradient_option_table().validate(o); }
+
 PotentialField::PotentialField(const Vec2& goal, const Eigen::Ref<const MatX>& obstacles,
-                               double zeta, double d, double eta, double rho0)
-    : goal_(goal), zeta_(zeta), d_(d), eta_(eta), rho0_(rho0) {
+                               const PotentialFieldParams& params)
+    : goal_(goal), zeta_(params.zeta), d_(params.d), eta_(params.eta), rho0_(params.rho0) {
   require_finite(goal, "goal");
-  require_positive(zeta, "zeta");
-  require_positive(d, "d");
-  require_positive(eta, "eta");
-  require_positive(rho0, "rho0");
+  validate(params);
   if (obstacles.size() != 0) {
     if (obstacles.cols() != 2 && obstacles.cols() != 3)
       invalid("obstacles", "expected shape (k, 2) for points or (k, 3) for circles (x, y, R), got (" +
@@ -315,15 +348,7 @@ class PointHash {
 
 GradientPath plan_gradient(const PotentialField& field, const Vec2& start, const GradientOptions& opt) {
   require_finite(start, "start");
-  require_positive(opt.step, "step");
-  require_positive(opt.goal_tol, "goal_tol");
-  require(opt.max_iter >= 0, "max_iterations", "must be non-negative");
-  // every iteration stores a path point: 1e7 of them are 160 MB, 1e9 would not fit
-  require(opt.max_iter <= 10000000, "max_iterations", "must be at most 10000000 (got " + fmt(opt.max_iter) + ")");
-  require(opt.n_walk >= 1, "n_walk", "must be at least 1");
-  require(opt.max_escapes >= 0, "max_escapes", "must be non-negative");
-  require(opt.oscillation_lag >= 1, "oscillation_lag", "must be at least 1");
-  require(opt.progress_window >= 1, "progress_window", "must be at least 1");
+  validate(opt);
   if (field.clearance(start) <= 0.0) invalid("start", "lies inside (or on) an obstacle");
 
   const Vec2 goal = field.goal();

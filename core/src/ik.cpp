@@ -18,6 +18,22 @@ const char* to_string(IKStatus s) {
   return "unknown";
 }
 
+const OptionTable<IKOptions>& ik_option_table() {
+  using O = IKOptions;
+  // The upper bound keeps the count inside an int.
+  static const OptionTable<O> t =
+      OptionTable<O>("ik_jacobian")
+          .add("tol", &O::tol, "stop when |target - fk(q)| <= tol", positive())
+          .add("max_iterations", &O::max_iter, "update steps attempted", within(1, 1000000000))
+          .add("damping", &O::damping, "fixed damping lambda of every step (0: pseudo-inverse)", non_negative(),
+               "adaptive")
+          .add("reshape_singular_start", &O::reshape_singular_start,
+               "bend a singular start into the uniform curl first (adaptive damping, no limits)");
+  return t;
+}
+
+void validate(const IKOptions& o) { ik_option_table().validate(o); }
+
 namespace {
 
 // True when some joint sits on a limit that the descent direction J^T e
@@ -212,9 +228,7 @@ void validate(const PlanarArm& arm, const Vec2& target, const Eigen::Ref<const V
   require_finite(target, "target");
   require_size(q0, arm.n(), "q0");
   require_finite(q0, "q0");
-  require_positive(o.tol, "tol");
-  if (o.max_iter < 1) invalid("max_iterations", "must be at least 1 (got " + fmt(o.max_iter) + ")");
-  if (o.damping) require_nonnegative(*o.damping, "damping");
+  validate(o);
   if (o.lower.size() != 0) {
     require_size(o.lower, arm.n(), "lower");
     if (o.lower.hasNaN()) invalid("lower", "must not contain NaN");

@@ -14,13 +14,27 @@ const char* to_string(PipelineStatus s) {
   return "?";
 }
 
+const char* to_string(ElbowBranch b) { return b == ElbowBranch::up ? "up" : "down"; }
+
+const OptionTable<ArmTrajectoryOptions>& arm_trajectory_option_table() {
+  using O = ArmTrajectoryOptions;
+  // More nodes than the longest path has points add nothing.
+  static const OptionTable<O> t =
+      OptionTable<O>("plan_arm_trajectory")
+          .add("n_nodes", &O::n_nodes, "nodes along the path, ends included", within(2, 10000000))
+          .choice("elbow", &O::elbow, {to_string(ElbowBranch::up), to_string(ElbowBranch::down)}, "IK branch of every node (up: q2 <= 0)")
+          .add("v_max", &O::v_max, "joint velocity limit [rad/s] that sets the node spacing", positive())
+          .include(&O::plan, gradient_option_table());
+  return t;
+}
+
+void validate(const ArmTrajectoryOptions& o) { arm_trajectory_option_table().validate(o); }
+
 ArmTrajectory plan_arm_trajectory(const PlanarArm& arm, const PotentialField& field,
                                   const Vec2& start, const ArmTrajectoryOptions& options) {
   require(arm.n() == 2, "arm", "the pipeline uses the half-angle IK: the arm needs 2 links, has " +
                                    fmt(arm.n()));
-  require(options.n_nodes >= 2, "n_nodes", "must be at least 2 (got " +
-                                               fmt(options.n_nodes) + ")");
-  require_positive(options.v_max, "v_max");
+  validate(options);
 
   ArmTrajectory out;
   out.path = plan_gradient(field, start, options.plan);  // validates start, goal, options
@@ -48,7 +62,7 @@ ArmTrajectory plan_arm_trajectory(const PlanarArm& arm, const PotentialField& fi
       out.t_nodes.resize(0);
       return out;
     }
-    out.q_nodes.row(i) = options.elbow_up ? ik.elbow_up.row(i) : ik.elbow_down.row(i);
+    out.q_nodes.row(i) = options.elbow == ElbowBranch::up ? ik.elbow_up.row(i) : ik.elbow_down.row(i);
     // The IK wraps angles to (-pi, pi]; a joint crossing pi would jump by 2 pi.
     if (i > 0) {
       for (int j = 0; j < 2; ++j) {

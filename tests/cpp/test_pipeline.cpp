@@ -44,7 +44,7 @@ TEST(Pipeline, PaperScenarioFollowsPathThroughEveryNode) {
 
 TEST(Pipeline, ElbowDownBranch) {
   ArmTrajectoryOptions o;
-  o.elbow_up = false;
+  o.elbow = ElbowBranch::down;
   const auto tr = plan_arm_trajectory(paper_arm(), paper_field(), Vec2(0, 0), o);
   ASSERT_EQ(tr.status, PipelineStatus::ok);
   for (int i = 0; i < tr.q_nodes.rows(); ++i) EXPECT_GE(tr.q_nodes(i, 1), -1e-12);

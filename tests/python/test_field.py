@@ -232,5 +232,5 @@ def test_docstring_examples():
 def test_max_iter_is_bounded():
     # every iteration stores a path point: 1e9 iterations with a tiny step used to run for minutes
     f = ml.PotentialField([100.0, 100.0], [[30.0, 10.0]])
-    with pytest.raises(ValueError, match="^max_iterations: must be at most"):
+    with pytest.raises(ValueError, match=r"^max_iterations: must lie in \[0, 10000000\]"):
         ml.plan_gradient(f, [0.0, 0.0], step=1e-9, max_iterations=10 ** 9)

@@ -38,6 +38,16 @@ FRONT_ENDS = {
 
 
     # ik.hpp, field.hpp, line_field.hpp, pipeline.hpp, spline.hpp
+    "ik_jacobian": (lambda **kw: ml.ik_jacobian(ml.PlanarArm([1.0, 1.0]), (1.0, 1.0), (0.3, 0.3), **kw),
+                    "ml_ik_jacobian(ml_planar_arm([1 1]), [1 1], [0.3 0.3]{})", None, "ik_jacobian"),
+    "PotentialField": (lambda **kw: ml.PotentialField((100, 100), [(30, 10)], **kw),
+                       "ml_potential_field([100 100], [30 10]{})", "ml_potential_field", "PotentialField.__init__"),
+    "plan_gradient": (lambda **kw: ml.plan_gradient(ml.PotentialField((5, 0), []), (0, 0), **kw),
+                      "ml_plan_gradient(ml_potential_field([5 0], []), [0 0]{})", "ml_plan_gradient", "plan_gradient"),
+    "plan_arm_trajectory": (lambda **kw: ml.plan_arm_trajectory(ml.PlanarArm([1.0, 1.0]), ml.PotentialField((1.5, 0), []),
+                                                                (1.0, 1.0), **kw),
+                            "ml_plan_arm_trajectory(ml_planar_arm([1 1]), ml_potential_field([1.5 0], []), [1 1]{})",
+                            "ml_plan_arm_trajectory", "plan_arm_trajectory"),
 
 
     # astar.hpp, rrt.hpp, timestep.hpp, contact.hpp, mobile.hpp
@@ -59,7 +69,10 @@ def test_defaults_of_the_table_are_the_structs():
     # The table reads defaults from the options struct, so a constructed
     # optimiser reports them back (unset optionals resolved).
     for owner, (make, *_) in FRONT_ENDS.items():
-        opts = make().options
+        made = make()
+        if not hasattr(made, "options"):
+            continue  # a function: its signature's defaults are the table's (option_arg), checked in the stub
+        opts = made.options
         for row in TABLES[owner]:
             if row["refused"] or row["optional"]:
                 continue
@@ -89,7 +102,11 @@ def test_octave_help_quotes_the_table_defaults(owner):
         if name not in rows:
             continue
         want = rows[name]["default"].replace(" ", "")
-        assert value.lower() == want.lower(), f"{owner} help quotes {name} {value}, the table says {want}"
+        try:  # a number may be spelled otherwise (2e4 for 20000)
+            same = float(value) == float(want)
+        except ValueError:
+            same = value.lower() == want.lower()
+        assert same, f"{owner} help quotes {name} {value}, the table says {want}"
         checked += 1
     assert checked >= 3
 
@@ -209,8 +226,12 @@ def test_octave_errors_equal_python_for_every_option(tmp_path):
         pytest.skip("octave-cli or the built MEX file is not available")
     want = []
     for owner, name, _, py_v in CASES:
-        with pytest.raises(ValueError) as e:
+        with pytest.raises((ValueError, TypeError)) as e:
             FRONT_ENDS[owner][0](**{name: py_v})
+        if e.type is TypeError:  # an unknown keyword of a fixed signature: Python's own error
+            assert name == "no_such_option", str(e.value)
+            want.append(f"{name}: unknown {owner} option (known: ")
+            continue
         want.append(str(e.value))
         assert str(e.value).startswith(name + ": "), str(e.value)
     lines = [f"addpath('{ROOT / 'bindings' / 'octave' / 'inst'}'); addpath('{mex}');"]
@@ -223,4 +244,6 @@ def test_octave_errors_equal_python_for_every_option(tmp_path):
     got = [line for line in out.stdout.splitlines() if line.startswith("motionlab:") or line == "NO ERROR"]
     assert len(got) == len(CASES), out.stdout + out.stderr
     for (owner, name, oct_v, _), w, g in zip(CASES, want, got):
-        assert g == "motionlab:invalidArgument|" + w, f"{owner} {name}={oct_v}: Octave said {g!r}, Python {w!r}"
+        same = g.startswith("motionlab:invalidArgument|" + w) if w.endswith("(known: ") else \
+            g == "motionlab:invalidArgument|" + w
+        assert same, f"{owner} {name}={oct_v}: Octave said {g!r}, Python {w!r}"

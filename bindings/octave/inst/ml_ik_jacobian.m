@@ -1,9 +1,10 @@
 function r = ml_ik_jacobian(arm, target, q0, varargin)
 % ML_IK_JACOBIAN  Iterative IK of a planar arm by damped least squares.
 %   r = ml_ik_jacobian(arm, target, q0)
-%   r = ml_ik_jacobian(arm, target, q0, 'tol', 1e-10, 'max_iterations', 200, ...
-%                      'damping', [], 'lower', lo, 'upper', hi)
+%   r = ml_ik_jacobian(arm, target, q0, 'tol', t, 'max_iterations', k, ...
+%                      'damping', d, 'reshape_singular_start', tf, 'lower', lo, 'upper', hi)
 %   Steps q <- q + J' (J J' + lambda^2 I)^-1 e, e = target - fk(q).
+%   The options' defaults and ranges: table ik_jacobian of docs/options.md.
 %   'damping' empty (default): adaptive lambda (Levenberg-Marquardt trust
 %   region); a number fixes lambda, 0 = plain pseudo-inverse (with
 %   'max_iterations', 1 the textbook single update). 'lower'/'upper': joint limits
@@ -14,7 +15,8 @@ function r = ml_ik_jacobian(arm, target, q0, varargin)
 %   always 'unreachable', with the closest configuration found. With adaptive
 %   damping and no limits, a singular q0 (stretched or folded arm) is first
 %   bent into the uniform curl whose end effector lies at the target's
-%   distance and bearing; a fixed 'damping' starts from q0 as given.
+%   distance and bearing; a fixed 'damping' (or 'reshape_singular_start',
+%   false) starts from q0 as given.
 %
 %   'max_iter', the old spelling of 'max_iterations', is still accepted for one
 %   release (warning motionlab:deprecated).

@@ -4,8 +4,10 @@ function tr = ml_plan_arm_trajectory(arm, f, start, varargin)
 %   tr = ml_plan_arm_trajectory(arm, f, start, 'n_nodes', 10, 'elbow', 'up', 'v_max', 1)
 %   arm: 2-link arm from ml_planar_arm; f: field from ml_potential_field;
 %   start: 1 x 2 start of the end effector. The end effector's path comes
-%   from ml_plan_gradient (its options 'step', 'goal_tol', 'max_iterations',
-%   'escape', 'seed', 'n_walk', 'max_escapes' are accepted too); n_nodes
+%   from ml_plan_gradient (its options step, goal_tol, max_iterations,
+%   escape, seed, n_walk, max_escapes, oscillation_lag and progress_window
+%   are accepted too; defaults and ranges in table plan_arm_trajectory of
+%   docs/options.md); n_nodes
 %   points along it get half-angle IK on one elbow branch; a clamped cubic
 %   spline per joint runs through them, timed so the fastest joint just
 %   reaches v_max.

@@ -2,9 +2,15 @@ function p = ml_plan_gradient(f, start, varargin)
 % ML_PLAN_GRADIENT  Gradient-descent path on a potential field.
 %   p = ml_plan_gradient(f, start)
 %   p = ml_plan_gradient(f, start, 'step', 1, 'goal_tol', 1, 'max_iterations', 5000, ...
-%                        'escape', false, 'seed', 0, 'n_walk', 20, 'max_escapes', 10)
+%                        'escape', false, 'seed', 0, 'n_walk', 20, 'max_escapes', 10, ...
+%                        'oscillation_lag', 8, 'progress_window', 100)
+%   (the defaults; ranges in table plan_gradient of docs/options.md)
 %
-%   Steps x <- x + step*F/|F| from start until |x - goal| < goal_tol.
+%   Steps x <- x + step*F/|F| from start until |x - goal| < goal_tol. Stuck
+%   points: no step/2 of progress in progress_window steps, or back within
+%   step/2 of a point visited oscillation_lag or more steps earlier; with
+%   'escape', true a stuck descent random-walks n_walk steps (seeded), at
+%   most max_escapes times.
 %   The result struct has fields
 %     path            kx2, the start, every step, the last point
 %     status          'reached', 'local_minimum', 'oscillation' or 'max_iterations'

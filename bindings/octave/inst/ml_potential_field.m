@@ -7,7 +7,8 @@ function f = ml_potential_field(goal, obstacles, varargin)
 %   obstacles  kx2 points [x y], kx3 circles [x y R], or [] for none.
 %   Options: 'zeta' attractive gain, 'd' distance where the parabolic bowl
 %   becomes a cone, 'eta' repulsive gain, 'rho0' distance of influence
-%   (measured from a circle's rim).
+%   (measured from a circle's rim); all positive (table PotentialField of
+%   docs/options.md).
 %   Returns a struct with fields goal, obstacles, zeta, d, eta, rho0 that the
 %   ml_field_* functions and ml_plan_gradient accept. The goal must lie
 %   outside every obstacle.

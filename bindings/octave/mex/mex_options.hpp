@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "mexutil.hpp"
 #include "motionlab/option_table.hpp"
@@ -22,11 +23,38 @@ inline motionlab::OptionValue option_value(const motionlab::OptionSpec& spec, co
                                          std::to_string(mxGetM(a)) + "x" + std::to_string(mxGetN(a)));
 }
 
+// opts with the pair of an old spelling renamed to the current one
+// (Options::spelled warns motionlab:deprecated; both spellings is an error).
+inline Options respelled(Options opts, const char* name, const char* old) {
+  if (std::string(opts.spelled(name, old)) == old) {
+    opts.values[name] = opts.values[old];
+    opts.values.erase(old);
+  }
+  return opts;
+}
+
 template <class O>
 O options_from_pairs(const motionlab::OptionTable<O>& t, const Options& opts, O o = {}) {
   for (const auto& [name, value] : opts.values) t.set(o, name, option_value(t.spec(name), value));
   t.validate(o);
   return o;
+}
+
+// The same for a command that also takes pairs outside the table (arrays
+// such as joint limits, read by the command itself): those names are skipped
+// here, and an unknown name's message lists them with the table's.
+template <class O>
+O options_from_pairs(const motionlab::OptionTable<O>& t, const Options& opts,
+                     const std::vector<std::string>& others, O o = {}) {
+  Options rest = opts;
+  for (const auto& name : others) rest.values.erase(name);
+  for (const auto& kv : rest.values)
+    if (t.find(kv.first) == nullptr) {
+      std::vector<std::string> known = t.names();
+      known.insert(known.end(), others.begin(), others.end());
+      motionlab::option_unknown(t.owner(), kv.first, known);
+    }
+  return options_from_pairs(t, rest, std::move(o));
 }
 
 }  // namespace motionlab_mex

@@ -3,6 +3,7 @@
 // d, eta, rho0) and is rebuilt, and so re-validated, on every call.
 #include <cmath>
 
+#include "mex_options.hpp"
 #include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/field.hpp"
@@ -36,18 +37,7 @@ int int_option(const Options& opts, const char* name, int dflt) {
 }
 
 GradientOptions gradient_options(const Options& opts) {
-  GradientOptions o;
-  o.step = opts.scalar("step", o.step);
-  o.goal_tol = opts.scalar("goal_tol", o.goal_tol);
-  o.max_iter = int_option(opts, opts.spelled("max_iterations", "max_iter"), o.max_iter);
-  o.escape = opts.flag("escape", o.escape);
-  const double seed = opts.scalar("seed", 0.0);
-  if (seed < 0 || seed != std::floor(seed) || seed > 9007199254740992.0)
-    invalid("seed", "must be a non-negative integer");
-  o.seed = static_cast<std::uint64_t>(seed);
-  o.n_walk = int_option(opts, "n_walk", o.n_walk);
-  o.max_escapes = int_option(opts, "max_escapes", o.max_escapes);
-  return o;
+  return options_from_pairs(gradient_option_table(), respelled(opts, "max_iterations", "max_iter"));
 }
 
 mxArray* gradient_path_struct(const GradientPath& p) {
@@ -79,15 +69,13 @@ FieldPart part_option(const Options& opts) {
 
 namespace {
 
-// ml_potential_field(goal, obstacles, 'zeta', z, 'd', d, 'eta', e, 'rho0', r)
+// ml_potential_field(goal, obstacles, 'zeta', z, 'd', d, 'eta', e, 'rho0', r): potential_field_option_table()
 void cmd_potential_field(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 2) need_args(nrhs, 2, 2, "potential_field");
-  Options opts(nrhs, prhs, 2);
-  opts.check_known({"zeta", "d", "eta", "rho0"});
+  const PotentialFieldParams p = options_from_pairs(potential_field_option_table(), Options(nrhs, prhs, 2));
   const Vec2 goal = arg_vector(prhs[0], "goal", 2);
   MatX obs = mxGetNumberOfElements(prhs[1]) == 0 ? MatX(0, 2) : MatX(arg_matrix(prhs[1], "obstacles"));
-  PotentialField f(goal, obs, opts.scalar("zeta", 1.0), opts.scalar("d", 20.0), opts.scalar("eta", 2e4),
-                   opts.scalar("rho0", 15.0));
+  PotentialField f(goal, obs, p);
   plhs[0] = make_struct({{"goal", to_mx(MatX(f.goal().transpose()))},
                          {"obstacles", to_mx(f.obstacles())},
                          {"zeta", to_mx(f.zeta())},
@@ -145,15 +133,13 @@ void cmd_field_grid(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) 
   if (nlhs > 2) plhs[2] = Fy; else mxDestroyArray(Fy);
 }
 
-// ml_plan_gradient(f, start, 'step', .., 'goal_tol', .., 'max_iterations', .., 'escape', ..,
-//                  'seed', .., 'n_walk', .., 'max_escapes', ..)
+// ml_plan_gradient(f, start, name, value, ...): the options of gradient_option_table()
 void cmd_plan_gradient(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 2) need_args(nrhs, 2, 2, "plan_gradient");
-  Options opts(nrhs, prhs, 2);
-  opts.check_known({"step", "goal_tol", "max_iterations", "max_iter", "escape", "seed", "n_walk", "max_escapes"});
+  const GradientOptions o = gradient_options(Options(nrhs, prhs, 2));
   const PotentialField f = field_from_struct(prhs[0]);
   const Vec2 start = arg_vector(prhs[1], "start", 2);
-  plhs[0] = gradient_path_struct(plan_gradient(f, start, gradient_options(opts)));
+  plhs[0] = gradient_path_struct(plan_gradient(f, start, o));
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include "mexutil.hpp"
 #include "motionlab/ik.hpp"
 
+#include "mex_options.hpp"
 #include "mex_types.hpp"
 
 using namespace motionlab_mex;
@@ -11,21 +12,16 @@ mxArray* row(const Eigen::VectorXd& v) { return to_mx(Eigen::MatrixXd(v.transpos
 }  // namespace
 
 // ik_jacobian(arm, target, q0, 'tol', t, 'max_iterations', k, 'damping', d, 'lower', lo, 'upper', hi)
-// -> struct(q, status, iterations, error, limited). 'damping', [] means adaptive.
+// -> struct(q, status, iterations, error, limited); the options are ik_option_table()'s
+// ('damping', [] means adaptive), beside the joint limits 'lower' and 'upper'.
 static void cmd_ik_jacobian(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 3) need_args(nrhs, 3, 3, "ik_jacobian");
   const auto arm = arm_from_struct(prhs[0], "arm");
   const auto t = arg_vector(prhs[1], "target", 2);
   const auto q0 = arg_vector(prhs[2], "q0", arm.n());
-  const Options opts(nrhs, prhs, 3);
-  opts.check_known({"tol", "max_iterations", "max_iter", "damping", "lower", "upper"});
-  motionlab::IKOptions o;
-  o.tol = opts.scalar("tol", o.tol);
-  const char* iters = opts.spelled("max_iterations", "max_iter");
-  const double k = opts.scalar(iters, o.max_iter);
-  if (k != std::floor(k) || k > 1e9) motionlab::invalid(iters, "must be a whole number");
-  o.max_iter = static_cast<int>(k);
-  if (const mxArray* d = opts.get("damping"); d && !mxIsEmpty(d)) o.damping = arg_scalar(d, "damping");
+  Options opts = respelled(Options(nrhs, prhs, 3), "max_iterations", "max_iter");
+  if (const mxArray* d = opts.get("damping"); d && mxIsEmpty(d)) opts.values.erase("damping");  // [] = adaptive
+  motionlab::IKOptions o = options_from_pairs(motionlab::ik_option_table(), opts, {"lower", "upper"});
   if (const mxArray* lo = opts.get("lower")) o.lower = arg_vector(lo, "lower", arm.n(), false);
   if (const mxArray* hi = opts.get("upper")) o.upper = arg_vector(hi, "upper", arm.n(), false);
   const motionlab::IKResult r = motionlab::ik_jacobian(arm, motionlab::Vec2(t[0], t[1]), q0, o);

@@ -1,4 +1,5 @@
 // MEX command of paper 001's pipeline (field path -> IK -> joint spline).
+#include "mex_options.hpp"
 #include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/pipeline.hpp"
@@ -6,25 +7,14 @@
 using namespace motionlab;
 using namespace motionlab_mex;
 
-// plan_arm_trajectory(arm, f, start, 'n_nodes', k, 'elbow', 'up'|'down', 'v_max', v,
-//                     planner options of ml_plan_gradient ...)
+// plan_arm_trajectory(arm, f, start, name, value, ...): the options of arm_trajectory_option_table()
 static void cmd_plan_arm_trajectory(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 3) need_args(nrhs, 3, 3, "plan_arm_trajectory");
-  Options opts(nrhs, prhs, 3);
-  opts.check_known({"n_nodes", "elbow", "v_max", "step", "goal_tol", "max_iterations", "max_iter", "escape", "seed",
-                    "n_walk", "max_escapes"});
+  const ArmTrajectoryOptions o =
+      options_from_pairs(arm_trajectory_option_table(), respelled(Options(nrhs, prhs, 3), "max_iterations", "max_iter"));
   const PlanarArm arm = arm_from_struct(prhs[0], "arm");
   const PotentialField f = field_from_struct(prhs[1]);
   const Vec2 start = arg_vector(prhs[2], "start", 2);
-  ArmTrajectoryOptions o;
-  o.plan = gradient_options(opts);
-  o.n_nodes = int_option(opts, "n_nodes", o.n_nodes);
-  o.v_max = opts.scalar("v_max", o.v_max);
-  if (const mxArray* e = opts.get("elbow")) {
-    const std::string elbow = arg_string(e, "elbow");
-    if (elbow != "up" && elbow != "down") invalid("elbow", "must be 'up' or 'down', got '" + elbow + "'");
-    o.elbow_up = elbow == "up";
-  }
   const ArmTrajectory tr = plan_arm_trajectory(arm, f, start, o);
   MatX idx = tr.node_index.cast<double>().array() + 1.0;  // 1-based rows of path
   plhs[0] = make_struct({{"status", to_mx(std::string(to_string(tr.status)))},

@@ -74,7 +74,7 @@ class IKResult:
 def ik_jacobian(arm: PlanarArm, target: ArrayLike, q0: ArrayLike, tol: float = 1e-10,
                 max_iterations: int = 200, damping: Optional[float] = None,
                 lower: Optional[ArrayLike] = None,
-                upper: Optional[ArrayLike] = None, *,
+                upper: Optional[ArrayLike] = None, reshape_singular_start: bool = True, *,
                 max_iter: Optional[int] = None) -> IKResult: ...  # max_iter: deprecated spelling
 
 class HalfAngleIK:
@@ -215,6 +215,8 @@ class PotentialField:
     def eta(self) -> float: ...
     @property
     def rho0(self) -> float: ...
+    @property
+    def options(self) -> Dict[str, Any]: ...
     # A single point (2,) gives a float; m points (m, 2) give an (m,) array.
     def potential(self, P: ArrayLike) -> Union[float, NDArray]: ...
     def attractive(self, P: ArrayLike) -> Union[float, NDArray]: ...
@@ -251,6 +253,8 @@ def plan_gradient(
     seed: SeedLike = 0,
     n_walk: int = 20,
     max_escapes: int = 10,
+    oscillation_lag: int = 8,
+    progress_window: int = 100,
     *,
     max_iter: Optional[int] = None,  # deprecated spelling of max_iterations
 ) -> GradientPath: ...
@@ -284,7 +288,8 @@ class ArmTrajectory:
 def plan_arm_trajectory(arm: PlanarArm, field: PotentialField, start: npt.ArrayLike, n_nodes: int = 10,
                         elbow: str = "up", v_max: float = 1.0, step: float = 1.0, goal_tol: float = 1.0,
                         max_iterations: int = 5000, escape: bool = False, seed: SeedLike = 0,
-                        n_walk: int = 20, max_escapes: int = 10, *,
+                        n_walk: int = 20, max_escapes: int = 10, oscillation_lag: int = 8,
+                        progress_window: int = 100, *,
                         max_iter: Optional[int] = None) -> ArmTrajectory: ...  # max_iter: deprecated
 
 # ---- contour ------------------------------------------------------------

@@ -4,6 +4,7 @@
 #include "convert.hpp"
 #include "motionlab/field.hpp"
 #include "nogil.hpp"
+#include "options.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -72,16 +73,13 @@ std::string path_repr(const GradientPath& p) {
   return s.str();
 }
 
-// Integers: Python ints and numpy integers (anything with __index__), not bools.
-int int_arg(py::handle obj, const char* name) {
-  const long long v = to_integer(obj, name);
-  if (v < -2147483647LL || v > 2147483647LL) throw py::value_error(std::string(name) + ": out of range");
-  return static_cast<int>(v);
-}
-
 }  // namespace
 
 static void init_field(py::module_& m) {
+  const auto& ft = potential_field_option_table();
+  const auto& gt = gradient_option_table();
+  publish("PotentialField", specs_of(ft));
+  publish("plan_gradient", specs_of(gt));
   py::enum_<PlanStatus>(m, "PlanStatus",
                         "Outcome of a path planner (one enum shared by every planner; each\n"
                         "documents the values it returns).\n\n"
@@ -97,7 +95,7 @@ static void init_field(py::module_& m) {
       .value("blocked", PlanStatus::blocked)
       .value("infeasible", PlanStatus::infeasible);
 
-  py::class_<PotentialField>(m, "PotentialField", R"doc(
+  py::class_<PotentialField>(m, "PotentialField", with_options_doc(R"doc(
 Artificial potential field of a point robot: a goal that attracts (parabolic
 bowl within ``d`` of the goal, cone beyond) and obstacles that repel within
 ``rho0`` of their rim.
@@ -112,16 +110,21 @@ bowl within ``d`` of the goal, cone beyond) and obstacles that repel within
 12.5
 >>> f.force((103, 104)).tolist()
 [-3.0, -4.0]
-)doc")
+)doc", specs_of(ft)))
       .def(py::init([](py::handle goal, py::handle obstacles, py::handle zeta, py::handle d, py::handle eta,
                        py::handle rho0) {
+             const auto& t = potential_field_option_table();
              Vec2 g = to_vector(goal, "goal", 2);
              MatX o = obstacles_arg(obstacles);
-             return PotentialField(g, o, to_scalar(zeta, "zeta"), to_scalar(d, "d"), to_scalar(eta, "eta"),
-                                   to_scalar(rho0, "rho0"));
+             PotentialFieldParams p;
+             set_option(t, p, "zeta", zeta);
+             set_option(t, p, "d", d);
+             set_option(t, p, "eta", eta);
+             set_option(t, p, "rho0", rho0);
+             return PotentialField(g, o, p);
            }),
-           py::arg("goal"), py::arg("obstacles"), py::arg("zeta") = 1.0, py::arg("d") = 20.0,
-           py::arg("eta") = 2e4, py::arg("rho0") = 15.0)
+           py::arg("goal"), py::arg("obstacles"), option_arg(ft, "zeta"), option_arg(ft, "d"), option_arg(ft, "eta"),
+           option_arg(ft, "rho0"))
       .def_property_readonly("goal", [](const PotentialField& f) { return to_numpy(VecX(f.goal())); },
                              "Goal position (2,).")
       .def_property_readonly("obstacles", [](const PotentialField& f) { return to_numpy(f.obstacles()); },
@@ -130,6 +133,10 @@ bowl within ``d`` of the goal, cone beyond) and obstacles that repel within
       .def_property_readonly("d", &PotentialField::d, "Distance where the bowl turns into a cone.")
       .def_property_readonly("eta", &PotentialField::eta, "Repulsive gain.")
       .def_property_readonly("rho0", &PotentialField::rho0, "Distance of influence of an obstacle.")
+      .def_property_readonly(
+          "options", [](const PotentialField& f) { return options_dict(potential_field_option_table(), f.params()); },
+          "The parameters as a dict (a copy).\n\n"
+          ">>> import motionlab as ml\n>>> ml.PotentialField((0, 0), [], eta=5.0).options['eta']\n5.0")
       .def(
           "potential", [](const PotentialField& f, py::handle P) { return potential_py(f, P, FieldPart::total); },
           py::arg("P"), R"doc(
@@ -262,37 +269,41 @@ random walks (``path[begin:end]``, starting at the stuck point).
   m.def(
       "plan_gradient",
       [](const PotentialField& f, py::handle start, py::handle step, py::handle goal_tol,
-         py::handle max_iterations, bool escape, py::handle seed, py::handle n_walk, py::handle max_escapes,
-         py::handle max_iter) {
+         py::handle max_iterations, py::handle escape, py::handle seed, py::handle n_walk, py::handle max_escapes,
+         py::handle oscillation_lag, py::handle progress_window, py::handle max_iter) {
+        const auto& t = gradient_option_table();
         Vec2 s = to_vector(start, "start", 2);
         GradientOptions o;
-        o.step = to_scalar(step, "step");
-        o.goal_tol = to_scalar(goal_tol, "goal_tol");
-        o.max_iter = deprecated_max_iter(max_iter) ? int_arg(max_iter, "max_iter")
-                                                   : int_arg(max_iterations, "max_iterations");
-        o.escape = escape;
-        o.seed = to_seed(seed);
-        o.n_walk = int_arg(n_walk, "n_walk");
-        o.max_escapes = int_arg(max_escapes, "max_escapes");
+        set_option(t, o, "step", step);
+        set_option(t, o, "goal_tol", goal_tol);
+        set_option(t, o, "max_iterations", deprecated_max_iter(max_iter) ? max_iter : max_iterations);
+        set_option(t, o, "escape", escape);
+        set_option(t, o, "seed", seed);
+        set_option(t, o, "n_walk", n_walk);
+        set_option(t, o, "max_escapes", max_escapes);
+        set_option(t, o, "oscillation_lag", oscillation_lag);
+        set_option(t, o, "progress_window", progress_window);
         return without_gil([&] { return plan_gradient(f, s, o); });
       },
-      py::arg("field"), py::arg("start"), py::arg("step") = 1.0, py::arg("goal_tol") = 1.0,
-      py::arg("max_iterations") = 5000, py::arg("escape") = false, py::arg("seed") = 0, py::arg("n_walk") = 20,
-      py::arg("max_escapes") = 10, py::kw_only(), py::arg("max_iter") = py::none(), R"doc(
+      py::arg("field"), py::arg("start"), option_arg(gt, "step"), option_arg(gt, "goal_tol"),
+      option_arg(gt, "max_iterations"), option_arg(gt, "escape"), option_arg(gt, "seed"), option_arg(gt, "n_walk"),
+      option_arg(gt, "max_escapes"), option_arg(gt, "oscillation_lag"), option_arg(gt, "progress_window"),
+      py::kw_only(), py::arg("max_iter") = py::none(), with_options_doc(R"doc(
 Gradient descent on the field from ``start``: x <- x + step * F/|F| until
 |x - goal| < goal_tol. Stops with ``local_minimum`` (|F| ~ 0, no progress
-for 100 steps, or the next step would enter an obstacle), ``oscillation``
-(back within step/2 of a point visited 8 or more steps earlier) or
-``max_iterations``. With ``escape=True`` a stuck descent random-walks
-``n_walk`` steps (seeded) and resumes, at most ``max_escapes`` times.
-``max_iter`` is the deprecated spelling of ``max_iterations``.
+for ``progress_window`` steps, or the next step would enter an obstacle),
+``oscillation`` (back within step/2 of a point visited ``oscillation_lag``
+or more steps earlier) or ``max_iterations``. With ``escape=True`` a stuck
+descent random-walks ``n_walk`` steps (seeded) and resumes, at most
+``max_escapes`` times. ``max_iter`` is the deprecated spelling of
+``max_iterations``.
 
 >>> import motionlab as ml
 >>> f = ml.PotentialField((100, 100), [(30, 10), (30, 50), (50, 10)])
 >>> p = ml.plan_gradient(f, (0, 0))
 >>> p.status == ml.PlanStatus.reached, p.final_distance < 1.0
 (True, True)
-)doc");
+)doc", specs_of(gt)));
 }
 
 MOTIONLAB_BIND(40, init_field)

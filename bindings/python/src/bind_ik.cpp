@@ -6,6 +6,7 @@
 #include "convert.hpp"
 #include "motionlab/ik.hpp"
 #include "nogil.hpp"
+#include "options.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -157,6 +158,7 @@ True
 )doc";
 
 static void init_ik(py::module_& m) {
+  publish("ik_jacobian", specs_of(motionlab::ik_option_table()));
   py::enum_<IKStatus>(m, "IKStatus", R"doc(
 Outcome of :func:`ik_jacobian`.
 
@@ -208,22 +210,27 @@ Attributes: ``q`` (n,) joint angles, ``status`` (:class:`IKStatus`),
 
   m.def(
       "ik_jacobian",
-      [](const PlanarArm& arm, py::object target, py::object q0, py::object tol, int max_iterations,
-         py::object damping, py::object lower, py::object upper, py::handle max_iter) {
+      [](const PlanarArm& arm, py::object target, py::object q0, py::handle tol, py::handle max_iterations,
+         py::handle damping, py::object lower, py::object upper, py::handle reshape_singular_start,
+         py::handle max_iter) {
+        const auto& table = motionlab::ik_option_table();
         motionlab::IKOptions o;
         const Eigen::VectorXd t = to_vector(target, "target", 2);
         const Eigen::VectorXd q = to_vector(q0, "q0", arm.n());
-        o.tol = to_scalar(tol, "tol");
-        o.max_iter = deprecated_max_iter(max_iter) ? to_int(max_iter, "max_iter") : max_iterations;
-        if (!damping.is_none()) o.damping = to_scalar(damping, "damping");
+        set_option(table, o, "tol", tol);
+        set_option(table, o, "max_iterations", deprecated_max_iter(max_iter) ? max_iter : max_iterations);
+        set_option(table, o, "damping", damping);
+        set_option(table, o, "reshape_singular_start", reshape_singular_start);
         // Limits may be +-inf (one-sided); NaN is rejected by the core.
         if (!lower.is_none()) o.lower = to_vector(lower, "lower", arm.n(), false);
         if (!upper.is_none()) o.upper = to_vector(upper, "upper", arm.n(), false);
         return without_gil([&] { return motionlab::ik_jacobian(arm, motionlab::Vec2(t[0], t[1]), q, o); });
       },
-      py::arg("arm"), py::arg("target"), py::arg("q0"), py::arg("tol") = 1e-10,
-      py::arg("max_iterations") = 200, py::arg("damping") = py::none(), py::arg("lower") = py::none(),
-      py::arg("upper") = py::none(), py::kw_only(), py::arg("max_iter") = py::none(), R"doc(
+      py::arg("arm"), py::arg("target"), py::arg("q0"), option_arg(motionlab::ik_option_table(), "tol"),
+      option_arg(motionlab::ik_option_table(), "max_iterations"), option_arg(motionlab::ik_option_table(), "damping"),
+      py::arg("lower") = py::none(), py::arg("upper") = py::none(),
+      option_arg(motionlab::ik_option_table(), "reshape_singular_start"), py::kw_only(),
+      py::arg("max_iter") = py::none(), with_options_doc(R"doc(
 Iterative Jacobian IK of a planar chain by damped least squares.
 
 Each step is ``q <- q + J^T (J J^T + lambda^2 I)^-1 e`` with ``e = target - fk(q)``.
@@ -242,7 +249,8 @@ uniform curl ``(theta, delta, ..., delta)`` whose end effector lies at the
 target's distance and bearing (of its two mirror images the one nearer
 ``q0``), kept when it lowers ``|e|``; the linear model of a stretched chain
 sees only the error across the arm, so the plain iteration would spend its
-first steps bending it. A fixed ``damping`` iterates from ``q0`` as given.
+first steps bending it. A fixed ``damping`` (or ``reshape_singular_start=False``)
+iterates from ``q0`` as given.
 
 Returns an :class:`IKResult`.
 
@@ -256,7 +264,7 @@ Returns an :class:`IKResult`.
 'converged'
 >>> ml.ik_jacobian(arm, (180.0, 0.0), (0.0, 0.0), damping=0.0).status.name
 'singular'
-)doc");
+)doc", specs_of(motionlab::ik_option_table())));
 
   py::class_<HalfAngleResult>(m, "HalfAngleIK", R"doc(
 Result of :func:`ik_halfangle` (read-only): ``elbow_up`` and ``elbow_down``

@@ -1,6 +1,7 @@
 // Python side of the core's option tables (options.hpp): value conversion,
 // the docstring section, and motionlab._core._option_tables() for the tests
 // that hold the docs, stubs and Octave help to the tables.
+#include <cmath>
 #include <deque>
 #include <map>
 
@@ -24,7 +25,15 @@ OptionValue option_value(const OptionSpec& spec, py::handle v) {
   PyObject* p = v.ptr();
   if (PyBool_Check(p)) return OptionValue{p == Py_True};
   if (PyUnicode_Check(p)) return OptionValue{v.cast<std::string>()};
-  if (PyFloat_Check(p)) return OptionValue{PyFloat_AsDouble(p)};
+  // A seed is an int in Python (to_seed's rule): a whole float is refused
+  // there; a fractional one gets the table's message, as in Octave.
+  auto whole_float_seed = [&](double x) {
+    if (spec.kind == OptionKind::seed && std::isfinite(x) && x == std::floor(x)) to_seed(v, spec.name);
+  };
+  if (PyFloat_Check(p)) {
+    whole_float_seed(PyFloat_AsDouble(p));
+    return OptionValue{PyFloat_AsDouble(p)};
+  }
   if (PyLong_Check(p)) {
     int overflow = 0;
     const long long i = PyLong_AsLongLongAndOverflow(p, &overflow);
@@ -41,7 +50,10 @@ OptionValue option_value(const OptionSpec& spec, py::handle v) {
     py::module_ np = py::module_::import("numpy");
     if (py::isinstance(v, np.attr("bool_"))) return OptionValue{v.cast<bool>()};
     if (py::isinstance(v, np.attr("integer"))) return option_value(spec, py::reinterpret_borrow<py::object>(v).attr("__index__")());
-    if (py::isinstance(v, np.attr("floating"))) return OptionValue{v.cast<double>()};
+    if (py::isinstance(v, np.attr("floating"))) {
+      whole_float_seed(v.cast<double>());
+      return OptionValue{v.cast<double>()};
+    }
     if (spec.kind == OptionKind::seed) return OptionValue{to_seed(v, spec.name)};  // Generator, SeedSequence
   }
   option_type_error(spec, std::string(py::repr(v)));

@@ -2,6 +2,7 @@
 #include "convert.hpp"
 #include "motionlab/pipeline.hpp"
 #include "nogil.hpp"
+#include "options.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -9,6 +10,8 @@ using namespace motionlab;
 using motionlab_py::to_numpy;
 
 static void init_pipeline(py::module_& m) {
+  const auto& t = arm_trajectory_option_table();
+  motionlab_py::publish("plan_arm_trajectory", motionlab_py::specs_of(t));
   py::enum_<PipelineStatus>(m, "PipelineStatus",
                             R"doc(Outcome of plan_arm_trajectory: ok, path_failed or unreachable.
 
@@ -59,31 +62,35 @@ joint angles and times, and the joint spline.
 
   m.def(
       "plan_arm_trajectory",
-      [](const PlanarArm& arm, const PotentialField& field, py::handle start, int n_nodes,
-         const std::string& elbow, double v_max, double step, double goal_tol, int max_iterations,
-         bool escape, motionlab_py::Seed seed, int n_walk, int max_escapes, py::handle max_iter) {
+      [](const PlanarArm& arm, const PotentialField& field, py::handle start, py::handle n_nodes, py::handle elbow,
+         py::handle v_max, py::handle step, py::handle goal_tol, py::handle max_iterations, py::handle escape,
+         py::handle seed, py::handle n_walk, py::handle max_escapes, py::handle oscillation_lag,
+         py::handle progress_window, py::handle max_iter) {
+        using motionlab_py::set_option;
+        const auto& t = arm_trajectory_option_table();
         const Vec2 s = motionlab_py::to_vector(start, "start", 2);
-        if (elbow != "up" && elbow != "down")
-          throw std::invalid_argument("elbow: must be 'up' or 'down', got '" + elbow + "'");
         ArmTrajectoryOptions o;
-        o.n_nodes = n_nodes;
-        o.elbow_up = elbow == "up";
-        o.v_max = v_max;
-        o.plan.step = step;
-        o.plan.goal_tol = goal_tol;
-        o.plan.max_iter = motionlab_py::deprecated_max_iter(max_iter) ? motionlab_py::to_int(max_iter, "max_iter")
-                                                                      : max_iterations;
-        o.plan.escape = escape;
-        o.plan.seed = seed;
-        o.plan.n_walk = n_walk;
-        o.plan.max_escapes = max_escapes;
+        set_option(t, o, "n_nodes", n_nodes);
+        set_option(t, o, "elbow", elbow);
+        set_option(t, o, "v_max", v_max);
+        set_option(t, o, "step", step);
+        set_option(t, o, "goal_tol", goal_tol);
+        set_option(t, o, "max_iterations", motionlab_py::deprecated_max_iter(max_iter) ? max_iter : max_iterations);
+        set_option(t, o, "escape", escape);
+        set_option(t, o, "seed", seed);
+        set_option(t, o, "n_walk", n_walk);
+        set_option(t, o, "max_escapes", max_escapes);
+        set_option(t, o, "oscillation_lag", oscillation_lag);
+        set_option(t, o, "progress_window", progress_window);
         return motionlab_py::without_gil([&] { return plan_arm_trajectory(arm, field, s, o); });
       },
-      py::arg("arm"), py::arg("field"), py::arg("start"), py::arg("n_nodes") = 10,
-      py::arg("elbow") = "up", py::arg("v_max") = 1.0, py::arg("step") = 1.0,
-      py::arg("goal_tol") = 1.0, py::arg("max_iterations") = 5000, py::arg("escape") = false,
-      py::arg("seed") = 0, py::arg("n_walk") = 20, py::arg("max_escapes") = 10, py::kw_only(),
-      py::arg("max_iter") = py::none(),
+      py::arg("arm"), py::arg("field"), py::arg("start"), motionlab_py::option_arg(t, "n_nodes"),
+      motionlab_py::option_arg(t, "elbow"), motionlab_py::option_arg(t, "v_max"), motionlab_py::option_arg(t, "step"),
+      motionlab_py::option_arg(t, "goal_tol"), motionlab_py::option_arg(t, "max_iterations"),
+      motionlab_py::option_arg(t, "escape"), motionlab_py::option_arg(t, "seed"), motionlab_py::option_arg(t, "n_walk"),
+      motionlab_py::option_arg(t, "max_escapes"), motionlab_py::option_arg(t, "oscillation_lag"),
+      motionlab_py::option_arg(t, "progress_window"), py::kw_only(), py::arg("max_iter") = py::none(),
+      motionlab_py::with_options_doc(
       R"doc(Paper 001's pipeline in one call: field path -> IK at nodes -> joint splines.
 
 The end effector's path comes from plan_gradient on ``field``; ``n_nodes``
@@ -91,8 +98,8 @@ points are taken along it at equal index spacing; the half-angle IK of the
 2-link ``arm`` gives their joint angles on one elbow branch (``"up"`` or
 ``"down"``), unwrapped so they are continuous; a clamped cubic spline per
 joint passes through them with the node spacing that makes the fastest joint
-just reach ``v_max``. The planner options (``step`` ... ``max_escapes``) are
-those of plan_gradient (``max_iter`` is the deprecated spelling of
+just reach ``v_max``. The planner options (``step`` ... ``progress_window``)
+are those of plan_gradient (``max_iter`` is the deprecated spelling of
 ``max_iterations``).
 
 >>> import motionlab as ml
@@ -103,7 +110,8 @@ those of plan_gradient (``max_iter`` is the deprecated spelling of
 ('ok', (8, 2))
 >>> round(float(tr.spline.max_velocity.max()), 9)   # the fastest joint just reaches v_max
 1.0
-)doc");
+)doc",
+          motionlab_py::specs_of(t)));
 }
 
 MOTIONLAB_BIND(60, init_pipeline)

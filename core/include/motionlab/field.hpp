@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "motionlab/common.hpp"
+#include "motionlab/option_table.hpp"
 #include "motionlab/plan_status.hpp"
 
 namespace motionlab {
@@ -32,14 +33,31 @@ struct FieldGrid {
   MatX U, Fx, Fy;
 };
 
+// The field's gains: the constructor's parameters by name (Python keywords,
+// Octave pairs), all positive.
+struct PotentialFieldParams {
+  double zeta = 1.0;   // attractive gain
+  double d = 20.0;     // distance from the goal where the parabolic bowl becomes a cone
+  double eta = 2e4;    // repulsive gain
+  double rho0 = 15.0;  // distance of influence of an obstacle, from its rim
+};
+
+const OptionTable<PotentialFieldParams>& potential_field_option_table();
+// The table's ranges (throws std::invalid_argument naming the parameter).
+void validate(const PotentialFieldParams& params);
+
 class PotentialField {
  public:
   // Clearance floor, relative to rho0, used for the force near and inside an obstacle.
   static constexpr double kRhoFloor = 1e-9;
 
   // obstacles: k x 2 (points x, y) or k x 3 (circles x, y, R); 0 rows = none.
-  PotentialField(const Vec2& goal, const Eigen::Ref<const MatX>& obstacles, double zeta = 1.0,
-                 double d = 20.0, double eta = 2e4, double rho0 = 15.0);
+  PotentialField(const Vec2& goal, const Eigen::Ref<const MatX>& obstacles,
+                 const PotentialFieldParams& params);
+  PotentialField(const Vec2& goal, const Eigen::Ref<const MatX>& obstacles,
+                 double zeta = PotentialFieldParams().zeta, double d = PotentialFieldParams().d,
+                 double eta = PotentialFieldParams().eta, double rho0 = PotentialFieldParams().rho0)
+      : PotentialField(goal, obstacles, PotentialFieldParams{zeta, d, eta, rho0}) {}
 
   const Vec2& goal() const { return goal_; }
   // The obstacles as given (k x 2 or k x 3; 0 x 2 when there are none).
@@ -50,6 +68,7 @@ class PotentialField {
   double d() const { return d_; }
   double eta() const { return eta_; }
   double rho0() const { return rho0_; }
+  PotentialFieldParams params() const { return {zeta_, d_, eta_, rho0_}; }
 
   // One point.
   double potential(const Vec2& x, FieldPart part = FieldPart::total) const;
@@ -112,7 +131,7 @@ constexpr double kForceTol = 1e-9;
 struct GradientOptions {
   double step = 1.0;       // alpha: length of every step
   double goal_tol = 1.0;   // reached when |x - goal| < goal_tol
-  int max_iter = 5000;     // descent steps plus random-walk steps
+  int max_iter = 5000;     // descent steps plus random-walk steps (named max_iterations)
   bool escape = false;     // random-walk escape from stuck points
   std::uint64_t seed = 0;  // seed of the walk's std::mt19937_64
   int n_walk = 20;         // steps per random walk
@@ -121,6 +140,12 @@ struct GradientOptions {
   int oscillation_lag = kOscillationLag;
   int progress_window = kProgressWindow;
 };
+
+// The planner's options by name (Python keywords, Octave pairs; max_iter is
+// named max_iterations there), with ranges and defaults.
+const OptionTable<GradientOptions>& gradient_option_table();
+// The table's ranges (throws std::invalid_argument naming the option).
+void validate(const GradientOptions& options);
 
 struct GradientPath {
   MatX path;  // k x 2: the start, every visited point, the last point

@@ -9,6 +9,7 @@
 
 #include "motionlab/common.hpp"
 #include "motionlab/kinematics.hpp"
+#include "motionlab/option_table.hpp"
 
 namespace motionlab {
 
@@ -68,6 +69,14 @@ struct IKOptions {
   // (docs/models/p001.md, "Singular starts").
   bool reshape_singular_start = true;
 };
+
+// The scalar options of ik_jacobian by name (Python keywords, Octave pairs;
+// max_iter is named max_iterations there), with ranges and defaults. The
+// joint limits lower/upper are arrays, passed beside them and checked
+// against the arm by ik_jacobian.
+const OptionTable<IKOptions>& ik_option_table();
+// The table's ranges (throws std::invalid_argument naming the option).
+void validate(const IKOptions& options);
 
 struct IKResult {
   VecX q;                                   // final joint angles (not wrapped)

@@ -152,6 +152,25 @@ class OptionTable {
     return *this;
   }
 
+  // Every option and rule of a nested options struct's table, under the same
+  // names (e.g. the field planner's options inside a pipeline's); defaults
+  // are read from O's initialiser of the member.
+  template <class S>
+  OptionTable& include(S O::*member, const OptionTable<S>& sub) {
+    for (const auto& sf : sub.fields()) {
+      Field f;
+      f.spec = sf.spec;
+      if (sf.spec.refused.empty()) {
+        f.set = [member, set = sf.set](O& o, const OptionValue& v) { set(o.*member, v); };
+        f.get = [member, get = sf.get](const O& o) { return get(o.*member); };
+        if (!f.spec.optional) f.spec.default_text = option_text(*f.get(O{}));
+      }
+      fields_.push_back(std::move(f));
+    }
+    for (const auto& r : sub.rules_) rules_.push_back([member, r](const O& o) { r(o.*member); });
+    return *this;
+  }
+
   // A rule between options, checked after the ranges (throws invalid_argument).
   OptionTable& rule(std::function<void(const O&)> check) {
     rules_.push_back(std::move(check));
@@ -199,6 +218,9 @@ class OptionTable {
   }
 
  private:
+  template <class>
+  friend class OptionTable;  // include() reads a nested table's rules
+
   template <class M>
   struct unwrap {
     using type = M;

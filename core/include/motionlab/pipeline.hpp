@@ -20,12 +20,22 @@ enum class PipelineStatus { ok, path_failed, unreachable };
 
 const char* to_string(PipelineStatus s);
 
+// The IK branch of every node: up has q2 <= 0, down q2 >= 0.
+enum class ElbowBranch { up, down };
+const char* to_string(ElbowBranch b);  // "up", "down"
+
 struct ArmTrajectoryOptions {
   GradientOptions plan;   // the field planner's options
   int n_nodes = 10;       // nodes taken at equal index spacing along the path, ends included
-  bool elbow_up = true;   // IK branch (q2 <= 0) for every node
+  ElbowBranch elbow = ElbowBranch::up;
   double v_max = 1.0;     // joint velocity limit [rad/s] that sets the node spacing
 };
+
+// The options by name (Python keywords, Octave pairs): n_nodes, elbow,
+// v_max and those of gradient_option_table() for the path.
+const OptionTable<ArmTrajectoryOptions>& arm_trajectory_option_table();
+// The table's ranges (throws std::invalid_argument naming the option).
+void validate(const ArmTrajectoryOptions& options);
 
 struct ArmTrajectory {
   GradientPath path;      // the end effector's path from the field
