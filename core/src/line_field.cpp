@@ -5,15 +5,23 @@
 
 namespace motionlab {
 
-void validate(const LineFieldParams& p) {
-  require_positive(p.s, "s");
-  require_positive(p.r, "r");
-  if (!(p.r < p.s)) invalid("r", "must be smaller than s (got r = " + fmt(p.r) + ", s = " + fmt(p.s) + ")");
-  require_positive(p.beta, "beta");
-  require_finite(p.m, "m");
-  if (!(p.m > p.beta))
-    invalid("m", "must be larger than beta (got m = " + fmt(p.m) + ", beta = " + fmt(p.beta) + ")");
+const OptionTable<LineFieldParams>& line_field_option_table() {
+  using P = LineFieldParams;
+  static const OptionTable<P> t =
+      OptionTable<P>("LineObstacleField")
+          .add("s", &P::s, "distance of influence", positive())
+          .add("r", &P::r, "distance of imminent contact (r < s)", positive())
+          .add("beta", &P::beta, "slope of Po in the influence zone", positive())
+          .add("m", &P::m, "slope of Po in the contact zone (m > beta)")
+          .rule([](const P& p) {
+            if (!(p.r < p.s)) invalid("r", "must be smaller than s (got r = " + fmt(p.r) + ", s = " + fmt(p.s) + ")");
+            if (!(p.m > p.beta))
+              invalid("m", "must be larger than beta (got m = " + fmt(p.m) + ", beta = " + fmt(p.beta) + ")");
+          });
+  return t;
 }
+
+void validate(const LineFieldParams& p) { line_field_option_table().validate(p); }
 
 LineObstacleField::LineObstacleField(const Eigen::Ref<const MatX>& segments, const Vec2& goal,
                                      const LineFieldParams& params)

@@ -42,6 +42,18 @@ std::string to_string(NloptStatus s) {
   return "failure";
 }
 
+const OptionTable<TimeOptimalOptions>& time_optimal_option_table() {
+  using O = TimeOptimalOptions;
+  static const OptionTable<O> t =
+      OptionTable<O>("time_optimal_spline")
+          .add("xtol_rel", &O::xtol_rel, "NLopt's relative tolerance on the durations", positive())
+          .add("ftol_rel", &O::ftol_rel, "NLopt's relative tolerance on the total time", positive())
+          .add("max_evaluations", &O::max_evaluations, "NLopt's evaluation budget", within(1, 1000000000));
+  return t;
+}
+
+void validate(const TimeOptimalOptions& o) { time_optimal_option_table().validate(o); }
+
 namespace {
 
 NloptStatus from_nlopt(nlopt::result r) {
@@ -342,9 +354,7 @@ TimeOptimalResult time_optimal_spline(const Eigen::MatrixXd& Q_nodes, const Eige
     if (std::abs(p.vs(j)) > p.vmax(j)) invalid("v_start", "exceeds v_max, so no durations can satisfy it");
     if (std::abs(p.ve(j)) > p.vmax(j)) invalid("v_end", "exceeds v_max, so no durations can satisfy it");
   }
-  if (options.max_evaluations < 1) invalid("max_evaluations", "must be at least 1");
-  require_positive(options.xtol_rel, "xtol_rel");
-  require_positive(options.ftol_rel, "ftol_rel");
+  validate(options);
   const Eigen::MatrixXd dQ = Q_nodes.bottomRows(N - 1) - Q_nodes.topRows(N - 1);
   if (dQ.isZero(0.0) && p.vs.isZero(0.0) && p.ve.isZero(0.0))
     invalid("Q_nodes", "all nodes are equal and the end velocities are zero: nothing moves, so "

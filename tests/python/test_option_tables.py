@@ -48,6 +48,12 @@ FRONT_ENDS = {
                                                                 (1.0, 1.0), **kw),
                             "ml_plan_arm_trajectory(ml_planar_arm([1 1]), ml_potential_field([1.5 0], []), [1 1]{})",
                             "ml_plan_arm_trajectory", "plan_arm_trajectory"),
+    "LineObstacleField": (lambda **kw: ml.LineObstacleField([(3, 7, 7, 3)], (10, 10), **kw),
+                          "ml_line_obstacle_field([3 7 7 3], [10 10]{})", "ml_line_obstacle_field",
+                          "LineObstacleField.__init__"),
+    "time_optimal_spline": (lambda **kw: ml.time_optimal_spline([0.0, 2.0], 1.0, 100.0, 1000.0, **kw),
+                            "ml_time_optimal_spline([0 2], 1, 100, 1000{})", "ml_time_optimal_spline",
+                            "time_optimal_spline"),
 
 
     # astar.hpp, rrt.hpp, timestep.hpp, contact.hpp, mobile.hpp

@@ -4,7 +4,9 @@ function r = ml_time_optimal_spline(Q, v_max, a_max, j_max, varargin)
 %   r = ml_time_optimal_spline(Q, v_max, a_max, j_max, 'v_start', vs, 'v_end', ve)
 %   Q: N x n nodes (rows are nodes; a vector is one joint). Limits are
 %   scalars or one value per joint. Options: 'v_start', 'v_end' (clamped
-%   end velocities, default 0), 'xtol_rel', 'ftol_rel', 'max_evaluations'.
+%   end velocities, default 0), and NLopt's 'xtol_rel', 1e-10, 'ftol_rel',
+%   1e-12, 'max_evaluations', 3000 (the defaults; ranges in table
+%   time_optimal_spline of docs/options.md).
 %   Solved with NLopt's SLSQP, then rescaled so every limit holds and at
 %   least one is met exactly.
 %   Fields: durations (N-1 x 1), knots (N x 1), total_time, initial_time,

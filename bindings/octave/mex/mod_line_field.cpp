@@ -1,6 +1,7 @@
 // MEX commands of the line-obstacle field. A field travels through Octave as
 // a plain struct (segments, goal, s, r, beta, m) and is rebuilt, and so
 // re-validated, on every call.
+#include "mex_options.hpp"
 #include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/geometry.hpp"
@@ -32,15 +33,12 @@ LineObstacleField lfield_from_struct(const mxArray* s, const char* name) {
 
 namespace {
 
-// ml_line_obstacle_field(segments, goal, 's', .., 'r', .., 'beta', .., 'm', ..)
+// ml_line_obstacle_field(segments, goal, 's', .., 'r', .., 'beta', .., 'm', ..): line_field_option_table()
 void cmd_line_obstacle_field(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 2) need_args(nrhs, 2, 2, "line_obstacle_field");
-  Options opts(nrhs, prhs, 2);
-  opts.check_known({"s", "r", "beta", "m"});
+  const LineFieldParams p = options_from_pairs(line_field_option_table(), Options(nrhs, prhs, 2));
   const MatX segs = mxGetNumberOfElements(prhs[0]) == 0 ? MatX(0, 4) : MatX(arg_matrix(prhs[0], "segments", -1, 4));
   const Vec2 goal = arg_vector(prhs[1], "goal", 2);
-  const LineFieldParams p{opts.scalar("s", 2.0), opts.scalar("r", 0.3), opts.scalar("beta", 2.0),
-                          opts.scalar("m", 10.0)};
   const LineObstacleField f(segs, goal, p);
   // docs/models/conventions.md: a goal on an obstacle is invalid input (as in Python, after the parameters)
   for (Eigen::Index i = 0; i < segs.rows(); ++i)

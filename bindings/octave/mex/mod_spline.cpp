@@ -5,6 +5,7 @@
 // time, so Octave's own ppval works on them as well as ml_spline_eval.
 #include <cstring>
 
+#include "mex_options.hpp"
 #include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/spline.hpp"
@@ -148,21 +149,16 @@ static void cmd_spline_eval(int, mxArray* plhs[], int nrhs, const mxArray* prhs[
 }
 MOTIONLAB_MEX_COMMAND("spline_eval", cmd_spline_eval)
 
-// motionlab_mex('time_optimal_spline', Q, v_max, a_max, j_max, name, value, ...)
+// motionlab_mex('time_optimal_spline', Q, v_max, a_max, j_max, name, value, ...): the options of
+// time_optimal_option_table(), beside the end velocities 'v_start' and 'v_end'
 static void cmd_time_optimal_spline(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 4) need_args(nrhs, 4, 4, "time_optimal_spline");
   const Eigen::MatrixXd Q = nodes(prhs[0], "Q_nodes");
   const Eigen::VectorXd vm = arg_vector(prhs[1], "v_max"), am = arg_vector(prhs[2], "a_max"),
                         jm = arg_vector(prhs[3], "j_max");
   const Options opts(nrhs, prhs, 4);
-  opts.check_known({"v_start", "v_end", "xtol_rel", "ftol_rel", "max_evaluations"});
-  motionlab::TimeOptimalOptions o;
-  o.xtol_rel = opts.scalar("xtol_rel", o.xtol_rel);
-  o.ftol_rel = opts.scalar("ftol_rel", o.ftol_rel);
-  const double me = opts.scalar("max_evaluations", o.max_evaluations);
-  if (!(me >= 1.0 && me <= 1e9) || me != std::floor(me))
-    motionlab::invalid("max_evaluations", "must be a whole number between 1 and 1e9");
-  o.max_evaluations = static_cast<int>(me);
+  const motionlab::TimeOptimalOptions o =
+      options_from_pairs(motionlab::time_optimal_option_table(), opts, {"v_start", "v_end"});
   const auto r = motionlab::time_optimal_spline(Q, vm, am, jm, optional_vector(opts.get("v_start"), "v_start"),
                                                 optional_vector(opts.get("v_end"), "v_end"), o);
   plhs[0] = make_struct({{"durations", to_mx(Eigen::MatrixXd(r.durations))},

@@ -4,6 +4,7 @@
 #include "convert.hpp"
 #include "motionlab/line_field.hpp"
 #include "nogil.hpp"
+#include "options.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -56,7 +57,9 @@ std::string field_repr(const LineObstacleField& f) {
 }  // namespace
 
 static void init_line_field(py::module_& m) {
-  py::class_<LineObstacleField>(m, "LineObstacleField", R"doc(
+  const auto& t = line_field_option_table();
+  publish("LineObstacleField", specs_of(t));
+  py::class_<LineObstacleField>(m, "LineObstacleField", with_options_doc(R"doc(
 Potential field of straight-segment obstacles and a goal (paper 000, eq. 1-2
 as reconstructed in docs/models/p000.md).
 
@@ -70,7 +73,7 @@ summed over the segments; the attractive part is the Euclidean distance to
 the goal, and ``potential = attractive + repulsive``.
 
 ``segments``: (k, 4) rows ``(x0, y0, x1, y1)``, a list of ``ml.Segment``, or
-``[]``. Needs 0 < r < s, beta > 0 and m > beta.
+``[]``.
 
 >>> import motionlab as ml
 >>> f = ml.LineObstacleField([(3, 7, 7, 3)], goal=(10, 10))
@@ -80,12 +83,17 @@ the goal, and ``potential = attractive + repulsive``.
 2.585786
 >>> f.attractive((10, 13))
 3.0
-)doc")
+)doc", specs_of(t)))
       .def(py::init([](py::handle segments, py::handle goal, py::handle s, py::handle r, py::handle beta,
                        py::handle mm) {
+             const auto& t = line_field_option_table();
              const MatX seg = to_segments(segments, "segments");
              const Vec2 g = to_vector(goal, "goal", 2);
-             LineFieldParams p{to_scalar(s, "s"), to_scalar(r, "r"), to_scalar(beta, "beta"), to_scalar(mm, "m")};
+             LineFieldParams p;
+             set_option(t, p, "s", s);
+             set_option(t, p, "r", r);
+             set_option(t, p, "beta", beta);
+             set_option(t, p, "m", mm);
              LineObstacleField f(seg, g, p);  // validates the parameters first, as Octave does
              // docs/models/conventions.md: a goal on an obstacle is invalid input (the planners' own fields are built in C++)
              for (Eigen::Index i = 0; i < seg.rows(); ++i)
@@ -93,8 +101,8 @@ the goal, and ``potential = attractive + repulsive``.
                  invalid("goal", "lies on obstacle segment " + std::to_string(i));
              return f;
            }),
-           py::arg("segments"), py::arg("goal"), py::arg("s") = 2.0, py::arg("r") = 0.3, py::arg("beta") = 2.0,
-           py::arg("m") = 10.0)
+           py::arg("segments"), py::arg("goal"), option_arg(t, "s"), option_arg(t, "r"), option_arg(t, "beta"),
+           option_arg(t, "m"))
       .def_property_readonly("segments", [](const LineObstacleField& f) { return to_numpy(f.segments_matrix()); },
                              "The obstacles as (k, 4) rows (x0, y0, x1, y1).")
       .def_property_readonly("goal", [](const LineObstacleField& f) { return to_numpy(VecX(f.goal())); },
@@ -106,6 +114,10 @@ the goal, and ``potential = attractive + repulsive``.
                              "Slope of Po in the influence zone.")
       .def_property_readonly("m", [](const LineObstacleField& f) { return f.params().m; },
                              "Slope of Po in the contact zone.")
+      .def_property_readonly(
+          "options", [](const LineObstacleField& f) { return options_dict(line_field_option_table(), f.params()); },
+          "The parameters as a dict (a copy).\n\n"
+          ">>> ml.LineObstacleField([], (0, 0), m=12.0).options['m']\n12.0")
       .def_property_readonly(
           "contact_value", [](const LineObstacleField& f) { return line_obstacle_contact_value(f.params()); },
           "Po on a segment itself (DO = 0): beta (s - r) + m r.\n\n"

@@ -4,6 +4,7 @@
 #include "convert.hpp"
 #include "motionlab/spline.hpp"
 #include "nogil.hpp"
+#include "options.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -95,6 +96,8 @@ py::array_t<double> spline_coefficients(const CubicSpline& s) {
 }  // namespace
 
 static void init_spline(py::module_& m) {
+  const auto& tt = motionlab::time_optimal_option_table();
+  publish("time_optimal_spline", specs_of(tt));
   py::enum_<NloptStatus>(m, "NloptStatus", R"doc(NLopt's result code for time_optimal_spline.
 
 >>> import motionlab as ml
@@ -281,21 +284,22 @@ and the achieved max_velocity / max_acceleration / max_jerk per joint.
   m.def(
       "time_optimal_spline",
       [](py::handle Q_nodes, py::handle v_max, py::handle a_max, py::handle j_max, py::handle v_start,
-         py::handle v_end, double xtol_rel, double ftol_rel, int max_evaluations) {
+         py::handle v_end, py::handle xtol_rel, py::handle ftol_rel, py::handle max_evaluations) {
+        const auto& t = motionlab::time_optimal_option_table();
         const Eigen::MatrixXd Q = nodes_arg(Q_nodes);
         const Eigen::VectorXd vm = to_vector(v_max, "v_max"), am = to_vector(a_max, "a_max"),
                               jm = to_vector(j_max, "j_max");
         const Eigen::VectorXd vs = optional_vector(v_start, "v_start"), ve = optional_vector(v_end, "v_end");
         motionlab::TimeOptimalOptions opt;
-        opt.xtol_rel = xtol_rel;
-        opt.ftol_rel = ftol_rel;
-        opt.max_evaluations = max_evaluations;
+        set_option(t, opt, "xtol_rel", xtol_rel);
+        set_option(t, opt, "ftol_rel", ftol_rel);
+        set_option(t, opt, "max_evaluations", max_evaluations);
         return without_gil([&] { return motionlab::time_optimal_spline(Q, vm, am, jm, vs, ve, opt); });
       },
       py::arg("Q_nodes"), py::arg("v_max"), py::arg("a_max"), py::arg("j_max"), py::arg("v_start") = py::none(),
-      py::arg("v_end") = py::none(), py::arg("xtol_rel") = 1e-10, py::arg("ftol_rel") = 1e-12,
-      py::arg("max_evaluations") = 3000,
-      R"doc(Segment durations minimising the total time of a clamped cubic spline.
+      py::arg("v_end") = py::none(), option_arg(tt, "xtol_rel"), option_arg(tt, "ftol_rel"),
+      option_arg(tt, "max_evaluations"),
+      with_options_doc(R"doc(Segment durations minimising the total time of a clamped cubic spline.
 
 Subject to |q'| <= v_max, |q''| <= a_max and |q'''| <= j_max for every joint
 (limits are scalars or one value per joint). Solved with NLopt's SLSQP using
@@ -306,7 +310,7 @@ feasible and meets at least one limit exactly.
 >>> r = ml.time_optimal_spline([[0.0, 0.0], [1.0, 0.5], [1.5, 2.0]], 1.0, 2.0, 10.0)
 >>> bool(r.max_velocity.max() <= 1.0 + 1e-9), r.durations.shape
 (True, (2,))
-)doc");
+)doc", specs_of(tt)));
 }
 
 MOTIONLAB_BIND(30, init_spline)

@@ -19,6 +19,7 @@
 #include "motionlab/common.hpp"
 #include "motionlab/field.hpp"  // FieldPart
 #include "motionlab/geometry.hpp"
+#include "motionlab/option_table.hpp"
 
 namespace motionlab {
 
@@ -53,8 +54,11 @@ inline double line_obstacle_contact_value(const LineFieldParams& p) {
   return p.beta * (p.s - p.r) + p.m * p.r;
 }
 
-// Throws std::invalid_argument naming s, r, beta or m: all finite, s > 0,
-// 0 < r < s, beta > 0, m > beta.
+// The parameters by name (Python keywords, Octave pairs): s, r, beta > 0,
+// m finite, with the rules r < s and m > beta.
+const OptionTable<LineFieldParams>& line_field_option_table();
+// The table's ranges and rules (throws std::invalid_argument naming s, r,
+// beta or m).
 void validate(const LineFieldParams& p);
 
 // Several segment obstacles, a goal and one parameter set.

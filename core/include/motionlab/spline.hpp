@@ -14,6 +14,7 @@
 #include <string>
 
 #include "motionlab/common.hpp"
+#include "motionlab/option_table.hpp"
 
 namespace motionlab {
 
@@ -122,10 +123,16 @@ enum class NloptStatus {
 std::string to_string(NloptStatus s);
 
 struct TimeOptimalOptions {
-  double xtol_rel = 1e-10;
-  double ftol_rel = 1e-12;
-  int max_evaluations = 3000;
+  double xtol_rel = 1e-10;     // NLopt's relative tolerance on the durations
+  double ftol_rel = 1e-12;     // NLopt's relative tolerance on the total time
+  int max_evaluations = 3000;  // NLopt's evaluation budget
 };
+
+// The solver's options by name (Python keywords, Octave pairs); the end
+// velocities v_start/v_end are arrays, passed beside them.
+const OptionTable<TimeOptimalOptions>& time_optimal_option_table();
+// The table's ranges (throws std::invalid_argument naming the option).
+void validate(const TimeOptimalOptions& options);
 
 struct TimeOptimalResult {
   Eigen::VectorXd durations;  // h_i, N-1
