@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "motionlab/pipeline.hpp"
 
@@ -78,4 +81,27 @@ TEST(Pipeline, InvalidInput) {
   EXPECT_THROW(plan_arm_trajectory(paper_arm(), paper_field(), Vec2(0, 0), o), std::invalid_argument);
   // start on a point obstacle
   EXPECT_THROW(plan_arm_trajectory(paper_arm(), paper_field(), Vec2(30, 10)), std::invalid_argument);
+}
+
+TEST(Pipeline, OptionTableIncludesThePlannersOptions) {
+  const auto& t = arm_trajectory_option_table();
+  // every planner option is accepted under its own name, after the pipeline's own
+  const auto& g = gradient_option_table();
+  std::vector<std::string> want = {"n_nodes", "elbow", "v_max"};
+  for (const auto& n : g.names()) want.push_back(n);
+  EXPECT_EQ(t.names(), want);
+  // a name/value pair lands in the nested struct, range-checked by the planner's spec
+  ArmTrajectoryOptions o;
+  t.set(o, "max_iterations", OptionValue{std::int64_t{77}});
+  t.set(o, "elbow", OptionValue{std::string("down")});
+  EXPECT_EQ(o.plan.max_iter, 77);
+  EXPECT_EQ(o.elbow, ElbowBranch::down);
+  EXPECT_EQ(t.spec("max_iterations").default_text, std::to_string(GradientOptions().max_iter));
+  o.plan.n_walk = 0;  // set in C++ directly: validate() checks the nested ranges too
+  try {
+    validate(o);
+    ADD_FAILURE() << "n_walk = 0 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("n_walk: ", 0), 0u) << e.what();
+  }
 }
