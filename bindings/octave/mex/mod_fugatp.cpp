@@ -82,11 +82,12 @@ static void cmd_plan_fugatp(int, mxArray* plhs[], int nrhs, const mxArray* prhs[
   planner.values.erase("seed");
   planner.values.erase("dt");
   const motionlab::FugatpOptions o = fugatp_options(planner);
-  const int seed = int_option(opts, "seed", 0);
-  if (seed < 0) motionlab::invalid("seed", "must be >= 0");
-  const double dt = opts.scalar("dt", 0.05);
-  const auto r = motionlab::plan_fugatp(cell, c, o, static_cast<std::uint64_t>(seed));
-  const auto tr = r.trajectory(dt);
+  // The seed converted as every table's seed option is (same words as Python's).
+  static const motionlab::OptionSpec seed_spec{"seed", motionlab::OptionKind::seed};
+  const mxArray* sd = opts.get("seed");
+  const std::uint64_t seed = sd ? motionlab::option_seed(seed_spec, option_value(seed_spec, sd)) : 0;
+  const auto r = motionlab::plan_fugatp(cell, c, o, seed);
+  const auto tr = opts.get("dt") ? r.trajectory(arg_scalar(opts.get("dt"), "dt")) : r.trajectory();
   mxArray* traj = make_struct({{"times", to_mx(Eigen::MatrixXd(tr.times))},
                                {"q", to_mx(tr.q)},
                                {"qd", to_mx(tr.qd)},
