@@ -196,9 +196,20 @@ void check_two_dof(const PlanarArm& arm, const char* what) {
     invalid("arm", std::string(what) + " needs a 2-dof arm (got " + fmt(arm.n()) + " links)");
 }
 
-void check_samples(int samples) {
-  if (samples == 1 || samples < 0 || samples > 100000)
-    invalid("samples_per_link", "must be 0 (exact) or between 2 and 100000 (got " + fmt(samples) + ")");
+OptionTable<CSpaceOptions> make_table(const char* owner, bool map) {
+  using O = CSpaceOptions;
+  OptionTable<O> t(owner);
+  if (map) t.add("clearance", &O::clearance, "a link this close to an obstacle collides", non_negative());
+  // The upper bound is the cell limit of a one-joint map; the maps check their dof's.
+  t.add("resolution", &O::resolution, "cells per joint range [-pi, pi)", within(2, double(kMaxCSpaceCells)));
+  if (!map)
+    t.add("samples_per_link", &O::samples_per_link, "points per link for Po (0: exact per-link value)",
+          within(0, 100000))
+        .rule([](const O& o) {
+          if (o.samples_per_link == 1)
+            invalid("samples_per_link", "must be 0 (exact) or between 2 and 100000 (got 1)");
+        });
+  return t;
 }
 
 // Potential over the 2-dof C-space into a column-major (rows q2) buffer.
@@ -263,11 +274,27 @@ bool configuration_collides(const PlanarArm& arm, const CSpaceObstacles& obstacl
   return false;
 }
 
+const OptionTable<CSpaceOptions>& cspace_map_option_table() {
+  static const OptionTable<CSpaceOptions> t = make_table("cspace_map", true);
+  return t;
+}
+const OptionTable<CSpaceOptions>& cspace_potential_option_table() {
+  static const OptionTable<CSpaceOptions> t = make_table("cspace_potential", false);
+  return t;
+}
+const OptionTable<CSpaceOptions>& fitness_space_option_table() {
+  static const OptionTable<CSpaceOptions> t = make_table("fitness_space", false);
+  return t;
+}
+
 CSpaceMap cspace_map(const PlanarArm& arm, const CSpaceObstacles& obstacles, double clearance, int resolution) {
   if (arm.n() != 2 && arm.n() != 3)
     invalid("arm", "cspace_map needs a 2- or 3-dof arm (got " + fmt(arm.n()) + " links)");
   validate(obstacles);
-  require_nonnegative(clearance, "clearance");
+  CSpaceOptions opt;
+  opt.clearance = clearance;
+  opt.resolution = resolution;
+  cspace_map_option_table().validate(opt);
   const int dof = static_cast<int>(arm.n());
   check_resolution(resolution, dof);
   CSpaceMap map;
@@ -288,8 +315,8 @@ CSpaceMap cspace_map(const PlanarArm& arm, const CSpaceObstacles& obstacles, dou
 
 MatX cspace_potential(const PlanarArm& arm, const LineObstacleField& field, int resolution, int samples_per_link) {
   check_two_dof(arm, "cspace_potential");
+  cspace_potential_option_table().validate(CSpaceOptions{CSpaceOptions().clearance, resolution, samples_per_link});
   check_resolution(resolution, 2);
-  check_samples(samples_per_link);
   const VecX axis = cspace_axis(resolution);
   MatX out(resolution, resolution);
   potential_into(arm, field, axis, samples_per_link, out);
@@ -300,8 +327,8 @@ FitnessSpace fitness_space(const PlanarArm& arm, const LineObstacleField& field,
                            int samples_per_link) {
   check_two_dof(arm, "fitness_space");
   require_finite(goal, "goal");
+  fitness_space_option_table().validate(CSpaceOptions{CSpaceOptions().clearance, resolution, samples_per_link});
   check_resolution(resolution, 2);
-  check_samples(samples_per_link);
   FitnessSpace fs;
   fs.q1 = cspace_axis(resolution);
   fs.q2 = fs.q1;

@@ -54,6 +54,17 @@ FRONT_ENDS = {
     "time_optimal_spline": (lambda **kw: ml.time_optimal_spline([0.0, 2.0], 1.0, 100.0, 1000.0, **kw),
                             "ml_time_optimal_spline([0 2], 1, 100, 1000{})", "ml_time_optimal_spline",
                             "time_optimal_spline"),
+    # kinematics.hpp, cspace.hpp
+    "cspace_map": (lambda **kw: ml.cspace_map(ml.PlanarArm([1.0, 1.0]), [(1.2, -0.2, 1.2, 0.4)], **kw),
+                   "ml_cspace_map(ml_planar_arm([1 1]), [1.2 -0.2 1.2 0.4], []{})", None, "cspace_map"),
+    "cspace_potential": (lambda **kw: ml.cspace_potential(ml.PlanarArm([1.0, 1.0]), ml.LineObstacleField([], (1, 1)),
+                                                          **kw),
+                         "ml_cspace_potential(ml_planar_arm([1 1]), ml_line_obstacle_field([], [1 1]){})", None,
+                         "cspace_potential"),
+    "fitness_space": (lambda **kw: ml.fitness_space(ml.PlanarArm([1.0, 1.0]), ml.LineObstacleField([], (1, 1)),
+                                                    (1.7, 0.5), **kw),
+                      "ml_fitness_space(ml_planar_arm([1 1]), ml_line_obstacle_field([], [1 1]), [1.7 0.5]{})", None,
+                      "fitness_space"),
 
 
     # astar.hpp, rrt.hpp, timestep.hpp, contact.hpp, mobile.hpp

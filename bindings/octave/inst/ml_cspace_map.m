@@ -1,7 +1,8 @@
 function [M, q] = ml_cspace_map(arm, segments, circles, varargin)
 % ML_CSPACE_MAP  C-space obstacle of a 2- or 3-link planar arm.
 %   [M, q] = ml_cspace_map(arm, segments, circles)
-%   [M, q] = ml_cspace_map(arm, segments, circles, 'clearance', 0, 'resolution', 256)
+%   [M, q] = ml_cspace_map(arm, segments, circles, 'clearance', c, 'resolution', n)
+%   (defaults and ranges: table cspace_map of docs/options.md)
 %
 %   arm        struct from ml_planar_arm with 2 or 3 links.
 %   segments   kx4 rows [x0 y0 x1 y1] (or []); circles kx3 rows [x y R] (or []).

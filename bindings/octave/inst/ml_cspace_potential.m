@@ -1,12 +1,13 @@
 function [P, q] = ml_cspace_potential(arm, f, varargin)
 % ML_CSPACE_POTENTIAL  Line-obstacle potential over the 2-dof C-space.
 %   [P, q] = ml_cspace_potential(arm, f)
-%   [P, q] = ml_cspace_potential(arm, f, 'resolution', 256, 'samples_per_link', 16)
+%   [P, q] = ml_cspace_potential(arm, f, 'resolution', n, 'samples_per_link', S)
+%   (defaults and ranges: table cspace_potential of docs/options.md)
 %
 %   For every configuration (cell centres q, see ml_cspace_axis) the largest
 %   repulsive Po of the field f (ml_line_obstacle_field) over
 %   'samples_per_link' evenly spaced points of each link, ends included;
-%   'samples_per_link' 0 uses the exact link-segment distance instead.
+%   S = 0 uses the exact link-segment distance instead.
 %   P is n x n with rows q2 and columns q1.
 %
 %   Example:

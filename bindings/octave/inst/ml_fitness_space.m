@@ -1,7 +1,8 @@
 function fs = ml_fitness_space(arm, f, goal, varargin)
 % ML_FITNESS_SPACE  GA fitness 1/(Po + exp(error)) over the 2-dof C-space.
 %   fs = ml_fitness_space(arm, f, goal)
-%   fs = ml_fitness_space(arm, f, goal, 'resolution', 256, 'samples_per_link', 16)
+%   fs = ml_fitness_space(arm, f, goal, 'resolution', n, 'samples_per_link', S)
+%   (defaults and ranges: table fitness_space of docs/options.md)
 %
 %   error = |fk(q) - goal|, Po as in ml_cspace_potential. Returns a struct:
 %     F, Po    n x n (rows q2, columns q1)

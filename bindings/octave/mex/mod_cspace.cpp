@@ -1,6 +1,7 @@
 // MEX commands of the C-space maps, the C-space potential and the fitness space.
 #include <cmath>
 
+#include "mex_options.hpp"
 #include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/cspace.hpp"
@@ -31,13 +32,12 @@ void cmd_cspace_axis(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
 // 2 dof: logical n x n, M(i2, i1); 3 dof: logical n x n x n, M(i1, i2, i3).
 void cmd_cspace_map(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 3) need_args(nrhs, 3, 3, "cspace_map");
-  Options opts(nrhs, prhs, 3);
-  opts.check_known({"clearance", "resolution"});
+  const CSpaceOptions opt = options_from_pairs(cspace_map_option_table(), Options(nrhs, prhs, 3));
   const PlanarArm arm = arm_from_struct(prhs[0], "arm");
   CSpaceObstacles o;
   o.segments = obstacle_arg(prhs[1], "segments", 4);
   o.circles = obstacle_arg(prhs[2], "circles", 3);
-  const CSpaceMap m = cspace_map(arm, o, opts.scalar("clearance", 0.0), int_option(opts, "resolution", 256));
+  const CSpaceMap m = cspace_map(arm, o, opt.clearance, opt.resolution);
   const mwSize n = static_cast<mwSize>(m.resolution);
   mxArray* out;
   if (m.dof == 2) {
@@ -59,25 +59,22 @@ void cmd_cspace_map(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) 
 // [P, q] = ml_cspace_potential(arm, f, 'resolution', n, 'samples_per_link', S) -> n x n, rows q2
 void cmd_cspace_potential(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 2) need_args(nrhs, 2, 2, "cspace_potential");
-  Options opts(nrhs, prhs, 2);
-  opts.check_known({"resolution", "samples_per_link"});
+  const CSpaceOptions opt = options_from_pairs(cspace_potential_option_table(), Options(nrhs, prhs, 2));
   const PlanarArm arm = arm_from_struct(prhs[0], "arm");
   const LineObstacleField f = lfield_from_struct(prhs[1], "field");
-  const int n = int_option(opts, "resolution", 256);
-  plhs[0] = to_mx(cspace_potential(arm, f, n, int_option(opts, "samples_per_link", 16)));
+  const int n = opt.resolution;
+  plhs[0] = to_mx(cspace_potential(arm, f, n, opt.samples_per_link));
   if (nlhs > 1) plhs[1] = to_mx(MatX(cspace_axis(n).transpose()));
 }
 
 // ml_fitness_space(arm, f, goal, 'resolution', n, 'samples_per_link', S) -> struct
 void cmd_fitness_space(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 3) need_args(nrhs, 3, 3, "fitness_space");
-  Options opts(nrhs, prhs, 3);
-  opts.check_known({"resolution", "samples_per_link"});
+  const CSpaceOptions opt = options_from_pairs(fitness_space_option_table(), Options(nrhs, prhs, 3));
   const PlanarArm arm = arm_from_struct(prhs[0], "arm");
   const LineObstacleField f = lfield_from_struct(prhs[1], "field");
   const Vec2 goal = arg_vector(prhs[2], "goal", 2);
-  const FitnessSpace fs =
-      fitness_space(arm, f, goal, int_option(opts, "resolution", 256), int_option(opts, "samples_per_link", 16));
+  const FitnessSpace fs = fitness_space(arm, f, goal, opt.resolution, opt.samples_per_link);
   MatX mx(static_cast<Eigen::Index>(fs.maxima.size()), 3);
   for (std::size_t i = 0; i < fs.maxima.size(); ++i)
     mx.row(static_cast<Eigen::Index>(i)) << fs.maxima[i].q1, fs.maxima[i].q2, fs.maxima[i].value;

@@ -5,6 +5,7 @@
 #include "convert.hpp"
 #include "motionlab/cspace.hpp"
 #include "nogil.hpp"
+#include "options.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -36,9 +37,15 @@ std::string fitness_repr(const FitnessSpace& f) {
 }  // namespace
 
 static void init_cspace(py::module_& m) {
+  const auto& mt = cspace_map_option_table();
+  const auto& pt = cspace_potential_option_table();
+  const auto& ft = fitness_space_option_table();
+  publish("cspace_map", specs_of(mt));
+  publish("cspace_potential", specs_of(pt));
+  publish("fitness_space", specs_of(ft));
   m.def(
       "cspace_axis", [](py::handle resolution) { return to_numpy(cspace_axis(to_int(resolution, "resolution"))); },
-      py::arg("resolution") = 256, R"doc(
+      option_arg(mt, "resolution"), R"doc(
 Joint values sampled by the C-space maps: the centres -pi + (k + 1/2) 2 pi / n
 of n equal cells covering [-pi, pi).
 
@@ -53,8 +60,11 @@ of n equal cells covering [-pi, pi).
         CSpaceObstacles o;
         o.segments = to_segments(segments, "segments");
         o.circles = circles_arg(circles, "circles");
-        const double c = to_scalar(clearance, "clearance");
-        const int n = to_int(resolution, "resolution");
+        CSpaceOptions opt;
+        set_option(cspace_map_option_table(), opt, "clearance", clearance);
+        set_option(cspace_map_option_table(), opt, "resolution", resolution);
+        const double c = opt.clearance;
+        const int n = opt.resolution;
         CSpaceMap map;
         {
           ReleaseGil nogil;
@@ -73,7 +83,7 @@ of n equal cells covering [-pi, pi).
         return py::array_t<bool>(out);
       },
       py::arg("arm"), py::arg("segments") = py::none(), py::arg("circles") = py::none(),
-      py::arg("clearance") = 0.0, py::arg("resolution") = 256, R"doc(
+      option_arg(mt, "clearance"), option_arg(mt, "resolution"), with_options_doc(R"doc(
 C-space obstacle of a 2- or 3-dof ``PlanarArm``: True where some link comes
 within ``clearance`` of a segment ((k, 4) rows x0 y0 x1 y1, or a list of
 ``ml.Segment``) or of a circle's rim ((k, 3) rows x y R). Each joint range
@@ -90,12 +100,15 @@ within ``clearance`` of a segment ((k, 4) rows x0 y0 x1 y1, or a list of
 >>> M = ml.cspace_map(arm, segments=[(1.2, -0.2, 1.2, 0.4)], resolution=64)
 >>> M.shape, bool(M[32, 32]), bool(M[32, 0])   # (0.05, 0.05) stretched out hits it; q1 = -3.1 does not
 ((64, 64), True, False)
-)doc");
+)doc", specs_of(mt)));
 
   m.def(
       "cspace_potential",
       [](const PlanarArm& arm, const LineObstacleField& field, py::handle resolution, py::handle samples) {
-        const int n = to_int(resolution, "resolution"), s = to_int(samples, "samples_per_link");
+        CSpaceOptions opt;
+        set_option(cspace_potential_option_table(), opt, "resolution", resolution);
+        set_option(cspace_potential_option_table(), opt, "samples_per_link", samples);
+        const int n = opt.resolution, s = opt.samples_per_link;
         MatX P;
         {
           ReleaseGil nogil;
@@ -103,7 +116,8 @@ within ``clearance`` of a segment ((k, 4) rows x0 y0 x1 y1, or a list of
         }
         return grid_numpy(P);
       },
-      py::arg("arm"), py::arg("field"), py::arg("resolution") = 256, py::arg("samples_per_link") = 16, R"doc(
+      py::arg("arm"), py::arg("field"), option_arg(pt, "resolution"), option_arg(pt, "samples_per_link"),
+      with_options_doc(R"doc(
 Potential over the 2-dof C-space: for every configuration (cell centres, see
 ``cspace_axis``) the largest repulsive Po of the ``LineObstacleField`` over
 ``samples_per_link`` evenly spaced points of each link, ends included
@@ -115,7 +129,7 @@ Shape (n, n), rows q2, columns q1.
 >>> P = ml.cspace_potential(ml.PlanarArm([1.0, 1.0]), f, resolution=64, samples_per_link=0)
 >>> round(float(P.max()), 12), float(P[32, 0])      # contact value 2*0.4 + 10*0.1; far away: 0
 (1.8, 0.0)
-)doc");
+)doc", specs_of(pt)));
 
   py::class_<FitnessSpace>(m, "FitnessSpace", R"doc(
 Result of ``fitness_space``: ``F`` (n, n) fitness (rows q2, columns q1),
@@ -154,11 +168,14 @@ centres) and ``maxima``, the strict local maxima (angles wrap around) as
       [](const PlanarArm& arm, const LineObstacleField& field, py::handle goal, py::handle resolution,
          py::handle samples) {
         const Vec2 g = to_vector(goal, "goal", 2);
-        const int n = to_int(resolution, "resolution"), s = to_int(samples, "samples_per_link");
+        CSpaceOptions opt;
+        set_option(fitness_space_option_table(), opt, "resolution", resolution);
+        set_option(fitness_space_option_table(), opt, "samples_per_link", samples);
+        const int n = opt.resolution, s = opt.samples_per_link;
         return without_gil([&] { return fitness_space(arm, field, g, n, s); });
       },
-      py::arg("arm"), py::arg("field"), py::arg("goal"), py::arg("resolution") = 256,
-      py::arg("samples_per_link") = 16, R"doc(
+      py::arg("arm"), py::arg("field"), py::arg("goal"), option_arg(ft, "resolution"),
+      option_arg(ft, "samples_per_link"), with_options_doc(R"doc(
 GA fitness of paper 000 eq. 3 over the 2-dof C-space,
 F = 1 / (Po(q) + exp(|fk(q) - goal|)), with Po(q) as in ``cspace_potential``.
 Away from obstacles its two maxima are the elbow-up and elbow-down inverse
@@ -172,7 +189,7 @@ kinematics solutions of ``goal``.
 >>> ik = ml.ik_halfangle(1.0, 1.0, (1.7, 0.5))      # within one cell (0.025 rad) of them
 >>> [[round(float(q), 2) for q in ik.elbow_up], [round(float(q), 2) for q in ik.elbow_down]]
 [[0.77, -0.96], [-0.2, 0.96]]
-)doc");
+)doc", specs_of(ft)));
 }
 
 MOTIONLAB_BIND(70, init_cspace)

@@ -28,12 +28,26 @@
 #include "motionlab/geometry.hpp"
 #include "motionlab/kinematics.hpp"
 #include "motionlab/line_field.hpp"
+#include "motionlab/option_table.hpp"
 
 namespace motionlab {
 
 // Largest number of cells a map may have (guards against an accidental
 // resolution that would need gigabytes).
 constexpr std::int64_t kMaxCSpaceCells = std::int64_t(1) << 27;
+
+// The options of the maps by name (Python keywords, Octave pairs).
+struct CSpaceOptions {
+  double clearance = 0.0;     // cspace_map: a link this close to an obstacle collides
+  int resolution = 256;       // cells per joint range [-pi, pi)
+  int samples_per_link = 16;  // cspace_potential, fitness_space: points per link (0: exact)
+};
+// cspace_map takes clearance and resolution; cspace_potential and
+// fitness_space take resolution and samples_per_link (0, or 2..100000). The
+// cell limit for the arm's dof (kMaxCSpaceCells) is checked by the maps.
+const OptionTable<CSpaceOptions>& cspace_map_option_table();
+const OptionTable<CSpaceOptions>& cspace_potential_option_table();
+const OptionTable<CSpaceOptions>& fitness_space_option_table();
 
 // Cell centres -pi + (k + 1/2) 2 pi / n, k = 0..n-1 (resolution >= 2).
 VecX cspace_axis(int resolution);
@@ -66,8 +80,8 @@ bool configuration_collides(const PlanarArm& arm, const CSpaceObstacles& obstacl
 
 // C-space obstacle map of a 2- or 3-dof arm (anything else: error naming
 // `arm`). clearance >= 0, resolution >= 2.
-CSpaceMap cspace_map(const PlanarArm& arm, const CSpaceObstacles& obstacles, double clearance = 0.0,
-                     int resolution = 256);
+CSpaceMap cspace_map(const PlanarArm& arm, const CSpaceObstacles& obstacles,
+                     double clearance = CSpaceOptions().clearance, int resolution = CSpaceOptions().resolution);
 
 // Potential over the 2-dof C-space: for each configuration the largest
 // repulsive Po of `field` over points sampled along both links. With
@@ -76,8 +90,9 @@ CSpaceMap cspace_map(const PlanarArm& arm, const CSpaceObstacles& obstacles, dou
 // (the true largest Po over the continuous link when at most one segment is
 // within s of it, an upper bound otherwise). Result: resolution x resolution,
 // rows = q2, columns = q1 (entry (i2, i1)).
-MatX cspace_potential(const PlanarArm& arm, const LineObstacleField& field, int resolution = 256,
-                      int samples_per_link = 16);
+MatX cspace_potential(const PlanarArm& arm, const LineObstacleField& field,
+                      int resolution = CSpaceOptions().resolution,
+                      int samples_per_link = CSpaceOptions().samples_per_link);
 
 // Half-width, in cells, of the window a fitness maximum must dominate
 // (5 x 5 cells): wide enough to ignore sampling artefacts of oblique ridges.
@@ -103,6 +118,7 @@ struct FitnessSpace {
 //   F(q) = 1 / (Po(q) + exp(|fk(q) - goal|)),
 // Po(q) as in cspace_potential (same samples_per_link rule).
 FitnessSpace fitness_space(const PlanarArm& arm, const LineObstacleField& field, const Vec2& goal,
-                           int resolution = 256, int samples_per_link = 16);
+                           int resolution = CSpaceOptions().resolution,
+                           int samples_per_link = CSpaceOptions().samples_per_link);
 
 }  // namespace motionlab
