@@ -64,6 +64,13 @@ function test_ik()
   assert(strcmp(r.status, 'joint_limit'));
   assert(abs(r.q(2)), 0.5);
   assert(r.error, sqrt(2 + 2*cos(0.5)) - rt, 1e-6);
+  % reshape_singular_start, false: the stretched start stays, J' e = 0, error |220 - 180|
+  a60 = ml_planar_arm([60 60], [100 0], 0);
+  r = ml_ik_jacobian(a60, [180 0], [0 0], 'reshape_singular_start', false);
+  assert(strcmp(r.status, 'singular'));
+  assert(r.error, 40, 1e-12);
+  r = ml_ik_jacobian(a60, [180 0], [0 0]);
+  assert(strcmp(r.status, 'converged') && r.iterations == 0);
   % explicit adaptive damping
   r = ml_ik_jacobian(arm, [150 50], [0.5 0.5], 'damping', []);
   assert(strcmp(r.status, 'converged'));

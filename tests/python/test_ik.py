@@ -371,3 +371,18 @@ def test_halfangle_arm_form_errors_name_the_argument():
     with pytest.raises((TypeError, ValueError), match="^L1") as e:
         ml.ik_halfangle("arm", (1.0, 1.0), (1.0, 1.0))
     assert "overload" not in str(e.value)
+
+
+def test_reshape_singular_start_is_an_option():
+    # A stretched start with the error along the arm: J^T e = 0. Reshaped, the
+    # start is the two-link solution itself (cos q2 = (d^2 - 2 L^2) / (2 L^2)
+    # for d = 80, L = 60); without it the iteration cannot move and the error
+    # stays |220 - 180| = 40.
+    arm = ml.PlanarArm([60.0, 60.0], base=(100.0, 0.0))
+    r = ml.ik_jacobian(arm, (180.0, 0.0), (0.0, 0.0))
+    assert r.status.name == "converged" and r.iterations == 0
+    assert abs(r.q[1]) == pytest.approx(np.arccos((80.0**2 - 2 * 60.0**2) / (2 * 60.0**2)), abs=1e-12)
+    off = ml.ik_jacobian(arm, (180.0, 0.0), (0.0, 0.0), reshape_singular_start=False)
+    assert off.status.name == "singular" and off.error == pytest.approx(40.0, abs=1e-12)
+    with pytest.raises(ValueError, match=r"^reshape_singular_start: expected true or false, got 2$"):
+        ml.ik_jacobian(arm, (180.0, 0.0), (0.0, 0.0), reshape_singular_start=2)
