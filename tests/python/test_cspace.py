@@ -178,6 +178,6 @@ def test_validation_names_the_argument():
 
 def test_cspace_axis_has_the_maps_cell_limit():
     # cspace_axis(10**9) used to allocate 8 GB; the limit is the maps' (2^27 cells)
-    with pytest.raises(ValueError, match="^resolution: too large"):
+    with pytest.raises(ValueError, match=r"^resolution: must lie in \[2, 134217728\]"):
         ml.cspace_axis(10 ** 9)
     assert ml.cspace_axis(2).tolist() == pytest.approx([-np.pi / 2, np.pi / 2])

@@ -1,6 +1,4 @@
 // MEX commands of the C-space maps, the C-space potential and the fitness space.
-#include <cmath>
-
 #include "mex_options.hpp"
 #include "mex_types.hpp"
 #include "mexutil.hpp"
@@ -19,13 +17,10 @@ MatX obstacle_arg(const mxArray* a, const char* name, Eigen::Index cols) {
 // ml_cspace_axis(n) -> 1 x n cell centres
 void cmd_cspace_axis(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   need_args(nrhs, 0, 1, "cspace_axis");
-  int n = 256;
-  if (nrhs > 0) {
-    const double v = arg_scalar(prhs[0], "resolution");
-    if (v != std::floor(v) || std::abs(v) > 2147483647.0) invalid("resolution", "must be an integer");
-    n = static_cast<int>(v);
-  }
-  plhs[0] = to_mx(MatX(cspace_axis(n).transpose()));
+  const auto& t = cspace_map_option_table();  // the maps' resolution and its default
+  CSpaceOptions o;
+  if (nrhs > 0) t.set(o, "resolution", OptionValue{arg_scalar(prhs[0], "resolution")});  // a double, positional
+  plhs[0] = to_mx(MatX(cspace_axis(o.resolution).transpose()));
 }
 
 // [M, q] = ml_cspace_map(arm, segments, circles, 'clearance', c, 'resolution', n)

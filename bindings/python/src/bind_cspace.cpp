@@ -44,7 +44,12 @@ static void init_cspace(py::module_& m) {
   publish("cspace_potential", specs_of(pt));
   publish("fitness_space", specs_of(ft));
   m.def(
-      "cspace_axis", [](py::handle resolution) { return to_numpy(cspace_axis(to_int(resolution, "resolution"))); },
+      "cspace_axis",
+      [](py::handle resolution) {
+        CSpaceOptions o;  // the maps' resolution, through their table
+        set_option(cspace_map_option_table(), o, "resolution", resolution);
+        return to_numpy(cspace_axis(o.resolution));
+      },
       option_arg(mt, "resolution"), R"doc(
 Joint values sampled by the C-space maps: the centres -pi + (k + 1/2) 2 pi / n
 of n equal cells covering [-pi, pi).
