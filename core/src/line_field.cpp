@@ -2,6 +2,7 @@
 #include "motionlab/line_field.hpp"
 
 #include <cmath>
+#include <string>
 
 namespace motionlab {
 
@@ -22,6 +23,12 @@ const OptionTable<LineFieldParams>& line_field_option_table() {
 }
 
 void validate(const LineFieldParams& p) { line_field_option_table().validate(p); }
+
+void require_goal_off_segments(const LineObstacleField& f) {
+  for (std::size_t i = 0; i < f.segments().size(); ++i)
+    if (point_segment_distance(f.goal(), f.segments()[i].a, f.segments()[i].b).distance == 0.0)
+      invalid("goal", "lies on obstacle segment " + std::to_string(i));
+}
 
 LineObstacleField::LineObstacleField(const Eigen::Ref<const MatX>& segments, const Vec2& goal,
                                      const LineFieldParams& params)

@@ -225,3 +225,16 @@ TEST(LineField, Validation) {
   EXPECT_TRUE(starts_with(error_of([&] { f.grid(VecX(0), VecX::Zero(2)); }), "xs:"));
   EXPECT_TRUE(starts_with(error_of([&] { f.grid(VecX::Zero(2), VecX::Constant(2, nan)); }), "ys:"));
 }
+
+TEST(LineField, OptionTableRulesAndTheFrontEndsGoalRule) {
+  // the table's rules name the option the user must change
+  LineFieldParams p;
+  line_field_option_table().set(p, "r", OptionValue{2.5});  // in range (> 0), but not below s = 2
+  EXPECT_TRUE(starts_with(error_of([&] { validate(p); }), "r: must be smaller than s"));
+  // a goal on the second segment (its midpoint) is refused by the front ends' rule
+  MatX seg(2, 4);
+  seg << 0, 0, 0, 1, 2, 0, 4, 0;
+  EXPECT_EQ(error_of([&] { require_goal_off_segments(LineObstacleField(seg, Vec2(3, 0))); }),
+            "goal: lies on obstacle segment 1");
+  EXPECT_EQ(error_of([&] { require_goal_off_segments(LineObstacleField(seg, Vec2(3, 0.5))); }), "<no error>");
+}

@@ -4,7 +4,6 @@
 #include "mex_options.hpp"
 #include "mex_types.hpp"
 #include "mexutil.hpp"
-#include "motionlab/geometry.hpp"
 #include "motionlab/line_field.hpp"
 
 using namespace motionlab;
@@ -40,10 +39,7 @@ void cmd_line_obstacle_field(int, mxArray* plhs[], int nrhs, const mxArray* prhs
   const MatX segs = mxGetNumberOfElements(prhs[0]) == 0 ? MatX(0, 4) : MatX(arg_matrix(prhs[0], "segments", -1, 4));
   const Vec2 goal = arg_vector(prhs[1], "goal", 2);
   const LineObstacleField f(segs, goal, p);
-  // docs/models/conventions.md: a goal on an obstacle is invalid input (as in Python, after the parameters)
-  for (Eigen::Index i = 0; i < segs.rows(); ++i)
-    if (point_segment_distance(goal, Vec2(segs(i, 0), segs(i, 1)), Vec2(segs(i, 2), segs(i, 3))).distance == 0.0)
-      invalid("goal", "lies on obstacle segment " + std::to_string(i));
+  require_goal_off_segments(f);
   plhs[0] = make_struct({{"segments", to_mx(f.segments_matrix())},
                          {"goal", to_mx(MatX(f.goal().transpose()))},
                          {"s", to_mx(p.s)},

@@ -95,10 +95,7 @@ the goal, and ``potential = attractive + repulsive``.
              set_option(t, p, "beta", beta);
              set_option(t, p, "m", mm);
              LineObstacleField f(seg, g, p);  // validates the parameters first, as Octave does
-             // docs/models/conventions.md: a goal on an obstacle is invalid input (the planners' own fields are built in C++)
-             for (Eigen::Index i = 0; i < seg.rows(); ++i)
-               if (point_segment_distance(g, Vec2(seg(i, 0), seg(i, 1)), Vec2(seg(i, 2), seg(i, 3))).distance == 0.0)
-                 invalid("goal", "lies on obstacle segment " + std::to_string(i));
+             require_goal_off_segments(f);
              return f;
            }),
            py::arg("segments"), py::arg("goal"), option_arg(t, "s"), option_arg(t, "r"), option_arg(t, "beta"),

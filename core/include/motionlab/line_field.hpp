@@ -121,4 +121,9 @@ class LineObstacleField {
   LineFieldParams params_;
 };
 
+// The rule of the front ends for a field a user builds: its goal must not lie
+// on a segment (docs/models/conventions.md; the planners' own fields, built in
+// C++, may have one there). Throws std::invalid_argument naming goal.
+void require_goal_off_segments(const LineObstacleField& field);
+
 }  // namespace motionlab
