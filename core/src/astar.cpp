@@ -42,13 +42,18 @@ AStarVariant parse_astar_variant(const std::string& name) {
 
 const char* to_string(AStarVariant v) { return v == AStarVariant::costmap ? "costmap" : "length"; }
 
-void validate(const AStarOptions& o) {
-  require_finite(o.r_o, "r_o");
-  require_nonnegative(o.r_o, "r_o");
-  require_finite(o.gamma, "gamma");
-  require_nonnegative(o.gamma, "gamma");
-  require(o.variant == AStarVariant::length || o.variant == AStarVariant::costmap, "variant", "unknown A* variant");
+const OptionTable<AStarOptions>& astar_option_table() {
+  using O = AStarOptions;
+  static const OptionTable<O> t =
+      OptionTable<O>("astar")
+          .choice("variant", &O::variant, {"length", "costmap"},
+                  "move cost: its length, or also the clearance term (the paper's costmap)")
+          .add("r_o", &O::r_o, "safety radius of the clearance term, m (costmap only)", non_negative())
+          .add("gamma", &O::gamma, "weight of the clearance term (costmap only)", non_negative());
+  return t;
 }
+
+void validate(const AStarOptions& o) { astar_option_table().validate(o); }
 
 AStarResult astar_cells(const GridMap& m, int sr, int sc, int gr, int gc, const AStarOptions& opt) {
   validate(opt);

@@ -197,29 +197,52 @@ double PointRobot::clearance(const VecX& q) const {
 
 // ---- TwoLinkDynamics -------------------------------------------------------
 
+namespace {
+// alpha, beta, delta of eq. 10.
+struct TwoLinkCoefficients {
+  double alpha, beta, delta;
+  explicit TwoLinkCoefficients(const TwoLinkParams& p)
+      : alpha(p.I1 + p.I2 + p.m1 * p.r1 * p.r1 + p.m2 * (p.l1 * p.l1 + p.r2 * p.r2)),
+        beta(p.m2 * p.l1 * p.r2),
+        delta(p.I2 + p.m2 * p.r2 * p.r2) {}
+};
+}  // namespace
+
+const OptionTable<TwoLinkParams>& two_link_option_table() {
+  using O = TwoLinkParams;
+  static const OptionTable<O> t =
+      OptionTable<O>("TwoLinkDynamics")
+          .add("m1", &O::m1, "mass of link 1", positive())
+          .add("m2", &O::m2, "mass of link 2", positive())
+          .add("l1", &O::l1, "length of link 1", positive())
+          .add("l2", &O::l2, "length of link 2", positive())
+          .add("r1", &O::r1, "centre of mass of link 1, from joint 1", non_negative())
+          .add("r2", &O::r2, "centre of mass of link 2, from joint 2", non_negative())
+          .add("I1", &O::I1, "inertia of link 1 about its centre of mass", non_negative())
+          .add("I2", &O::I2, "inertia of link 2 about its centre of mass", non_negative())
+          .rule([](const O& p) {
+            // M is positive definite iff det = alpha delta - delta^2 - beta^2 cos^2 > 0
+            // for every q2; with the parallel-axis form this holds unless an
+            // inertia and its centre-of-mass distance vanish together.
+            const TwoLinkCoefficients c(p);
+            if (!(c.alpha * c.delta - c.delta * c.delta - c.beta * c.beta > 0.0))
+              invalid("I1", "the parameters give a singular mass matrix (need I1 + m1 r1^2 > 0 and I2 + m2 r2^2 > 0)");
+          });
+  return t;
+}
+
 TwoLinkDynamics::TwoLinkDynamics(std::vector<Circle> obstacles, TwoLinkParams p)
     : circles_(std::move(obstacles)), p_(p) {
-  require_positive(p.m1, "m1");
-  require_positive(p.m2, "m2");
-  require_positive(p.l1, "l1");
-  require_positive(p.l2, "l2");
-  require_nonnegative(p.r1, "r1");
-  require_nonnegative(p.r2, "r2");
-  require_nonnegative(p.I1, "I1");
-  require_nonnegative(p.I2, "I2");
+  two_link_option_table().validate(p);
   for (size_t i = 0; i < circles_.size(); ++i) {
     require_finite(circles_[i].c, "circles");
     if (!(circles_[i].r > 0.0) || !std::isfinite(circles_[i].r))
       invalid("circles", "radius of circle " + fmt(i) + " must be positive and finite");
   }
-  alpha_ = p.I1 + p.I2 + p.m1 * p.r1 * p.r1 + p.m2 * (p.l1 * p.l1 + p.r2 * p.r2);
-  beta_ = p.m2 * p.l1 * p.r2;
-  delta_ = p.I2 + p.m2 * p.r2 * p.r2;
-  // M is positive definite iff det = alpha delta - delta^2 - beta^2 cos^2 > 0
-  // for every q2; with the parallel-axis form this holds unless the inertias
-  // vanish and r1 = 0 at the same time.
-  if (!(alpha_ * delta_ - delta_ * delta_ - beta_ * beta_ > 0.0))
-    invalid("I1", "the parameters give a singular mass matrix (need I1 + m1 r1^2 > 0 and I2 + m2 r2^2 > 0)");
+  const TwoLinkCoefficients c(p);
+  alpha_ = c.alpha;
+  beta_ = c.beta;
+  delta_ = c.delta;
 }
 
 void TwoLinkDynamics::mass(const VecX& q, MatX& M) const {

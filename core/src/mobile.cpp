@@ -11,11 +11,21 @@ namespace motionlab {
 
 // ---- mecanum ---------------------------------------------------------------
 
-Mecanum::Mecanum(double r, double half_wheelbase, double half_track) : r_(r), lx_(half_wheelbase), ly_(half_track) {
-  require_positive(r, "r");
-  require_positive(half_wheelbase, "half_wheelbase");
-  require_positive(half_track, "half_track");
+const OptionTable<MecanumParams>& mecanum_option_table() {
+  using O = MecanumParams;
+  static const OptionTable<O> t = OptionTable<O>("Mecanum")
+                                      .add("r", &O::r, "wheel radius, m", positive())
+                                      .add("half_wheelbase", &O::half_wheelbase, "half the front-rear wheel distance, m", positive())
+                                      .add("half_track", &O::half_track, "half the left-right wheel distance, m", positive());
+  return t;
 }
+
+Mecanum::Mecanum(const MecanumParams& p) : r_(p.r), lx_(p.half_wheelbase), ly_(p.half_track) {
+  mecanum_option_table().validate(p);
+}
+
+Mecanum::Mecanum(double r, double half_wheelbase, double half_track)
+    : Mecanum(MecanumParams{r, half_wheelbase, half_track}) {}
 
 Eigen::Matrix<double, 4, 3> Mecanum::inverse_matrix() const {
   const double k = lx_ + ly_;
@@ -164,8 +174,18 @@ void SpeedProfile::state(double t, Vec2& position, Vec2& velocity, double* arc) 
   if (arc) *arc = s_[i] + ds;
 }
 
+const OptionTable<FollowOptions>& follow_option_table() {
+  using O = FollowOptions;
+  static const OptionTable<O> t = OptionTable<O>("follow_path")
+                                      .add("v_max", &O::v_max, "speed limit along the path, m/s", positive())
+                                      .add("a_max", &O::a_max, "acceleration limit, m/s^2", positive())
+                                      .add("dt", &O::dt, "sampling period of the trajectory, s", positive())
+                                      .add("v0", &O::v0, "speed at the start, m/s (capped by the profile)", non_negative());
+  return t;
+}
+
 FollowResult follow_path(const Eigen::Ref<const MatX>& path, const FollowOptions& options) {
-  require_positive(options.dt, "dt");
+  follow_option_table().validate(options);
   const SpeedProfile prof(path, options.v_max, options.a_max, options.v0);
   FollowResult r;
   r.time = prof.duration();
@@ -191,21 +211,35 @@ namespace motionlab {
 
 // ---- LiDAR -------------------------------------------------------------------
 
+const OptionTable<LidarOptions>& lidar_option_table() {
+  using O = LidarOptions;
+  static const OptionTable<O> t =
+      OptionTable<O>("Lidar")
+          .add("range_min", &O::range_min, "shorter returns are dropped, m", non_negative())
+          .add("range_max", &O::range_max, "longer returns are dropped, m", positive())
+          .add("fov", &O::fov, "field of view, rad (at most 2 pi)", positive())
+          .add("step", &O::step, "angle between beams, rad", positive())
+          .add("rate", &O::rate, "scans per second", positive())
+          .add("noise_sigma", &O::noise_sigma, "Gaussian range noise, m", non_negative())
+          .add("seed", &O::seed, "seed of the noise")
+          .rule([](const O& o) {
+            require(o.range_max > o.range_min, "range_max", "must be above range_min (got " + fmt(o.range_max) + ")");
+            require(o.fov <= 2.0 * O::kPi + 1e-12, "fov", "must be at most 2 pi (got " + fmt(o.fov) + ")");
+            require(o.fov / o.step < 1e6, "step", "too small: more than a million beams");
+          });
+  return t;
+}
+
 Lidar::Lidar(double range_min, double range_max, double fov, double step, double rate, double noise_sigma,
              std::uint64_t seed)
-    : range_min_(range_min), range_max_(range_max), fov_(fov), step_(step), rate_(rate),
-      noise_sigma_(noise_sigma), seed_(seed), rng_(seed) {
-  require_nonnegative(range_min, "range_min");
-  require_positive(range_max, "range_max");
-  require(range_max > range_min, "range_max", "must be above range_min (got " + fmt(range_max) + ")");
-  require_positive(fov, "fov");
-  require(fov <= 2.0 * kPi + 1e-12, "fov", "must be at most 2 pi (got " + fmt(fov) + ")");
-  require_positive(step, "step");
-  require(fov / step < 1e6, "step", "too small: more than a million beams");
-  require_positive(rate, "rate");
-  require_nonnegative(noise_sigma, "noise_sigma");
+    : Lidar(LidarOptions{range_min, range_max, fov, step, rate, noise_sigma, seed}) {}
+
+Lidar::Lidar(const LidarOptions& o)
+    : range_min_(o.range_min), range_max_(o.range_max), fov_(o.fov), step_(o.step), rate_(o.rate),
+      noise_sigma_(o.noise_sigma), seed_(o.seed), rng_(o.seed) {
+  lidar_option_table().validate(o);
   // The small slack keeps 240 deg / (360/1024 deg) steps at 683 beams despite rounding.
-  beams_ = static_cast<int>(std::floor(fov / step + 1e-9)) + 1;
+  beams_ = static_cast<int>(std::floor(o.fov / o.step + 1e-9)) + 1;
 }
 
 VecX Lidar::beam_angles() const {

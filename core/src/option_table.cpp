@@ -3,6 +3,7 @@
 #include "motionlab/option_table.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include "motionlab/common.hpp"
@@ -31,7 +32,19 @@ std::string got(const OptionValue& v) {
 std::string num_text(double x) {
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
   if (x == std::floor(x) && std::fabs(x) < 1e15) return std::to_string(static_cast<long long>(x));
-  return fmt(x);
+  // 6 digits where they hold the value (0.09, 1e-09); else the shortest
+  // that reads back exactly (1/12, 240 degrees in radians), so a default
+  // quoted from the table is the default.
+  for (int p = 6; p < 17; ++p) {
+    std::ostringstream s;
+    s.precision(p);
+    s << x;
+    if (std::strtod(s.str().c_str(), nullptr) == x) return s.str();
+  }
+  std::ostringstream s;
+  s.precision(17);
+  s << x;
+  return s.str();
 }
 
 [[noreturn]] void fail(const OptionSpec& s, const std::string& what) { invalid(s.name, what); }

@@ -37,11 +37,68 @@ RRTStuckRule rrt_stuck_rule_from_string(const std::string& s, const char* name) 
   invalid(name, "must be 'reject' or 'truncate' (got '" + s + "')");
 }
 
+namespace {
+
+OptionTable<RRTOptions> make_rrt_table(const char* owner, bool rrt, bool level) {
+  using O = RRTOptions;
+  OptionTable<O> t(owner);
+  const std::string nodes = rrt && level ? "the planner's budget"
+                            : rrt        ? std::to_string(kRRTMaxNodes)
+                                         : std::to_string(kLevelMaxNodes);
+  t.choice("propagation", &O::propagation, {"euler", "complementarity"},
+           "plain Euler (a segment that collides is dropped) or the complementarity time stepping")
+      .add("dt", &O::dt, "duration of one input, s", positive())
+      .include(&O::step, step_option_table(), {"h", "eps"})
+      .add("u_max", &O::u_max, "magnitude of the coordinate inputs (eq. 9)", positive())
+      .add("goal_tol", &O::goal_tol, "goal region: |q - q_goal| at most this", positive())
+      .add("goal_vel_tol", &O::goal_vel_tol, "goal region: |v - v_goal| at most this", positive())
+      // every node stores its propagated edge: a bound, so a typo is an error rather than an out-of-memory kill
+      .add("max_nodes", &O::max_nodes, "tree size budget, root included", within(1, 10000000), nodes);
+  const std::string sampling_only = "the level expansion does not sample: it applies every input to every node";
+  if (rrt) {
+    t.add("max_iterations", &O::max_iterations, "sample budget", at_least(1), "20 * max_nodes")
+        .add("seed", &O::seed, "seed of the sampling")
+        .add("goal_bias", &O::goal_bias, "probability of sampling the goal state", within(0, 1))
+        .add("random_input", &O::random_input, "add one random input per extension");
+  } else {
+    t.refuse("max_iterations", sampling_only)
+        .refuse("seed", sampling_only)
+        .refuse("goal_bias", sampling_only)
+        .refuse("random_input", sampling_only);
+  }
+  t.choice("input_set", &O::input_set, {"one_sign", "both_signs"},
+           "one signed input per coordinate (the paper's) or both signs")
+      .choice("stuck_rule", &O::stuck_rule, {"reject", "truncate"},
+              "a stuck, blocked or infeasible segment is dropped (the paper's) or kept up to where it stopped");
+  if (level)
+    t.add("max_levels", &O::max_levels, "levels to expand", at_least(1));
+  else
+    t.refuse("max_levels", "only the level expansion has levels (the RRT's budgets are max_nodes and max_iterations)");
+  if (rrt && level) t.add("move_tol", &O::move_tol, "a kept segment moves at least this far (state metric)", non_negative());
+  return t;
+}
+
+}  // namespace
+
+const OptionTable<RRTOptions>& rrt_option_table(RRTPlanner planner) {
+  static const OptionTable<RRTOptions> tables[2] = {make_rrt_table("KinoRRT", true, false),
+                                                    make_rrt_table("level_expansion", false, true)};
+  return tables[static_cast<int>(planner)];
+}
+
+RRTOptions resolved(const RRTOptions& options, RRTPlanner planner) {
+  RRTOptions o = options;
+  if (!o.max_nodes) o.max_nodes = planner == RRTPlanner::rrt ? kRRTMaxNodes : kLevelMaxNodes;
+  if (!o.max_iterations) o.max_iterations = 20 * *o.max_nodes;
+  return o;
+}
+
 void RRTOptions::check(int dof, bool sampling) const {
+  // Every field by name, whichever planner: the table of both.
+  static const OptionTable<RRTOptions> all = make_rrt_table("RRTOptions", true, true);
   const Eigen::Index n = 2 * dof;
-  require_positive(dt, "dt");
+  all.validate(*this);
   step.check(dof);
-  require_positive(u_max, "u_max");
   if (input_signs.size() != 0) {
     require_size(input_signs, dof, "input_signs");
     require((input_signs.array().abs() == 1.0).all(), "input_signs", "must hold +1 or -1 per coordinate");
@@ -54,8 +111,6 @@ void RRTOptions::check(int dof, bool sampling) const {
     require_shape(Kd, dof, dof, "Kd");
     require_finite(Kd, "Kd");
   }
-  require_positive(goal_tol, "goal_tol");
-  require_positive(goal_vel_tol, "goal_vel_tol");
   if (weights.size() != 0) {
     require_size(weights, n, "weights");
     require_finite(weights, "weights");
@@ -69,14 +124,6 @@ void RRTOptions::check(int dof, bool sampling) const {
     require_finite(upper, "upper");
     require((lower.array() < upper.array()).all(), "lower", "must be below upper in every coordinate");
   }
-  require(max_nodes >= 1, "max_nodes", "must be at least 1 (got " + fmt(max_nodes) + ")");
-  // every node stores its propagated edge: a bound so a typo is an error, not an out-of-memory kill
-  require(max_nodes <= 10000000, "max_nodes", "must be at most 10000000 (got " + fmt(max_nodes) + ")");
-  require(max_iterations >= 0, "max_iterations", "must be non-negative (got " + fmt(max_iterations) + ")");
-  require_finite(goal_bias, "goal_bias");
-  require(goal_bias >= 0.0 && goal_bias <= 1.0, "goal_bias", "must lie in [0, 1] (got " + fmt(goal_bias) + ")");
-  require_nonnegative(move_tol, "move_tol");
-  require(max_levels >= 1, "max_levels", "must be at least 1 (got " + fmt(max_levels) + ")");
 }
 
 namespace {
@@ -107,7 +154,7 @@ void copy_rows(const MatX& from, int rows, MatX& to) { to = from.topRows(rows); 
 }  // namespace
 
 KinoRRT::KinoRRT(const Robot& robot, const VecX& start, const VecX& goal, RRTOptions options)
-    : robot_(robot), start_(start), goal_(goal), opt_(std::move(options)) {
+    : robot_(robot), start_(start), goal_(goal), opt_(resolved(options, RRTPlanner::rrt)) {
   const int dof = robot_.dof();
   const Eigen::Index n = 2 * dof;
   require_size(start_, n, "start");
@@ -139,7 +186,6 @@ KinoRRT::KinoRRT(const Robot& robot, const VecX& start, const VecX& goal, RRTOpt
     opt_.lower.tail(dof).setConstant(-1.0);
     opt_.upper.tail(dof).setConstant(1.0);
   }
-  if (opt_.max_iterations == 0) opt_.max_iterations = 20 * opt_.max_nodes;
   if (opt_.input_signs.size() == 0) {
     // The paper does not print its signs: by default each coordinate input
     // points the way the goal lies from the start in that coordinate.
@@ -384,7 +430,7 @@ RRTResult KinoRRT::plan() const {
   int iterations = 0;
   int goal_node = -1;
   if (in_goal(start_.data())) goal_node = 0;
-  while (goal_node < 0 && iterations < opt_.max_iterations && search.tree().size() < opt_.max_nodes) {
+  while (goal_node < 0 && iterations < *opt_.max_iterations && search.tree().size() < *opt_.max_nodes) {
     ++iterations;
     // Sample: the goal with probability goal_bias, else uniform in the box.
     if (rnd::uniform01(rng) < opt_.goal_bias) {
@@ -445,7 +491,7 @@ RRTResult KinoRRT::expand_levels() const {
     next.clear();
     for (int node : frontier) {
       for (size_t k = 0; k < fixed.size() && goal_node < 0; ++k) {
-        if (search.tree().size() >= opt_.max_nodes) {
+        if (search.tree().size() >= *opt_.max_nodes) {
           budget = true;
           break;
         }
@@ -472,7 +518,7 @@ RRTResult KinoRRT::expand_levels() const {
 }
 
 RRTResult level_expansion(const Robot& robot, const VecX& start, const VecX& goal, RRTOptions options) {
-  KinoRRT planner(robot, start, goal, std::move(options));
+  KinoRRT planner(robot, start, goal, resolved(options, RRTPlanner::level_expansion));
   return planner.expand_levels();
 }
 

@@ -70,12 +70,42 @@ void InputLaw::impulse(const VecX& q, const VecX& v, double h, VecX& out) const 
 
 // ---- StepOptions -----------------------------------------------------------
 
+namespace {
+OptionTable<StepOptions> make_step_table(const char* owner, bool margin) {
+  using O = StepOptions;
+  OptionTable<O> t(owner);
+  t.add("h", &O::h, "step length, s", positive())
+      .add("eps", &O::eps, "safety distance kept from obstacles (eq. 6)", non_negative())
+      .add("activation_extra", &O::activation_extra,
+           "a contact enters the LCP when psi < eps + 2 h |v| + activation_extra", non_negative())
+      .choice("lcp", &O::method, {"lemke", "pgs"}, "solver of the contact LCP")
+      .add("stuck_tol", &O::stuck_tol, "a step moving q and v by at most this is stuck", non_negative());
+  if (margin)
+    t.add("collision_margin", &O::collision_margin, "Euler: stop before a state with less clearance", any_value());
+  else
+    t.refuse("collision_margin", "Euler propagation only (a complementarity step keeps eps from obstacles)");
+  return t;
+}
+}  // namespace
+
+const OptionTable<StepOptions>& step_option_table() {
+  static const OptionTable<StepOptions> t = make_step_table("StepOptions", true);
+  return t;
+}
+
+const OptionTable<StepOptions>& complementarity_step_option_table() {
+  static const OptionTable<StepOptions> t = make_step_table("complementarity_step", false);
+  return t;
+}
+
+void StepOptions::set_symmetric_limit(const VecX& limit, const char* name) {
+  require((limit.array() > 0.0).all(), name, "must be positive");
+  u_max = limit;
+  u_min = -limit;
+}
+
 void StepOptions::check(int dof) const {
-  require_positive(h, "h");
-  require_nonnegative(eps, "eps");
-  require_nonnegative(activation_extra, "activation_extra");
-  require_nonnegative(stuck_tol, "stuck_tol");
-  require_finite(collision_margin, "collision_margin");
+  step_option_table().validate(*this);
   if (u_min.size() != 0) {
     require_size(u_min, dof, "u_min");
     require(!u_min.hasNaN(), "u_min", "must not contain NaN");
@@ -328,6 +358,26 @@ Propagation propagate(const Robot& robot, const VecX& q0, const VecX& v0, const 
 Propagation propagate_euler(const Robot& robot, const VecX& q0, const VecX& v0, const InputLaw& input,
                             double duration, const StepOptions& options) {
   return run(robot, q0, v0, input, duration, options, true);
+}
+
+const char* to_string(PropagationMethod m) { return m == PropagationMethod::euler ? "euler" : "complementarity"; }
+
+const OptionTable<PropagateOptions>& propagate_option_table() {
+  using O = PropagateOptions;
+  static const OptionTable<O> t =
+      OptionTable<O>("propagate")
+          .add("duration", &O::duration, "how long the input is applied, s", positive())
+          .choice("method", &O::method, {"complementarity", "euler"},
+                  "complementarity time stepping, or plain Euler stopping before a collision")
+          .include(&O::step, step_option_table(),
+                   {"h", "eps", "activation_extra", "lcp", "stuck_tol", "collision_margin"});
+  return t;
+}
+
+Propagation propagate(const Robot& robot, const VecX& q0, const VecX& v0, const InputLaw& input,
+                      const PropagateOptions& options) {
+  propagate_option_table().validate(options);
+  return run(robot, q0, v0, input, options.duration, options.step, options.method == PropagationMethod::euler);
 }
 
 }  // namespace motionlab

@@ -328,3 +328,23 @@ TEST(Lidar, Validation) {
   expect_invalid([&] { l.scan(m, Vec3(kNaN, 0, 0)); }, "pose");
   expect_invalid([&] { l.scan(GridMap(), Vec3(0, 0, 0)); }, "map");
 }
+
+// The scanner's table rules (beyond the ranges) and the parameter structs'
+// constructors, which validate through the tables.
+TEST(MobileOptionTables, RulesAndStructs) {
+  LidarOptions o;
+  o.range_min = 3.0;
+  o.range_max = 2.0;
+  expect_invalid([&] { Lidar{o}; }, "range_max");
+  o = LidarOptions();
+  o.fov = 7.0;
+  expect_invalid([&] { Lidar{o}; }, "fov");
+  EXPECT_EQ(Lidar().beams(), 683);
+  EXPECT_EQ(lidar_option_table().find("fov")->spec.default_text, "4.1887902047863905");  // 240 degrees, exactly
+  MecanumParams m;
+  m.half_track = 0.0;
+  expect_invalid([&] { Mecanum{m}; }, "half_track");
+  FollowOptions f;
+  f.v0 = -1.0;
+  expect_invalid([&] { follow_path((MatX(2, 2) << 0, 0, 1, 0).finished(), f); }, "v0");
+}

@@ -472,3 +472,25 @@ TEST(RRT, Validation) {
   EXPECT_TRUE(starts_with(error_of([&] { resimulate_edge(robot, KinoRRT(robot, kStart2, kGoal2, o).plan(), 0, kGoal2, o); }), "i:"));
   EXPECT_EQ(rrt_propagation_from_string("euler"), RRTPropagation::euler);
 }
+
+// The two planners' option tables: each refuses the other's options with a
+// reason, and unset budgets resolve per planner (no sentinel values).
+TEST(RRTOptionTable, PlannersDifferWhereTheAlgorithmsDo) {
+  RRTOptions o;
+  const auto& rrt = rrt_option_table(RRTPlanner::rrt);
+  const auto& level = rrt_option_table(RRTPlanner::level_expansion);
+  EXPECT_TRUE(starts_with(error_of([&] { rrt.set(o, "max_levels", OptionValue{3.0}); }), "max_levels: only the level"));
+  EXPECT_TRUE(starts_with(error_of([&] { level.set(o, "seed", OptionValue{3.0}); }), "seed: the level expansion does not sample"));
+  EXPECT_EQ(error_of([&] { rrt.set(o, "max_nodes", OptionValue{std::int64_t{0}}); }),
+            "max_nodes: must lie in [1, 10000000] (got 0)");
+  EXPECT_EQ(*resolved(o, RRTPlanner::rrt).max_nodes, kRRTMaxNodes);
+  EXPECT_EQ(*resolved(o, RRTPlanner::rrt).max_iterations, 20 * kRRTMaxNodes);
+  EXPECT_EQ(*resolved(o, RRTPlanner::level_expansion).max_nodes, kLevelMaxNodes);
+  o.max_nodes = 7;
+  EXPECT_EQ(*resolved(o, RRTPlanner::rrt).max_iterations, 140);
+  // h and eps come from the time stepping's table: its ranges, RRTOptions' defaults.
+  const auto* h = rrt.find("h");
+  ASSERT_NE(h, nullptr);
+  EXPECT_EQ(h->spec.doc, step_option_table().find("h")->spec.doc);
+  EXPECT_EQ(h->spec.default_text, "0.01");
+}

@@ -372,3 +372,27 @@ TEST(Timestep, StepperAllocatesNothingOnceWarm) {
   EXPECT_GT(pressed, 10);
 }
 #endif
+
+// complementarity_step's table refuses the Euler-only margin; propagate's
+// carries the method and duration beside the step options.
+TEST(StepOptionTable, RefusalsAndTheMethod) {
+  StepOptions s;
+  expect_invalid([&] { complementarity_step_option_table().set(s, "collision_margin", OptionValue{0.1}); },
+                 "collision_margin");
+  PropagateOptions p;
+  propagate_option_table().set(p, "method", OptionValue{std::string("euler")});
+  propagate_option_table().set(p, "h", OptionValue{0.02});
+  EXPECT_EQ(p.method, PropagationMethod::euler);
+  EXPECT_EQ(p.step.h, 0.02);
+  expect_invalid([&] { propagate_option_table().set(p, "method", OptionValue{std::string("rk4")}); }, "method");
+  // Euler through the options stops before the wall as propagate_euler does.
+  Obstacles obs;
+  obs.polygons.push_back(box(1, -5, 2, 5));
+  const PointRobot wall(obs);
+  p.duration = 3.0;
+  const InputLaw u = InputLaw::constant(vec({1.0, 0.0}));
+  const Propagation a = propagate(wall, vec({0.0, 0.0}), vec({0.0, 0.0}), u, p);
+  const Propagation b = propagate_euler(wall, vec({0.0, 0.0}), vec({0.0, 0.0}), u, 3.0, p.step);
+  EXPECT_TRUE(a.collision);
+  EXPECT_EQ(a.steps, b.steps);
+}

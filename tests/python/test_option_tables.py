@@ -41,7 +41,25 @@ FRONT_ENDS = {
 
 
     # astar.hpp, rrt.hpp, timestep.hpp, contact.hpp, mobile.hpp
-
+    "astar": (lambda **kw: ml.astar(ml.GridMap([[False] * 4] * 4, 1.0), (0.5, 0.5), (3.5, 0.5), **kw),
+              "ml_astar(ml_grid_map(false(4), 1), [0.5 0.5], [3.5 0.5]{})", "ml_astar", "astar"),
+    "KinoRRT": (lambda **kw: ml.KinoRRT(ml.PointRobot(), (0, 0, 0, 0), (1, 0, 0, 0), **kw),
+                "ml_kino_rrt(ml_point_robot({{}}, []), [0 0 0 0], [1 0 0 0]{})", "ml_kino_rrt", "KinoRRT.__init__"),
+    "level_expansion": (lambda **kw: ml.level_expansion(ml.PointRobot(), (0, 0, 0, 0), (1, 0, 0, 0), **kw),
+                        "ml_level_expansion(ml_point_robot({{}}, []), [0 0 0 0], [1 0 0 0]{})",
+                        "ml_level_expansion", "level_expansion"),
+    "complementarity_step": (lambda **kw: ml.complementarity_step(ml.PointRobot(), (0, 0), (0, 0), **kw),
+                             "ml_complementarity_step(ml_point_robot({{}}, []), [0 0], [0 0]{})",
+                             "ml_complementarity_step", "complementarity_step"),
+    "propagate": (lambda **kw: ml.propagate(ml.PointRobot(), (0, 0), (0, 0), **kw),
+                  "ml_propagate(ml_point_robot({{}}, []), [0 0], [0 0]{})", "ml_propagate", "propagate"),
+    # (its names m1 ... I2 hold digits and capitals, which the help-quote pattern does not read)
+    "TwoLinkDynamics": (lambda **kw: ml.TwoLinkDynamics(**kw), "ml_two_link_dynamics([]{})",
+                        None, "TwoLinkDynamics.__init__"),
+    "Mecanum": (lambda **kw: ml.Mecanum(**kw), "ml_mecanum('r', 0.0475{})", "ml_mecanum", "Mecanum.__init__"),
+    "follow_path": (lambda **kw: ml.follow_path([[0, 0], [1, 0]], **kw), "ml_follow_path([0 0; 1 0]{})",
+                    "ml_follow_path", "follow_path"),
+    "Lidar": (lambda **kw: ml.Lidar(**kw), "ml_lidar('seed', 0{})", "ml_lidar", "Lidar.__init__"),
 
 }
 
@@ -59,7 +77,10 @@ def test_defaults_of_the_table_are_the_structs():
     # The table reads defaults from the options struct, so a constructed
     # optimiser reports them back (unset optionals resolved).
     for owner, (make, *_) in FRONT_ENDS.items():
-        opts = make().options
+        made = make()
+        if not hasattr(made, "options"):
+            continue  # a function: its defaults are its signature's (test_stub_defaults_are_the_tables)
+        opts = made.options
         for row in TABLES[owner]:
             if row["refused"] or row["optional"]:
                 continue

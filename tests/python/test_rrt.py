@@ -217,5 +217,5 @@ def test_actuator_limit_truncates_and_bounds_every_step(ex2):
 
 
 def test_max_nodes_is_bounded():
-    with pytest.raises(ValueError, match="^max_nodes: must be at most"):
+    with pytest.raises(ValueError, match=r"^max_nodes: must lie in \[1, 10000000\]"):
         ml.KinoRRT(ml.PointRobot(), (0, 0, 0, 0), (1, 0, 0, 0), max_nodes=10 ** 9)

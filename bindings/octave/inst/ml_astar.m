@@ -2,7 +2,8 @@ function r = ml_astar(m, start, goal, varargin)
 % ML_ASTAR  8-connected A* on an occupancy grid map.
 %   r = ml_astar(m, start, goal)
 %   r = ml_astar(m, start, goal, 'inflate', 0.2)
-%   r = ml_astar(m, start, goal, 'inflate', 0.2, 'variant', 'costmap', 'r_o', 0.6, 'gamma', 1)
+%   r = ml_astar(m, start, goal, 'inflate', 0.2, 'variant', 'length', 'r_o', 0.6, 'gamma', 1)
+%   (the options' defaults; docs/options.md, table astar, lists them with their ranges)
 %
 %   start, goal  1x2 world points; their cells must be free (on the map
 %                inflated by 'inflate' metres when given).
@@ -13,8 +14,8 @@ function r = ml_astar(m, start, goal, varargin)
 %              or 'costmap' (the paper's global planner: each move also pays
 %              gamma * max(0, r_o - d), d the clearance of the entered cell on
 %              m before inflation, the clearance term of ml_via_point_cost).
-%   'r_o'      safety radius in metres (default 0.6, >= 0); 'gamma' its
-%              weight (default 1, >= 0). Unknown variants and negative
+%   'r_o'      safety radius in metres (>= 0); 'gamma' its
+%              weight (>= 0). Unknown variants and negative
 %              values are motionlab:invalidArgument errors naming the option.
 %   Returns a struct: status ('reached' or 'no_path'), path (k x 2 cell
 %   centres), cells (k x 2, 1-based [row col]), length (metres), clearance

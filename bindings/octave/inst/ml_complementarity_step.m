@@ -3,9 +3,10 @@ function r = ml_complementarity_step(robot, q, v, varargin)
 %   r = ml_complementarity_step(robot, q, v)
 %   r = ml_complementarity_step(robot, q, v, 'u', u)                  % constant force
 %   r = ml_complementarity_step(robot, q, v, 'q_goal', qg, 'Kp', Kp, 'Kd', Kd)  % PD pull
-%   options: 'h' (0.01), 'eps' (0.01), 'activation_extra' (0.05),
-%            'u_min', 'u_max' (bounds on (P_app + W p)/h; u_min = -u_max by
-%            default), 'lcp' ('lemke' or 'pgs'), 'stuck_tol' (1e-9)
+%   options (defaults; docs/options.md gives the ranges): 'h', 0.01,
+%            'eps', 0.01, 'activation_extra', 0.05, 'lcp', 'lemke' (or 'pgs'),
+%            'stuck_tol', 1e-09; 'u_min', 'u_max' bound (P_app + W p)/h
+%            (u_min = -u_max by default)
 %
 %   Solves M v+ = M v - h C v + W p + P_app, q+ = q + h v+ with the contact
 %   impulses p >= 0 of the LCP psi + h W' v+ - eps >= 0, p'(...) = 0.

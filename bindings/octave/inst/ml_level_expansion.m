@@ -6,6 +6,7 @@ function r = ml_level_expansion(robot, start, goal, varargin)
 %                          'goal_vel_tol', 0.1, 'max_levels', 6, 'max_nodes', 5000, ...
 %                          'propagation', 'complementarity', 'actuator_limit', lim, ...
 %                          'input_set', 'one_sign', 'input_signs', [1 -1], 'stuck_rule', 'reject')
+%   (the defaults; docs/options.md, table level_expansion, gives the ranges)
 %
 %   From the start, applies every input of the set (the PD pull to the goal
 %   and the coordinate inputs, as in ml_kino_rrt) for dt seconds to every

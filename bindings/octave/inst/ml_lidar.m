@@ -1,8 +1,10 @@
 function l = ml_lidar(varargin)
 % ML_LIDAR  A simulated 2-D laser scanner (the paper's Hokuyo URG-04LX), as a struct.
 %   l = ml_lidar()
-%   l = ml_lidar('range_min', 0.02, 'range_max', 5.6, 'fov', 240*pi/180, ...
-%                'step', 2*pi/1024, 'rate', 10, 'noise_sigma', 0, 'seed', 0)
+%   l = ml_lidar('range_min', 0.02, 'range_max', 5.6, 'fov', fov, ...
+%                'step', step, 'rate', 10, 'noise_sigma', 0, 'seed', 0)
+%   (the defaults, with fov 240 degrees and step 360/1024 degrees; ranges
+%   in docs/options.md)
 %   Angles in radians, ranges in metres, rate in Hz. Returns a struct with
 %   those fields and beams (683 for the defaults).
 %

@@ -1,10 +1,11 @@
-function base = ml_mecanum(r, half_wheelbase, half_track)
+function base = ml_mecanum(varargin)
 % ML_MECANUM  A four-mecanum-wheel base (KUKA youBot defaults), as a struct.
 %   base = ml_mecanum()
 %   base = ml_mecanum(r, half_wheelbase, half_track)
-%   r: wheel radius (default 0.0475 m); half_wheelbase: half the front-rear
-%   wheel distance (0.228 m); half_track: half the left-right distance
-%   (0.158 m). Body frame x forward, y left; wheel order front-left,
+%   base = ml_mecanum('r', 0.0475, 'half_wheelbase', 0.228, 'half_track', 0.158)
+%   r: wheel radius (m); half_wheelbase: half the front-rear wheel distance;
+%   half_track: half the left-right distance (the defaults above; ranges in
+%   docs/options.md). Body frame x forward, y left; wheel order front-left,
 %   front-right, rear-left, rear-right; a positive wheel speed rolls that
 %   wheel forward.
 %
@@ -13,15 +14,7 @@ function base = ml_mecanum(r, half_wheelbase, half_track)
 %     ml_mecanum_inverse(base, [0.3 0 0])   % all four wheels at 0.3/0.0475 rad/s
 %
 %   See also ml_mecanum_inverse, ml_mecanum_forward, ml_follow_path.
-  if nargin == 0
-    base = motionlab_mex('mecanum');
-  elseif nargin == 1
-    base = motionlab_mex('mecanum', r);
-  elseif nargin == 2
-    base = motionlab_mex('mecanum', r, half_wheelbase);
-  else
-    base = motionlab_mex('mecanum', r, half_wheelbase, half_track);
-  end
+  base = motionlab_mex('mecanum', varargin{:});
 end
 
 %!test
@@ -31,4 +24,8 @@ end
 %! assert ([b.r b.half_wheelbase b.half_track], [0.05 0.2 0.1]);
 %!error id=motionlab:invalidArgument ml_mecanum (0)
 %!error <^r:> ml_mecanum (0)
-%!error <called with too many inputs> ml_mecanum (1, 2, 3, 4)
+%!error <^r:> ml_mecanum ('r', 0)
+%!test
+%! b = ml_mecanum('half_track', 0.1);
+%! assert ([b.r b.half_wheelbase b.half_track], [0.0475 0.228 0.1]);
+%!error id=motionlab:invalidArgument ml_mecanum (1, 2, 3, 4)

@@ -2,9 +2,10 @@ function p = ml_propagate(robot, q0, v0, varargin)
 % ML_PROPAGATE  Apply one input for a duration: complementarity or Euler steps.
 %   p = ml_propagate(robot, q0, v0)
 %   p = ml_propagate(robot, q0, v0, 'duration', 1)
-%   p = ml_propagate(robot, q0, v0, 'q_goal', qg, 'Kp', Kp, 'Kd', Kd, 'duration', 2)
-%   p = ml_propagate(..., 'method', 'euler', 'collision_margin', 0)
-%   plus the options of ml_complementarity_step.
+%   p = ml_propagate(robot, q0, v0, 'q_goal', qg, 'Kp', Kp, 'Kd', Kd, 'duration', 1)
+%   p = ml_propagate(..., 'method', 'complementarity', 'collision_margin', 0)
+%   (the defaults; 'method' may be 'euler'), plus the options of
+%   ml_complementarity_step (docs/options.md, table propagate).
 %
 %   'complementarity' (default) stops early when blocked, stuck for two
 %   steps or outside the actuator bounds; 'euler' integrates without

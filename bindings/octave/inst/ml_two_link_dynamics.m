@@ -2,7 +2,8 @@ function arm = ml_two_link_dynamics(circles, varargin)
 % ML_TWO_LINK_DYNAMICS  Gravity-free planar 2R arm among circles.
 %   arm = ml_two_link_dynamics(circles)
 %   arm = ml_two_link_dynamics(circles, 'm1', 1, 'm2', 1, 'l1', 1, 'l2', 1, ...
-%                              'r1', 0.5, 'r2', 0.5, 'I1', 1/12, 'I2', 1/12)
+%                              'r1', 0.5, 'r2', 0.5, 'I1', I1, 'I2', I2)
+%   (the defaults; I1 = I2 = 1/12, uniform rods; docs/options.md lists the ranges)
 %
 %   Base at the origin; masses m1, m2, lengths l1, l2, centre-of-mass
 %   distances r1, r2 from the proximal joint, inertias I1, I2 about the

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "mexutil.hpp"
 #include "motionlab/option_table.hpp"
@@ -27,6 +28,22 @@ O options_from_pairs(const motionlab::OptionTable<O>& t, const Options& opts, O 
   for (const auto& [name, value] : opts.values) t.set(o, name, option_value(t.spec(name), value));
   t.validate(o);
   return o;
+}
+
+// The pairs of a command that are not fields of its options struct (vector
+// bounds, gains, a function's own argument such as A*'s 'inflate'): moved
+// out of `all`, so the rest goes to options_from_pairs and any unknown name
+// is the table's error.
+inline Options take_pairs(Options& all, const std::vector<std::string>& names) {
+  Options own = all;
+  own.values.clear();
+  for (const std::string& n : names) {
+    auto it = all.values.find(n);
+    if (it == all.values.end()) continue;
+    own.values.insert(*it);
+    all.values.erase(it);
+  }
+  return own;
 }
 
 }  // namespace motionlab_mex

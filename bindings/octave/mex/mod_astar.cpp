@@ -1,4 +1,5 @@
 // MEX command of A* on a grid map (struct from ml_grid_map / ml_grid_map_load).
+#include "mex_options.hpp"
 #include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/astar.hpp"
@@ -14,16 +15,13 @@ namespace {
 void cmd_astar(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 3) need_args(nrhs, 3, 3, "astar");
   Options opts(nrhs, prhs, 3);
-  opts.check_known({"inflate", "variant", "r_o", "gamma"});
+  // 'inflate' is astar's own argument; every other pair is an AStarOptions field.
+  const double inflate = take_pairs(opts, {"inflate"}).scalar("inflate", 0.0);
   const GridMap m = map_from_struct(prhs[0], "m");
   const Vec2 start = arg_vector(prhs[1], "start", 2);
   const Vec2 goal = arg_vector(prhs[2], "goal", 2);
-  AStarOptions o;
-  if (const mxArray* v = opts.get("variant")) o.variant = parse_astar_variant(arg_string(v, "variant"));
-  o.r_o = opts.scalar("r_o", o.r_o);
-  o.gamma = opts.scalar("gamma", o.gamma);
-  validate(o);
-  const AStarResult r = astar(m, start, goal, opts.scalar("inflate", 0.0), o);
+  const AStarOptions o = options_from_pairs(astar_option_table(), opts);
+  const AStarResult r = astar(m, start, goal, inflate, o);
   MatX cells = r.cells.cast<double>();
   cells.array() += 1.0;
   plhs[0] = make_struct({{"status", to_mx(std::string(to_string(r.status)))},

@@ -4,6 +4,7 @@
 // every call; so are grid maps (the struct of ml_grid_map, see mod_grid.cpp).
 #include <cmath>
 
+#include "mex_options.hpp"
 #include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/mobile.hpp"
@@ -43,13 +44,7 @@ mxArray* lidar_struct(const Lidar& l) {
 
 // ml_lidar('range_max', 5.6, ...) -> struct
 void cmd_lidar(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
-  const Options opts(nrhs, prhs, 0);
-  opts.check_known({"range_min", "range_max", "fov", "step", "rate", "noise_sigma", "seed"});
-  const Lidar d;
-  const mxArray* sd = opts.get("seed");
-  const Lidar l(opts.scalar("range_min", d.range_min()), opts.scalar("range_max", d.range_max()),
-                opts.scalar("fov", d.fov()), opts.scalar("step", d.step()), opts.scalar("rate", d.rate()),
-                opts.scalar("noise_sigma", d.noise_sigma()), sd ? seed_value(sd, "seed") : 0);
+  const Lidar l(options_from_pairs(lidar_option_table(), Options(nrhs, prhs, 0)));
   plhs[0] = lidar_struct(l);
 }
 
@@ -129,13 +124,18 @@ Mecanum mecanum_from_struct(const mxArray* s) {
   return Mecanum(field("r"), field("half_wheelbase"), field("half_track"));
 }
 
-// ml_mecanum(r, half_wheelbase, half_track) -> struct
+// ml_mecanum(r, half_wheelbase, half_track) or ml_mecanum('r', r, ...) -> struct
 void cmd_mecanum(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
-  need_args(nrhs, 0, 3, "mecanum");
-  const double r = nrhs > 0 ? arg_scalar(prhs[0], "r") : 0.0475;
-  const double lx = nrhs > 1 ? arg_scalar(prhs[1], "half_wheelbase") : 0.228;
-  const double ly = nrhs > 2 ? arg_scalar(prhs[2], "half_track") : 0.158;
-  const Mecanum m(r, lx, ly);
+  const auto& t = mecanum_option_table();
+  MecanumParams p;
+  if (nrhs > 0 && nrhs % 2 == 0 && mxIsChar(prhs[0])) {  // name/value pairs; else up to 3 positional values
+    p = options_from_pairs(t, Options(nrhs, prhs, 0));
+  } else {
+    need_args(nrhs, 0, 3, "mecanum");
+    const char* names[] = {"r", "half_wheelbase", "half_track"};  // the positional order
+    for (int i = 0; i < nrhs; ++i) t.set(p, names[i], option_value(t.spec(names[i]), prhs[i]));
+  }
+  const Mecanum m(p);
   plhs[0] = make_struct({{"r", to_mx(m.r())}, {"half_wheelbase", to_mx(m.half_wheelbase())},
                          {"half_track", to_mx(m.half_track())}});
 }
@@ -169,14 +169,7 @@ void cmd_mecanum_forward(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) 
 void cmd_follow_path(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 1) invalid("path", "missing (k x 2 polyline)");
   const MatX P = arg_matrix(prhs[0], "path", -1, 2);
-  const Options opts(nrhs, prhs, 1);
-  opts.check_known({"v_max", "a_max", "dt", "v0"});
-  FollowOptions o;
-  o.v_max = opts.scalar("v_max", o.v_max);
-  o.a_max = opts.scalar("a_max", o.a_max);
-  o.dt = opts.scalar("dt", o.dt);
-  o.v0 = opts.scalar("v0", o.v0);
-  const FollowResult r = follow_path(P, o);
+  const FollowResult r = follow_path(P, options_from_pairs(follow_option_table(), Options(nrhs, prhs, 1)));
   plhs[0] = make_struct({{"time", to_mx(r.time)}, {"length", to_mx(r.length)},
                          {"trajectory", to_mx(r.trajectory)}, {"velocity", to_mx(r.velocity)}});
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 
+#include "mex_options.hpp"
 #include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/rrt.hpp"
@@ -48,12 +49,6 @@ mxArray* robot_struct(const Robot& r) {
                       {"I2", to_mx(p.I2)}});
 }
 
-int int_opt(const Options& opts, const char* name, int dflt) {
-  const double v = opts.scalar(name, dflt);
-  if (v != std::floor(v) || std::abs(v) > 2147483647.0) invalid(name, "must be an integer");
-  return static_cast<int>(v);
-}
-
 // Gains: scalar (times identity), vector (diagonal) or dof x dof matrix.
 MatX gain_opt(const Options& opts, const char* name, int dof) {
   const mxArray* a = opts.get(name);
@@ -64,42 +59,28 @@ MatX gain_opt(const Options& opts, const char* name, int dof) {
   return MatX(arg_matrix(a, name, dof, dof));
 }
 
-RRTOptions rrt_options(const Options& opts, int dof, bool rrt) {
-  RRTOptions o;
-  if (const mxArray* p = opts.get("propagation")) o.propagation = rrt_propagation_from_string(arg_string(p, "propagation"));
-  if (const mxArray* p = opts.get("input_set")) o.input_set = rrt_input_set_from_string(arg_string(p, "input_set"));
-  if (const mxArray* p = opts.get("input_signs")) o.input_signs = arg_vector(p, "input_signs", dof);
-  if (const mxArray* p = opts.get("stuck_rule")) o.stuck_rule = rrt_stuck_rule_from_string(arg_string(p, "stuck_rule"));
-  o.dt = opts.scalar("dt", o.dt);
-  o.step.h = opts.scalar("h", o.step.h);
-  o.step.eps = opts.scalar("eps", o.step.eps);
-  o.u_max = opts.scalar("u_max", o.u_max);
-  o.Kp = gain_opt(opts, "Kp", dof);
-  o.Kd = gain_opt(opts, "Kd", dof);
-  o.goal_tol = opts.scalar("goal_tol", o.goal_tol);
-  o.goal_vel_tol = opts.scalar("goal_vel_tol", o.goal_vel_tol);
-  o.max_nodes = int_opt(opts, "max_nodes", rrt ? 1000 : 5000);
-  if (const mxArray* a = opts.get("actuator_limit")) {
+// The named scalars through the planner's option table; the vectors and
+// gains are pairs of their own.
+RRTOptions rrt_options(const Options& pairs, int dof, RRTPlanner planner) {
+  Options opts = pairs;
+  const Options own = take_pairs(opts, {"Kp", "Kd", "input_signs", "actuator_limit", "lower", "upper", "weights"});
+  if (planner == RRTPlanner::level_expansion) {
+    // The RRT's sampling box and metric weights are not level-expansion pairs: the table's words for them.
+    for (const char* name : {"lower", "upper", "weights"})
+      if (own.get(name)) option_unknown("level_expansion", name, rrt_option_table(planner).names());
+  }
+  RRTOptions o = options_from_pairs(rrt_option_table(planner), opts);
+  if (const mxArray* p = own.get("input_signs")) o.input_signs = arg_vector(p, "input_signs", dof);
+  o.Kp = gain_opt(own, "Kp", dof);
+  o.Kd = gain_opt(own, "Kd", dof);
+  if (const mxArray* a = own.get("actuator_limit")) {
     VecX lim = mxGetNumberOfElements(a) == 1 ? VecX::Constant(dof, arg_scalar(a, "actuator_limit"))
                                              : VecX(arg_vector(a, "actuator_limit", dof));
-    require((lim.array() > 0.0).all(), "actuator_limit", "must be positive");
-    o.step.u_max = lim;
-    o.step.u_min = -lim;
+    o.step.set_symmetric_limit(lim);
   }
-  if (rrt) {
-    o.max_iterations = int_opt(opts, "max_iterations", 0);
-    const double seed = opts.scalar("seed", 0.0);
-    if (seed < 0 || seed != std::floor(seed) || seed > 9007199254740992.0)
-      invalid("seed", "must be a non-negative integer");
-    o.seed = static_cast<std::uint64_t>(seed);
-    if (const mxArray* a = opts.get("lower")) o.lower = arg_vector(a, "lower", 2 * dof);
-    if (const mxArray* a = opts.get("upper")) o.upper = arg_vector(a, "upper", 2 * dof);
-    if (const mxArray* a = opts.get("weights")) o.weights = arg_vector(a, "weights", 2 * dof);
-    o.goal_bias = opts.scalar("goal_bias", o.goal_bias);
-    o.random_input = opts.flag("random_input", o.random_input);
-  } else {
-    o.max_levels = int_opt(opts, "max_levels", o.max_levels);
-  }
+  if (const mxArray* a = own.get("lower")) o.lower = arg_vector(a, "lower", 2 * dof);
+  if (const mxArray* a = own.get("upper")) o.upper = arg_vector(a, "upper", 2 * dof);
+  if (const mxArray* a = own.get("weights")) o.weights = arg_vector(a, "weights", 2 * dof);
   return o;
 }
 
@@ -137,22 +118,14 @@ mxArray* result_struct(const RRTResult& r) {
                       {"rejected", to_mx(static_cast<double>(r.rejected))}});
 }
 
-const char* kRRTOptions[] = {"propagation", "dt", "h", "eps", "u_max", "Kp", "Kd", "goal_tol", "goal_vel_tol",
-                             "max_nodes", "actuator_limit", "max_iterations", "seed", "lower", "upper",
-                             "weights", "goal_bias", "random_input", "input_set", "input_signs", "stuck_rule"};
-const char* kLevelOptions[] = {"propagation", "dt", "h", "eps", "u_max", "Kp", "Kd", "goal_tol", "goal_vel_tol",
-                               "max_nodes", "actuator_limit", "max_levels", "input_set", "input_signs",
-                               "stuck_rule"};
-
 // ml_kino_rrt(robot, start, goal, name, value, ...) -> result struct
 void cmd_kino_rrt(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 3) need_args(nrhs, 3, 3, "kino_rrt");
   Options opts(nrhs, prhs, 3);
-  opts.check_known(std::vector<std::string>(std::begin(kRRTOptions), std::end(kRRTOptions)));
   auto robot = robot_from_struct(prhs[0], "robot");
   const int n = 2 * robot->dof();
   const VecX s = arg_vector(prhs[1], "start", n), g = arg_vector(prhs[2], "goal", n);
-  KinoRRT planner(*robot, s, g, rrt_options(opts, robot->dof(), true));
+  KinoRRT planner(*robot, s, g, rrt_options(opts, robot->dof(), RRTPlanner::rrt));
   plhs[0] = result_struct(planner.plan());
 }
 
@@ -160,11 +133,10 @@ void cmd_kino_rrt(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
 void cmd_level_expansion(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 3) need_args(nrhs, 3, 3, "level_expansion");
   Options opts(nrhs, prhs, 3);
-  opts.check_known(std::vector<std::string>(std::begin(kLevelOptions), std::end(kLevelOptions)));
   auto robot = robot_from_struct(prhs[0], "robot");
   const int n = 2 * robot->dof();
   const VecX s = arg_vector(prhs[1], "start", n), g = arg_vector(prhs[2], "goal", n);
-  plhs[0] = result_struct(level_expansion(*robot, s, g, rrt_options(opts, robot->dof(), false)));
+  plhs[0] = result_struct(level_expansion(*robot, s, g, rrt_options(opts, robot->dof(), RRTPlanner::level_expansion)));
 }
 
 // ml_p004_example(n [, variant]) -> struct of the example's robot, states and parameters

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 
+#include "mex_options.hpp"
 #include "mex_types.hpp"
 #include "mexutil.hpp"
 #include "motionlab/timestep.hpp"
@@ -98,21 +99,11 @@ static VecX bound_option(const Options& o, const char* name, int n) {
   return v;
 }
 
-StepOptions step_options(const Options& o, int n) {
-  StepOptions s;
-  s.h = o.scalar("h", s.h);
-  s.eps = o.scalar("eps", s.eps);
-  s.activation_extra = o.scalar("activation_extra", s.activation_extra);
+// The actuator bounds (vectors, outside the option tables); u_min defaults to -u_max.
+static void step_bounds(const Options& o, int n, StepOptions& s) {
   s.u_max = bound_option(o, "u_max", n);
   s.u_min = o.get("u_min") ? bound_option(o, "u_min", n) : VecX(-s.u_max);
-  s.stuck_tol = o.scalar("stuck_tol", s.stuck_tol);
-  s.collision_margin = o.scalar("collision_margin", s.collision_margin);
-  const std::string lcp = o.get("lcp") ? arg_string(o.get("lcp"), "lcp") : "lemke";
-  if (lcp == "lemke") s.method = LcpMethod::lemke;
-  else if (lcp == "pgs") s.method = LcpMethod::pgs;
-  else invalid("lcp", "must be 'lemke' or 'pgs' (got '" + lcp + "')");
   s.check(n);
-  return s;
 }
 
 mxArray* propagation_struct(const Propagation& p) {
@@ -132,8 +123,8 @@ mxArray* propagation_struct(const Propagation& p) {
 
 }  // namespace motionlab_mex
 
-static const std::vector<std::string> kStepOptions = {"u", "q_goal", "Kp", "Kd", "h", "eps", "activation_extra",
-                                                      "u_min", "u_max", "lcp", "stuck_tol"};
+// The pairs that are the input law and the bounds, not table options.
+static const std::vector<std::string> kStepArgs = {"u", "q_goal", "Kp", "Kd", "u_min", "u_max"};
 
 static void cmd_point_robot(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 2) need_args(nrhs, 2, 2, "point_robot");
@@ -154,17 +145,7 @@ static void cmd_point_robot(int, mxArray* plhs[], int nrhs, const mxArray* prhs[
 
 static void cmd_two_link_dynamics(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   if (nrhs < 1) need_args(nrhs, 1, 1, "two_link_dynamics");
-  const Options o(nrhs, prhs, 1);
-  o.check_known({"m1", "m2", "l1", "l2", "r1", "r2", "I1", "I2"});
-  TwoLinkParams p;
-  p.m1 = o.scalar("m1", p.m1);
-  p.m2 = o.scalar("m2", p.m2);
-  p.l1 = o.scalar("l1", p.l1);
-  p.l2 = o.scalar("l2", p.l2);
-  p.r1 = o.scalar("r1", p.r1);
-  p.r2 = o.scalar("r2", p.r2);
-  p.I1 = o.scalar("I1", p.I1);
-  p.I2 = o.scalar("I2", p.I2);
+  const TwoLinkParams p = options_from_pairs(two_link_option_table(), Options(nrhs, prhs, 1));
   const TwoLinkDynamics a(make_circles(circles_arg(prhs[0], "circles"), "circles"), p);
   plhs[0] = make_struct({{"kind", to_mx(std::string("two_link"))},
                          {"circles", to_mx(circles_matrix(a.circles()))},
@@ -179,9 +160,11 @@ static void cmd_complementarity_step(int, mxArray* plhs[], int nrhs, const mxArr
   const VecX q = arg_vector(prhs[1], "q", n), v = arg_vector(prhs[2], "v", n);
   // docs/models/conventions.md: a state inside an obstacle is invalid input (as in Python)
   if (robot->clearance(q) < 0.0) invalid("q", "is in collision (clearance " + fmt(robot->clearance(q)) + ")");
-  const Options o(nrhs, prhs, 3);
-  o.check_known(kStepOptions);
-  const StepResult r = complementarity_step(*robot, q, v, input_from_options(o, n), step_options(o, n));
+  Options o(nrhs, prhs, 3);
+  const Options args = take_pairs(o, kStepArgs);
+  StepOptions s = options_from_pairs(complementarity_step_option_table(), o);
+  step_bounds(args, n, s);
+  const StepResult r = complementarity_step(*robot, q, v, input_from_options(args, n), s);
   plhs[0] = make_struct({{"q", to_mx(MatX(r.q))},
                          {"v", to_mx(MatX(r.v))},
                          {"p", to_mx(MatX(r.p))},
@@ -200,18 +183,11 @@ static void cmd_propagate(int, mxArray* plhs[], int nrhs, const mxArray* prhs[])
   const int n = robot->dof();
   const VecX q0 = arg_vector(prhs[1], "q0", n), v0 = arg_vector(prhs[2], "v0", n);
   if (robot->clearance(q0) < 0.0) invalid("q0", "is in collision (clearance " + fmt(robot->clearance(q0)) + ")");
-  const Options o(nrhs, prhs, 3);
-  std::vector<std::string> known = kStepOptions;
-  known.insert(known.end(), {"duration", "method", "collision_margin"});
-  o.check_known(known);
-  const std::string method = o.get("method") ? arg_string(o.get("method"), "method") : "complementarity";
-  if (method != "complementarity" && method != "euler")
-    invalid("method", "must be 'complementarity' or 'euler' (got '" + method + "')");
-  const InputLaw in = input_from_options(o, n);
-  const StepOptions s = step_options(o, n);
-  const double duration = o.scalar("duration", 1.0);
-  plhs[0] = propagation_struct(method == "euler" ? propagate_euler(*robot, q0, v0, in, duration, s)
-                                                 : propagate(*robot, q0, v0, in, duration, s));
+  Options o(nrhs, prhs, 3);
+  const Options args = take_pairs(o, kStepArgs);
+  PropagateOptions p = options_from_pairs(propagate_option_table(), o);
+  step_bounds(args, n, p.step);
+  plhs[0] = propagation_struct(propagate(*robot, q0, v0, input_from_options(args, n), p));
 }
 
 // point_polygon_distance(p, vertices) -> struct(distance, normal, witness_obstacle)

@@ -1,7 +1,7 @@
 """Type stubs of the C++ extension motionlab._core (kept by hand beside the bindings)."""
 import enum
 import os
-from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple, Union, overload
+from typing import Any, Callable, Dict, List, Mapping, Never, Optional, Sequence, Tuple, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -691,8 +691,9 @@ class AStarResult:
     @property
     def expanded(self) -> int: ...
 
+# **kwargs: any other keyword is an error naming it (the option table's), as in Octave.
 def astar(map: GridMap, start: ArrayLike, goal: ArrayLike, inflate: float = 0.0, *, variant: str = "length",
-          r_o: float = 0.6, gamma: float = 1.0) -> AStarResult: ...
+          r_o: float = 0.6, gamma: float = 1.0, **kwargs: Never) -> AStarResult: ...
 
 # ---- via-point path cost (pathcost.hpp) ---------------------------------------
 class PathCostTerms:
@@ -748,7 +749,10 @@ class ViaPointCost(Objective):
 # Type stubs of the mobile-base part of motionlab._core (bind_mobile.cpp).
 
 class Mecanum:
-    def __init__(self, r: float = 0.0475, half_wheelbase: float = 0.228, half_track: float = 0.158) -> None: ...
+    def __init__(self, r: float = 0.0475, half_wheelbase: float = 0.228, half_track: float = 0.158,
+                 **kwargs: Never) -> None: ...
+    @property
+    def options(self) -> Dict[str, float]: ...
     @property
     def r(self) -> float: ...
     @property
@@ -773,7 +777,7 @@ class FollowResult:
     def velocity(self) -> NDArray[np.float64]: ...
 
 def follow_path(path: ArrayLike, v_max: float = 0.3, a_max: float = 0.5, dt: float = 0.05,
-                v0: float = 0.0) -> FollowResult: ...
+                v0: float = 0.0, **kwargs: Never) -> FollowResult: ...
 
 class LidarScan:
     @property
@@ -790,7 +794,9 @@ class LidarScan:
 class Lidar:
     def __init__(self, range_min: float = 0.02, range_max: float = 5.6, fov: float = 4.1887902047863905,
                  step: float = 0.006135923151542565, rate: float = 10.0, noise_sigma: float = 0.0,
-                 seed: SeedLike = 0) -> None: ...
+                 seed: SeedLike = 0, **kwargs: Never) -> None: ...
+    @property
+    def options(self) -> Dict[str, Any]: ...
     @property
     def range_min(self) -> float: ...
     @property
@@ -949,7 +955,7 @@ class PointRobot(Robot):
 class TwoLinkDynamics(Robot):
     def __init__(self, circles: Optional[ArrayLike] = None, m1: float = 1.0, m2: float = 1.0,
                  l1: float = 1.0, l2: float = 1.0, r1: float = 0.5, r2: float = 0.5,
-                 I1: float = 1.0 / 12, I2: float = 1.0 / 12) -> None: ...
+                 I1: float = 0.08333333333333333, I2: float = 0.08333333333333333, **kwargs: Never) -> None: ...
     @property
     def circles(self) -> FloatArray: ...
     @property
@@ -1027,14 +1033,14 @@ def complementarity_step(robot: Robot, q: ArrayLike, v: ArrayLike, u: Optional[A
                          Kd: Optional[ArrayLike] = None, h: float = 0.01, eps: float = 0.01,
                          activation_extra: float = 0.05, u_min: Optional[ArrayLike] = None,
                          u_max: Optional[ArrayLike] = None, lcp: str = "lemke",
-                         stuck_tol: float = 1e-9) -> StepResult: ...
+                         stuck_tol: float = 1e-9, **kwargs: Never) -> StepResult: ...
 def propagate(robot: Robot, q0: ArrayLike, v0: ArrayLike, u: Optional[ArrayLike] = None,
               q_goal: Optional[ArrayLike] = None, Kp: Optional[ArrayLike] = None,
               Kd: Optional[ArrayLike] = None, duration: float = 1.0, h: float = 0.01,
               eps: float = 0.01, activation_extra: float = 0.05, u_min: Optional[ArrayLike] = None,
               u_max: Optional[ArrayLike] = None, method: str = "complementarity",
               lcp: str = "lemke", stuck_tol: float = 1e-9,
-              collision_margin: float = 0.0) -> Propagation: ...
+              collision_margin: float = 0.0, **kwargs: Never) -> Propagation: ...
 
 # ---- rrt (kinodynamic RRTs and level expansion, docs/models/p004.md) ---------
 # Robot, PointRobot, TwoLinkDynamics and PlanStatus come from the contact and
@@ -1097,13 +1103,15 @@ class KinoRRT:
                  propagation: str = "complementarity", dt: float = 2.0, h: float = 0.01,
                  eps: float = 0.01, u_max: float = 2.0, Kp: Optional[ArrayLike] = None,
                  Kd: Optional[ArrayLike] = None, goal_tol: float = 0.05, goal_vel_tol: float = 0.1,
-                 max_nodes: int = 1000, max_iterations: int = 0, seed: SeedLike = 0,
+                 max_nodes: Optional[int] = None, max_iterations: Optional[int] = None, seed: SeedLike = 0,
                  lower: Optional[ArrayLike] = None, upper: Optional[ArrayLike] = None,
                  weights: Optional[ArrayLike] = None, goal_bias: float = 0.05,
                  random_input: bool = True, actuator_limit: Optional[ArrayLike] = None,
                  input_set: str = "one_sign", input_signs: Optional[ArrayLike] = None,
-                 stuck_rule: str = "reject") -> None: ...
+                 stuck_rule: str = "reject", **kwargs: Never) -> None: ...
     def plan(self) -> RRTResult: ...
+    @property
+    def options(self) -> Dict[str, Any]: ...
     @property
     def robot(self) -> Robot: ...
     @property
@@ -1129,9 +1137,10 @@ def level_expansion(robot: Robot, start: ArrayLike, goal: ArrayLike, dt: float =
                     h: float = 0.01, eps: float = 0.01, u_max: float = 2.0,
                     Kp: Optional[ArrayLike] = None, Kd: Optional[ArrayLike] = None,
                     goal_tol: float = 0.05, goal_vel_tol: float = 0.1, max_levels: int = 6,
-                    max_nodes: int = 5000, propagation: str = "complementarity",
+                    max_nodes: Optional[int] = None, propagation: str = "complementarity",
                     actuator_limit: Optional[ArrayLike] = None, input_set: str = "one_sign",
-                    input_signs: Optional[ArrayLike] = None, stuck_rule: str = "reject") -> RRTResult: ...
+                    input_signs: Optional[ArrayLike] = None, stuck_rule: str = "reject",
+                    **kwargs: Never) -> RRTResult: ...
 
 # ---- fugatp --------------------------------------------------------------------
 # Type stub fragment: fuzzy-GA two-arm planner (bind_fugatp.cpp).

@@ -4,6 +4,7 @@
 #include "convert.hpp"
 #include "motionlab/astar.hpp"
 #include "nogil.hpp"
+#include "options.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -56,23 +57,23 @@ off the open list).
       .def_readonly("expanded", &AStarResult::expanded)
       .def("__repr__", &astar_repr);
 
+  const auto& table = astar_option_table();
+  publish("astar", specs_of(table));
   m.def(
       "astar",
       [](const GridMap& map, py::handle start, py::handle goal, py::handle inflate, py::handle variant,
-         py::handle r_o, py::handle gamma) {
+         py::handle r_o, py::handle gamma, const py::kwargs& kw) {
+        const auto& t = astar_option_table();
+        no_other_options(t, kw);
         const Vec2 s = to_vector(start, "start", 2), g = to_vector(goal, "goal", 2);
         const double r = to_scalar(inflate, "inflate");
-        if (!py::isinstance<py::str>(variant))
-          throw py::value_error("variant: expected 'length' or 'costmap', got " + std::string(py::repr(variant)));
         AStarOptions o;
-        o.variant = parse_astar_variant(variant.cast<std::string>());
-        o.r_o = to_scalar(r_o, "r_o");
-        o.gamma = to_scalar(gamma, "gamma");
-        validate(o);
+        set_options(t, o, {{"variant", variant}, {"r_o", r_o}, {"gamma", gamma}});
         return without_gil([&] { return astar(map, s, g, r, o); });
       },
       py::arg("map"), py::arg("start"), py::arg("goal"), py::arg("inflate") = 0.0, py::kw_only(),
-      py::arg("variant") = "length", py::arg("r_o") = 0.6, py::arg("gamma") = 1.0, R"doc(
+      option_arg(table, "variant"), option_arg(table, "r_o"), option_arg(table, "gamma"),
+      with_options_doc(R"doc(
 8-connected A* from the cell of ``start`` to the cell of ``goal`` (world
 points) on ``map`` (first inflated by ``inflate`` metres when > 0). Moves
 cost 1 or sqrt(2) cells; a diagonal needs both cells beside it free (no
@@ -102,7 +103,7 @@ blocked cell raise ValueError naming the argument; no route gives status
 >>> r = ml.astar(e.map, e.start, e.goal, inflate=e.inflate)
 >>> r.status.name, r.length > 3.64          # longer than the straight line
 ('reached', True)
-)doc");
+)doc", specs_of(table)));
 }
 
 MOTIONLAB_BIND(81, init_astar)

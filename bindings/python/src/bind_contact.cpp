@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "convert.hpp"
+#include "options.hpp"
 #include "motionlab/contact.hpp"
 #include "registry.hpp"
 
@@ -234,7 +235,9 @@ array of (x, y, r).
         return o.str();
       });
 
-  py::class_<TwoLinkDynamics, Robot, std::shared_ptr<TwoLinkDynamics>>(m, "TwoLinkDynamics", R"doc(
+  const auto& two = two_link_option_table();
+  publish("TwoLinkDynamics", specs_of(two));
+  py::class_<TwoLinkDynamics, Robot, std::shared_ptr<TwoLinkDynamics>>(m, "TwoLinkDynamics", with_options_doc(R"doc(
 Gravity-free planar 2R arm with its base at the origin (paper example 2,
 eq. 10-11): masses ``m1, m2``, lengths ``l1, l2``, centre-of-mass distances
 ``r1, r2`` from the proximal joint, inertias ``I1, I2`` about the centres
@@ -245,26 +248,26 @@ eq. 10-11): masses ``m1, m2``, lengths ``l1, l2``, centre-of-mass distances
 >>> arm = ml.TwoLinkDynamics([(1.5, 0.5, 0.2)])
 >>> arm.mass((0, 0)).round(6).tolist()
 [[2.666667, 0.833333], [0.833333, 0.333333]]
-)doc")
-      .def(py::init([](py::object circles, double m1, double m2, double l1, double l2, double r1, double r2,
-                       double I1, double I2) {
-             return std::make_shared<TwoLinkDynamics>(circles_arg(circles),
-                                                      TwoLinkParams{m1, m2, l1, l2, r1, r2, I1, I2});
+)doc", specs_of(two)))
+      .def(py::init([](py::object circles, py::handle m1, py::handle m2, py::handle l1, py::handle l2,
+                       py::handle r1, py::handle r2, py::handle I1, py::handle I2, const py::kwargs& kw) {
+             const auto& t = two_link_option_table();
+             no_other_options(t, kw);
+             TwoLinkParams p;
+             set_options(t, p, {{"m1", m1}, {"m2", m2}, {"l1", l1}, {"l2", l2},
+                                {"r1", r1}, {"r2", r2}, {"I1", I1}, {"I2", I2}});
+             return std::make_shared<TwoLinkDynamics>(circles_arg(circles), p);
            }),
-           py::arg("circles") = py::none(), py::arg("m1") = 1.0, py::arg("m2") = 1.0, py::arg("l1") = 1.0,
-           py::arg("l2") = 1.0, py::arg("r1") = 0.5, py::arg("r2") = 0.5, py::arg("I1") = 1.0 / 12.0,
-           py::arg("I2") = 1.0 / 12.0)
+           py::arg("circles") = py::none(), option_arg(two, "m1"), option_arg(two, "m2"), option_arg(two, "l1"),
+           option_arg(two, "l2"), option_arg(two, "r1"), option_arg(two, "r2"), option_arg(two, "I1"),
+           option_arg(two, "I2"))
       .def_property_readonly("circles", [](const TwoLinkDynamics& a) { return to_numpy(circles_matrix(a.circles())); },
                              "Obstacle circles (k, 3).\n\n>>> ml.TwoLinkDynamics([(1, 1, 0.1)]).circles.tolist()\n"
                              "[[1.0, 1.0, 0.1]]")
       .def_property_readonly(
           "params",
           [](const TwoLinkDynamics& a) {
-            const TwoLinkParams& p = a.params();
-            py::dict d;
-            d["m1"] = p.m1, d["m2"] = p.m2, d["l1"] = p.l1, d["l2"] = p.l2;
-            d["r1"] = p.r1, d["r2"] = p.r2, d["I1"] = p.I1, d["I2"] = p.I2;
-            return d;
+            return options_dict(two_link_option_table(), a.params());
           },
           "The parameters as a dict.\n\n>>> ml.TwoLinkDynamics(l2=0.5).params['l2']\n0.5")
       .def_property_readonly("alpha", &TwoLinkDynamics::alpha,

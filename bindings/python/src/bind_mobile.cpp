@@ -5,6 +5,7 @@
 #include "convert.hpp"
 #include "motionlab/mobile.hpp"
 #include "nogil.hpp"
+#include "options.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -38,9 +39,15 @@ py::array_t<int> cells_numpy(const CellMat& c) {
 }  // namespace
 
 static void init_mobile(py::module_& m) {
-  py::class_<Mecanum>(m, "Mecanum", R"doc(
-Kinematics of a four-mecanum-wheel base (KUKA youBot defaults: wheel radius
-``r`` = 0.0475 m, half wheelbase 0.228 m, half track 0.158 m).
+  const auto& mec = mecanum_option_table();
+  const auto& follow = follow_option_table();
+  const auto& lid = lidar_option_table();
+  publish("Mecanum", specs_of(mec));
+  publish("follow_path", specs_of(follow));
+  publish("Lidar", specs_of(lid));
+  py::class_<Mecanum>(m, "Mecanum", with_options_doc(R"doc(
+Kinematics of a four-mecanum-wheel base (KUKA youBot defaults): wheel
+radius ``r``, half wheelbase and half track, in metres.
 
 Body frame x forward, y left; twist ``(vx, vy, wz)``. Wheel order
 front-left, front-right, rear-left, rear-right; a positive wheel speed
@@ -55,11 +62,21 @@ front-left, front-right, rear-left, rear-right; a positive wheel speed
 [-0.2, 0.2, 0.2, -0.2]
 >>> b.forward(b.inverse([0.1, -0.2, 0.5])).round(12).tolist()
 [0.1, -0.2, 0.5]
-)doc")
-      .def(py::init([](py::handle r, py::handle lx, py::handle ly) {
-             return Mecanum(to_scalar(r, "r"), to_scalar(lx, "half_wheelbase"), to_scalar(ly, "half_track"));
+)doc", specs_of(mec)))
+      .def(py::init([](py::handle r, py::handle lx, py::handle ly, const py::kwargs& kw) {
+             const auto& t = mecanum_option_table();
+             no_other_options(t, kw);
+             MecanumParams p;
+             set_options(t, p, {{"r", r}, {"half_wheelbase", lx}, {"half_track", ly}});
+             return Mecanum(p);
            }),
-           py::arg("r") = 0.0475, py::arg("half_wheelbase") = 0.228, py::arg("half_track") = 0.158)
+           option_arg(mec, "r"), option_arg(mec, "half_wheelbase"), option_arg(mec, "half_track"))
+      .def_property_readonly(
+          "options",
+          [](const Mecanum& b) {
+            return options_dict(mecanum_option_table(), MecanumParams{b.r(), b.half_wheelbase(), b.half_track()});
+          },
+          "The geometry as a dict.\n\n>>> import motionlab as ml\n>>> ml.Mecanum().options['r']\n0.0475")
       .def_property_readonly("r", &Mecanum::r, "Wheel radius (m).")
       .def_property_readonly("half_wheelbase", &Mecanum::half_wheelbase, "Half the front-rear wheel distance (m).")
       .def_property_readonly("half_track", &Mecanum::half_track, "Half the left-right wheel distance (m).")
@@ -118,17 +135,16 @@ Result of ``follow_path``: traversed ``time`` (s) and ``length`` (m),
 
   m.def(
       "follow_path",
-      [](py::handle path, py::handle v_max, py::handle a_max, py::handle dt, py::handle v0) {
+      [](py::handle path, py::handle v_max, py::handle a_max, py::handle dt, py::handle v0, const py::kwargs& kw) {
+        const auto& t = follow_option_table();
+        no_other_options(t, kw);
         const MatX P = to_matrix(path, "path", -1, 2);
         FollowOptions o;
-        o.v_max = to_scalar(v_max, "v_max");
-        o.a_max = to_scalar(a_max, "a_max");
-        o.dt = to_scalar(dt, "dt");
-        o.v0 = to_scalar(v0, "v0");
+        set_options(t, o, {{"v_max", v_max}, {"a_max", a_max}, {"dt", dt}, {"v0", v0}});
         return without_gil([&] { return follow_path(P, o); });
       },
-      py::arg("path"), py::arg("v_max") = 0.3, py::arg("a_max") = 0.5, py::arg("dt") = 0.05, py::arg("v0") = 0.0,
-      R"doc(
+      py::arg("path"), option_arg(follow, "v_max"), option_arg(follow, "a_max"), option_arg(follow, "dt"),
+      option_arg(follow, "v0"), with_options_doc(R"doc(
 Drives a holonomic base along the polyline ``path`` (k, 2) to its end with
 speed <= v_max (m/s) and tangential acceleration <= a_max (m/s^2), starting
 at speed v0 and stopping at the end. At a vertex turning by theta the speed
@@ -140,7 +156,7 @@ profile is trapezoidal and as fast as these rules allow.
 >>> r = ml.follow_path([[0, 0], [2, 0], [2, 2]])     # a right-angle corner
 >>> round(r.time, 6), r.length
 (14.083333, 4.0)
-)doc");
+)doc", specs_of(follow)));
 
   py::class_<LidarScan>(m, "LidarScan", R"doc(
 One LiDAR scan: ``angles`` (n,) beam directions in the world frame,
@@ -172,7 +188,7 @@ One LiDAR scan: ``angles`` (n,) beam directions in the world frame,
         return o.str();
       });
 
-  py::class_<Lidar>(m, "Lidar", R"doc(
+  py::class_<Lidar>(m, "Lidar", with_options_doc(R"doc(
 Simulated 2-D laser scanner (defaults of the paper's Hokuyo URG-04LX: range
 0.02-5.6 m, 240 degree field of view, 360/1024 degree steps, 10 Hz).
 Angles are in radians. Beams are cast through the grid cell by cell (exact
@@ -185,16 +201,22 @@ range noise: the same seed repeats the same sequence of scans.
 >>> l = ml.Lidar(noise_sigma=0.01, seed=3)
 >>> l.beams, round(math.degrees(l.fov))
 (683, 240)
-)doc")
+)doc", specs_of(lid)))
       .def(py::init([](py::handle rmin, py::handle rmax, py::handle fov, py::handle step, py::handle rate,
-                       py::handle sigma, py::handle seed) {
-             return Lidar(to_scalar(rmin, "range_min"), to_scalar(rmax, "range_max"), to_scalar(fov, "fov"),
-                          to_scalar(step, "step"), to_scalar(rate, "rate"), to_scalar(sigma, "noise_sigma"),
-                          to_seed(seed));
+                       py::handle sigma, py::handle seed, const py::kwargs& kw) {
+             const auto& t = lidar_option_table();
+             no_other_options(t, kw);
+             LidarOptions o;
+             set_options(t, o, {{"range_min", rmin}, {"range_max", rmax}, {"fov", fov}, {"step", step},
+                                {"rate", rate}, {"noise_sigma", sigma}, {"seed", seed}});
+             return Lidar(o);
            }),
-           py::arg("range_min") = 0.02, py::arg("range_max") = 5.6, py::arg("fov") = 240.0 * Lidar::kPi / 180.0,
-           py::arg("step") = 2.0 * Lidar::kPi / 1024.0, py::arg("rate") = 10.0, py::arg("noise_sigma") = 0.0,
-           py::arg("seed") = 0)
+           option_arg(lid, "range_min"), option_arg(lid, "range_max"), option_arg(lid, "fov"), option_arg(lid, "step"),
+           option_arg(lid, "rate"), option_arg(lid, "noise_sigma"), option_arg(lid, "seed"))
+      .def_property_readonly(
+          "options", [](const Lidar& l) { return options_dict(lidar_option_table(), l.options()); },
+          "The parameters as a dict (seed: the last one set).\n\n>>> import motionlab as ml\n"
+          ">>> ml.Lidar().options['range_max']\n5.6")
       .def_property_readonly("range_min", &Lidar::range_min)
       .def_property_readonly("range_max", &Lidar::range_max)
       .def_property_readonly("fov", &Lidar::fov)

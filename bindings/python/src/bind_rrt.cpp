@@ -7,6 +7,7 @@
 #include "convert.hpp"
 #include "motionlab/rrt.hpp"
 #include "nogil.hpp"
+#include "options.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -30,9 +31,7 @@ void limit_arg(py::handle obj, int dof, StepOptions& s) {
   auto a = as_array(obj, "actuator_limit");
   VecX lim = a.ndim() == 0 ? VecX::Constant(dof, to_scalar(obj, "actuator_limit"))
                            : to_vector(obj, "actuator_limit", dof);
-  require((lim.array() > 0.0).all(), "actuator_limit", "must be positive");
-  s.u_max = lim;
-  s.u_min = -lim;
+  s.set_symmetric_limit(lim);
 }
 
 std::shared_ptr<Robot> robot_arg(py::handle obj) {
@@ -44,28 +43,15 @@ std::shared_ptr<Robot> robot_arg(py::handle obj) {
   }
 }
 
-// The options shared by KinoRRT and level_expansion.
-RRTOptions common_options(const Robot& r, const std::string& propagation, py::handle dt, py::handle h,
-                          py::handle eps, py::handle u_max, py::handle Kp, py::handle Kd, py::handle goal_tol,
-                          py::handle goal_vel_tol, py::handle max_nodes, py::handle actuator_limit,
-                          const std::string& input_set, py::handle input_signs, const std::string& stuck_rule) {
+// The vector and matrix arguments shared by KinoRRT and level_expansion
+// (the scalars go through the planner's option table).
+void vector_options(const Robot& r, RRTOptions& o, py::handle Kp, py::handle Kd, py::handle actuator_limit,
+                    py::handle input_signs) {
   const int dof = r.dof();
-  RRTOptions o;
-  o.propagation = rrt_propagation_from_string(propagation);
-  o.input_set = rrt_input_set_from_string(input_set);
   if (!input_signs.is_none()) o.input_signs = to_vector(input_signs, "input_signs", dof);
-  o.stuck_rule = rrt_stuck_rule_from_string(stuck_rule);
-  o.dt = to_scalar(dt, "dt");
-  o.step.h = to_scalar(h, "h");
-  o.step.eps = to_scalar(eps, "eps");
-  o.u_max = to_scalar(u_max, "u_max");
   o.Kp = gain_arg(Kp, dof, "Kp");
   o.Kd = gain_arg(Kd, dof, "Kd");
-  o.goal_tol = to_scalar(goal_tol, "goal_tol");
-  o.goal_vel_tol = to_scalar(goal_vel_tol, "goal_vel_tol");
-  o.max_nodes = to_int(max_nodes, "max_nodes");
   limit_arg(actuator_limit, dof, o.step);
-  return o;
 }
 
 VecX opt_vector(py::handle obj, const char* name, Eigen::Index n) {
@@ -171,7 +157,11 @@ applied) and ``rejected``.
       .def_readonly("rejected", &RRTResult::rejected)
       .def("__repr__", &result_repr);
 
-  py::class_<PyKinoRRT>(m, "KinoRRT", R"doc(
+  const auto& rrt = rrt_option_table(RRTPlanner::rrt);
+  const auto& level = rrt_option_table(RRTPlanner::level_expansion);
+  publish("KinoRRT", specs_of(rrt));
+  publish("level_expansion", specs_of(level));
+  py::class_<PyKinoRRT>(m, "KinoRRT", with_options_doc(R"doc(
 Kinodynamic RRT (paper algorithm 1) from state ``start`` to the goal region
 around state ``goal`` (states are (q, v), 2 dof values).
 
@@ -198,8 +188,8 @@ blocked or outside ``actuator_limit`` is rejected with
 ``stuck_rule="reject"`` (the paper's rule, default); ``"truncate"`` keeps it
 up to where it stopped if it moved. The goal region: |q - q_goal| <=
 goal_tol and |v - v_goal| <= goal_vel_tol.
-Budgets: ``max_nodes`` (tree size) and ``max_iterations`` (samples; 0 =
-20 max_nodes). Same seed, same result.
+Budgets: ``max_nodes`` (tree size) and ``max_iterations`` (samples).
+Same seed, same result.
 
 >>> import motionlab as ml
 >>> robot = ml.PointRobot(polygons=[[(1, -1), (2, -1), (2, 1), (1, 1)]])
@@ -207,38 +197,39 @@ Budgets: ``max_nodes`` (tree size) and ``max_iterations`` (samples; 0 =
 >>> r = rrt.plan()
 >>> r.status.name, r.path[0].tolist(), bool(abs(r.path[-1, 0] - 3) <= 0.05)
 ('reached', [0.0, 0.0, 0.0, 0.0], True)
-)doc")
-      .def(py::init([](py::handle robot, py::handle start, py::handle goal, const std::string& propagation,
-                       py::handle dt, py::handle h, py::handle eps, py::handle u_max, py::handle Kp, py::handle Kd,
+)doc", specs_of(rrt)))
+      .def(py::init([](py::handle robot, py::handle start, py::handle goal, py::handle propagation, py::handle dt,
+                       py::handle h, py::handle eps, py::handle u_max, py::handle Kp, py::handle Kd,
                        py::handle goal_tol, py::handle goal_vel_tol, py::handle max_nodes, py::handle max_iterations,
                        py::handle seed, py::handle lower, py::handle upper, py::handle weights,
-                       py::handle goal_bias, bool random_input, py::handle actuator_limit,
-                       const std::string& input_set, py::handle input_signs, const std::string& stuck_rule) {
+                       py::handle goal_bias, py::handle random_input, py::handle actuator_limit,
+                       py::handle input_set, py::handle input_signs, py::handle stuck_rule, const py::kwargs& kw) {
+             const auto& t = rrt_option_table(RRTPlanner::rrt);
+             no_other_options(t, kw);
              auto r = robot_arg(robot);
              const int n = 2 * r->dof();
              const VecX s = to_vector(start, "start", n), g = to_vector(goal, "goal", n);
-             RRTOptions o = common_options(*r, propagation, dt, h, eps, u_max, Kp, Kd, goal_tol, goal_vel_tol,
-                                           max_nodes, actuator_limit, input_set, input_signs, stuck_rule);
-             o.max_iterations = to_int(max_iterations, "max_iterations");
-             o.seed = to_seed(seed);
+             RRTOptions o;
+             set_options(t, o, {{"propagation", propagation}, {"dt", dt}, {"h", h}, {"eps", eps}, {"u_max", u_max},
+                                {"goal_tol", goal_tol}, {"goal_vel_tol", goal_vel_tol}, {"max_nodes", max_nodes},
+                                {"max_iterations", max_iterations}, {"seed", seed}, {"goal_bias", goal_bias},
+                                {"random_input", random_input}, {"input_set", input_set}, {"stuck_rule", stuck_rule}});
+             vector_options(*r, o, Kp, Kd, actuator_limit, input_signs);
              o.lower = opt_vector(lower, "lower", n);
              o.upper = opt_vector(upper, "upper", n);
              o.weights = opt_vector(weights, "weights", n);
-             o.goal_bias = to_scalar(goal_bias, "goal_bias");
-             o.random_input = random_input;
              PyKinoRRT p;
              p.planner = std::make_unique<KinoRRT>(*r, s, g, o);
              p.robot = std::move(r);
              return p;
            }),
-           py::arg("robot"), py::arg("start"), py::arg("goal"), py::arg("propagation") = "complementarity",
-           py::arg("dt") = 2.0, py::arg("h") = 0.01, py::arg("eps") = 0.01, py::arg("u_max") = 2.0,
-           py::arg("Kp") = py::none(), py::arg("Kd") = py::none(), py::arg("goal_tol") = kRRTGoalTol,
-           py::arg("goal_vel_tol") = kRRTGoalVelTol, py::arg("max_nodes") = 1000, py::arg("max_iterations") = 0,
-           py::arg("seed") = 0, py::arg("lower") = py::none(), py::arg("upper") = py::none(),
-           py::arg("weights") = py::none(), py::arg("goal_bias") = 0.05, py::arg("random_input") = true,
-           py::arg("actuator_limit") = py::none(), py::arg("input_set") = "one_sign",
-           py::arg("input_signs") = py::none(), py::arg("stuck_rule") = "reject")
+           py::arg("robot"), py::arg("start"), py::arg("goal"), option_arg(rrt, "propagation"), option_arg(rrt, "dt"),
+           option_arg(rrt, "h"), option_arg(rrt, "eps"), option_arg(rrt, "u_max"), py::arg("Kp") = py::none(),
+           py::arg("Kd") = py::none(), option_arg(rrt, "goal_tol"), option_arg(rrt, "goal_vel_tol"),
+           option_arg(rrt, "max_nodes"), option_arg(rrt, "max_iterations"), option_arg(rrt, "seed"),
+           py::arg("lower") = py::none(), py::arg("upper") = py::none(), py::arg("weights") = py::none(),
+           option_arg(rrt, "goal_bias"), option_arg(rrt, "random_input"), py::arg("actuator_limit") = py::none(),
+           option_arg(rrt, "input_set"), py::arg("input_signs") = py::none(), option_arg(rrt, "stuck_rule"))
       .def(
           "plan",
           [](const PyKinoRRT& p) {
@@ -273,11 +264,17 @@ returns an ``RRTResult``.
                              "Sampling box, lower corner.")
       .def_property_readonly("upper", [](const PyKinoRRT& p) { return to_numpy(p.planner->options().upper); },
                              "Sampling box, upper corner.")
+      .def_property_readonly(
+          "options",
+          [](const PyKinoRRT& p) { return options_dict(rrt_option_table(RRTPlanner::rrt), p.planner->options()); },
+          "The named options as a dict (a copy, the budgets resolved).\n\n"
+          ">>> import motionlab as ml\n>>> ml.KinoRRT(ml.PointRobot(), (0, 0, 0, 0), (1, 0, 0, 0)).options['max_iterations']\n"
+          "20000")
       .def("__repr__", [](const PyKinoRRT& p) {
         const RRTOptions& o = p.planner->options();
         std::ostringstream s;
         s << "KinoRRT(propagation=" << to_string(o.propagation) << ", dt=" << o.dt << ", h=" << o.step.h
-          << ", eps=" << o.step.eps << ", u_max=" << o.u_max << ", max_nodes=" << o.max_nodes << ", seed=" << o.seed
+          << ", eps=" << o.step.eps << ", u_max=" << o.u_max << ", max_nodes=" << *o.max_nodes << ", seed=" << o.seed
           << ")";
         return s.str();
       });
@@ -286,26 +283,31 @@ returns an ``RRTResult``.
       "level_expansion",
       [](py::handle robot, py::handle start, py::handle goal, py::handle dt, py::handle h, py::handle eps,
          py::handle u_max, py::handle Kp, py::handle Kd, py::handle goal_tol, py::handle goal_vel_tol,
-         py::handle max_levels, py::handle max_nodes, const std::string& propagation, py::handle actuator_limit,
-         const std::string& input_set, py::handle input_signs, const std::string& stuck_rule) {
+         py::handle max_levels, py::handle max_nodes, py::handle propagation, py::handle actuator_limit,
+         py::handle input_set, py::handle input_signs, py::handle stuck_rule, const py::kwargs& kw) {
+        const auto& t = rrt_option_table(RRTPlanner::level_expansion);
+        no_other_options(t, kw);
         auto r = robot_arg(robot);
         const int n = 2 * r->dof();
         const VecX s = to_vector(start, "start", n), g = to_vector(goal, "goal", n);
-        RRTOptions o = common_options(*r, propagation, dt, h, eps, u_max, Kp, Kd, goal_tol, goal_vel_tol,
-                                      max_nodes, actuator_limit, input_set, input_signs, stuck_rule);
-        o.max_levels = to_int(max_levels, "max_levels");
+        RRTOptions o;
+        set_options(t, o, {{"dt", dt}, {"h", h}, {"eps", eps}, {"u_max", u_max}, {"goal_tol", goal_tol},
+                           {"goal_vel_tol", goal_vel_tol}, {"max_levels", max_levels}, {"max_nodes", max_nodes},
+                           {"propagation", propagation}, {"input_set", input_set}, {"stuck_rule", stuck_rule}});
+        vector_options(*r, o, Kp, Kd, actuator_limit, input_signs);
+        o = resolved(o, RRTPlanner::level_expansion);
         {
           // Validate (start / goal in collision, options) before releasing the GIL.
           KinoRRT check(*r, s, g, o);
         }
         return without_gil([&] { return level_expansion(*r, s, g, o); });
       },
-      py::arg("robot"), py::arg("start"), py::arg("goal"), py::arg("dt") = 2.0, py::arg("h") = 0.01,
-      py::arg("eps") = 0.01, py::arg("u_max") = 2.0, py::arg("Kp") = py::none(), py::arg("Kd") = py::none(),
-      py::arg("goal_tol") = kRRTGoalTol, py::arg("goal_vel_tol") = kRRTGoalVelTol, py::arg("max_levels") = 6,
-      py::arg("max_nodes") = 5000, py::arg("propagation") = "complementarity", py::arg("actuator_limit") = py::none(),
-      py::arg("input_set") = "one_sign", py::arg("input_signs") = py::none(), py::arg("stuck_rule") = "reject",
-      R"doc(
+      py::arg("robot"), py::arg("start"), py::arg("goal"), option_arg(level, "dt"), option_arg(level, "h"),
+      option_arg(level, "eps"), option_arg(level, "u_max"), py::arg("Kp") = py::none(), py::arg("Kd") = py::none(),
+      option_arg(level, "goal_tol"), option_arg(level, "goal_vel_tol"), option_arg(level, "max_levels"),
+      option_arg(level, "max_nodes"), option_arg(level, "propagation"), py::arg("actuator_limit") = py::none(),
+      option_arg(level, "input_set"), py::arg("input_signs") = py::none(), option_arg(level, "stuck_rule"),
+      with_options_doc(R"doc(
 Level expansion (the "very basic RDT" of paper example 2): from the start,
 apply every input of the set (the PD pull to the goal and the coordinate
 inputs of ``input_set`` / ``input_signs``; no random input) for ``dt``
@@ -322,7 +324,7 @@ node (or the levels expanded when the goal was not reached).
 ...                        input_signs=ex["input_signs"])
 >>> r.status.name, r.levels, r.n_nodes <= 27
 ('reached', 3, True)
-)doc");
+)doc", specs_of(level)));
 }
 
 MOTIONLAB_BIND(95, init_rrt)

@@ -5,6 +5,7 @@
 #include "convert.hpp"
 #include "motionlab/timestep.hpp"
 #include "nogil.hpp"
+#include "options.hpp"
 #include "registry.hpp"
 
 namespace py = pybind11;
@@ -43,25 +44,10 @@ VecX bound_arg(py::handle b, int n, const char* name) {
   return v;
 }
 
-LcpMethod lcp_method_arg(const std::string& s) {
-  if (s == "lemke") return LcpMethod::lemke;
-  if (s == "pgs") return LcpMethod::pgs;
-  invalid("lcp", "must be 'lemke' or 'pgs' (got '" + s + "')");
-}
-
-StepOptions options_arg(const Robot& r, double h, double eps, double activation_extra, py::handle u_min,
-                        py::handle u_max, const std::string& lcp, double stuck_tol, double collision_margin) {
-  StepOptions o;
-  o.h = h;
-  o.eps = eps;
-  o.activation_extra = activation_extra;
+// The actuator bounds (vectors, outside the table); u_min defaults to -u_max.
+void bounds_arg(const Robot& r, py::handle u_min, py::handle u_max, StepOptions& o) {
   o.u_max = bound_arg(u_max, r.dof(), "u_max");
   o.u_min = u_min.is_none() ? VecX(-o.u_max) : bound_arg(u_min, r.dof(), "u_min");
-  o.method = lcp_method_arg(lcp);
-  o.stuck_tol = stuck_tol;
-  o.collision_margin = collision_margin;
-  o.check(r.dof());
-  return o;
 }
 
 std::string step_repr(const StepResult& r) {
@@ -194,22 +180,31 @@ stopped before an obstacle), ``min_clearance`` over the stored states and
                     ">>> ml.propagate(ml.PointRobot(), (0, 0), (1, 0), duration=0.1).max_contacts\n0")
       .def("__repr__", &prop_repr);
 
+  const auto& step_table = complementarity_step_option_table();
+  publish("complementarity_step", specs_of(step_table));
   m.def(
       "complementarity_step",
       [](const Robot& robot, py::handle q, py::handle v, py::handle u, py::handle q_goal, py::handle Kp, py::handle Kd,
-         double h, double eps, double activation_extra, py::handle u_min, py::handle u_max, const std::string& lcp,
-         double stuck_tol) {
+         py::handle h, py::handle eps, py::handle activation_extra, py::handle u_min, py::handle u_max, py::handle lcp,
+         py::handle stuck_tol, const py::kwargs& kw) {
+        const auto& t = complementarity_step_option_table();
+        no_other_options(t, kw);
         const VecX qq = to_vector(q, "q", robot.dof()), vv = to_vector(v, "v", robot.dof());
         // docs/models/conventions.md: a state inside an obstacle is invalid input, as for the planners' start
         if (robot.clearance(qq) < 0.0) invalid("q", "is in collision (clearance " + fmt(robot.clearance(qq)) + ")");
         const InputLaw in = input_arg(robot, u, q_goal, Kp, Kd);
-        const StepOptions o = options_arg(robot, h, eps, activation_extra, u_min, u_max, lcp, stuck_tol, 0.0);
+        StepOptions o;
+        set_options(t, o, {{"h", h}, {"eps", eps}, {"activation_extra", activation_extra}, {"lcp", lcp},
+                           {"stuck_tol", stuck_tol}});
+        bounds_arg(robot, u_min, u_max, o);
+        o.check(robot.dof());
         return complementarity_step(robot, qq, vv, in, o);
       },
       py::arg("robot"), py::arg("q"), py::arg("v"), py::arg("u") = py::none(), py::arg("q_goal") = py::none(),
-      py::arg("Kp") = py::none(), py::arg("Kd") = py::none(), py::arg("h") = 0.01, py::arg("eps") = 0.01,
-      py::arg("activation_extra") = 0.05, py::arg("u_min") = py::none(), py::arg("u_max") = py::none(),
-      py::arg("lcp") = "lemke", py::arg("stuck_tol") = 1e-9, R"doc(
+      py::arg("Kp") = py::none(), py::arg("Kd") = py::none(), option_arg(step_table, "h"),
+      option_arg(step_table, "eps"), option_arg(step_table, "activation_extra"), py::arg("u_min") = py::none(),
+      py::arg("u_max") = py::none(), option_arg(step_table, "lcp"), option_arg(step_table, "stuck_tol"),
+      with_options_doc(R"doc(
 One complementarity time step of length ``h`` with safety distance ``eps``:
 ``M v+ = M v - h C v + W p + P_app``, ``q+ = q + h v+``, with the contact
 impulses ``p`` from the LCP ``0 <= p  _|_  psi + h W^T v+ - eps >= 0``.
@@ -225,32 +220,35 @@ default), or nothing. ``u_max`` / ``u_min`` (scalar or per coordinate;
 ...                               [(0.015, -1), (1, -1), (1, 1), (0.015, 1)]])
 >>> ml.complementarity_step(gap, (0.0075, 0), (0, 1)).status.name
 'blocked'
-)doc");
+)doc", specs_of(step_table)));
 
+  const auto& prop_table = propagate_option_table();
+  publish("propagate", specs_of(prop_table));
   m.def(
       "propagate",
       [](const Robot& robot, py::handle q0, py::handle v0, py::handle u, py::handle q_goal, py::handle Kp,
-         py::handle Kd, double duration, double h, double eps, double activation_extra, py::handle u_min,
-         py::handle u_max, const std::string& method, const std::string& lcp, double stuck_tol,
-         double collision_margin) {
+         py::handle Kd, py::handle duration, py::handle h, py::handle eps, py::handle activation_extra,
+         py::handle u_min, py::handle u_max, py::handle method, py::handle lcp, py::handle stuck_tol,
+         py::handle collision_margin, const py::kwargs& kw) {
+        const auto& t = propagate_option_table();
+        no_other_options(t, kw);
         const VecX q = to_vector(q0, "q0", robot.dof()), v = to_vector(v0, "v0", robot.dof());
         if (robot.clearance(q) < 0.0) invalid("q0", "is in collision (clearance " + fmt(robot.clearance(q)) + ")");
         const InputLaw in = input_arg(robot, u, q_goal, Kp, Kd);
-        const StepOptions o =
-            options_arg(robot, h, eps, activation_extra, u_min, u_max, lcp, stuck_tol, collision_margin);
-        if (method != "complementarity" && method != "euler")
-          invalid("method", "must be 'complementarity' or 'euler' (got '" + method + "')");
-        require_positive(duration, "duration");
-        return without_gil([&] {
-          return method == "euler" ? propagate_euler(robot, q, v, in, duration, o)
-                                   : propagate(robot, q, v, in, duration, o);
-        });
+        PropagateOptions o;
+        set_options(t, o, {{"duration", duration}, {"h", h}, {"eps", eps}, {"activation_extra", activation_extra},
+                           {"method", method}, {"lcp", lcp}, {"stuck_tol", stuck_tol},
+                           {"collision_margin", collision_margin}});
+        bounds_arg(robot, u_min, u_max, o.step);
+        o.step.check(robot.dof());
+        return without_gil([&] { return propagate(robot, q, v, in, o); });
       },
       py::arg("robot"), py::arg("q0"), py::arg("v0"), py::arg("u") = py::none(), py::arg("q_goal") = py::none(),
-      py::arg("Kp") = py::none(), py::arg("Kd") = py::none(), py::arg("duration") = 1.0, py::arg("h") = 0.01,
-      py::arg("eps") = 0.01, py::arg("activation_extra") = 0.05, py::arg("u_min") = py::none(),
-      py::arg("u_max") = py::none(), py::arg("method") = "complementarity", py::arg("lcp") = "lemke",
-      py::arg("stuck_tol") = 1e-9, py::arg("collision_margin") = 0.0, R"doc(
+      py::arg("Kp") = py::none(), py::arg("Kd") = py::none(), option_arg(prop_table, "duration"),
+      option_arg(prop_table, "h"), option_arg(prop_table, "eps"), option_arg(prop_table, "activation_extra"),
+      py::arg("u_min") = py::none(), py::arg("u_max") = py::none(), option_arg(prop_table, "method"),
+      option_arg(prop_table, "lcp"), option_arg(prop_table, "stuck_tol"), option_arg(prop_table, "collision_margin"),
+      with_options_doc(R"doc(
 Applies one input (as in ``complementarity_step``) for ``duration``
 seconds, ``ceil(duration / h)`` steps. ``method="complementarity"`` steps
 through contacts and stops early when blocked, stuck over two steps, or
@@ -265,7 +263,7 @@ forces and stops before the first state with clearance below
 ('ok', 0.01, True)
 >>> ml.propagate(wall, (0, 0), (0, 0), q_goal=(3, 1), duration=10.0, method="euler").collision
 True
-)doc");
+)doc", specs_of(prop_table)));
 }
 
 MOTIONLAB_BIND(93, init_timestep)

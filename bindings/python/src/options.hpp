@@ -6,7 +6,9 @@
 
 #include <pybind11/pybind11.h>
 
+#include <initializer_list>
 #include <string>
+#include <utility>
 
 #include "motionlab/option_table.hpp"
 
@@ -66,6 +68,31 @@ pybind11::dict options_dict(const motionlab::OptionTable<O>& t, const O& o) {
     d[f.spec.name.c_str()] = v ? option_object(*v) : pybind11::none();
   }
   return d;
+}
+
+}  // namespace motionlab_py
+
+namespace motionlab_py {
+
+// The **kwargs of a signature that names its options: whatever lands there
+// is not one of them, so it is the table's unknown- or refused-option error
+// (the text Octave gives), not pybind's "incompatible function arguments".
+template <class O>
+void no_other_options(const motionlab::OptionTable<O>& t, const pybind11::kwargs& kw) {
+  for (auto item : kw) {
+    const std::string name = pybind11::str(item.first);
+    t.spec(name);  // unknown or refused: the table's error
+    motionlab::option_unknown(t.owner(), name, t.names());
+  }
+}
+
+// A signature's named options into o through the table, then its rules:
+//   set_options(t, o, {{"h", h}, {"eps", eps}});
+template <class O>
+void set_options(const motionlab::OptionTable<O>& t, O& o,
+                 std::initializer_list<std::pair<const char*, pybind11::handle>> given) {
+  for (const auto& [name, value] : given) set_option(t, o, name, value);
+  t.validate(o);
 }
 
 }  // namespace motionlab_py

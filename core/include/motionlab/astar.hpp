@@ -35,8 +35,9 @@
 #include <cstdint>
 #include <string>
 
-#include "motionlab/plan_status.hpp"
 #include "motionlab/grid.hpp"
+#include "motionlab/option_table.hpp"
+#include "motionlab/plan_status.hpp"
 
 namespace motionlab {
 
@@ -52,7 +53,12 @@ struct AStarOptions {
   double gamma = 1.0;  // weight of the clearance term, costmap only
 };
 
-// Throws std::invalid_argument naming `r_o` or `gamma` (negative or not finite).
+// The options' one contract (names, ranges, docs, defaults from the struct),
+// read by the Python keywords and the Octave name/value pairs alike.
+const OptionTable<AStarOptions>& astar_option_table();
+
+// The table's checks: throws std::invalid_argument naming `r_o` or `gamma`
+// (negative or not finite).
 void validate(const AStarOptions& opt);
 
 struct AStarResult {

@@ -14,6 +14,7 @@
 
 #include "motionlab/common.hpp"
 #include "motionlab/geometry.hpp"
+#include "motionlab/option_table.hpp"
 
 namespace motionlab {
 
@@ -120,6 +121,10 @@ struct TwoLinkParams {
   double m1 = 1.0, m2 = 1.0, l1 = 1.0, l2 = 1.0, r1 = 0.5, r2 = 0.5;
   double I1 = 1.0 / 12.0, I2 = 1.0 / 12.0;
 };
+
+// The parameters' one contract (ranges, docs, defaults from the struct),
+// with the rule that the mass matrix is not singular (an error naming I1).
+const OptionTable<TwoLinkParams>& two_link_option_table();
 
 // Gravity-free planar 2R arm, base at the origin, q = (q1, q2) (q2 relative
 // to link 1). Links are segments; contacts are every (circle, link) pair,

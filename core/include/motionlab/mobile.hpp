@@ -10,6 +10,7 @@
 
 #include "motionlab/common.hpp"
 #include "motionlab/grid.hpp"
+#include "motionlab/option_table.hpp"
 
 namespace motionlab {
 
@@ -34,9 +35,20 @@ using Vec4 = Eigen::Vector4d;
 //    The forward map is the exact left inverse (the 4 x 3 map has full
 //    column rank); wheel speeds outside its range (slipping rollers) are
 //    projected in the least-squares sense.
+// The base's geometry, in metres (KUKA youBot by default).
+struct MecanumParams {
+  double r = 0.0475;              // wheel radius
+  double half_wheelbase = 0.228;  // half the front-rear wheel distance (lx)
+  double half_track = 0.158;      // half the left-right wheel distance (ly)
+};
+const OptionTable<MecanumParams>& mecanum_option_table();
+
 class Mecanum {
  public:
-  Mecanum(double r = 0.0475, double half_wheelbase = 0.228, double half_track = 0.158);
+  Mecanum() : Mecanum(MecanumParams()) {}
+  explicit Mecanum(const MecanumParams& p);
+  Mecanum(double r, double half_wheelbase = MecanumParams().half_wheelbase,
+          double half_track = MecanumParams().half_track);
 
   double r() const { return r_; }
   double half_wheelbase() const { return lx_; }
@@ -77,6 +89,7 @@ struct FollowOptions {
   double dt = 0.05;    // sampling period of the returned trajectory
   double v0 = 0.0;     // speed along the first segment at t = 0 (capped by the profile)
 };
+const OptionTable<FollowOptions>& follow_option_table();
 
 // Speed profile along a fixed polyline; the building block of follow_path
 // and of the replanning loop (which restarts it from the robot's speed).
@@ -139,12 +152,29 @@ struct LidarScan {
   CellMat cells;     // h x 2 (row, col) of the occupied cell each return came from
 };
 
+// The scanner's parameters (the paper's Hokuyo URG-04LX by default).
+struct LidarOptions {
+  static constexpr double kPi = 3.14159265358979323846;
+  double range_min = 0.02;            // m
+  double range_max = 5.6;             // m
+  double fov = 240.0 * kPi / 180.0;   // field of view, rad
+  double step = 2.0 * kPi / 1024.0;   // angle between beams, rad
+  double rate = 10.0;                 // scans per second
+  double noise_sigma = 0.0;           // Gaussian range noise, m
+  std::uint64_t seed = 0;             // of the noise
+};
+// Ranges, plus the rules range_max > range_min, fov <= 2 pi, fewer than a million beams.
+const OptionTable<LidarOptions>& lidar_option_table();
+
 class Lidar {
  public:
-  static constexpr double kPi = 3.14159265358979323846;
-  Lidar(double range_min = 0.02, double range_max = 5.6, double fov = 240.0 * kPi / 180.0,
-        double step = 2.0 * kPi / 1024.0, double rate = 10.0, double noise_sigma = 0.0,
-        std::uint64_t seed = 0);
+  static constexpr double kPi = LidarOptions::kPi;
+  Lidar() : Lidar(LidarOptions()) {}
+  explicit Lidar(const LidarOptions& o);
+  Lidar(double range_min, double range_max = LidarOptions().range_max, double fov = LidarOptions().fov,
+        double step = LidarOptions().step, double rate = LidarOptions().rate,
+        double noise_sigma = LidarOptions().noise_sigma, std::uint64_t seed = LidarOptions().seed);
+  LidarOptions options() const { return {range_min_, range_max_, fov_, step_, rate_, noise_sigma_, seed_}; }
 
   double range_min() const { return range_min_; }
   double range_max() const { return range_max_; }

@@ -143,6 +143,24 @@ class OptionTable {
     return push(std::move(f), std::move(unset_means));
   }
 
+  // Options `names` of a member struct's own table (the time stepping's h
+  // and eps inside a planner's options): that table's docs and ranges are
+  // written once, there; the defaults are read from O's initialiser.
+  template <class S>
+  OptionTable& include(S O::*member, const OptionTable<S>& sub, const std::vector<std::string>& names) {
+    for (const std::string& n : names) {
+      const auto* g = sub.find(n);
+      if (g == nullptr || !g->spec.refused.empty()) throw std::logic_error(n + ": not an option of " + sub.owner());
+      Field f;
+      f.spec = g->spec;
+      f.set = [member, set = g->set](O& o, const OptionValue& v) { set(o.*member, v); };
+      f.get = [member, get = g->get](const O& o) { return get(o.*member); };
+      if (!f.spec.optional) f.spec.default_text = option_text(*f.get(O{}));
+      fields_.push_back(std::move(f));
+    }
+    return *this;
+  }
+
   // A name a sibling table accepts but this one does not; `reason` says why.
   OptionTable& refuse(std::string name, std::string reason) {
     Field f;

@@ -40,11 +40,13 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "motionlab/common.hpp"
 #include "motionlab/contact.hpp"
+#include "motionlab/option_table.hpp"
 #include "motionlab/plan_status.hpp"
 #include "motionlab/timestep.hpp"
 
@@ -74,6 +76,13 @@ constexpr double kRRTGoalTol = 0.05;     // position tolerance |q - q_goal|
 constexpr double kRRTGoalVelTol = 0.1;   // velocity tolerance |v - v_goal|
 constexpr double kRRTVelocityWeight = 0.25;  // metric weight of each v coordinate (q weight 1)
 constexpr double kRRTMoveTol = 1e-6;     // a kept segment moves at least this far (metric)
+// Tree size budgets when max_nodes is unset: the RRT's, and the level
+// expansion's (which grows every input from every node of a level).
+constexpr int kRRTMaxNodes = 1000;
+constexpr int kLevelMaxNodes = 5000;
+
+// The two planners on the tree (their options differ: below).
+enum class RRTPlanner { rrt, level_expansion };
 
 struct RRTOptions {
   RRTPropagation propagation = RRTPropagation::complementarity;
@@ -93,8 +102,10 @@ struct RRTOptions {
   VecX weights;
   // Sampling box of the RRT per state coordinate (2 dof values each).
   VecX lower, upper;
-  int max_nodes = 1000;      // tree size budget (root included)
-  int max_iterations = 0;    // samples; 0 = 20 * max_nodes
+  // Tree size budget (root included); unset: kRRTMaxNodes (RRT) or
+  // kLevelMaxNodes (level expansion).
+  std::optional<int> max_nodes;
+  std::optional<int> max_iterations;  // samples; unset: 20 * max_nodes
   double goal_bias = 0.05;   // probability of sampling the goal state
   bool random_input = true;  // RRT: add one random input per extension
   double move_tol = kRRTMoveTol;
@@ -102,9 +113,20 @@ struct RRTOptions {
   // Level expansion only.
   int max_levels = 6;
 
-  // Validates every field for a robot with `dof` coordinates.
+  // Validates every field for a robot with `dof` coordinates: the scalars
+  // through the option table, then the vectors' sizes and values.
   void check(int dof, bool sampling) const;
 };
+
+// The options each planner accepts by name, with ranges, docs and defaults
+// (the vectors and gains - input_signs, Kp, Kd, weights, lower, upper and
+// the actuator bounds - are arguments of their own). KinoRRT refuses
+// max_levels; the level expansion refuses the sampling options (seed,
+// max_iterations, goal_bias, random_input).
+const OptionTable<RRTOptions>& rrt_option_table(RRTPlanner planner);
+
+// The options with the unset budgets filled in for `planner`.
+RRTOptions resolved(const RRTOptions& options, RRTPlanner planner);
 
 // The inputs along a solution path, one row per time step (impulses over
 // one step h, as in the paper's figures 7-8).
@@ -179,7 +201,8 @@ class KinoRRT {
 
 // Level expansion (paper example 2). Options: dt, step, u_max, Kp, Kd,
 // input_set, input_signs, stuck_rule, goal tolerances, weights (move_tol
-// test), max_levels, max_nodes, propagation (complementarity by default). Status: reached | max_iterations (level or
+// test), max_levels, max_nodes (unset: kLevelMaxNodes), propagation
+// (complementarity by default). Status: reached | max_iterations (level or
 // node budget spent) | no_path (a level produced no new node).
 RRTResult level_expansion(const Robot& robot, const VecX& start, const VecX& goal, RRTOptions options = RRTOptions());
 

@@ -16,6 +16,7 @@
 #include "motionlab/common.hpp"
 #include "motionlab/contact.hpp"
 #include "motionlab/lcp.hpp"
+#include "motionlab/option_table.hpp"
 
 namespace motionlab {
 
@@ -60,8 +61,18 @@ struct StepOptions {
   // Euler: reject a step whose end state has clearance < collision_margin.
   double collision_margin = 0.0;
 
+  // The table's ranges, then the actuator bounds' sizes and order.
   void check(int dof) const;
+  // Symmetric bounds -limit <= u <= limit (the planners' actuator_limit);
+  // every limit must be positive, an error naming `name`.
+  void set_symmetric_limit(const VecX& limit, const char* name = "actuator_limit");
 };
+
+// The scalar options of the time stepping (h, eps, activation_extra, lcp =
+// method, stuck_tol, collision_margin), one contract for every front end.
+const OptionTable<StepOptions>& step_option_table();
+// complementarity_step's: the same, with collision_margin refused (Euler only).
+const OptionTable<StepOptions>& complementarity_step_option_table();
 
 struct StepResult {
   VecX q, v;        // state after the step (the input state when blocked)
@@ -128,6 +139,19 @@ Propagation propagate(const Robot& robot, const VecX& q0, const VecX& v0, const 
 // true); also stops when P_app / h leaves the actuator bounds.
 Propagation propagate_euler(const Robot& robot, const VecX& q0, const VecX& v0, const InputLaw& input,
                             double duration, const StepOptions& options = StepOptions());
+
+// propagate / propagate_euler chosen by name, with the duration: the
+// options of the front ends' one propagate call.
+enum class PropagationMethod { complementarity, euler };
+const char* to_string(PropagationMethod m);
+struct PropagateOptions {
+  double duration = 1.0;  // s
+  PropagationMethod method = PropagationMethod::complementarity;
+  StepOptions step;
+};
+const OptionTable<PropagateOptions>& propagate_option_table();
+Propagation propagate(const Robot& robot, const VecX& q0, const VecX& v0, const InputLaw& input,
+                      const PropagateOptions& options);
 
 // The same with a caller-owned stepper (no allocation per call beyond the
 // output), for planners that propagate many times.
