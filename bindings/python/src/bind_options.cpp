@@ -1,6 +1,7 @@
 // Python side of the core's option tables (options.hpp): value conversion,
 // the docstring section, and motionlab._core._option_tables() for the tests
 // that hold the docs, stubs and Octave help to the tables.
+#include <cmath>
 #include <deque>
 #include <map>
 
@@ -23,6 +24,17 @@ std::map<std::string, std::vector<OptionSpec>>& tables() {
 OptionValue option_value(const OptionSpec& spec, py::handle v) {
   PyObject* p = v.ptr();
   if (PyBool_Check(p)) return OptionValue{p == Py_True};
+  // A seed is an integer in Python (docs/api.md, "Seeds"): a float, even a
+  // whole one, is to_seed's error. Octave has no integers, so the table takes
+  // whole doubles there; a fractional one gets the table's words in both.
+  if (spec.kind == OptionKind::seed && !PyLong_Check(p) && !v.is_none()) {
+    py::module_ np = py::module_::import("numpy");
+    if (PyFloat_Check(p) || py::isinstance(v, np.attr("floating"))) {
+      const double x = v.cast<double>();
+      if (x == std::floor(x)) return OptionValue{to_seed(v, spec.name)};  // throws: a float
+      return OptionValue{x};
+    }
+  }
   if (PyUnicode_Check(p)) return OptionValue{v.cast<std::string>()};
   if (PyFloat_Check(p)) return OptionValue{PyFloat_AsDouble(p)};
   if (PyLong_Check(p)) {
