@@ -3,6 +3,7 @@ function base = ml_mecanum(varargin)
 %   base = ml_mecanum()
 %   base = ml_mecanum(r, half_wheelbase, half_track)
 %   base = ml_mecanum('r', 0.0475, 'half_wheelbase', 0.228, 'half_track', 0.158)
+%   (values first, in that order, then name/value pairs, as Python's Mecanum)
 %   r: wheel radius (m); half_wheelbase: half the front-rear wheel distance;
 %   half_track: half the left-right distance (the defaults above; ranges in
 %   docs/options.md). Body frame x forward, y left; wheel order front-left,

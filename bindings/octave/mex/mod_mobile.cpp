@@ -124,17 +124,19 @@ Mecanum mecanum_from_struct(const mxArray* s) {
   return Mecanum(field("r"), field("half_wheelbase"), field("half_track"));
 }
 
-// ml_mecanum(r, half_wheelbase, half_track) or ml_mecanum('r', r, ...) -> struct
+// ml_mecanum(r, half_wheelbase, half_track, name, value, ...) -> struct: up to
+// three values in that order, then name/value pairs, as Python's signature.
 void cmd_mecanum(int, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   const auto& t = mecanum_option_table();
+  const char* names[] = {"r", "half_wheelbase", "half_track"};
+  // The pairs start at the first of the three places holding an option's
+  // name; any other value there (a number, a stray string) is positional.
+  auto is_name = [&](const mxArray* a) { return mxIsChar(a) && t.find(arg_string(a, "option name")) != nullptr; };
+  int k = 0;
+  while (k < nrhs && k < 3 && !is_name(prhs[k])) ++k;
   MecanumParams p;
-  if (nrhs > 0 && nrhs % 2 == 0 && mxIsChar(prhs[0])) {  // name/value pairs; else up to 3 positional values
-    p = options_from_pairs(t, Options(nrhs, prhs, 0));
-  } else {
-    need_args(nrhs, 0, 3, "mecanum");
-    const char* names[] = {"r", "half_wheelbase", "half_track"};  // the positional order
-    for (int i = 0; i < nrhs; ++i) t.set(p, names[i], option_value(t.spec(names[i]), prhs[i]));
-  }
+  for (int i = 0; i < k; ++i) t.set(p, names[i], OptionValue{arg_scalar(prhs[i], names[i], false)});
+  p = options_from_pairs(t, Options(nrhs, prhs, k), p);
   const Mecanum m(p);
   plhs[0] = make_struct({{"r", to_mx(m.r())}, {"half_wheelbase", to_mx(m.half_wheelbase())},
                          {"half_track", to_mx(m.half_track())}});
