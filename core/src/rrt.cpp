@@ -50,8 +50,8 @@ OptionTable<RRTOptions> make_rrt_table(const char* owner, bool rrt, bool level) 
       .add("dt", &O::dt, "duration of one input, s", positive())
       .include(&O::step, step_option_table(), {"h", "eps"})
       .add("u_max", &O::u_max, "magnitude of the coordinate inputs (eq. 9)", positive())
-      .add("goal_tol", &O::goal_tol, "goal region: |q - q_goal| at most this", positive())
-      .add("goal_vel_tol", &O::goal_vel_tol, "goal region: |v - v_goal| at most this", positive())
+      .add("goal_tol", &O::goal_tol, "goal region: norm of q - q_goal at most this", positive())
+      .add("goal_vel_tol", &O::goal_vel_tol, "goal region: norm of v - v_goal at most this", positive())
       // every node stores its propagated edge: a bound, so a typo is an error rather than an out-of-memory kill
       .add("max_nodes", &O::max_nodes, "tree size budget, root included", within(1, 10000000), nodes);
   const std::string sampling_only = "the level expansion does not sample: it applies every input to every node";

@@ -77,7 +77,7 @@ OptionTable<StepOptions> make_step_table(const char* owner, bool margin) {
   t.add("h", &O::h, "step length, s", positive())
       .add("eps", &O::eps, "safety distance kept from obstacles (eq. 6)", non_negative())
       .add("activation_extra", &O::activation_extra,
-           "a contact enters the LCP when psi < eps + 2 h |v| + activation_extra", non_negative())
+           "a contact enters the LCP when psi < eps + 2 h norm(v) + activation_extra", non_negative())
       .choice("lcp", &O::method, {"lemke", "pgs"}, "solver of the contact LCP")
       .add("stuck_tol", &O::stuck_tol, "a step moving q and v by at most this is stuck", non_negative());
   if (margin)
