@@ -31,6 +31,12 @@ const char* to_string(CellState s) {
   return "?";
 }
 
+CellState parse_cell_state(const std::string& s, const char* name) {
+  for (CellState c : {CellState::occupied, CellState::free, CellState::unknown})
+    if (s == to_string(c)) return c;
+  invalid(name, "must be 'occupied', 'free' or 'unknown' (got '" + s + "')");
+}
+
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();

@@ -69,13 +69,6 @@ std::string path_arg(py::handle obj) {
   }
 }
 
-CellState state_arg(const std::string& s) {
-  if (s == "occupied") return CellState::occupied;
-  if (s == "free") return CellState::free;
-  if (s == "unknown") return CellState::unknown;
-  invalid("state", "must be 'occupied', 'free' or 'unknown' (got '" + s + "')");
-}
-
 std::string grid_repr(const GridMap& g) {
   std::ostringstream s;
   long long occ = 0, unk = 0;
@@ -351,7 +344,7 @@ Clearance (``clearance_at``) at the points of ``sample_polyline``.
           "add_obstacle",
           [](GridMap& g, py::object polygon, py::object circle, py::object rectangle, py::object cells,
              const std::string& state) {
-            const CellState s = state_arg(state);
+            const CellState s = parse_cell_state(state);
             const int given = !polygon.is_none() + !circle.is_none() + !rectangle.is_none() + !cells.is_none();
             if (given != 1) invalid("polygon", "give exactly one of polygon, circle, rectangle, cells");
             if (!polygon.is_none()) return g.add_polygon(to_matrix(polygon, "polygon", -1, 2), s);

@@ -31,6 +31,8 @@ namespace motionlab {
 enum class CellState : std::uint8_t { free = 0, occupied = 1, unknown = 2 };
 
 const char* to_string(CellState s);
+// "occupied" | "free" | "unknown"; anything else is an error naming `name`.
+CellState parse_cell_state(const std::string& s, const char* name = "state");
 
 // map_server's defaults for a map YAML that omits them.
 constexpr double kOccupiedThresh = 0.65;
