@@ -57,4 +57,20 @@ O options_from_pairs(const motionlab::OptionTable<O>& t, const Options& opts,
   return options_from_pairs(t, rest, std::move(o));
 }
 
+// The pairs of a command that are not fields of its options struct (vector
+// bounds, gains, a function's own argument such as A*'s 'inflate'): moved
+// out of `all`, so the rest goes to options_from_pairs and any unknown name
+// is the table's error.
+inline Options take_pairs(Options& all, const std::vector<std::string>& names) {
+  Options own = all;
+  own.values.clear();
+  for (const std::string& n : names) {
+    auto it = all.values.find(n);
+    if (it == all.values.end()) continue;
+    own.values.insert(*it);
+    all.values.erase(it);
+  }
+  return own;
+}
+
 }  // namespace motionlab_mex

@@ -143,6 +143,19 @@ class OptionTable {
     return push(std::move(f), std::move(unset_means));
   }
 
+  // Options `names` of a member struct's own table (the time stepping's h
+  // and eps inside a planner's options): that table's docs and ranges are
+  // written once, there; the defaults are read from O's initialiser.
+  template <class S>
+  OptionTable& include(S O::*member, const OptionTable<S>& sub, const std::vector<std::string>& names) {
+    for (const std::string& n : names) {
+      const auto* g = sub.find(n);
+      if (g == nullptr || !g->spec.refused.empty()) throw std::logic_error(n + ": not an option of " + sub.owner());
+      nest(member, *g);
+    }
+    return *this;
+  }
+
   // A name a sibling table accepts but this one does not; `reason` says why.
   OptionTable& refuse(std::string name, std::string reason) {
     Field f;
@@ -157,16 +170,7 @@ class OptionTable {
   // are read from O's initialiser of the member.
   template <class S>
   OptionTable& include(S O::*member, const OptionTable<S>& sub) {
-    for (const auto& sf : sub.fields()) {
-      Field f;
-      f.spec = sf.spec;
-      if (sf.spec.refused.empty()) {
-        f.set = [member, set = sf.set](O& o, const OptionValue& v) { set(o.*member, v); };
-        f.get = [member, get = sf.get](const O& o) { return get(o.*member); };
-        if (!f.spec.optional) f.spec.default_text = option_text(*f.get(O{}));
-      }
-      fields_.push_back(std::move(f));
-    }
+    for (const auto& sf : sub.fields()) nest(member, sf);
     for (const auto& r : sub.rules_) rules_.push_back([member, r](const O& o) { r(o.*member); });
     return *this;
   }
@@ -249,6 +253,19 @@ class OptionTable {
   static O& scratch() {
     thread_local O o{};
     return o;
+  }
+
+  // Field g of a member struct's table, reached through `member`.
+  template <class S, class G>
+  void nest(S O::*member, const G& g) {
+    Field f;
+    f.spec = g.spec;
+    if (g.spec.refused.empty()) {
+      f.set = [member, set = g.set](O& o, const OptionValue& v) { set(o.*member, v); };
+      f.get = [member, get = g.get](const O& o) { return get(o.*member); };
+      if (!f.spec.optional) f.spec.default_text = option_text(*f.get(O{}));
+    }
+    fields_.push_back(std::move(f));
   }
 
   OptionTable& push(Field f, std::string unset_means) {
