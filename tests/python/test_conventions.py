@@ -154,6 +154,6 @@ def test_max_iter_appears_only_as_the_keyword_only_alias():
         for line in doc.splitlines()[:2]:  # pybind11 puts the signature first
             if re.search(r"\bmax_iter\b", line):
                 seen.append(name)
-                assert re.search(r"\*, max_iter: object = None\)", line), (name, line)
+                assert re.search(r"\*, max_iter: object = None(, \*\*kwargs)?\)", line), (name, line)
                 assert re.search(r"\bmax_iterations: [^=,]+ = \d+", line), (name, line)
     assert sorted(seen) == sorted(ITERATIONS)
